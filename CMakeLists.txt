@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(phongdiff VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PHONGDIFF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(PHONGDIFF_BUILD_TESTS "Build the tests" ON)
+option(PHONGDIFF_BUILD_BENCH "Build the benchmarks" ON)
+
+if(PHONGDIFF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Our own code builds with warnings on and none allowed; generated code (glad) does not use this.
+function(phongdiff_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endfunction()
+
+# The course scene lives beside the repository, never in it; tests skip when it is absent.
+set(PHONGDIFF_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Course data directory")
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+
+# A library folder joins the build once it has its CMakeLists.txt.
+macro(phongdiff_subdir dir)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endmacro()
+
+phongdiff_subdir(scene)
+phongdiff_subdir(software)
+phongdiff_subdir(gl_reference)
+phongdiff_subdir(compare)
+phongdiff_subdir(app)
+
+if(PHONGDIFF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(PHONGDIFF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,106 @@
+#pragma once
+// The Phong reflection model of SPEC §3: the one C++ definition, instantiated
+// in float (software renderer) and double (oracle). The GLSL twin is
+// gl_reference/shaders/phong_model.glsl and reads line for line the same.
+#include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "phongdiff/scene/RenderOptions.hpp"
+#include "phongdiff/scene/Scene.hpp"
+
+namespace phongdiff::scene {
+
+template <typename T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+
+template <typename T>
+struct PhongLight {
+  Vec3<T> position;
+  Vec3<T> intensity;
+  Vec3<T> attenuation;  // (kc, kl, kq); (1, 0, 0) means none
+};
+
+// Everything the model needs that does not vary per point, with the terms that
+// the scene cannot produce already switched off (so they are never computed).
+template <typename T>
+struct PhongTerms {
+  Vec3<T> ambient;  // ka * Ia, or 0 when the ambient term is off
+  Vec3<T> kd;
+  Vec3<T> ks;
+  T n;
+  bool useAmbient;
+  bool useDiffuse;
+  bool useSpecular;
+  std::vector<PhongLight<T>> lights;
+};
+
+// Decide once per object which terms can contribute: a term switched off by the
+// user, ka*Ia == 0, kd == 0, ks == 0 or no lights is not computed at all.
+template <typename T>
+PhongTerms<T> makePhongTerms(const Material& m, const Scene& s, const Terms& terms) {
+  PhongTerms<T> t;
+  const glm::dvec3 a = m.ka * s.ambient;
+  t.ambient = Vec3<T>(a);
+  t.kd = Vec3<T>(m.kd);
+  t.ks = Vec3<T>(m.ks);
+  t.n = static_cast<T>(m.n);
+  t.useAmbient = terms.ambient && a != glm::dvec3(0.0);
+  bool anyLight = false;
+  for (const Light& l : s.lights) {
+    if (l.intensity == glm::dvec3(0.0)) continue;  // contributes nothing
+    anyLight = true;
+    const Attenuation att = l.attenuation.value_or(Attenuation{});
+    t.lights.push_back({Vec3<T>(l.position), Vec3<T>(l.intensity),
+                        Vec3<T>(T(att.kc), T(att.kl), T(att.kq))});
+  }
+  t.useDiffuse = terms.diffuse && anyLight && m.kd != glm::dvec3(0.0);
+  t.useSpecular = terms.specular && anyLight && m.ks != glm::dvec3(0.0);
+  if (!t.useDiffuse && !t.useSpecular) t.lights.clear();
+  return t;
+}
+
+// x^n with x^0 = 1, also for x = 0 (std::pow already does this; GLSL does not).
+template <typename T>
+T phongPower(T x, T n) {
+  return n == T(0) ? T(1) : std::pow(x, n);
+}
+
+// Per-pixel normal renormalisation with the documented rule for a zero vector:
+// it stays zero (no diffuse or specular), never NaN. Used by every renderer.
+template <typename T>
+Vec3<T> safeNormalize(Vec3<T> v) {
+  const T len2 = glm::dot(v, v);
+  return len2 > T(0) ? v / std::sqrt(len2) : Vec3<T>(T(0));
+}
+
+// I at point p with unit normal N (or the zero vector: then only ambient),
+// surface colour c, eye e. Returns clamp(I, 0, 1).
+template <typename T>
+Vec3<T> phongShade(const PhongTerms<T>& t, Vec3<T> p, Vec3<T> N, Vec3<T> c, Vec3<T> e) {
+  Vec3<T> I(T(0));
+  if (t.useAmbient) I += t.ambient * c;
+  if (!t.lights.empty()) {
+    const Vec3<T> V = safeNormalize(e - p);  // eye on the surface: no highlight
+    for (const PhongLight<T>& light : t.lights) {
+      const Vec3<T> toLight = light.position - p;
+      const T d = glm::length(toLight);
+      if (d == T(0)) continue;  // light on the surface: direction undefined, no contribution
+      const Vec3<T> L = toLight / d;
+      const T att = T(1) / (light.attenuation.x + light.attenuation.y * d +
+                            light.attenuation.z * d * d);
+      const T NdotL = glm::dot(N, L);
+      Vec3<T> lit(T(0));
+      if (t.useDiffuse) lit += t.kd * c * glm::max(NdotL, T(0));
+      if (t.useSpecular && NdotL > T(0)) {
+        const Vec3<T> R = T(2) * NdotL * N - L;
+        lit += t.ks * phongPower(glm::max(glm::dot(R, V), T(0)), t.n);
+      }
+      I += att * light.intensity * lit;
+    }
+  }
+  return glm::clamp(I, Vec3<T>(T(0)), Vec3<T>(T(1)));
+}
+
+}  // namespace phongdiff::scene

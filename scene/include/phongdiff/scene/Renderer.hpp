@@ -1,0 +1,22 @@
+#pragma once
+// The one interface the app and the benchmarks drive every renderer through.
+// prepare() does the per-scene work (conversion, upload); render() is one frame
+// and is what --repeat times.
+#include <string>
+
+#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/scene/RenderOptions.hpp"
+#include "phongdiff/scene/Scene.hpp"
+
+namespace phongdiff::scene {
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  virtual void prepare(const Scene& scene, const RenderOptions& options) = 0;
+  virtual Image render() = 0;
+  // e.g. "software float" or "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"
+  virtual std::string description() const = 0;
+};
+
+}  // namespace phongdiff::scene

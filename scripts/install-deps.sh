@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs phongdiff's build and test dependencies from Debian 12 packages.
+# Idempotent: packages that are already installed are left alone.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config clang-format
+  libosmesa6-dev python3-glad
+  libglm-dev libopencv-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libassimp-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# One test executable per library, plus the command-line tests; each registered with CTest.
+function(phongdiff_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PHONGDIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    PHONGDIFF_SHARED_DATA="${PHONGDIFF_SHARED_DATA}")
+  phongdiff_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(dir scene software gl_reference compare app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
