@@ -1,7 +1,31 @@
+# data/scenes/default.json is compiled into the library so that the binary needs no data
+# files; configure_file only rewrites the generated source when the scene changed.
+set(PHONGDIFF_DEFAULT_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/../data/scenes/default.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PHONGDIFF_DEFAULT_SCENE})
+file(READ ${PHONGDIFF_DEFAULT_SCENE} PHONGDIFF_DEFAULT_SCENE_TEXT)
+string(FIND "${PHONGDIFF_DEFAULT_SCENE_TEXT}" ")pd_json" PHONGDIFF_DELIMITER_AT)
+if(NOT PHONGDIFF_DELIMITER_AT EQUAL -1)
+  message(FATAL_ERROR "default.json contains the raw string delimiter )pd_json")
+endif()
+configure_file(src/DefaultSceneText.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultSceneText.cpp
+  @ONLY)
+
 add_library(phongdiff_scene
+  src/AssimpImport.cpp
+  src/Bounds.cpp
   src/Camera.cpp
+  src/ImageSize.cpp
+  src/JsonNode.cpp
+  src/MeshImport.cpp
+  src/MeshSpec.cpp
+  src/ObjReader.cpp
+  src/OffReader.cpp
   src/PainterOrder.cpp
+  src/Primitives.cpp
+  src/SceneLoader.cpp
+  src/Transform.cpp
   src/VertexNormals.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultSceneText.cpp
 )
 add_library(phongdiff::scene ALIAS phongdiff_scene)
 target_include_directories(phongdiff_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,14 +7,16 @@
 
 namespace phongdiff::scene {
 
-glm::dmat4 Camera::view() const { return glm::lookAtRH(eye, lookat, up); }
+glm::dmat4 Camera::view() const {
+  return glm::lookAtRH(eye, lookat, up);
+}
 
 glm::dmat4 Camera::projection() const {
   return glm::frustumRH_NO(left, right, bottom, top, near, far);
 }
 
-Camera seedCamera(glm::dvec3 eye, glm::dvec3 lookat, glm::dvec3 up, double focal,
-                  glm::dvec2 sensor, double near, double far) {
+Camera seedCamera(glm::dvec3 eye, glm::dvec3 lookat, glm::dvec3 up, double focal, glm::dvec2 sensor,
+                  double near, double far) {
   Camera c;
   c.eye = eye;
   c.lookat = lookat;
@@ -29,8 +31,8 @@ Camera seedCamera(glm::dvec3 eye, glm::dvec3 lookat, glm::dvec3 up, double focal
   return c;
 }
 
-Camera fovyCamera(glm::dvec3 eye, glm::dvec3 lookat, glm::dvec3 up, double fovyDeg,
-                  double aspect, double near, double far) {
+Camera fovyCamera(glm::dvec3 eye, glm::dvec3 lookat, glm::dvec3 up, double fovyDeg, double aspect,
+                  double near, double far) {
   Camera c;
   c.eye = eye;
   c.lookat = lookat;
@@ -42,6 +44,7 @@ Camera fovyCamera(glm::dvec3 eye, glm::dvec3 lookat, glm::dvec3 up, double fovyD
   c.left = -h * aspect;
   c.near = near;
   c.far = far;
+  c.aspectFromImage = true;
   return c;
 }
 

@@ -20,9 +20,8 @@ std::vector<TriangleRef> painterOrder(const Scene& scene) {
   std::vector<std::uint32_t> idx(order.size());
   for (std::uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
   // Stable, so that equal depths keep scene order and every renderer agrees.
-  std::stable_sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return depth[a] < depth[b];
-  });
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return depth[a] < depth[b]; });
   std::vector<TriangleRef> sorted(order.size());
   for (std::size_t i = 0; i < idx.size(); ++i) sorted[i] = order[idx[i]];
   return sorted;

@@ -13,7 +13,7 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
 void computeVertexNormals(Mesh& mesh) {
   const std::size_t nv = mesh.positions.size();
   std::vector<glm::dvec3> sum(nv, glm::dvec3(0.0));
-  std::vector<double> magnitude(nv, 0.0);            // sum of |face normal|, the scale of "near zero"
+  std::vector<double> magnitude(nv, 0.0);  // sum of |face normal|, the scale of "near zero"
   std::vector<glm::dvec3> largest(nv, glm::dvec3(0.0));  // largest incident face normal
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const glm::dvec3 n = faceNormal(mesh, t);

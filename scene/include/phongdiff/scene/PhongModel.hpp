@@ -52,8 +52,8 @@ PhongTerms<T> makePhongTerms(const Material& m, const Scene& s, const Terms& ter
     if (l.intensity == glm::dvec3(0.0)) continue;  // contributes nothing
     anyLight = true;
     const Attenuation att = l.attenuation.value_or(Attenuation{});
-    t.lights.push_back({Vec3<T>(l.position), Vec3<T>(l.intensity),
-                        Vec3<T>(T(att.kc), T(att.kl), T(att.kq))});
+    t.lights.push_back(
+        {Vec3<T>(l.position), Vec3<T>(l.intensity), Vec3<T>(T(att.kc), T(att.kl), T(att.kq))});
   }
   t.useDiffuse = terms.diffuse && anyLight && m.kd != glm::dvec3(0.0);
   t.useSpecular = terms.specular && anyLight && m.ks != glm::dvec3(0.0);
@@ -88,8 +88,8 @@ Vec3<T> phongShade(const PhongTerms<T>& t, Vec3<T> p, Vec3<T> N, Vec3<T> c, Vec3
       const T d = glm::length(toLight);
       if (d == T(0)) continue;  // light on the surface: direction undefined, no contribution
       const Vec3<T> L = toLight / d;
-      const T att = T(1) / (light.attenuation.x + light.attenuation.y * d +
-                            light.attenuation.z * d * d);
+      const T att =
+          T(1) / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d);
       const T NdotL = glm::dot(N, L);
       Vec3<T> lit(T(0));
       if (t.useDiffuse) lit += t.kd * c * glm::max(NdotL, T(0));

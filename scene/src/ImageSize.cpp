@@ -1,0 +1,23 @@
+#include "phongdiff/scene/ImageSize.hpp"
+
+#include <string>
+
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::scene {
+
+void setImageSize(Scene& scene, int width, int height) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     ": expected 1..16384 pixels each way");
+  scene.image.width = width;
+  scene.image.height = height;
+  Camera& c = scene.camera;
+  if (c.aspectFromImage) {
+    const double halfWidth = 0.5 * (c.top - c.bottom) * width / height;
+    c.left = -halfWidth;
+    c.right = halfWidth;
+  }
+}
+
+}  // namespace phongdiff::scene

@@ -1,0 +1,17 @@
+#pragma once
+// Private to the loader: the "mesh" and "transform" values of a scene file.
+#include <string>
+
+#include "JsonNode.hpp"
+#include "phongdiff/scene/Scene.hpp"
+#include "phongdiff/scene/Transform.hpp"
+
+namespace phongdiff::scene::detail {
+
+// {"file": ...}, {"primitive": ...} or inline {"vertices", "triangles"[, "colors"]},
+// each with an optional "color"; positions as given (no transform, no normals).
+Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir);
+
+Transform readTransform(const JsonNode& node);
+
+}  // namespace phongdiff::scene::detail

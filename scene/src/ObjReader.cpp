@@ -1,0 +1,104 @@
+// Our own OBJ reader: errors name the line, and the file's vertex indices are kept
+// as they are (assimp would renumber them and cannot report lines).
+#include <array>
+#include <vector>
+
+#include "TextLines.hpp"
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MeshImport.hpp"
+
+namespace phongdiff::scene {
+
+using detail::nextToken;
+using detail::parseDouble;
+using detail::parseInt;
+using detail::quoted;
+
+namespace {
+
+// Vertex index of one face corner "i", "i/t", "i/t/n" or "i//n", 0-based.
+unsigned cornerIndex(std::string_view corner, std::size_t vertexCount, const std::string& file,
+                     const detail::TextLines& lines) {
+  const std::size_t slash = corner.find('/');
+  const std::string_view head = corner.substr(0, slash);
+  if (slash != std::string_view::npos) {
+    // The texture and normal parts are ignored but must be well formed.
+    std::string_view rest = corner.substr(slash + 1);
+    const std::size_t slash2 = rest.find('/');
+    const std::string_view t = rest.substr(0, slash2);
+    const std::string_view n =
+        slash2 == std::string_view::npos ? std::string_view() : rest.substr(slash2 + 1);
+    const bool ok = (t.empty() || parseInt(t)) &&
+                    (slash2 == std::string_view::npos ? !t.empty() : parseInt(n).has_value());
+    if (!ok)
+      throw InputError(file, lines.place(),
+                       "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
+  }
+  const auto i = parseInt(head);
+  if (!i)
+    throw InputError(file, lines.place(),
+                     "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
+  // Negative indices count back from the last vertex defined so far.
+  const std::int64_t n = static_cast<std::int64_t>(vertexCount);
+  const std::int64_t index = *i > 0 ? *i - 1 : n + *i;
+  if (*i == 0 || index < 0 || index >= n)
+    throw InputError(file, lines.place(),
+                     "vertex index " + std::string(head) + " out of range (" + std::to_string(n) +
+                         " vertices defined so far; expected 1.." + std::to_string(n) +
+                         " or -1..-" + std::to_string(n) + ")");
+  return static_cast<unsigned>(index);
+}
+
+}  // namespace
+
+Mesh parseObj(std::string_view text, const std::string& file) {
+  Mesh mesh;
+  bool anyColor = false;
+  detail::TextLines lines(text);
+  std::string_view line;
+  std::vector<unsigned> corners;
+  while (lines.next(line)) {
+    const std::string_view keyword = nextToken(line);
+    if (keyword == "v") {
+      std::array<double, 6> v{};
+      int count = 0;
+      for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line)) {
+        const auto x = parseDouble(tok);
+        if (!x)
+          throw InputError(file, lines.place(),
+                           "expected a finite number after 'v', got " + quoted(tok));
+        if (count == 6) {
+          count = 7;
+          break;
+        }
+        v[static_cast<std::size_t>(count++)] = *x;
+      }
+      if (count != 3 && count != 6)
+        throw InputError(file, lines.place(), "expected 3 or 6 numbers after 'v'");
+      mesh.positions.emplace_back(v[0], v[1], v[2]);
+      if (count == 6) {
+        for (int k = 3; k < 6; ++k)
+          if (v[k] < 0.0 || v[k] > 1.0)
+            throw InputError(file, lines.place(), "expected vertex colour components in [0, 1]");
+        mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
+        mesh.colors.back() = glm::dvec3(v[3], v[4], v[5]);
+        anyColor = true;
+      }
+    } else if (keyword == "f") {
+      corners.clear();
+      for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line))
+        corners.push_back(cornerIndex(tok, mesh.positions.size(), file, lines));
+      if (corners.size() < 3)
+        throw InputError(
+            file, lines.place(),
+            "expected at least 3 vertices after 'f', got " + std::to_string(corners.size()));
+      for (std::size_t k = 1; k + 1 < corners.size(); ++k)  // fan around the first corner
+        mesh.triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
+    }
+    // vt, vn, o, g, s, usemtl, mtllib, l, p, ...: not part of what we render.
+  }
+  if (anyColor) mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
+  return mesh;
+}
+
+}  // namespace phongdiff::scene

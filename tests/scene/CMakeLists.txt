@@ -1,0 +1,13 @@
+phongdiff_test(scene_tests
+  AssimpImportTest.cpp
+  CameraTest.cpp
+  MeshTopology.cpp
+  ObjReaderTest.cpp
+  OffReaderTest.cpp
+  PrimitivesTest.cpp
+  SceneLoaderErrorsTest.cpp
+  SceneLoaderTest.cpp
+  TempDir.cpp
+  VertexNormalsTest.cpp
+)
+target_link_libraries(scene_tests PRIVATE phongdiff::scene GTest::gmock)

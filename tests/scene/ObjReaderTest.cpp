@@ -1,0 +1,189 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "TempDir.hpp"
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MeshImport.hpp"
+
+namespace phongdiff::scene {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The message of the InputError that parseObj throws for `text` ("" when none).
+std::string objError(const std::string& text) {
+  try {
+    parseObj(text, "t.obj");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ObjReader, ReadsPositionsColoursAndTriangles) {
+  const Mesh m = parseObj(
+      "# a comment\n"
+      "v 0 0 0 1 0 0\n"
+      "v 1 0 0 0 1 0\n"
+      "v 0 1 0 0 0 1   # trailing comment\n"
+      "f 1 2 3\n",
+      "t.obj");
+  ASSERT_EQ(m.positions.size(), 3u);
+  ASSERT_EQ(m.colors.size(), 3u);
+  ASSERT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.positions[1], glm::dvec3(1, 0, 0));
+  EXPECT_EQ(m.colors[2], glm::dvec3(0, 0, 1));
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+}
+
+TEST(ObjReader, NoColoursGivesEmptyColoursAndMixedGivesWhite) {
+  EXPECT_TRUE(parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj").colors.empty());
+  const Mesh m = parseObj("v 0 0 0\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0\nf 1 2 3\n", "t.obj");
+  ASSERT_EQ(m.colors.size(), 3u);
+  EXPECT_EQ(m.colors[0], glm::dvec3(1.0));
+  EXPECT_EQ(m.colors[1], glm::dvec3(0.5));
+  EXPECT_EQ(m.colors[2], glm::dvec3(1.0));
+}
+
+TEST(ObjReader, PolygonsAreFanTriangulated) {
+  const Mesh m = parseObj("v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n", "t.obj");
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(0, 2, 3));
+  EXPECT_EQ(m.triangles[2], glm::uvec3(0, 3, 4));
+}
+
+TEST(ObjReader, NegativeIndicesCountBackFromTheLastVertexSoFar) {
+  const Mesh m = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 5 5 5\nf -4 -1 -2\n", "t.obj");
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(0, 3, 2));
+}
+
+TEST(ObjReader, CornerFormsWithTextureAndNormalIndicesUseTheVertexIndex) {
+  const Mesh m = parseObj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\no thing\ng group\ns 1\nusemtl red\n"
+      "f 1/1 2/1/1 3//1\n"
+      "f 3/1/1 2//1 1\n",
+      "t.obj");
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(2, 1, 0));
+  EXPECT_EQ(m.positions.size(), 3u);
+}
+
+TEST(ObjReader, WindowsLineEndingsAndTabsAreAccepted) {
+  const Mesh m = parseObj("v\t0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n", "t.obj");
+  EXPECT_EQ(m.triangles.size(), 1u);
+}
+
+TEST(ObjReader, WrongNumberOfVertexValuesNamesTheLine) {
+  EXPECT_EQ(objError("v 0 0 0\n\nv 1 2\n"), "t.obj: line 3: expected 3 or 6 numbers after 'v'");
+  EXPECT_EQ(objError("v 0 0 0 1 1\n"), "t.obj: line 1: expected 3 or 6 numbers after 'v'");
+  EXPECT_EQ(objError("v 0 0 0 1 1 1 1\n"), "t.obj: line 1: expected 3 or 6 numbers after 'v'");
+}
+
+TEST(ObjReader, NonNumbersAndNonFiniteValuesNameTheLine) {
+  EXPECT_THAT(objError("v 0 0 0\nv 1 x 0\n"), HasSubstr("t.obj: line 2: expected a finite number"));
+  EXPECT_THAT(objError("v 0 nan 0\n"), HasSubstr("t.obj: line 1: expected a finite number"));
+  EXPECT_THAT(objError("v 0 inf 0\n"), HasSubstr("t.obj: line 1: expected a finite number"));
+  EXPECT_THAT(objError("v 0 1e999 0\n"), HasSubstr("t.obj: line 1: expected a finite number"));
+}
+
+TEST(ObjReader, ColourOutsideUnitRangeNamesTheLine) {
+  EXPECT_THAT(objError("v 0 0 0 255 0 0\n"), HasSubstr("t.obj: line 1: expected vertex colour"));
+}
+
+TEST(ObjReader, IndexOutOfRangeNamesTheLine) {
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),
+              HasSubstr("t.obj: line 4: vertex index 4 out of range"));
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
+              HasSubstr("t.obj: line 4: vertex index 0 out of range"));
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -4 1 2\n"),
+              HasSubstr("t.obj: line 4: vertex index -4 out of range"));
+  // A face may not refer to a vertex defined after it.
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n"),
+              HasSubstr("t.obj: line 3: vertex index 3 out of range"));
+}
+
+TEST(ObjReader, MalformedFacesNameTheLine) {
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nf 1 2\n"),
+              HasSubstr("t.obj: line 3: expected at least 3 vertices after 'f'"));
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n"),
+              HasSubstr("t.obj: line 4: expected a face corner"));
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 a\n"),
+              HasSubstr("t.obj: line 4: expected a face corner"));
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/x/1 2 3\n"),
+              HasSubstr("t.obj: line 4: expected a face corner"));
+}
+
+TEST(ObjReader, ImportMeshDispatchesOnCaseInsensitiveExtension) {
+  const test::TempDir dir;
+  const std::string path = dir.write("Tri.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(importMesh(path).triangles.size(), 1u);
+}
+
+TEST(ObjReader, FileErrorsNameThePath) {
+  const test::TempDir dir;
+  const std::string bad = dir.write("bad.obj", "v 0 0 0\nv 1 0\n");
+  try {
+    importMesh(bad);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), bad + ": line 2: expected 3 or 6 numbers after 'v'");
+  }
+  const std::string empty = dir.write("empty.obj", "v 0 0 0\n");
+  EXPECT_THROW(
+      {
+        try {
+          importMesh(empty);
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr(empty + ": expected at least one triangle"));
+          throw;
+        }
+      },
+      InputError);
+  EXPECT_THROW(
+      {
+        try {
+          importMesh(dir.path("missing.obj"));
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("missing.obj: cannot read"));
+          throw;
+        }
+      },
+      InputError);
+}
+
+TEST(ObjReader, UnknownExtensionIsAnInputError) {
+  const test::TempDir dir;
+  const std::string path = dir.write("mesh.xyz", "1 2 3\n");
+  try {
+    importMesh(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path + ": unknown mesh format '.xyz'"));
+  }
+}
+
+TEST(ObjReader, H3LoadsWithColoursAndItsTopology) {
+  const std::string path = std::string(PHONGDIFF_SHARED_DATA) + "/h3/h3.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  const auto start = std::chrono::steady_clock::now();
+  const Mesh m = importMesh(path);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(m.positions.size(), 4998u);
+  EXPECT_EQ(m.colors.size(), 4998u);
+  EXPECT_EQ(m.triangles.size(), 9999u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));  // "f 1 2 3", indices kept as in the file
+  EXPECT_NEAR(m.positions[0].x, -1204.78918, 1e-9);
+  EXPECT_NEAR(m.colors[0].r, 0.741176486, 1e-12);
+  RecordProperty("h3_load_ms", std::to_string(ms));  // reported, not asserted
+}
+
+}  // namespace
+}  // namespace phongdiff::scene

@@ -1,0 +1,75 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MeshImport.hpp"
+
+namespace phongdiff::scene {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string offError(const std::string& text) {
+  try {
+    parseOff(text, "t.off");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OffReader, ReadsVerticesAndFanTriangulatesFaces) {
+  const Mesh m = parseOff(
+      "OFF\n"
+      "# a square and a triangle\n"
+      "5 2 0\n"
+      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+      "\n"
+      "2 2 1\n"
+      "4 0 1 2 3\n"
+      "3 1 4 2 255 0 0\n",  // trailing face colour ignored
+      "t.off");
+  ASSERT_EQ(m.positions.size(), 5u);
+  EXPECT_TRUE(m.colors.empty());
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(0, 2, 3));
+  EXPECT_EQ(m.triangles[2], glm::uvec3(1, 4, 2));
+  EXPECT_EQ(m.positions[4], glm::dvec3(2, 2, 1));
+}
+
+TEST(OffReader, CoffIntegerColoursAreOver255AndFloatsAsGiven) {
+  const Mesh m = parseOff(
+      "COFF 3 1 0\n"
+      "0 0 0 255 0 51 255\n"
+      "1 0 0 0.5 0.25 1.0 1.0\n"
+      "0 1 0 0 0 0 255\n"
+      "3 0 1 2\n",
+      "t.off");
+  ASSERT_EQ(m.colors.size(), 3u);
+  EXPECT_NEAR(m.colors[0].r, 1.0, 1e-15);
+  EXPECT_NEAR(m.colors[0].b, 0.2, 1e-15);
+  EXPECT_EQ(m.colors[1], glm::dvec3(0.5, 0.25, 1.0));
+  EXPECT_EQ(m.colors[2], glm::dvec3(0.0));
+}
+
+TEST(OffReader, ErrorsNameTheLine) {
+  EXPECT_THAT(offError("PLY\n"), HasSubstr("t.off: line 1: expected the header 'OFF' or 'COFF'"));
+  EXPECT_THAT(offError("OFF\nthree 1 0\n"), HasSubstr("t.off: line 2: expected 'vertices faces"));
+  EXPECT_THAT(offError("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n"),
+              HasSubstr("t.off: line 4: expected x y z"));
+  EXPECT_THAT(offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
+              HasSubstr("t.off: line 6: vertex index 3 out of range (expected 0..2)"));
+  EXPECT_THAT(offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n"),
+              HasSubstr("t.off: line 6: expected a face 'k i1 .. ik' with k >= 3"));
+  EXPECT_THAT(offError("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+              HasSubstr("expected 2 faces, file ends after 1"));
+  EXPECT_THAT(offError("COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+              HasSubstr("t.off: line 3: expected x y z r g b [a]"));
+  EXPECT_THAT(offError("OFF\n1 0 0\n0 nan 0\n"),
+              HasSubstr("t.off: line 3: expected a finite number"));
+  EXPECT_THAT(offError("OFF\n1 0 0\n0 0 0 300 0 0\n"), HasSubstr("t.off: line 3: expected colour"));
+}
+
+}  // namespace
+}  // namespace phongdiff::scene
