@@ -1,0 +1,17 @@
+add_library(phongdiff_software
+  src/BandShader.cpp
+  src/Clipper.cpp
+  src/Pipeline.cpp
+  src/SoftwareRenderer.cpp
+  src/ThreadPool.cpp
+  src/TileRasterizer.cpp
+  src/TriangleSetup.cpp
+)
+add_library(phongdiff::software ALIAS phongdiff_software)
+target_include_directories(phongdiff_software PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(phongdiff_software PUBLIC phongdiff::scene PRIVATE Threads::Threads)
+# Every float operation rounded as written (no FMA contraction), as the documented
+# rules assume, so the result does not depend on -march. -fno-math-errno only lets
+# sqrt compile to one instruction; it changes no value.
+target_compile_options(phongdiff_software PRIVATE -ffp-contract=off -fno-math-errno)
+phongdiff_warnings(phongdiff_software)

@@ -1,0 +1,33 @@
+#pragma once
+// The shading pass over one band: each covered pixel is shaded once, for the triangle
+// that won visibility there (deferred, so hidden fragments cost nothing; the colour is
+// a pure function of triangle and pixel, hence identical to shading every fragment).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/scene/RenderOptions.hpp"
+#include "phongdiff/software/ShadeTriangle.hpp"
+
+namespace phongdiff::software {
+
+template <typename T>
+struct ShadeInputs {
+  std::span<const ShadeTriangle<T>> shade;
+  const std::vector<scene::PhongTerms<T>>* terms;  // per object
+  scene::Vec3<T> eye;
+  glm::vec3 background;
+};
+
+template <typename T>
+class BandShader {
+ public:
+  // Writes framebuffer rows [y0, y1) into `image` (flipped to image rows) from the
+  // winners of those rows (row y0 first).
+  static void shade(const ShadeInputs<T>& in, scene::Shading shading,
+                    scene::Interpolation interpolation, int y0, int y1, const std::int32_t* winner,
+                    scene::Image& image);
+};
+
+}  // namespace phongdiff::software

@@ -1,0 +1,36 @@
+#pragma once
+// The software rasterizer (SPEC §3-§6): llvmpipe's coverage and depth rules, the
+// shared Phong model, float shading (the product) or double shading (the oracle).
+#include <memory>
+#include <string>
+
+#include "phongdiff/scene/Renderer.hpp"
+
+namespace phongdiff::software {
+
+// Double is the oracle: same coverage and visibility, double shading, exact libm.
+enum class Precision { Float, Double };
+
+class PipelineBase;
+class ThreadPool;
+
+class SoftwareRenderer final : public scene::Renderer {
+ public:
+  explicit SoftwareRenderer(Precision precision = Precision::Float);
+  ~SoftwareRenderer() override;
+
+  // Converts the scene once and starts RenderOptions::threads threads (0: one per
+  // hardware thread; at most 256). Throws scene::InputError for a negative thread
+  // count or a scene it cannot render.
+  void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
+  scene::Image render() override;            // fills rgba and primitive
+  std::string description() const override;  // "software float, 2 threads" / "oracle double, ..."
+
+ private:
+  Precision precision_;
+  int threads_ = 0;
+  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<PipelineBase> pipeline_;
+};
+
+}  // namespace phongdiff::software

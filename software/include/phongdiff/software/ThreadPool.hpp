@@ -1,0 +1,40 @@
+#pragma once
+// A fixed set of worker threads created once (in prepare()) and reused every frame.
+// run() hands out task indices 0..tasks-1 to the workers and the calling thread and
+// returns when all are done; which thread runs which task never affects a result.
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace phongdiff::software {
+
+class ThreadPool {
+ public:
+  explicit ThreadPool(int threads);  // total threads including the caller, >= 1
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+  void run(int tasks, const std::function<void(int)>& task);
+
+ private:
+  void workerLoop();
+  void drain();
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  const std::function<void(int)>* task_ = nullptr;
+  int tasks_ = 0;
+  std::atomic<int> next_{0};
+  int busy_ = 0;                  // workers still inside the current job
+  unsigned long generation_ = 0;  // bumped per job so that workers start exactly once
+  bool stop_ = false;
+};
+
+}  // namespace phongdiff::software

@@ -1,0 +1,27 @@
+#pragma once
+// The visibility pass over one band of framebuffer rows: coverage by the edge
+// functions, depth from the plane, LESS test (or none: painter), and the index of the
+// winning triangle per pixel. Kept behind this small interface so that a SIMD version
+// over pixel blocks can replace the scalar loop without touching the pipeline.
+#include <cstdint>
+#include <span>
+
+#include "phongdiff/software/TriangleSetup.hpp"
+
+namespace phongdiff::software {
+
+struct BandTarget {
+  int width;
+  int y0, y1;            // rows [y0, y1) of the framebuffer
+  float* depth;          // width * rows, row-major, framebuffer row y0 first
+  std::int32_t* winner;  // index into the triangle list, -1 for none
+};
+
+class TileRasterizer {
+ public:
+  // Clears the band (depth 1, no winner), then draws tris[list[i]] in list order.
+  static void rasterize(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
+                        bool depthTest, const BandTarget& target);
+};
+
+}  // namespace phongdiff::software

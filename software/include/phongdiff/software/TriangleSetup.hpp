@@ -1,0 +1,59 @@
+#pragma once
+// llvmpipe's triangle setup (lp_setup_tri.c, lp_state_setup.c) for one triangle in
+// framebuffer coordinates: vertices snapped to 1/256 pixel, int64 edge functions with
+// the fill-rule bias, the pixel bounding box and the float depth plane.
+#include <array>
+#include <cstdint>
+
+#include "phongdiff/software/FillConvention.hpp"
+
+namespace phongdiff::software {
+
+// A vertex after the viewport transform: framebuffer x, y in pixels, window depth z.
+struct WindowVertex {
+  float x;
+  float y;
+  float z;
+};
+
+// Edge i runs from setup vertex i to i+1. At the sample of pixel (px, py), i.e. fixed
+// X = px * 256, Y = py * 256, its value is c + dcdy * Y - dcdx * X (units: 1/256^2 px^2).
+struct EdgePlane {
+  std::int64_t c;     // without the fill-rule bias
+  std::int64_t bias;  // 1 on edges that own the samples lying exactly on them, else 0
+  std::int32_t dcdx;  // y_i - y_{i+1}
+  std::int32_t dcdy;  // x_i - x_{i+1}
+};
+
+struct RasterTriangle {
+  std::array<EdgePlane, 3> edge;
+  std::int64_t area;           // sum of the three unbiased edge values, > 0
+  int minX, maxX, minY, maxY;  // inclusive pixel box, clipped to the framebuffer
+  float z0, dzdx, dzdy;        // depth at pixel (px, py): z0 + dzdx * px + dzdy * py
+};
+
+// Unbiased edge value of edge k at pixel (px, py); proportional to the barycentric
+// weight of the vertex opposite the edge: edge 0 -> vertex 2, 1 -> 0, 2 -> 1.
+inline std::int64_t edgeValue(const EdgePlane& e, int px, int py) {
+  return e.c + static_cast<std::int64_t>(e.dcdy) * (static_cast<std::int64_t>(py) << kFixedOrder) -
+         static_cast<std::int64_t>(e.dcdx) * (static_cast<std::int64_t>(px) << kFixedOrder);
+}
+
+// llvmpipe's coverage test: the biased value is > 0.
+inline bool covers(const RasterTriangle& t, int px, int py) {
+  for (const EdgePlane& e : t.edge)
+    if (edgeValue(e, px, py) + e.bias <= 0) return false;
+  return true;
+}
+
+// round((v - 0.5) * 256) in float, ties to even (cvtps2dq under the default rounding).
+std::int32_t snapToFixed(float v);
+
+// Sets up v[0..2]. Returns false when the snapped triangle has zero area or its box
+// misses the width x height framebuffer. order[i] is the input vertex used as setup
+// vertex i: a clockwise (negative-area) triangle is reordered (v1, v0, v2) as llvmpipe
+// does with the last vertex provoking, so that every triangle has positive area.
+bool setupTriangle(const std::array<WindowVertex, 3>& v, int width, int height, RasterTriangle& out,
+                   std::array<int, 3>& order);
+
+}  // namespace phongdiff::software

@@ -1,0 +1,95 @@
+#include "phongdiff/software/BandShader.hpp"
+
+#include "phongdiff/software/FillConvention.hpp"
+
+namespace phongdiff::software {
+
+namespace {
+
+using scene::Shading;
+using scene::Vec3;
+
+// Image row of framebuffer row y: the framebuffer is y-up unless it is "Y = 0 at top".
+inline int imageRow(int y, int height) {
+  return kFramebufferYZeroTop ? y : height - 1 - y;
+}
+
+template <Shading S, bool Perspective, typename T>
+Vec3<T> shadePixel(const ShadeInputs<T>& in, std::int32_t i, int px, int py) {
+  const ShadeTriangle<T>& s = in.shade[i];
+  if constexpr (S == Shading::Flat) {
+    (void)px;
+    (void)py;
+    return s.flat;
+  } else {
+    const T fx = static_cast<T>(px), fy = static_cast<T>(py);
+    T w = T(1);
+    if constexpr (Perspective) w = T(1) / s.oow.at(fx, fy);
+    auto varying = [&](int a) {
+      const Vec3<T> v(s.attr[a][0].at(fx, fy), s.attr[a][1].at(fx, fy), s.attr[a][2].at(fx, fy));
+      if constexpr (Perspective) return v * w;
+      return v;
+    };
+    if constexpr (S == Shading::Gouraud) {
+      return varying(kColour);
+    } else {
+      const Vec3<T> p = varying(kPosition);
+      const Vec3<T> n = scene::safeNormalize(varying(kNormal));
+      const Vec3<T> c = varying(kColour);
+      return scene::phongShade((*in.terms)[s.object], p, n, c, in.eye);
+    }
+  }
+}
+
+template <Shading S, bool Perspective, typename T>
+void shadeRows(const ShadeInputs<T>& in, int y0, int y1, const std::int32_t* winner,
+               scene::Image& image) {
+  const int w = image.width;
+  for (int py = y0; py < y1; ++py) {
+    const int row = imageRow(py, image.height);
+    float* out = image.pixel(0, row);
+    std::int32_t* prim = image.primitive.data() + static_cast<std::size_t>(row) * w;
+    const std::int32_t* win = winner + static_cast<std::size_t>(py - y0) * w;
+    for (int px = 0; px < w; ++px, out += 4) {
+      const std::int32_t i = win[px];
+      if (i < 0) {
+        out[0] = in.background.r;
+        out[1] = in.background.g;
+        out[2] = in.background.b;
+        out[3] = 0.0f;
+        prim[px] = -1;
+        continue;
+      }
+      const Vec3<T> c = shadePixel<S, Perspective, T>(in, i, px, py);
+      out[0] = static_cast<float>(c.r);
+      out[1] = static_cast<float>(c.g);
+      out[2] = static_cast<float>(c.b);
+      out[3] = 1.0f;
+      prim[px] = in.shade[i].primitive;
+    }
+  }
+}
+
+}  // namespace
+
+template <typename T>
+void BandShader<T>::shade(const ShadeInputs<T>& in, Shading shading,
+                          scene::Interpolation interpolation, int y0, int y1,
+                          const std::int32_t* winner, scene::Image& image) {
+  const bool persp = interpolation == scene::Interpolation::Perspective;
+  switch (shading) {
+    case Shading::Flat:
+      return shadeRows<Shading::Flat, false, T>(in, y0, y1, winner, image);
+    case Shading::Gouraud:
+      return persp ? shadeRows<Shading::Gouraud, true, T>(in, y0, y1, winner, image)
+                   : shadeRows<Shading::Gouraud, false, T>(in, y0, y1, winner, image);
+    case Shading::Phong:
+      return persp ? shadeRows<Shading::Phong, true, T>(in, y0, y1, winner, image)
+                   : shadeRows<Shading::Phong, false, T>(in, y0, y1, winner, image);
+  }
+}
+
+template class BandShader<float>;
+template class BandShader<double>;
+
+}  // namespace phongdiff::software

@@ -1,0 +1,256 @@
+#include "phongdiff/software/Pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/VertexNormals.hpp"
+#include "phongdiff/software/BandShader.hpp"
+#include "phongdiff/software/FillConvention.hpp"
+#include "phongdiff/software/TileRasterizer.hpp"
+
+namespace phongdiff::software {
+
+namespace {
+
+// GLSL's mat4 * vec4(p, 1): col0 * x + col1 * y + col2 * z + col3, left to right.
+template <typename M, typename V>
+auto transform(const M& m, const V& p) {
+  return ((m[0] * p.x + m[1] * p.y) + m[2] * p.z) + m[3];
+}
+
+template <typename V>
+bool finite(const V& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+}  // namespace
+
+template <typename T>
+Pipeline<T>::Pipeline(const scene::Scene& s, const scene::RenderOptions& options)
+    : options_(options),
+      width_(s.image.width),
+      height_(s.image.height),
+      background_(s.image.background) {
+  if (width_ <= 0 || height_ <= 0)
+    throw scene::InputError(s.sourcePath, "/image", "a positive width and height");
+  const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
+  mvpF_ = glm::mat4(mvp);
+  if constexpr (std::is_same_v<T, float>)
+    mvpT_ = mvpF_;
+  else
+    mvpT_ = mvp;
+  eye_ = V3(s.camera.eye);
+
+  std::int32_t first = 0;
+  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
+    scene::Mesh mesh = s.objects[oi].mesh;
+    for (const glm::uvec3& t : mesh.triangles)
+      if (t.x >= mesh.positions.size() || t.y >= mesh.positions.size() ||
+          t.z >= mesh.positions.size())
+        throw scene::InputError(s.sourcePath, "/objects/" + std::to_string(oi) + "/mesh",
+                                "triangle indices within the vertex list");
+    if (mesh.normals.size() != mesh.positions.size()) scene::computeVertexNormals(mesh);
+    ObjectData o;
+    const bool hasColours = mesh.colors.size() == mesh.positions.size();
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      o.positionsF.push_back(glm::vec3(mesh.positions[v]));
+      o.positions.push_back(V3(mesh.positions[v]));
+      o.normals.push_back(V3(mesh.normals[v]));
+      o.colours.push_back(hasColours ? V3(mesh.colors[v]) : V3(T(1)));
+    }
+    o.triangles = mesh.triangles;
+    o.firstPrimitive = first;
+    first += static_cast<std::int32_t>(mesh.triangles.size());
+    objects_.push_back(std::move(o));
+    terms_.push_back(scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms));
+  }
+  if (options.visibility == scene::Visibility::Painter) {
+    drawOrder_ = scene::painterOrder(s);
+  } else {
+    for (std::uint32_t oi = 0; oi < objects_.size(); ++oi)
+      for (std::uint32_t t = 0; t < objects_[oi].triangles.size(); ++t)
+        drawOrder_.push_back({oi, t});
+  }
+  const int bands = (height_ + kBandRows - 1) / kBandRows;
+  bins_.resize(static_cast<std::size_t>(bands));
+  depth_.resize(static_cast<std::size_t>(width_) * height_);
+  winner_.resize(static_cast<std::size_t>(width_) * height_);
+}
+
+template <typename T>
+void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
+                              std::size_t end) {
+  for (std::size_t v = begin; v < end; ++v) {
+    o.clip[v] = transform(mvpF_, o.positionsF[v]);
+    if constexpr (std::is_same_v<T, float>)
+      o.clipT[v] = o.clip[v];
+    else
+      o.clipT[v] = transform(mvpT_, o.positions[v]);
+  }
+  if (options_.shading == scene::Shading::Gouraud) {
+    for (std::size_t v = begin; v < end; ++v)
+      o.lit[v] = scene::phongShade(terms, o.positions[v], o.normals[v], o.colours[v], eye_);
+  }
+}
+
+template <typename T>
+void Pipeline<T>::assemble(std::uint32_t object, std::uint32_t triangle, Chunk& out) {
+  const ObjectData& o = objects_[object];
+  const glm::uvec3 idx = o.triangles[triangle];
+  std::array<ClipVertex<T>, kMaxClipVertices> poly;
+  for (int k = 0; k < 3; ++k) {
+    const unsigned v = idx[k];
+    ClipVertex<T>& cv = poly[k];
+    cv.clip = o.clip[v];
+    cv.clipT = o.clipT[v];
+    if (!finite(cv.clip) || !finite(cv.clipT)) return;  // no defined position: draw nothing
+    if (options_.shading == scene::Shading::Gouraud) {
+      cv.attr[kColour] = o.lit[v];
+    } else {
+      cv.attr[kPosition] = o.positions[v];
+      cv.attr[kNormal] = o.normals[v];
+      cv.attr[kColour] = o.colours[v];
+    }
+  }
+  // Entirely outside one frustum plane: nothing of it can be seen (draw's clip_tri).
+  const std::uint32_t c0 = outcode(poly[0].clip), c1 = outcode(poly[1].clip);
+  const std::uint32_t c2 = outcode(poly[2].clip);
+  if (c0 & c1 & c2) return;
+
+  V3 flat(T(0));
+  if (options_.shading == scene::Shading::Flat) {
+    // SPEC: centroid, unit face normal cross(b - a, c - a), mean vertex colour.
+    const V3 &p0 = o.positions[idx.x], &p1 = o.positions[idx.y], &p2 = o.positions[idx.z];
+    const V3 centroid = (p0 + p1 + p2) / T(3);
+    const V3 normal = scene::safeNormalize(glm::cross(p1 - p0, p2 - p0));
+    const V3 colour = (o.colours[idx.x] + o.colours[idx.y] + o.colours[idx.z]) / T(3);
+    flat = scene::phongShade(terms_[object], centroid, normal, colour, eye_);
+  }
+  const std::int32_t primitive = o.firstPrimitive + static_cast<std::int32_t>(triangle);
+  if ((c0 | c1 | c2) == 0) {
+    emit(poly[0], poly[1], poly[2], static_cast<std::int32_t>(object), primitive, flat, out);
+    return;
+  }
+  const bool screenLinear = options_.interpolation == scene::Interpolation::Affine;
+  const int n = clipPolygon(poly, 3, c0 | c1 | c2, screenLinear);
+  // draw's emit_poly with the last vertex provoking: (p[i-1], p[i], p[0]).
+  for (int i = 2; i < n; ++i)
+    emit(poly[i - 1], poly[i], poly[0], static_cast<std::int32_t>(object), primitive, flat, out);
+}
+
+template <typename T>
+void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const ClipVertex<T>& c,
+                       std::int32_t object, std::int32_t primitive, const V3& flat, Chunk& out) {
+  const std::array<const ClipVertex<T>*, 3> v{&a, &b, &c};
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
+  const float sy = kFramebufferYZeroTop ? -hh : hh;
+  std::array<WindowVertex, 3> win;
+  for (int k = 0; k < 3; ++k) {
+    // The viewport transform of llvmpipe's draw module: multiply by 1/w, then scale
+    // and translate (glViewport(0, 0, W, H), glDepthRange(0, 1)).
+    const glm::vec4& p = v[k]->clip;
+    const float iw = 1.0f / p.w;
+    win[k] = {p.x * iw * hw + hw, p.y * iw * sy + hh, p.z * iw * 0.5f + 0.5f};
+  }
+  RasterTriangle r;
+  std::array<int, 3> order;
+  if (!setupTriangle(win, width_, height_, r, order)) return;
+  ShadeTriangle<T> s;
+  s.flat = flat;
+  if (options_.shading != scene::Shading::Flat) {
+    // Planes over the window positions in T (for the oracle from its double clip
+    // positions), in setup vertex order.
+    std::array<T, 3> x, y, oow;
+    const bool persp = options_.interpolation == scene::Interpolation::Perspective;
+    for (int k = 0; k < 3; ++k) {
+      const auto& p = v[order[k]]->clipT;
+      const T iw = T(1) / p.w;
+      x[k] = p.x * iw * T(hw) + T(hw);
+      y[k] = p.y * iw * T(sy) + T(hh);
+      oow[k] = persp ? iw : T(1);
+    }
+    const PlaneSetup<T> planes(x, y);
+    s.oow = planes(oow[0], oow[1], oow[2]);
+    const int first = options_.shading == scene::Shading::Gouraud ? kColour : 0;
+    for (int a = first; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) {
+        std::array<T, 3> val;
+        for (int k = 0; k < 3; ++k) val[k] = v[order[k]]->attr[a][c] * oow[k];
+        s.attr[a][c] = planes(val[0], val[1], val[2]);
+      }
+  }
+  s.object = object;
+  s.primitive = primitive;
+  out.raster.push_back(r);
+  out.shade.push_back(s);
+}
+
+template <typename T>
+void Pipeline<T>::bin() {
+  for (auto& b : bins_) b.clear();
+  for (std::uint32_t i = 0; i < raster_.size(); ++i)
+    for (int band = raster_[i].minY / kBandRows; band <= raster_[i].maxY / kBandRows; ++band)
+      bins_[static_cast<std::size_t>(band)].push_back(i);
+}
+
+template <typename T>
+scene::Image Pipeline<T>::render(ThreadPool& pool) {
+  // Vertex stage and triangle setup in parallel over fixed ranges; the set-up triangles
+  // are concatenated in draw order, so the result does not depend on the threads.
+  struct VertexRange {
+    std::size_t object, begin, end;
+  };
+  std::vector<VertexRange> ranges;
+  for (std::size_t oi = 0; oi < objects_.size(); ++oi) {
+    ObjectData& o = objects_[oi];
+    const std::size_t n = o.positionsF.size();
+    o.clip.resize(n);
+    o.clipT.resize(n);
+    if (options_.shading == scene::Shading::Gouraud) o.lit.resize(n);
+    for (std::size_t b = 0; b < n; b += kChunkSize)
+      ranges.push_back({oi, b, std::min(n, b + kChunkSize)});
+  }
+  pool.run(static_cast<int>(ranges.size()), [&](int i) {
+    const VertexRange& r = ranges[static_cast<std::size_t>(i)];
+    vertexStage(objects_[r.object], terms_[r.object], r.begin, r.end);
+  });
+  chunks_.resize((drawOrder_.size() + kChunkSize - 1) / kChunkSize);
+  pool.run(static_cast<int>(chunks_.size()), [&](int c) {
+    Chunk& chunk = chunks_[static_cast<std::size_t>(c)];
+    chunk.raster.clear();
+    chunk.shade.clear();
+    const std::size_t b = static_cast<std::size_t>(c) * kChunkSize;
+    const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
+    for (std::size_t i = b; i < e; ++i)
+      assemble(drawOrder_[i].object, drawOrder_[i].triangle, chunk);
+  });
+  raster_.clear();
+  shade_.clear();
+  for (const Chunk& chunk : chunks_) {
+    raster_.insert(raster_.end(), chunk.raster.begin(), chunk.raster.end());
+    shade_.insert(shade_.end(), chunk.shade.begin(), chunk.shade.end());
+  }
+  bin();
+
+  scene::Image image(width_, height_);
+  image.primitive.assign(static_cast<std::size_t>(width_) * height_, -1);
+  const ShadeInputs<T> inputs{shade_, &terms_, eye_, background_};
+  const bool depthTest = options_.visibility == scene::Visibility::ZBuffer;
+  pool.run(static_cast<int>(bins_.size()), [&](int band) {
+    const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
+    const std::size_t offset = static_cast<std::size_t>(y0) * width_;
+    const BandTarget target{width_, y0, y1, depth_.data() + offset, winner_.data() + offset};
+    TileRasterizer::rasterize(raster_, bins_[static_cast<std::size_t>(band)], depthTest, target);
+    BandShader<T>::shade(inputs, options_.shading, options_.interpolation, y0, y1, target.winner,
+                         image);
+  });
+  return image;
+}
+
+template class Pipeline<float>;
+template class Pipeline<double>;
+
+}  // namespace phongdiff::software

@@ -1,0 +1,52 @@
+#include "phongdiff/software/SoftwareRenderer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/software/Pipeline.hpp"
+#include "phongdiff/software/ThreadPool.hpp"
+
+namespace phongdiff::software {
+
+namespace {
+// More threads than this cannot help (a 512-row image has 32 bands) and would only
+// exhaust resources on a mistyped --threads.
+constexpr int kMaxThreads = 256;
+}  // namespace
+
+SoftwareRenderer::SoftwareRenderer(Precision precision) : precision_(precision) {}
+
+SoftwareRenderer::~SoftwareRenderer() = default;
+
+void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& options) {
+  if (options.threads < 0)
+    throw scene::InputError("options", "threads", "a thread count >= 0 (0: all hardware threads)");
+  int threads = options.threads;
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, kMaxThreads);
+  pipeline_.reset();
+  if (precision_ == Precision::Float)
+    pipeline_ = std::make_unique<Pipeline<float>>(scene, options);
+  else
+    pipeline_ = std::make_unique<Pipeline<double>>(scene, options);
+  if (!pool_ || pool_->size() != threads) {
+    pool_.reset();
+    pool_ = std::make_unique<ThreadPool>(threads);
+  }
+  threads_ = threads;
+}
+
+scene::Image SoftwareRenderer::render() {
+  if (!pipeline_) throw std::logic_error("SoftwareRenderer::render() called before prepare()");
+  return pipeline_->render(*pool_);
+}
+
+std::string SoftwareRenderer::description() const {
+  const std::string kind = precision_ == Precision::Float ? "software float" : "oracle double";
+  if (threads_ == 0) return kind;
+  return kind + ", " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+}
+
+}  // namespace phongdiff::software

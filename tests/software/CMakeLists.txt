@@ -1,0 +1,9 @@
+phongdiff_test(software_tests
+  RasterizerTest.cpp
+  ClippingTest.cpp
+  VisibilityTest.cpp
+  ShadingTest.cpp
+  RendererTest.cpp
+  H3Test.cpp
+)
+target_link_libraries(software_tests PRIVATE phongdiff::software)

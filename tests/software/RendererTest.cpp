@@ -1,0 +1,73 @@
+// The Renderer interface: descriptions, option errors, degenerate input.
+#include <gtest/gtest.h>
+
+#include "TestScenes.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::software {
+namespace {
+
+TEST(SoftwareRenderer, DescribesPrecisionAndThreads) {
+  scene::Scene s = test::makeScene(8, 8);
+  scene::RenderOptions o;
+  o.threads = 2;
+  SoftwareRenderer f(Precision::Float), d(Precision::Double);
+  f.prepare(s, o);
+  d.prepare(s, o);
+  EXPECT_EQ(f.description(), "software float, 2 threads");
+  EXPECT_EQ(d.description(), "oracle double, 2 threads");
+}
+
+TEST(SoftwareRenderer, NegativeThreadCountIsAnInputError) {
+  scene::RenderOptions o;
+  o.threads = -1;
+  SoftwareRenderer r;
+  EXPECT_THROW(r.prepare(test::makeScene(8, 8), o), scene::InputError);
+}
+
+TEST(SoftwareRenderer, IndexOutOfRangeIsAnInputError) {
+  scene::Scene s = test::makeScene(8, 8);
+  test::addObject(s, {{0, 0, -1}, {1, 0, -1}, {0, 1, -1}}, {{0, 1, 2}});
+  s.objects[0].mesh.triangles.push_back({0, 1, 7});
+  SoftwareRenderer r;
+  EXPECT_THROW(r.prepare(s, {}), scene::InputError);
+}
+
+TEST(SoftwareRenderer, EmptySceneIsBackground) {
+  const scene::Image im = test::renderScene(test::makeScene(16, 8));
+  ASSERT_EQ(im.width, 16);
+  EXPECT_EQ(test::covered(im), 0);
+  EXPECT_FLOAT_EQ(im.pixel(3, 4)[2], 0.75f);
+  EXPECT_EQ(im.primitive.size(), 16u * 8u);
+}
+
+TEST(Degenerate, ZeroAreaAndRepeatedVerticesDrawNothingAndNoNaN) {
+  scene::Scene s = test::makeScene(32, 32);
+  s.lights.push_back({{0, 2, 0}, {1, 1, 1}, std::nullopt});
+  scene::Material m;
+  // Collinear, repeated, a point, and a vertex at the eye (w = 0).
+  test::addObject(s, {{-1, -1, -2}, {0, 0, -2}, {1, 1, -2}, {0.5, -0.5, -2}, {0, 0, 0}},
+                  {{0, 1, 2}, {0, 0, 3}, {3, 3, 3}, {4, 4, 1}}, {}, m);
+  for (scene::Shading sh : {scene::Shading::Gouraud, scene::Shading::Phong, scene::Shading::Flat})
+    for (Precision p : {Precision::Float, Precision::Double}) {
+      scene::RenderOptions o;
+      o.shading = sh;
+      const scene::Image im = test::renderScene(s, o, p);
+      EXPECT_FALSE(test::anyNaN(im));
+      EXPECT_EQ(test::covered(im), 0);
+    }
+}
+
+// A triangle through the eye is seen edge-on: clipped at the near plane, it projects to
+// a line and covers nothing, without NaN on the way.
+TEST(Degenerate, TriangleThroughTheEyeCoversNothingWithoutNaN) {
+  scene::Scene s = test::makeScene(32, 32);
+  s.lights.push_back({{0, 2, 0}, {1, 1, 1}, std::nullopt});
+  test::addObject(s, {{0, 0, 0}, {2, -1, -3}, {-2, -1, -3}}, {{0, 1, 2}}, {}, scene::Material{});
+  const scene::Image im = test::renderScene(s);
+  EXPECT_FALSE(test::anyNaN(im));
+  EXPECT_LE(test::covered(im), 32);  // at most the pixels along one line
+}
+
+}  // namespace
+}  // namespace phongdiff::software
