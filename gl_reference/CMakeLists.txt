@@ -1,0 +1,62 @@
+# GLSL reference renderer on OSMesa (llvmpipe / softpipe), see docs/gl_reference.md.
+
+# GLAD 2 loader for GL 3.3 core, generated into the build tree at configure time and
+# never committed. --reproducible uses the specification bundled with glad: no network.
+set(PHONGDIFF_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+if(NOT EXISTS ${PHONGDIFF_GLAD_DIR}/src/gl.c OR NOT EXISTS ${PHONGDIFF_GLAD_DIR}/include/glad/gl.h)
+  find_program(PHONGDIFF_GLAD_EXECUTABLE glad REQUIRED)
+  execute_process(
+    COMMAND ${PHONGDIFF_GLAD_EXECUTABLE} --api gl:core=3.3 --out-path ${PHONGDIFF_GLAD_DIR}
+            --reproducible --quiet c
+    RESULT_VARIABLE glad_result
+    ERROR_VARIABLE glad_error)
+  if(NOT glad_result EQUAL 0 OR NOT EXISTS ${PHONGDIFF_GLAD_DIR}/src/gl.c)
+    message(FATAL_ERROR "glad failed to generate the GL 3.3 core loader: ${glad_error}")
+  endif()
+endif()
+
+# Generated code: built without our warning flags.
+add_library(phongdiff_glad STATIC ${PHONGDIFF_GLAD_DIR}/src/gl.c)
+target_include_directories(phongdiff_glad SYSTEM PUBLIC ${PHONGDIFF_GLAD_DIR}/include)
+set_target_properties(phongdiff_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The GLSL sources are compiled into the binary (no file reads at run time).
+set(PHONGDIFF_SHADERS
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong_model.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fragment_outputs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gouraud_vertex.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gouraud_fragment.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong_vertex.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong_fragment.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/primitive_id_geometry.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/flat_vertex.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/flat_geometry.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/flat_fragment.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe_vertex.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe_fragment.glsl)
+set(PHONGDIFF_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
+add_custom_command(
+  OUTPUT ${PHONGDIFF_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PHONGDIFF_EMBEDDED_SHADERS} "-DSOURCES=${PHONGDIFF_SHADERS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${PHONGDIFF_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
+
+add_library(phongdiff_gl_reference
+  src/GlRenderer.cpp
+  src/GlProbe.cpp
+  src/GlContext.cpp
+  src/GlProgram.cpp
+  src/Framebuffer.cpp
+  src/GlMesh.cpp
+  src/ShadingProgram.cpp
+  ${PHONGDIFF_EMBEDDED_SHADERS})
+add_library(phongdiff::gl_reference ALIAS phongdiff_gl_reference)
+target_include_directories(phongdiff_gl_reference
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(phongdiff_gl_reference
+  PUBLIC phongdiff::scene
+  PRIVATE phongdiff_glad PkgConfig::OSMESA)
+phongdiff_warnings(phongdiff_gl_reference)

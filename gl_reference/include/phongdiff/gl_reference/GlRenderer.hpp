@@ -1,0 +1,42 @@
+#pragma once
+// The GLSL reference renderer (SPEC §3-§6) on an OSMesa core 3.3 context, drawing
+// into its own FBO: RGBA32F colour, R32I triangle ids, 32-bit float depth.
+#include <memory>
+#include <string>
+
+#include "phongdiff/gl_reference/GlBackend.hpp"
+#include "phongdiff/gl_reference/GlError.hpp"
+#include "phongdiff/scene/Renderer.hpp"
+
+namespace phongdiff::gl_reference {
+
+class GlContext;
+
+class GlRenderer final : public scene::Renderer {
+ public:
+  // Creates the OSMesa context; throws GlError, also when another backend was
+  // already used in this process.
+  explicit GlRenderer(GlBackend backend = GlBackend::Llvmpipe);
+  ~GlRenderer() override;
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  // Uploads the meshes and compiles the program; throws GlError for more than
+  // maxLights() lights.
+  void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
+  // Draws, glFinish, reads back RGBA32F and triangle ids, flips to row 0 at the top.
+  scene::Image render() override;
+  std::string description() const override;  // GL_RENDERER + " / " + GL_VERSION
+
+  std::string glRenderer() const;
+  std::string glVersion() const;
+
+  static constexpr int maxLights() { return 16; }
+
+ private:
+  struct State;
+  std::unique_ptr<GlContext> context_;  // declared first: destroyed after the GL objects
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace phongdiff::gl_reference

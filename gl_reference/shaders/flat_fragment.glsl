@@ -1,0 +1,5 @@
+flat in vec3 gColor;
+
+void main() {
+  writeOutputs(gColor);
+}

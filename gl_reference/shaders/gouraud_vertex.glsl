@@ -1,0 +1,16 @@
+// Gouraud: the model at each vertex; the clamped colours are interpolated.
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec3 aColor;
+
+uniform mat4 uMVP;
+uniform vec3 uEye;
+
+out Gouraud {
+  PHONGDIFF_INTERP vec3 color;
+} vertexOut;
+
+void main() {
+  vertexOut.color = phongShade(aPosition, aNormal, aColor, uEye);
+  gl_Position = uMVP * vec4(aPosition, 1.0);
+}

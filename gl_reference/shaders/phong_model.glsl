@@ -1,0 +1,52 @@
+// The GLSL twin of scene/include/phongdiff/scene/PhongModel.hpp (SPEC §3); keep the two
+// line for line the same. The uniforms are one scene::PhongTerms<float> per object,
+// made by scene::makePhongTerms<float>, so both sides switch the same terms off.
+uniform vec3 uAmbient;  // ka * Ia, or 0 when the ambient term is off
+uniform vec3 uKd;
+uniform vec3 uKs;
+uniform float uN;
+uniform bool uUseAmbient;
+uniform bool uUseDiffuse;
+uniform bool uUseSpecular;
+uniform int uLightCount;  // 0 when neither diffuse nor specular is used
+uniform vec3 uLightPosition[PHONGDIFF_MAX_LIGHTS];
+uniform vec3 uLightIntensity[PHONGDIFF_MAX_LIGHTS];
+uniform vec3 uLightAttenuation[PHONGDIFF_MAX_LIGHTS];  // (kc, kl, kq); (1, 0, 0) means none
+
+// x^n with x^0 = 1, also for x = 0 (GLSL leaves pow(0, 0) undefined).
+float phongPower(float x, float n) {
+  return n == 0.0 ? 1.0 : pow(x, n);
+}
+
+// A zero vector stays zero (no diffuse or specular), never NaN.
+vec3 safeNormalize(vec3 v) {
+  float len2 = dot(v, v);
+  return len2 > 0.0 ? v / sqrt(len2) : vec3(0.0);
+}
+
+// I at point p with unit normal N (or the zero vector: then only ambient),
+// surface colour c, eye e. Returns clamp(I, 0, 1).
+vec3 phongShade(vec3 p, vec3 N, vec3 c, vec3 e) {
+  vec3 I = vec3(0.0);
+  if (uUseAmbient) I += uAmbient * c;
+  if (uLightCount > 0) {
+    vec3 V = safeNormalize(e - p);  // eye on the surface: no highlight
+    for (int i = 0; i < uLightCount; ++i) {
+      vec3 toLight = uLightPosition[i] - p;
+      float d = length(toLight);
+      if (d == 0.0) continue;  // light on the surface: direction undefined, no contribution
+      vec3 L = toLight / d;
+      float att = 1.0 / (uLightAttenuation[i].x + uLightAttenuation[i].y * d +
+                         uLightAttenuation[i].z * d * d);
+      float NdotL = dot(N, L);
+      vec3 lit = vec3(0.0);
+      if (uUseDiffuse) lit += uKd * c * max(NdotL, 0.0);
+      if (uUseSpecular && NdotL > 0.0) {
+        vec3 R = 2.0 * NdotL * N - L;
+        lit += uKs * phongPower(max(dot(R, V), 0.0), uN);
+      }
+      I += att * uLightIntensity[i] * lit;
+    }
+  }
+  return clamp(I, vec3(0.0), vec3(1.0));
+}

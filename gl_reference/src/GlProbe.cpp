@@ -1,0 +1,92 @@
+#include "phongdiff/gl_reference/GlProbe.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "Framebuffer.hpp"
+#include "GlContext.hpp"
+#include "GlProgram.hpp"
+#include "ShaderSources.hpp"
+#include "ShadingProgram.hpp"
+
+namespace phongdiff::gl_reference {
+
+namespace {
+
+// Draws one triangle given in NDC (z = 0, w = 1) with the probe program into fb.
+void drawTriangle(const GlProgram& program, const Framebuffer& fb,
+                  const std::array<glm::vec2, 3>& ndc) {
+  GLuint vertexArray = 0;
+  GLuint buffer = 0;
+  glGenVertexArrays(1, &vertexArray);
+  glBindVertexArray(vertexArray);
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof(ndc), ndc.data(), GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  fb.bind();
+  fb.clear(glm::vec3(0.0f));
+  glDisable(GL_DEPTH_TEST);
+  program.use();
+  glUniform1i(program.uniform("uUseIdMap"), 0);
+  glUniform1i(program.uniform("uIdOffset"), 0);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glFinish();
+  glDeleteBuffers(1, &buffer);
+  glDeleteVertexArrays(1, &vertexArray);
+  checkGl("GlProbe draw");
+}
+
+GlProgram probeProgram(const GlContext& context, const std::string& extraDefines) {
+  using namespace shaders;
+  std::vector<ShaderStage> stages = {
+      {GL_VERTEX_SHADER, {probe_vertex}},
+      {GL_FRAGMENT_SHADER, {phong_model, fragment_outputs, probe_fragment}}};
+  if (context.needsPrimitiveIdStage()) {
+    stages.push_back({GL_GEOMETRY_SHADER, {primitive_id_geometry}});
+  }
+  return GlProgram(shaderDefines(scene::Interpolation::Perspective) +
+                       "#define PHONGDIFF_PROBE 1\n" + extraDefines,
+                   stages);
+}
+
+}  // namespace
+
+GlProbe::GlProbe(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {}
+GlProbe::~GlProbe() = default;
+
+std::vector<bool> GlProbe::coverage(int width, int height,
+                                    const std::array<glm::dvec2, 3>& window) {
+  context_->makeCurrent();
+  const Framebuffer fb(width, height);
+  const GlProgram program = probeProgram(*context_, "");
+  std::array<glm::vec2, 3> ndc;
+  for (int k = 0; k < 3; ++k) {
+    // Inverse of the viewport transform, in double; exact for positions on a 1/256 grid.
+    ndc[k] = glm::vec2(window[k].x / width * 2.0 - 1.0, window[k].y / height * 2.0 - 1.0);
+  }
+  drawTriangle(program, fb, ndc);
+  const std::vector<std::int32_t> ids = fb.readTriangleIds();
+  std::vector<bool> covered(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) covered[i] = ids[i] == 0;
+  return covered;
+}
+
+glm::vec4 GlProbe::evaluate(const std::string& expression, glm::vec4 in) {
+  context_->makeCurrent();
+  const Framebuffer fb(1, 1);
+  const GlProgram program =
+      probeProgram(*context_, "#define PHONGDIFF_PROBE_EXPRESSION " + expression + "\n");
+  program.use();
+  glUniform4fv(program.uniform("uIn"), 1, glm::value_ptr(in));
+  drawTriangle(program, fb,
+               {glm::vec2(-1.0f, -1.0f), glm::vec2(3.0f, -1.0f), glm::vec2(-1.0f, 3.0f)});
+  const std::vector<float> rgba = fb.readColor();
+  return {rgba[0], rgba[1], rgba[2], rgba[3]};
+}
+
+std::string GlProbe::glRenderer() const {
+  return context_->renderer();
+}
+
+}  // namespace phongdiff::gl_reference

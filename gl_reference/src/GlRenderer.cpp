@@ -1,0 +1,194 @@
+#include "phongdiff/gl_reference/GlRenderer.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "Framebuffer.hpp"
+#include "GlContext.hpp"
+#include "GlMesh.hpp"
+#include "ShadingProgram.hpp"
+#include "phongdiff/scene/PainterOrder.hpp"
+#include "phongdiff/scene/PhongModel.hpp"
+
+namespace phongdiff::gl_reference {
+
+namespace {
+
+// A maximal run of consecutive painter-order triangles of one object: one draw call.
+struct PainterRun {
+  std::uint32_t object;
+  std::size_t firstInObject;  // into that object's painter index buffer
+  std::size_t count;
+  std::size_t firstInOrder;  // into the global painter order (and uIdMap)
+};
+
+void checkMesh(const scene::Object& object, std::size_t index) {
+  const scene::Mesh& m = object.mesh;
+  const std::string where = "object " + std::to_string(index) + " (" + object.name + ")";
+  if (m.normals.size() != m.positions.size()) {
+    throw GlError(where + ": " + std::to_string(m.normals.size()) + " normals for " +
+                  std::to_string(m.positions.size()) + " positions");
+  }
+  if (!m.colors.empty() && m.colors.size() != m.positions.size()) {
+    throw GlError(where + ": " + std::to_string(m.colors.size()) + " colours for " +
+                  std::to_string(m.positions.size()) + " positions");
+  }
+}
+
+}  // namespace
+
+struct GlRenderer::State {
+  glm::mat4 mvp{1.0f};
+  glm::vec3 eye{0.0f};
+  glm::vec3 background{1.0f};
+  scene::Visibility visibility = scene::Visibility::ZBuffer;
+  std::optional<Framebuffer> framebuffer;
+  std::optional<ShadingProgram> program;
+  std::vector<std::unique_ptr<GlMesh>> meshes;
+  std::vector<scene::PhongTerms<float>> terms;  // per object
+  std::vector<int> idOffsets;                   // per object: id of its triangle 0
+  std::vector<PainterRun> runs;
+  GLuint idMapBuffer = 0;  // painter order -> global triangle id, as a buffer texture
+  GLuint idMapTexture = 0;
+
+  void releaseIdMap() {
+    if (idMapTexture != 0) glDeleteTextures(1, &idMapTexture);
+    if (idMapBuffer != 0) glDeleteBuffers(1, &idMapBuffer);
+    idMapTexture = idMapBuffer = 0;
+  }
+  ~State() { releaseIdMap(); }
+
+  void preparePainter(const scene::Scene& scene) {
+    const std::vector<scene::TriangleRef> order = scene::painterOrder(scene);
+    std::vector<std::vector<std::uint32_t>> perObject(scene.objects.size());
+    std::vector<std::int32_t> idMap;
+    idMap.reserve(order.size());
+    runs.clear();
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const scene::TriangleRef& ref = order[i];
+      std::vector<std::uint32_t>& own = perObject[ref.object];
+      if (runs.empty() || runs.back().object != ref.object) {
+        runs.push_back({ref.object, own.size(), 0, i});
+      }
+      ++runs.back().count;
+      own.push_back(ref.triangle);
+      idMap.push_back(idOffsets[ref.object] + static_cast<std::int32_t>(ref.triangle));
+    }
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      meshes[o]->setPainterOrder(scene.objects[o].mesh, perObject[o]);
+    }
+    releaseIdMap();
+    glGenBuffers(1, &idMapBuffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, idMapBuffer);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(idMap.size() * sizeof(std::int32_t)),
+                 idMap.data(), GL_STATIC_DRAW);
+    glGenTextures(1, &idMapTexture);
+    glBindTexture(GL_TEXTURE_BUFFER, idMapTexture);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32I, idMapBuffer);
+    checkGl("painter order upload");
+  }
+};
+
+GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {}
+
+GlRenderer::~GlRenderer() {
+  if (state_) {
+    try {
+      context_->makeCurrent();  // GL objects are deleted in this context
+    } catch (const GlError&) {
+    }
+    state_.reset();
+  }
+}
+
+void GlRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& options) {
+  context_->makeCurrent();
+  state_.reset();
+  auto state = std::make_unique<State>();
+  std::int64_t nextId = 0;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    checkMesh(scene.objects[o], o);
+    state->terms.push_back(
+        scene::makePhongTerms<float>(scene.objects[o].material, scene, options.terms));
+    if (state->terms.back().lights.size() > static_cast<std::size_t>(maxLights())) {
+      throw GlError("the GL reference holds at most " + std::to_string(maxLights()) +
+                    " lights in its shaders; this scene has " +
+                    std::to_string(state->terms.back().lights.size()) + " lights that contribute");
+    }
+    state->idOffsets.push_back(static_cast<int>(nextId));
+    nextId += static_cast<std::int64_t>(scene.objects[o].mesh.triangles.size());
+    if (nextId > INT32_MAX) throw GlError("more than 2^31 - 1 triangles");
+    state->meshes.push_back(std::make_unique<GlMesh>(scene.objects[o].mesh));
+  }
+  // SPEC conventions: MVP in double, cast to float once.
+  state->mvp = glm::mat4(scene.camera.projection() * scene.camera.view());
+  state->eye = glm::vec3(scene.camera.eye);
+  state->background = glm::vec3(scene.image.background);
+  state->visibility = options.visibility;
+  state->framebuffer.emplace(scene.image.width, scene.image.height);
+  state->program.emplace(options.shading, options.interpolation, context_->needsPrimitiveIdStage());
+  if (options.visibility == scene::Visibility::Painter) state->preparePainter(scene);
+  checkGl("GlRenderer::prepare");
+  state_ = std::move(state);
+}
+
+scene::Image GlRenderer::render() {
+  if (!state_) throw GlError("GlRenderer::render() called before prepare()");
+  context_->makeCurrent();
+  State& s = *state_;
+  const Framebuffer& fb = *s.framebuffer;
+  fb.bind();
+  fb.clear(s.background);
+  s.program->use();
+  s.program->setFrame(s.mvp, s.eye);
+  if (s.visibility == scene::Visibility::Painter) {
+    glDisable(GL_DEPTH_TEST);  // last drawn wins
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, s.idMapTexture);
+    std::optional<std::uint32_t> current;
+    for (const PainterRun& run : s.runs) {
+      if (current != run.object) s.program->setObject(s.terms[run.object]);
+      current = run.object;
+      s.program->setIdMapBase(static_cast<int>(run.firstInOrder));
+      s.meshes[run.object]->drawPainter(run.firstInObject, run.count);
+    }
+  } else {
+    glEnable(GL_DEPTH_TEST);
+    for (std::size_t o = 0; o < s.meshes.size(); ++o) {
+      s.program->setObject(s.terms[o]);
+      s.program->setIdOffset(s.idOffsets[o]);
+      s.meshes[o]->draw();
+    }
+  }
+  glFinish();
+  checkGl("GlRenderer::render");
+
+  const int w = fb.width();
+  const int h = fb.height();
+  const std::vector<float> rgba = fb.readColor();
+  const std::vector<std::int32_t> ids = fb.readTriangleIds();
+  scene::Image image(w, h);
+  image.primitive.resize(static_cast<std::size_t>(w) * h);
+  // GL row 0 is the bottom; the image's row 0 is the top.
+  for (int y = 0; y < h; ++y) {
+    const std::size_t src = static_cast<std::size_t>(h - 1 - y) * w;
+    const std::size_t dst = static_cast<std::size_t>(y) * w;
+    std::copy_n(rgba.begin() + static_cast<std::ptrdiff_t>(src * 4), w * 4,
+                image.rgba.begin() + static_cast<std::ptrdiff_t>(dst * 4));
+    std::copy_n(ids.begin() + static_cast<std::ptrdiff_t>(src), w,
+                image.primitive.begin() + static_cast<std::ptrdiff_t>(dst));
+  }
+  return image;
+}
+
+std::string GlRenderer::description() const {
+  return glRenderer() + " / " + glVersion();
+}
+std::string GlRenderer::glRenderer() const {
+  return context_->renderer();
+}
+std::string GlRenderer::glVersion() const {
+  return context_->version();
+}
+
+}  // namespace phongdiff::gl_reference

@@ -1,0 +1,37 @@
+#pragma once
+// The shading program for one (shading, interpolation) variant and its uniforms:
+// per frame the MVP and eye, per object the PhongTerms and the triangle-id base.
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "GlProgram.hpp"
+#include "phongdiff/scene/PhongModel.hpp"
+#include "phongdiff/scene/RenderOptions.hpp"
+
+namespace phongdiff::gl_reference {
+
+class ShadingProgram {
+ public:
+  // primitiveIdStage: add the pass-through geometry stage that softpipe needs for
+  // gl_PrimitiveID (shaders/primitive_id_geometry.glsl); flat has its own.
+  ShadingProgram(scene::Shading shading, scene::Interpolation interpolation, bool primitiveIdStage);
+
+  // Also binds uIdMap to texture unit 0.
+  void use() const;
+  void setFrame(const glm::mat4& mvp, const glm::vec3& eye) const;
+  // Throws GlError when terms has more lights than the shaders hold.
+  void setObject(const scene::PhongTerms<float>& terms) const;
+  // Triangle ids: offset + gl_PrimitiveID (scene order) ...
+  void setIdOffset(int offset) const;
+  // ... or uIdMap[base + gl_PrimitiveID] (painter order).
+  void setIdMapBase(int base) const;
+
+ private:
+  GlProgram program_;
+};
+
+// The #defines every program is compiled with (also those of GlProbe).
+std::string shaderDefines(scene::Interpolation interpolation);
+
+}  // namespace phongdiff::gl_reference

@@ -1,0 +1,82 @@
+// The OSMesa context and the once-per-process backend choice (docs/gl_reference.md).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "TestScenes.hpp"
+#include "phongdiff/gl_reference/GlRenderer.hpp"
+
+namespace phongdiff::gl_reference {
+namespace {
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+TEST(GlContext, ReportsLlvmpipeCoreProfile) {
+  const GlRenderer r;
+  EXPECT_TRUE(startsWith(r.glRenderer(), "llvmpipe")) << r.glRenderer();
+  EXPECT_NE(r.glVersion().find("Core Profile"), std::string::npos) << r.glVersion();
+  EXPECT_EQ(r.description(), r.glRenderer() + " / " + r.glVersion());
+}
+
+TEST(GlContext, SecondBackendInSameProcessThrows) {
+  const GlRenderer first(GlBackend::Llvmpipe);
+  try {
+    const GlRenderer second(GlBackend::Softpipe);
+    FAIL() << "a second backend in one process must throw GlError";
+  } catch (const GlError& e) {
+    EXPECT_NE(std::string(e.what()).find("separate process"), std::string::npos) << e.what();
+  }
+  const GlRenderer same(GlBackend::Llvmpipe);  // the first backend still works
+  EXPECT_TRUE(startsWith(same.glRenderer(), "llvmpipe"));
+}
+
+TEST(GlContext, TwoRenderersInOneProcessKeepTheirOwnScenes) {
+  scene::Scene small = test::emptyScene(8, 6);
+  test::addObject(small, {{-2, -2, 0}, {2, -2, 0}, {0, 2, 0}}, glm::dvec3(1, 0, 0));
+  scene::Scene large = test::emptyScene(16, 16);
+  GlRenderer a;
+  GlRenderer b;
+  a.prepare(small, {});
+  b.prepare(large, {});
+  const scene::Image ia = a.render();
+  const scene::Image ib = b.render();
+  EXPECT_EQ(ia.width, 8);
+  EXPECT_EQ(ia.height, 6);
+  EXPECT_EQ(ib.width, 16);
+  EXPECT_EQ(test::triangleAt(ia, test::pixelOf(small, {0, 0, 0})), 0);
+  EXPECT_EQ(test::triangleAt(ib, {8, 8}), -1);  // no objects
+  EXPECT_EQ(a.render().rgba, ia.rgba);          // rendering again changes nothing
+}
+
+// The child's side: exit code 0 when softpipe draws the ambient colour.
+[[noreturn]] void renderOnSoftpipeAndExit() {
+  GlRenderer r(GlBackend::Softpipe);
+  if (!startsWith(r.glRenderer(), "softpipe")) std::exit(2);
+  scene::Scene s = test::emptyScene(16, 16);
+  test::addObject(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
+  scene::RenderOptions options;
+  options.terms = {true, false, false};  // ambient only: 0.1 * 0.2 * colour
+  r.prepare(s, options);
+  const scene::Image image = r.render();
+  const float* c = test::rgbaAt(image, test::pixelOf(s, {0, 0, 0}));
+  // The id needs the pass-through geometry stage on softpipe (docs/gl_reference.md).
+  const int id = test::triangleAt(image, test::pixelOf(s, {0, 0, 0}));
+  const bool ok = id == 0 && std::abs(c[0] - 0.01f) < 1e-6f && std::abs(c[1] - 0.02f) < 1e-6f &&
+                  std::abs(c[2] - 0.005f) < 1e-6f && c[3] == 1.0f;
+  if (!ok) std::fprintf(stderr, "softpipe drew %g %g %g %g id %d\n", c[0], c[1], c[2], c[3], id);
+  std::exit(ok ? 0 : 3);
+}
+
+// Mesa picks the gallium driver once per process, so softpipe runs in a fresh
+// process: the threadsafe death-test style re-executes this binary for the child.
+TEST(GlSoftpipeDeathTest, RendersInAFreshProcess) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(renderOnSoftpipeAndExit(), testing::ExitedWithCode(0), "");
+}
+
+}  // namespace
+}  // namespace phongdiff::gl_reference
