@@ -1,0 +1,28 @@
+#pragma once
+// Per-pixel error of two renders, the input of the heatmap.
+#include <cstdint>
+#include <vector>
+
+#include "phongdiff/scene/Image.hpp"
+
+namespace phongdiff::compare {
+
+struct ErrorMap {
+  // Bits of `flags`.
+  static constexpr std::uint8_t kCoveredA = 1;  // alpha > 0.5 in a
+  static constexpr std::uint8_t kCoveredB = 2;
+  static constexpr std::uint8_t kNonFinite = 4;  // a NaN/Inf value in a or b
+
+  int width = 0;
+  int height = 0;
+  std::vector<float>
+      error;  // per pixel max over R, G, B of |a - b| (non-finite -> 1), row 0 at top
+  std::vector<std::uint8_t> flags;  // per pixel; may be empty (a hand-made map: nothing marked)
+
+  float maxError() const;  // 0 for an empty map
+};
+
+// Throws scene::InputError("image sizes differ: WxH vs WxH").
+ErrorMap errorMap(const scene::Image& a, const scene::Image& b);
+
+}  // namespace phongdiff::compare

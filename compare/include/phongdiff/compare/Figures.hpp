@@ -1,0 +1,41 @@
+#pragma once
+// The error figures of one comparison over one set of pixels: all pixels, or
+// those left after the edge tolerance (see Metrics.hpp, docs/metrics.md).
+#include <nlohmann/json.hpp>
+#include <optional>
+
+namespace phongdiff::compare {
+
+struct ChannelMetrics {
+  double mse = 0.0;
+  double rmse = 0.0;
+  std::optional<double> psnr_db;  // 10 log10(1 / mse); nullopt when mse == 0
+  double max_abs_error = 0.0;
+  double mean_abs_error = 0.0;
+
+  nlohmann::json toJson()
+      const;  // {mse, rmse, psnr_db (null when mse 0), max_abs_error, mean_abs_error}
+};
+
+struct Figures {
+  long pixels = 0;   // pixels these figures are taken over
+  double mse = 0.0;  // pooled over R, G, B and all the pixels
+  double rmse = 0.0;
+  std::optional<double> psnr_db;  // nullopt when mse == 0 (JSON null)
+  double max_abs_error = 0.0;
+  // First pixel (row-major, row 0 at the top) and channel (0 R, 1 G, 2 B) with the
+  // largest |a - b|; -1 when max_abs_error is 0.
+  int max_abs_error_x = -1;
+  int max_abs_error_y = -1;
+  int max_abs_error_channel = -1;
+  double mean_abs_error = 0.0;    // over R, G, B and all the pixels
+  ChannelMetrics per_channel[3];  // R, G, B
+  long coverage_mismatch = 0;     // alpha > 0.5 in one image and not in the other
+  long non_finite = 0;  // pixels with a NaN/Inf value in either image (counted as error 1)
+
+  // Keys: pixels, mse, rmse, psnr_db, max_abs_error, max_abs_error_at ({x, y,
+  // channel} or null), mean_abs_error, per_channel {r, g, b}, coverage_mismatch, non_finite.
+  nlohmann::json toJson() const;
+};
+
+}  // namespace phongdiff::compare

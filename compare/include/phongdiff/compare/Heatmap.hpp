@@ -1,0 +1,50 @@
+#pragma once
+// The error map as a picture: colormap + a labelled scale bar on the right
+// (docs/metrics.md, "Heatmap").
+#include <optional>
+#include <string>
+
+#include "phongdiff/compare/ErrorMap.hpp"
+#include "phongdiff/scene/Image.hpp"
+
+namespace phongdiff::compare {
+
+struct HeatmapOptions {
+  // log10 scale (the default): errors span decades, and on a linear scale a few
+  // large ones leave the rest black.
+  bool log = true;
+  // Full scale (errors above it get the top colour). Default: the largest error of
+  // the pixels that are not marked (coverage mismatch, NaN/Inf have their own
+  // colours), or 1 if that is 0.
+  std::optional<double> max;
+  // Log scale only: the bottom of the scale (errors at or below it get the bottom
+  // colour). Default: max(smallest unmarked error > 0, full / 1e6).
+  std::optional<double> min;
+};
+
+// Where things are in the picture. The map is drawn `zoom` times (nearest
+// neighbour) so small images stay readable: map pixel (x, y) covers output pixels
+// [x*zoom, (x+1)*zoom) x [y*zoom, (y+1)*zoom).
+struct HeatmapLayout {
+  int zoom = 1;                       // max(1, 256 / max(width, height)) (integer division)
+  int map_width = 0, map_height = 0;  // width * zoom, height * zoom
+  int panel_width = 0;                // legend panel to the right of the map
+  int width = 0, height = 0;          // map_width + panel_width, max(map_height, kMinHeight)
+};
+constexpr int kHeatmapPanelWidth = 190;
+constexpr int kHeatmapMinHeight = 300;
+HeatmapLayout heatmapLayout(int width, int height);
+
+// Colours (8-bit RGB) of the marked classes; they take precedence over the colormap.
+// The pixel with the largest unmarked error is circled in white (outside the pixel).
+constexpr unsigned char kMismatchColour[3] = {0, 255, 255};  // coverage mismatch: cyan
+constexpr unsigned char kNonFiniteColour[3] = {0, 255, 0};   // NaN/Inf: green
+constexpr unsigned char kUncoveredColour[3] = {40, 40, 40};  // uncovered in both: dark grey
+
+// RGB picture with alpha 1; values are k / 255 so writing it as PNG is exact.
+scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options = {});
+
+// renderHeatmap written with writeImage (atomic; .png expected).
+void writeHeatmap(const std::string& path, const ErrorMap& map, const HeatmapOptions& options = {});
+
+}  // namespace phongdiff::compare

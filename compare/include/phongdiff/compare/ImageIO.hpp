@@ -1,0 +1,24 @@
+#pragma once
+// Reading and writing renders (SPEC §6). EXR holds 32-bit float RGBA for
+// comparison; PNG holds 8-bit RGB for people.
+#include <string>
+
+#include "phongdiff/scene/Image.hpp"
+
+namespace phongdiff::compare {
+
+// .exr (float RGBA; RGB only -> alpha 1) or .png (8- or 16-bit gray/RGB/RGBA,
+// divided by the format's maximum, alpha 1 if absent). The format is taken from
+// the file's signature, not its name. Throws scene::InputError("path: what") when
+// the file is missing, unreadable or not a PNG/EXR image.
+scene::Image readImage(const std::string& path);
+
+// By extension (case-insensitive): .exr writes 32-bit float RGBA, .png writes
+// 8-bit RGB, round(clamp(v, 0, 1) * 255) with NaN -> 0. The bytes go to a temporary
+// file in the same directory which is then renamed over `path`, so a reader never
+// sees a half-written file and a failure leaves neither temp file nor output.
+// Throws scene::InputError on an unknown extension or an unwritable path, and
+// std::invalid_argument on an empty or inconsistent image.
+void writeImage(const std::string& path, const scene::Image& image);
+
+}  // namespace phongdiff::compare

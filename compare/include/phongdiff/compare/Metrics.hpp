@@ -1,0 +1,41 @@
+#pragma once
+// Pixel-by-pixel comparison of two renders (SPEC §6, docs/metrics.md).
+// Values are taken as they are in [0, 1]; a NaN/Inf channel value counts as error 1.
+#include <nlohmann/json.hpp>
+
+#include "phongdiff/compare/Figures.hpp"
+#include "phongdiff/scene/Image.hpp"
+
+namespace phongdiff::compare {
+
+struct CompareOptions {
+  // 0: off. PX > 0: pixels whose centre lies within PX pixels of a coverage edge of
+  // either image (Chebyshev distance <= PX - 1 from an edge pixel, see EdgeMask.hpp)
+  // are left out of the `tolerant` figures.
+  int edge_tolerance_px = 0;
+};
+
+// The all-pixel figures are the Figures base (m.mse, m.psnr_db, ...) and, as the
+// same values, `all` (so code can pick m.all or m.tolerant alike).
+struct Metrics : Figures {
+  int width = 0;
+  int height = 0;
+  bool identical = false;  // mse == 0, no coverage mismatch, no non-finite value
+  long covered_a = 0;      // pixels with alpha > 0.5 in a
+  long covered_b = 0;
+  int edge_tolerance_px = 0;
+  long excluded_pixels = 0;  // left out of `tolerant`
+  Figures all;               // a copy of the base
+  Figures tolerant;          // over the pixels not excluded; equals the base when PX == 0
+
+  // The Figures keys plus width, height, identical, covered_a, covered_b,
+  // edge_tolerance_px, excluded_pixels and tolerant {Figures keys}.
+  nlohmann::json toJson() const;
+};
+
+// Throws scene::InputError("image sizes differ: 512x512 vs 256x256") when the sizes
+// differ and scene::InputError on a negative edge tolerance.
+Metrics computeMetrics(const scene::Image& a, const scene::Image& b,
+                       const CompareOptions& options = {});
+
+}  // namespace phongdiff::compare

@@ -1,0 +1,23 @@
+#pragma once
+// A strip "A | B | heatmap" with captions, for the README picture.
+#include <array>
+#include <string>
+
+#include "phongdiff/compare/ErrorMap.hpp"
+#include "phongdiff/compare/Heatmap.hpp"
+#include "phongdiff/scene/Image.hpp"
+
+namespace phongdiff::compare {
+
+// a and b are shown as their PNG would be (RGB clamped to [0, 1]); the third panel
+// is renderHeatmap(map, options). Sizes of a, b and map must match (InputError).
+scene::Image renderTriptych(const scene::Image& a, const scene::Image& b, const ErrorMap& map,
+                            const std::array<std::string, 3>& labels = {"A", "B", "|A - B|"},
+                            const HeatmapOptions& options = {});
+
+void writeTriptych(const std::string& path, const scene::Image& a, const scene::Image& b,
+                   const ErrorMap& map,
+                   const std::array<std::string, 3>& labels = {"A", "B", "|A - B|"},
+                   const HeatmapOptions& options = {});
+
+}  // namespace phongdiff::compare

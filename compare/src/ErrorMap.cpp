@@ -1,0 +1,40 @@
+#include "phongdiff/compare/ErrorMap.hpp"
+
+#include <algorithm>
+
+#include "PixelError.hpp"
+#include "phongdiff/compare/EdgeMask.hpp"
+
+namespace phongdiff::compare {
+
+float ErrorMap::maxError() const {
+  return error.empty() ? 0.0f : *std::max_element(error.begin(), error.end());
+}
+
+ErrorMap errorMap(const scene::Image& a, const scene::Image& b) {
+  requireSameSize(a, b);
+  ErrorMap map;
+  map.width = a.width;
+  map.height = a.height;
+  const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
+  map.error.resize(n);
+  map.flags.resize(n);
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const float* pa = a.pixel(x, y);
+      const float* pb = b.pixel(x, y);
+      double e = 0.0;
+      for (int c = 0; c < 3; ++c) e = std::max(e, channelError(pa[c], pb[c]));
+      const std::size_t i = static_cast<std::size_t>(y) * a.width + x;
+      map.error[i] = static_cast<float>(e);
+      std::uint8_t f = 0;
+      if (covered(a, x, y)) f |= ErrorMap::kCoveredA;
+      if (covered(b, x, y)) f |= ErrorMap::kCoveredB;
+      if (!pixelFinite(pa) || !pixelFinite(pb)) f |= ErrorMap::kNonFinite;
+      map.flags[i] = f;
+    }
+  }
+  return map;
+}
+
+}  // namespace phongdiff::compare

@@ -1,0 +1,42 @@
+#include "phongdiff/compare/Figures.hpp"
+
+namespace phongdiff::compare {
+
+namespace {
+
+nlohmann::json optionalNumber(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json ChannelMetrics::toJson() const {
+  return {{"mse", mse},
+          {"rmse", rmse},
+          {"psnr_db", optionalNumber(psnr_db)},
+          {"max_abs_error", max_abs_error},
+          {"mean_abs_error", mean_abs_error}};
+}
+
+nlohmann::json Figures::toJson() const {
+  nlohmann::json j;
+  j["pixels"] = pixels;
+  j["mse"] = mse;
+  j["rmse"] = rmse;
+  j["psnr_db"] = optionalNumber(psnr_db);
+  j["max_abs_error"] = max_abs_error;
+  j["max_abs_error_at"] =
+      max_abs_error_channel < 0
+          ? nlohmann::json(nullptr)
+          : nlohmann::json{
+                {"x", max_abs_error_x}, {"y", max_abs_error_y}, {"channel", max_abs_error_channel}};
+  j["mean_abs_error"] = mean_abs_error;
+  j["per_channel"] = {{"r", per_channel[0].toJson()},
+                      {"g", per_channel[1].toJson()},
+                      {"b", per_channel[2].toJson()}};
+  j["coverage_mismatch"] = coverage_mismatch;
+  j["non_finite"] = non_finite;
+  return j;
+}
+
+}  // namespace phongdiff::compare

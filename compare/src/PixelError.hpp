@@ -1,0 +1,34 @@
+#pragma once
+// The one definition of a channel's error, shared by the metrics and the error map.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::compare {
+
+// |a - b| in double; a NaN/Inf on either side is the maximal error of [0, 1] images,
+// so that no metric ever becomes NaN.
+inline double channelError(float a, float b) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return 1.0;
+  return std::fabs(static_cast<double>(a) - static_cast<double>(b));
+}
+
+inline bool pixelFinite(const float* p) {
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
+}
+
+inline void requireSameSize(const scene::Image& a, const scene::Image& b) {
+  for (const scene::Image* image : {&a, &b})
+    if (image->width < 0 || image->height < 0 ||
+        image->rgba.size() != static_cast<std::size_t>(image->width) * image->height * 4)
+      throw std::invalid_argument("image: rgba size does not match width x height x 4");
+  if (a.width != b.width || a.height != b.height)
+    throw scene::InputError("image sizes differ: " + std::to_string(a.width) + "x" +
+                            std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                            std::to_string(b.height));
+}
+
+}  // namespace phongdiff::compare

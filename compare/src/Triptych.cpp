@@ -1,0 +1,59 @@
+#include "phongdiff/compare/Triptych.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "CvImage.hpp"
+#include "PixelError.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+
+namespace phongdiff::compare {
+
+namespace {
+
+constexpr int kMargin = 10;
+constexpr int kCaption = 34;  // caption band above the panels
+const cv::Scalar kBackground(24, 24, 24);
+
+void caption(cv::Mat& out, const std::string& s, int x, int width) {
+  const double scale = 0.6;
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+  cv::putText(out, s, cv::Point(x + std::max(0, (width - size.width) / 2), kCaption - 11),
+              cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+scene::Image renderTriptych(const scene::Image& a, const scene::Image& b, const ErrorMap& map,
+                            const std::array<std::string, 3>& labels,
+                            const HeatmapOptions& options) {
+  requireSameSize(a, b);
+  if (map.width != a.width || map.height != a.height)
+    throw scene::InputError("image sizes differ: " + sizeText(a.width, a.height) + " vs " +
+                            sizeText(map.width, map.height) + " (error map)");
+  const HeatmapLayout l = heatmapLayout(a.width, a.height);
+  const cv::Mat heat = toBgr8(renderHeatmap(map, options));
+  const int panel_w = l.map_width, panel_h = l.map_height;
+  const int width = kMargin * 4 + panel_w * 2 + l.width;
+  const int height = kCaption + std::max(panel_h, l.height) + kMargin;
+  cv::Mat out(height, width, CV_8UC3, kBackground);
+  const int xs[3] = {kMargin, kMargin * 2 + panel_w, kMargin * 3 + panel_w * 2};
+  const scene::Image* images[2] = {&a, &b};
+  for (int i = 0; i < 2; ++i) {
+    cv::Mat zoomed;
+    cv::resize(toBgr8(*images[i]), zoomed, cv::Size(panel_w, panel_h), 0, 0, cv::INTER_NEAREST);
+    zoomed.copyTo(out(cv::Rect(xs[i], kCaption, panel_w, panel_h)));
+  }
+  heat.copyTo(out(cv::Rect(xs[2], kCaption, l.width, l.height)));
+  for (int i = 0; i < 3; ++i) caption(out, labels[i], xs[i], panel_w);
+  return fromBgr8(out);
+}
+
+void writeTriptych(const std::string& path, const scene::Image& a, const scene::Image& b,
+                   const ErrorMap& map, const std::array<std::string, 3>& labels,
+                   const HeatmapOptions& options) {
+  writeImage(path, renderTriptych(a, b, map, labels, options));
+}
+
+}  // namespace phongdiff::compare

@@ -1,0 +1,201 @@
+#include "phongdiff/compare/Heatmap.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "TempDir.hpp"
+#include "TestImages.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/compare/Triptych.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::compare {
+namespace {
+
+// The colormap's own entry for level 0..255, straight from OpenCV (8-bit RGB).
+cv::Vec3b magma(int level) {
+  cv::Mat grey(1, 1, CV_8UC1, cv::Scalar(level)), colour;
+  cv::applyColorMap(grey, colour, cv::COLORMAP_MAGMA);
+  const cv::Vec3b bgr = colour.at<cv::Vec3b>(0, 0);
+  return cv::Vec3b(bgr[2], bgr[1], bgr[0]);
+}
+
+// The output colour at the centre of map pixel (x, y).
+cv::Vec3b at(const scene::Image& heat, const HeatmapLayout& l, int x, int y) {
+  const float* p = heat.pixel(x * l.zoom + l.zoom / 2, y * l.zoom + l.zoom / 2);
+  cv::Vec3b c;
+  for (int i = 0; i < 3; ++i) c[i] = static_cast<unsigned char>(std::lround(p[i] * 255.0f));
+  return c;
+}
+
+cv::Vec3b rgb(const unsigned char (&c)[3]) {
+  return cv::Vec3b(c[0], c[1], c[2]);
+}
+
+// A 10x10 map, all covered, with errors 0.001 * (x + y) and a maximum 0.08 at (7, 2).
+ErrorMap ramp() {
+  ErrorMap map;
+  map.width = map.height = 10;
+  map.error.resize(100);
+  map.flags.assign(100, ErrorMap::kCoveredA | ErrorMap::kCoveredB);
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) map.error[y * 10 + x] = 0.001f * static_cast<float>(x + y);
+  map.error[2 * 10 + 7] = 0.08f;
+  return map;
+}
+
+TEST(Heatmap, LayoutZoomsSmallImagesAndAddsThePanel) {
+  const HeatmapLayout small = heatmapLayout(10, 10);
+  EXPECT_EQ(small.zoom, 25);
+  EXPECT_EQ(small.width, 250 + kHeatmapPanelWidth);
+  EXPECT_EQ(small.height, kHeatmapMinHeight);
+  const HeatmapLayout big = heatmapLayout(512, 512);
+  EXPECT_EQ(big.zoom, 1);
+  EXPECT_EQ(big.width, 512 + kHeatmapPanelWidth);
+  EXPECT_EQ(big.height, 512);
+}
+
+TEST(Heatmap, WritesPngOfLayoutSizeWithMaxErrorInTopColour) {
+  test::TempDir dir;
+  const ErrorMap map = ramp();
+  writeHeatmap(dir.file("h.png"), map, {.log = false, .max = {}, .min = {}});
+  const scene::Image heat = readImage(dir.file("h.png"));
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  ASSERT_EQ(heat.width, l.width);
+  ASSERT_EQ(heat.height, l.height);
+  EXPECT_EQ(at(heat, l, 7, 2), magma(255));
+  EXPECT_EQ(at(heat, l, 0, 0), magma(0));  // zero error, covered: bottom colour
+  // Linear: 0.009 / 0.08 of full scale.
+  EXPECT_EQ(at(heat, l, 4, 5), magma(static_cast<int>(std::lround(0.009f / 0.08f * 255.0f))));
+}
+
+TEST(Heatmap, DefaultScaleIsLogFromSmallestToLargestError) {
+  const scene::Image heat = renderHeatmap(ramp());
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  // lo = 0.001 (smallest error > 0), full = 0.08: 0.008 sits at log10(8) / log10(80).
+  EXPECT_EQ(at(heat, l, 3, 5), magma(121));
+  EXPECT_EQ(at(heat, l, 1, 0), magma(0));  // 0.001 = lo
+  EXPECT_EQ(at(heat, l, 7, 2), magma(255));
+}
+
+TEST(Heatmap, LargestErrorIsCircledOutsideItsPixel) {
+  const scene::Image heat = renderHeatmap(ramp());
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  const int cx = 7 * l.zoom + l.zoom / 2, cy = 2 * l.zoom + l.zoom / 2;
+  const int radius = (l.zoom * 3 + 3) / 4 + 4;
+  for (auto [dx, dy] : {std::pair{radius, 0}, {-radius, 0}, {0, radius}, {0, -radius}}) {
+    const float* p = heat.pixel(cx + dx, cy + dy);
+    EXPECT_GT(std::min({p[0], p[1], p[2]}), 0.95f) << dx << "," << dy;  // white ring
+  }
+  EXPECT_EQ(at(heat, l, 7, 2), magma(255));  // the pixel itself keeps its colour
+}
+
+TEST(Heatmap, MarksMismatchUncoveredAndNonFinitePixels) {
+  ErrorMap map = ramp();
+  map.flags[1] = ErrorMap::kCoveredA;  // (1, 0): covered in a only
+  map.flags[2] = 0;                    // (2, 0): uncovered in both
+  map.error[2] = 0.0f;
+  map.flags[3] = ErrorMap::kCoveredA | ErrorMap::kCoveredB | ErrorMap::kNonFinite;
+  map.error[3] = 1.0f;
+  map.flags[4] = 0;  // (4, 0): uncovered in both but the backgrounds differ: still coloured
+  const scene::Image heat = renderHeatmap(map, {.log = false, .max = {}, .min = {}});
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  EXPECT_EQ(at(heat, l, 1, 0), rgb(kMismatchColour));
+  EXPECT_EQ(at(heat, l, 2, 0), rgb(kUncoveredColour));
+  EXPECT_EQ(at(heat, l, 3, 0), rgb(kNonFiniteColour));
+  // The marked NaN pixel's error 1 does not set the full scale: 0.08 at (7, 2) does.
+  EXPECT_EQ(at(heat, l, 4, 0), magma(static_cast<int>(std::lround(0.004f / 0.08f * 255.0f))));
+  EXPECT_EQ(at(heat, l, 7, 2), magma(255));
+}
+
+TEST(Heatmap, FixedFullScaleSaturatesAboveIt) {
+  const ErrorMap map = ramp();
+  const scene::Image heat = renderHeatmap(map, {.log = false, .max = 0.01, .min = {}});
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  EXPECT_EQ(at(heat, l, 7, 2), magma(255));  // 0.08 > 0.01
+  EXPECT_EQ(at(heat, l, 9, 9), magma(255));  // 0.018 > 0.01
+  EXPECT_EQ(at(heat, l, 1, 1), magma(51));   // 0.002 = 0.2 of full scale
+}
+
+TEST(Heatmap, LogScaleMapsDecadesEvenly) {
+  ErrorMap map = ramp();
+  map.error[0] = 1e-6f;  // (0, 0): bottom
+  map.error[1] = 1e-5f;  // (1, 0): one decade of four up
+  map.error[2] = 1e-3f;  // (2, 0): three decades up
+  map.error[3] = 1e-7f;  // (3, 0): below the bottom
+  map.error[4] = 1e-2f;  // (4, 0): top
+  const scene::Image heat = renderHeatmap(map, {.log = true, .max = 1e-2, .min = 1e-6});
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  EXPECT_EQ(at(heat, l, 0, 0), magma(0));
+  EXPECT_EQ(at(heat, l, 1, 0), magma(64));   // 0.25 * 255 = 63.75
+  EXPECT_EQ(at(heat, l, 2, 0), magma(191));  // 0.75 * 255 = 191.25
+  EXPECT_EQ(at(heat, l, 3, 0), magma(0));
+  EXPECT_EQ(at(heat, l, 4, 0), magma(255));
+}
+
+TEST(Heatmap, IdenticalImagesGiveABottomColourMap) {
+  const scene::Image a = test::filled(6, 4, 0.3f, 0.3f, 0.3f);
+  const scene::Image heat = renderHeatmap(errorMap(a, a));
+  const HeatmapLayout l = heatmapLayout(6, 4);
+  EXPECT_EQ(at(heat, l, 5, 3), magma(0));
+}
+
+TEST(Heatmap, MapWithoutFlagsMarksNothing) {
+  ErrorMap map = ramp();
+  map.flags.clear();
+  const scene::Image heat = renderHeatmap(map);
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  EXPECT_EQ(at(heat, l, 7, 2), magma(255));
+  EXPECT_EQ(at(heat, l, 0, 0), magma(0));
+  map.error.pop_back();
+  EXPECT_THROW(renderHeatmap(map), std::invalid_argument);
+}
+
+TEST(ErrorMap, IsMaxOverChannelsWithCoverageFlags) {
+  scene::Image a = test::filled(3, 2, 0.5f, 0.5f, 0.5f, 1.0f);
+  scene::Image b = a;
+  b.pixel(1, 0)[0] = 0.75f;
+  b.pixel(1, 0)[2] = 0.125f;
+  b.pixel(2, 1)[3] = 0.0f;
+  b.pixel(0, 1)[1] = std::numeric_limits<float>::quiet_NaN();
+  const ErrorMap map = errorMap(a, b);
+  EXPECT_EQ(map.error[1], 0.375f);
+  EXPECT_EQ(map.flags[1], ErrorMap::kCoveredA | ErrorMap::kCoveredB);
+  EXPECT_EQ(map.flags[5], ErrorMap::kCoveredA);
+  EXPECT_EQ(map.error[3], 1.0f);
+  EXPECT_TRUE(map.flags[3] & ErrorMap::kNonFinite);
+  EXPECT_EQ(map.maxError(), 1.0f);
+  EXPECT_THROW(errorMap(a, test::filled(2, 3, 0, 0, 0)), scene::InputError);
+}
+
+TEST(Triptych, ShowsBothImagesAndTheHeatmapSideBySide) {
+  test::TempDir dir;
+  const scene::Image a = test::filled(10, 10, 1.0f, 0.0f, 0.0f);
+  const scene::Image b = test::filled(10, 10, 0.0f, 0.0f, 1.0f);
+  const ErrorMap map = errorMap(a, b);
+  writeTriptych(dir.file("t.png"), a, b, map, {"software", "gl", "|diff|"});
+  const scene::Image t = readImage(dir.file("t.png"));
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  EXPECT_GT(t.width, 2 * l.map_width + l.width);
+  EXPECT_GT(t.height, l.height);
+  // Somewhere in the first panel is pure red, in the second pure blue.
+  auto has = [&](float r, float g, float bl, int x0, int x1) {
+    for (int y = 0; y < t.height; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const float* p = t.pixel(x, y);
+        if (p[0] == r && p[1] == g && p[2] == bl) return true;
+      }
+    return false;
+  };
+  EXPECT_TRUE(has(1, 0, 0, 0, t.width / 3));
+  EXPECT_FALSE(has(1, 0, 0, l.map_width + 20, t.width));
+  EXPECT_TRUE(has(0, 0, 1, l.map_width, 2 * l.map_width + 30));
+  EXPECT_THROW(writeTriptych(dir.file("u.png"), a, test::filled(5, 5, 0, 0, 0), map),
+               scene::InputError);
+}
+
+}  // namespace
+}  // namespace phongdiff::compare

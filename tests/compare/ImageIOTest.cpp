@@ -1,0 +1,187 @@
+#include "phongdiff/compare/ImageIO.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <opencv2/imgcodecs.hpp>
+
+#include "TempDir.hpp"
+#include "TestImages.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::compare {
+namespace {
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+scene::Image varied(int w, int h) {
+  scene::Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = image.pixel(x, y);
+      p[0] = static_cast<float>(x) / static_cast<float>(w) + 1e-7f * static_cast<float>(y);
+      p[1] = static_cast<float>(y) / 3.0f;                     // up to > 1
+      p[2] = std::sin(static_cast<float>(x * 7 + y)) * 0.37f;  // negative too
+      p[3] = (x + y) % 3 == 0 ? 0.0f : 1.0f;
+    }
+  return image;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const scene::InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+TEST(ImageIO, ExrRoundTripIsBitExactRgba) {
+  test::TempDir dir;
+  const scene::Image image = varied(13, 7);
+  writeImage(dir.file("x.exr"), image);
+  const scene::Image back = readImage(dir.file("x.exr"));
+  ASSERT_EQ(back.width, 13);
+  ASSERT_EQ(back.height, 7);
+  ASSERT_EQ(back.rgba.size(), image.rgba.size());
+  EXPECT_EQ(std::memcmp(back.rgba.data(), image.rgba.data(), image.rgba.size() * sizeof(float)), 0);
+}
+
+TEST(ImageIO, PngRoundTripIsWithinHalfAQuantisationStep) {
+  test::TempDir dir;
+  scene::Image image = varied(9, 5);
+  writeImage(dir.file("x.png"), image);
+  const scene::Image back = readImage(dir.file("x.png"));
+  ASSERT_EQ(back.width, 9);
+  ASSERT_EQ(back.height, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 9; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const float v = std::clamp(image.pixel(x, y)[c], 0.0f, 1.0f);
+        EXPECT_NEAR(back.pixel(x, y)[c], v, 0.5 / 255.0 + 1e-6) << x << "," << y << "," << c;
+      }
+  for (int i = 0; i < 45; ++i) EXPECT_EQ(back.rgba[i * 4 + 3], 1.0f);  // PNG is RGB: alpha 1
+}
+
+TEST(ImageIO, PngChannelsAreRgbNotBgr) {
+  test::TempDir dir;
+  writeImage(dir.file("red.png"), test::filled(2, 2, 1.0f, 0.0f, 0.0f));
+  const cv::Mat m = cv::imread(dir.file("red.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(m.type(), CV_8UC3);
+  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));  // OpenCV's BGR: red last
+}
+
+TEST(ImageIO, ReadsPngAlphaAndTopRowFirst) {
+  test::TempDir dir;
+  cv::Mat bgra(2, 3, CV_8UC4, cv::Scalar(0, 0, 0, 255));
+  bgra.at<cv::Vec4b>(0, 2) = cv::Vec4b(10, 20, 30, 0);  // top row, right column
+  ASSERT_TRUE(cv::imwrite(dir.file("a.png"), bgra));
+  const scene::Image image = readImage(dir.file("a.png"));
+  const float* p = image.pixel(2, 0);
+  EXPECT_FLOAT_EQ(p[0], 30.0f / 255.0f);
+  EXPECT_FLOAT_EQ(p[1], 20.0f / 255.0f);
+  EXPECT_FLOAT_EQ(p[2], 10.0f / 255.0f);
+  EXPECT_EQ(p[3], 0.0f);
+  EXPECT_EQ(image.pixel(0, 1)[3], 1.0f);
+}
+
+TEST(ImageIO, ReadsSixteenBitGreyPngAndRgbExr) {
+  test::TempDir dir;
+  cv::Mat grey(1, 2, CV_16UC1);
+  grey.at<unsigned short>(0, 0) = 65535;
+  grey.at<unsigned short>(0, 1) = 13107;  // 0.2 of 65535
+  ASSERT_TRUE(cv::imwrite(dir.file("g.png"), grey));
+  const scene::Image g = readImage(dir.file("g.png"));
+  EXPECT_FLOAT_EQ(g.pixel(0, 0)[1], 1.0f);
+  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(g.pixel(1, 0)[c], 0.2f);
+  EXPECT_EQ(g.pixel(1, 0)[3], 1.0f);
+
+  writeImage(dir.file("probe.exr"), test::filled(1, 1, 0, 0, 0));  // switches EXR on in OpenCV
+  cv::Mat bgr(1, 1, CV_32FC3, cv::Scalar(0.25, 0.5, 2.0));
+  ASSERT_TRUE(cv::imwrite(dir.file("rgb.exr"), bgr));
+  const scene::Image e = readImage(dir.file("rgb.exr"));
+  EXPECT_EQ(e.pixel(0, 0)[0], 2.0f);
+  EXPECT_EQ(e.pixel(0, 0)[1], 0.5f);
+  EXPECT_EQ(e.pixel(0, 0)[2], 0.25f);
+  EXPECT_EQ(e.pixel(0, 0)[3], 1.0f);  // no alpha channel: covered
+}
+
+TEST(ImageIO, WriteLeavesNoTempFile) {
+  test::TempDir dir;
+  writeImage(dir.file("out.exr"), varied(4, 4));
+  writeImage(dir.file("out.PNG"), varied(4, 4));  // extension case does not matter
+  auto names = dir.entries();
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"out.PNG", "out.exr"}));
+}
+
+TEST(ImageIO, FailedWriteLeavesNeitherTempFileNorOutput) {
+  test::TempDir dir;
+  // A directory in the way: rename must fail (even for root, unlike chmod).
+  std::filesystem::create_directory(dir.file("taken.png"));
+  const std::string msg = errorOf([&] { writeImage(dir.file("taken.png"), varied(4, 4)); });
+  EXPECT_TRUE(contains(msg, dir.file("taken.png") + ": cannot write"));
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken.png"});
+  EXPECT_TRUE(std::filesystem::is_directory(dir.file("taken.png")));
+}
+
+TEST(ImageIO, WriteIntoMissingDirectoryThrowsInputError) {
+  test::TempDir dir;
+  const std::string path = dir.file("no/such/dir/x.png");
+  EXPECT_TRUE(contains(errorOf([&] { writeImage(path, varied(4, 4)); }), path + ": cannot write"));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("no")));
+}
+
+TEST(ImageIO, FailedWriteKeepsThePreviousFile) {
+  test::TempDir dir;
+  const std::string path = dir.file("keep.png");
+  writeImage(path, test::filled(3, 3, 1, 0, 0));
+  EXPECT_THROW(writeImage(path, scene::Image()), std::invalid_argument);
+  EXPECT_EQ(readImage(path).width, 3);
+}
+
+TEST(ImageIO, UnknownExtensionThrowsAndWritesNothing) {
+  test::TempDir dir;
+  EXPECT_TRUE(contains(errorOf([&] { writeImage(dir.file("x.jpg"), varied(2, 2)); }),
+                       "x.jpg: unknown image extension '.jpg'"));
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(ImageIO, MissingFileThrowsNamingIt) {
+  test::TempDir dir;
+  const std::string path = dir.file("absent.exr");
+  EXPECT_EQ(errorOf([&] { readImage(path); }), path + ": cannot open file");
+}
+
+TEST(ImageIO, DirectoryThrowsNamingIt) {
+  test::TempDir dir;
+  std::filesystem::create_directory(dir.file("d.exr"));
+  EXPECT_EQ(errorOf([&] { readImage(dir.file("d.exr")); }),
+            dir.file("d.exr") + ": is a directory, expected a PNG or EXR file");
+}
+
+TEST(ImageIO, NonImageThrowsNamingIt) {
+  test::TempDir dir;
+  const std::string path = dir.file("scene.png");
+  std::ofstream(path) << "{\"not\": \"an image\"}\n";
+  EXPECT_EQ(errorOf([&] { readImage(path); }), path + ": not a PNG or EXR image");
+}
+
+TEST(ImageIO, TruncatedPngThrowsNamingIt) {
+  test::TempDir dir;
+  writeImage(dir.file("full.png"), varied(32, 32));
+  std::ifstream in(dir.file("full.png"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::string path = dir.file("cut.png");
+  std::ofstream(path, std::ios::binary) << bytes.substr(0, 40);
+  EXPECT_TRUE(contains(errorOf([&] { readImage(path); }), path + ": cannot decode image"));
+}
+
+}  // namespace
+}  // namespace phongdiff::compare

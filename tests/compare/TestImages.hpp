@@ -1,0 +1,32 @@
+#pragma once
+// Small synthetic renders for the compare tests.
+#include "phongdiff/scene/Image.hpp"
+
+namespace phongdiff::compare::test {
+
+inline scene::Image filled(int w, int h, float r, float g, float b, float a = 1.0f) {
+  scene::Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = image.pixel(x, y);
+      p[0] = r;
+      p[1] = g;
+      p[2] = b;
+      p[3] = a;
+    }
+  return image;
+}
+
+// Covered (alpha 1, grey 0.5) where x < split, white background elsewhere.
+inline scene::Image leftCovered(int w, int h, int split) {
+  scene::Image image = filled(w, h, 1.0f, 1.0f, 1.0f, 0.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < split; ++x) {
+      float* p = image.pixel(x, y);
+      p[0] = p[1] = p[2] = 0.5f;
+      p[3] = 1.0f;
+    }
+  return image;
+}
+
+}  // namespace phongdiff::compare::test
