@@ -1,0 +1,10 @@
+add_executable(phongdiff
+  src/main.cpp
+  src/Commands.cpp
+  src/OptionParsing.cpp
+  src/RendererFactory.cpp
+  src/FrameTimer.cpp
+)
+target_link_libraries(phongdiff PRIVATE
+  phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare CLI11::CLI11)
+phongdiff_warnings(phongdiff)

@@ -1,0 +1,178 @@
+#include "Commands.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "FrameTimer.hpp"
+#include "OptionParsing.hpp"
+#include "RendererFactory.hpp"
+#include "phongdiff/compare/Heatmap.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+
+namespace phongdiff::app {
+
+namespace {
+
+scene::Scene loadFor(const RenderArgs& args) {
+  scene::Scene s = args.scene.empty() ? scene::defaultScene() : scene::loadScene(args.scene);
+  if (args.size) scene::setImageSize(s, args.size->first, args.size->second);
+  return s;
+}
+
+struct TimedRender {
+  scene::Image image;
+  FrameTimes times;
+  std::string description;
+};
+
+TimedRender renderTimed(scene::Renderer& r, const scene::Scene& s, const RenderArgs& args) {
+  r.prepare(s, args.options);
+  TimedRender out;
+  out.times = timeFrames(args.repeat, [&] { out.image = r.render(); });
+  out.description = r.description();
+  return out;
+}
+
+// The failed thresholds, each as a short sentence; empty means within thresholds.
+std::vector<std::string> failedThresholds(const compare::Metrics& m, const Thresholds& t) {
+  const compare::Figures& f = t.edgeTolerancePx > 0 ? m.tolerant : m.all;
+  std::vector<std::string> failed;
+  char buf[160];
+  if (t.minPsnrDb && f.psnr_db && *f.psnr_db < *t.minPsnrDb) {
+    std::snprintf(buf, sizeof buf, "PSNR %.2f dB < %.2f dB", *f.psnr_db, *t.minPsnrDb);
+    failed.push_back(buf);
+  }
+  if (t.maxError && f.max_abs_error > *t.maxError) {
+    std::snprintf(buf, sizeof buf, "max error %.3g > %.3g", f.max_abs_error, *t.maxError);
+    failed.push_back(buf);
+  }
+  if (t.maxCoverageMismatch) {
+    const long covered = std::max(m.covered_a, m.covered_b);
+    const double frac = covered ? double(m.coverage_mismatch) / covered : 0.0;
+    if (frac > *t.maxCoverageMismatch) {
+      std::snprintf(buf, sizeof buf, "coverage mismatch %.4f%% > %.4f%%", 100 * frac,
+                    100 * *t.maxCoverageMismatch);
+      failed.push_back(buf);
+    }
+  }
+  if (m.non_finite > 0) failed.push_back(std::to_string(m.non_finite) + " non-finite pixels");
+  return failed;
+}
+
+nlohmann::json thresholdsJson(const Thresholds& t) {
+  nlohmann::json j;
+  j["min_psnr_db"] = t.minPsnrDb ? nlohmann::json(*t.minPsnrDb) : nlohmann::json();
+  j["max_error"] = t.maxError ? nlohmann::json(*t.maxError) : nlohmann::json();
+  j["max_coverage_mismatch"] =
+      t.maxCoverageMismatch ? nlohmann::json(*t.maxCoverageMismatch) : nlohmann::json();
+  j["edge_tolerance_px"] = t.edgeTolerancePx;
+  return j;
+}
+
+void printMetrics(const compare::Metrics& m) {
+  const compare::Figures& f = m.all;
+  const long covered = std::max(m.covered_a, m.covered_b);
+  if (m.identical) {
+    std::printf("  identical images\n");
+  } else if (!f.psnr_db) {  // equal colours, different coverage only
+    std::printf("  colours equal (MSE 0)\n");
+  } else {
+    std::printf("  PSNR %.2f dB  max error %.3g at (%d, %d) %c  mean error %.3g\n", *f.psnr_db,
+                f.max_abs_error, f.max_abs_error_x, f.max_abs_error_y,
+                "RGB"[std::max(f.max_abs_error_channel, 0)], f.mean_abs_error);
+  }
+  std::printf("  coverage mismatch %ld px (%.4f%% of %ld covered)\n", m.coverage_mismatch,
+              covered ? 100.0 * m.coverage_mismatch / covered : 0.0, covered);
+  if (m.non_finite > 0) std::printf("  non-finite pixels %ld\n", m.non_finite);
+}
+
+int verdict(const compare::Metrics& m, const Thresholds& t) {
+  const auto failed = failedThresholds(m, t);
+  for (const auto& f : failed) std::printf("  FAIL: %s\n", f.c_str());
+  return failed.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int runRender(const RenderArgs& args) {
+  checkImageOutputPath(args.output);
+  const scene::Scene s = loadFor(args);
+  auto renderer = makeRenderer(args.renderer, args.backend);
+  const TimedRender r = renderTimed(*renderer, s, args);
+  if (args.repeat > 0) std::fprintf(stderr, "%s\n", r.times.summary().c_str());
+  compare::writeImage(args.output, r.image);
+  return 0;
+}
+
+int runCompare(const CompareArgs& args) {
+  if (!args.heatmap.empty()) checkImageOutputPath(args.heatmap);
+  const scene::Image a = compare::readImage(args.a);
+  const scene::Image b = compare::readImage(args.b);
+  const compare::Metrics m = compare::computeMetrics(a, b, {args.thresholds.edgeTolerancePx});
+  std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), args.b.c_str(), a.width,
+              a.height);
+  printMetrics(m);
+  const int code = verdict(m, args.thresholds);
+  if (!args.json.empty()) {
+    nlohmann::json j = m.toJson();
+    j["thresholds"] = thresholdsJson(args.thresholds);
+    j["pass"] = code == 0;
+    writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  }
+  if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, compare::errorMap(a, b));
+  return code;
+}
+
+int runCheck(const CheckArgs& args) {
+  prepareOutputDir(args.outDir);
+  const scene::Scene s = loadFor(args.render);
+  auto software = makeRenderer("software", args.render.backend);
+  auto gl = makeRenderer("gl", args.render.backend);
+  const TimedRender sw = renderTimed(*software, s, args.render);
+  const TimedRender ref = renderTimed(*gl, s, args.render);
+  const compare::Metrics m =
+      compare::computeMetrics(sw.image, ref.image, {args.thresholds.edgeTolerancePx});
+
+  const std::filesystem::path out(args.outDir);
+  compare::writeImage((out / "software.exr").string(), sw.image);
+  compare::writeImage((out / "software.png").string(), sw.image);
+  compare::writeImage((out / "gl.exr").string(), ref.image);
+  compare::writeImage((out / "gl.png").string(), ref.image);
+  compare::writeHeatmap((out / "heatmap.png").string(), compare::errorMap(sw.image, ref.image));
+
+  std::printf("phongdiff check: %s, %s shading, %dx%d, near %.6g far %.6g\n", s.name.c_str(),
+              shadingName(args.render.options.shading), s.image.width, s.image.height,
+              s.camera.near, s.camera.far);
+  std::printf("  software  %-60s %s\n", sw.description.c_str(), sw.times.summary().c_str());
+  std::printf("  gl        %-60s %s\n", ref.description.c_str(), ref.times.summary().c_str());
+  printMetrics(m);
+  const int code = verdict(m, args.thresholds);
+  std::printf("  %s -> %s\n", code == 0 ? "PASS" : "FAIL", args.outDir.c_str());
+
+  nlohmann::json j;
+  j["scene"] = {
+      {"name", s.name},           {"file", s.sourcePath},           {"width", s.image.width},
+      {"height", s.image.height}, {"triangles", s.triangleCount()}, {"near", s.camera.near},
+      {"far", s.camera.far}};
+  j["shading"] = shadingName(args.render.options.shading);
+  const auto rendererJson = [](const TimedRender& r) {
+    return nlohmann::json{{"description", r.description},
+                          {"frame_ms_median", r.times.median()},
+                          {"frame_ms_min", r.times.min()},
+                          {"frames", r.times.ms.size()}};
+  };
+  j["renderers"] = {{"software", rendererJson(sw)}, {"gl", rendererJson(ref)}};
+  j["metrics"] = m.toJson();
+  j["thresholds"] = thresholdsJson(args.thresholds);
+  j["pass"] = code == 0;
+  writeTextFileAtomic((out / "metrics.json").string(), j.dump(2) + "\n");
+  return code;
+}
+
+}  // namespace phongdiff::app

@@ -1,0 +1,44 @@
+#pragma once
+// The subcommands of SPEC §7. Each returns the process exit code
+// (0 ok / within thresholds, 1 outside thresholds); bad input throws scene::InputError.
+#include <optional>
+#include <string>
+
+#include "phongdiff/scene/RenderOptions.hpp"
+
+namespace phongdiff::app {
+
+struct RenderArgs {
+  std::string scene;  // path, or empty for the built-in default scene
+  std::string renderer = "software";
+  std::string backend = "llvmpipe";
+  scene::RenderOptions options;
+  std::optional<std::pair<int, int>> size;
+  int repeat = 0;
+  std::string output;
+};
+
+struct Thresholds {
+  std::optional<double> minPsnrDb;
+  std::optional<double> maxError;
+  std::optional<double> maxCoverageMismatch;  // fraction of pixels covered in either image
+  int edgeTolerancePx = 0;
+};
+
+struct CompareArgs {
+  std::string a, b;
+  std::string json, heatmap;
+  Thresholds thresholds;
+};
+
+struct CheckArgs {
+  RenderArgs render;  // renderer and output fields unused
+  std::string outDir = "phongdiff-check";
+  Thresholds thresholds;
+};
+
+int runRender(const RenderArgs& args);
+int runCompare(const CompareArgs& args);
+int runCheck(const CheckArgs& args);
+
+}  // namespace phongdiff::app

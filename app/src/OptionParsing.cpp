@@ -1,0 +1,123 @@
+#include "OptionParsing.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::app {
+
+namespace fs = std::filesystem;
+using scene::InputError;
+
+scene::Shading parseShading(const std::string& s) {
+  if (s == "gouraud") return scene::Shading::Gouraud;
+  if (s == "phong") return scene::Shading::Phong;
+  if (s == "flat") return scene::Shading::Flat;
+  throw InputError("--shader: expected gouraud, phong or flat, got '" + s + "'");
+}
+
+const char* shadingName(scene::Shading s) {
+  switch (s) {
+    case scene::Shading::Gouraud:
+      return "gouraud";
+    case scene::Shading::Phong:
+      return "phong";
+    case scene::Shading::Flat:
+      return "flat";
+  }
+  return "?";
+}
+
+scene::Terms parseTerms(const std::string& s) {
+  scene::Terms t{false, false, false};
+  std::stringstream in(s);
+  std::string word;
+  while (std::getline(in, word, ',')) {
+    if (word == "ambient")
+      t.ambient = true;
+    else if (word == "diffuse")
+      t.diffuse = true;
+    else if (word == "specular")
+      t.specular = true;
+    else if (word == "all")
+      t = scene::Terms{};
+    else
+      throw InputError("--terms: expected a list of ambient, diffuse, specular, got '" + word +
+                       "'");
+  }
+  if (!t.ambient && !t.diffuse && !t.specular)
+    throw InputError("--terms: expected at least one term");
+  return t;
+}
+
+scene::Interpolation parseInterpolation(const std::string& s) {
+  if (s == "perspective") return scene::Interpolation::Perspective;
+  if (s == "affine") return scene::Interpolation::Affine;
+  throw InputError("--interp: expected perspective or affine, got '" + s + "'");
+}
+
+scene::Visibility parseVisibility(const std::string& s) {
+  if (s == "zbuffer") return scene::Visibility::ZBuffer;
+  if (s == "painter") return scene::Visibility::Painter;
+  throw InputError("--visibility: expected zbuffer or painter, got '" + s + "'");
+}
+
+std::pair<int, int> parseSize(const std::string& s) {
+  const auto x = s.find('x');
+  int w = 0, h = 0;
+  const auto parse = [](const std::string& part, int& v) {
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), v);
+    return r.ec == std::errc() && r.ptr == part.data() + part.size();
+  };
+  if (x == std::string::npos || !parse(s.substr(0, x), w) || !parse(s.substr(x + 1), h) || w < 1 ||
+      h < 1 || w > 16384 || h > 16384)
+    throw InputError("--size: expected WxH with 1 <= W, H <= 16384, got '" + s + "'");
+  return {w, h};
+}
+
+void checkImageOutputPath(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext != ".png" && ext != ".exr")
+    throw InputError(path + ": expected an output file ending in .png or .exr");
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec) || access(parent.c_str(), W_OK) != 0)
+    throw InputError(path + ": output directory " + parent.string() +
+                     " is not a writable directory");
+}
+
+void prepareOutputDir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
+    throw InputError(dir + ": cannot create a writable output directory" +
+                     (ec ? " (" + ec.message() + ")" : std::string()));
+}
+
+void writeTextFileAtomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot write (" + ec.message() + ")");
+  }
+}
+
+}  // namespace phongdiff::app

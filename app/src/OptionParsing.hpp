@@ -1,0 +1,27 @@
+#pragma once
+// Turning command-line words into options; every fault is an InputError naming the option.
+#include <string>
+#include <utility>
+
+#include "phongdiff/scene/RenderOptions.hpp"
+
+namespace phongdiff::app {
+
+scene::Shading parseShading(const std::string& s);
+scene::Terms parseTerms(const std::string& s);  // "ambient,diffuse,specular", any subset
+scene::Interpolation parseInterpolation(const std::string& s);
+scene::Visibility parseVisibility(const std::string& s);
+std::pair<int, int> parseSize(const std::string& s);  // "WxH"
+
+const char* shadingName(scene::Shading s);
+
+// Fails early (before any rendering) when OUT cannot be written: unknown
+// extension, or a parent that is not an existing directory.
+void checkImageOutputPath(const std::string& path);
+// Creates DIR (and parents) if needed; fails when it cannot.
+void prepareOutputDir(const std::string& dir);
+// Writes text via a temporary file in the same directory and a rename, so a
+// failure never leaves a half-written file.
+void writeTextFileAtomic(const std::string& path, const std::string& text);
+
+}  // namespace phongdiff::app

@@ -1,0 +1,78 @@
+// Software float against llvmpipe, per scene and shading, within the bounds of
+// the end-to-end issue: coverage mismatch <= 0.1% of covered pixels, PSNR >= 50 dB
+// on float output, and no non-finite pixel in either render.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/gl_reference/GlRenderer.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+#include "phongdiff/software/SoftwareRenderer.hpp"
+
+namespace phongdiff {
+namespace {
+
+using scene::Shading;
+
+struct Case {
+  const char* name;
+  const char* scene;  // "default" or a path under PHONGDIFF_SHARED_DATA
+  Shading shading;
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
+
+gl_reference::GlRenderer& gl() {
+  static gl_reference::GlRenderer renderer(gl_reference::GlBackend::Llvmpipe);
+  return renderer;
+}
+
+class SoftwareVsGl : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SoftwareVsGl, CoverageAndColourAgreeWithinBounds) {
+  const Case& c = GetParam();
+  scene::Scene s;
+  if (std::string(c.scene) == "default") {
+    s = scene::defaultScene();
+  } else {
+    const std::string path = std::string(PHONGDIFF_SHARED_DATA) + "/" + c.scene;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+    s = scene::loadScene(path);
+  }
+  scene::RenderOptions options;
+  options.shading = c.shading;
+
+  software::SoftwareRenderer sw;
+  sw.prepare(s, options);
+  const scene::Image a = sw.render();
+  gl().prepare(s, options);
+  const scene::Image b = gl().render();
+
+  const compare::Metrics m = compare::computeMetrics(a, b);
+  const long covered = std::max(m.covered_a, m.covered_b);
+  ASSERT_GT(covered, 0) << "the scene must cover something";
+  EXPECT_EQ(m.non_finite, 0);
+  EXPECT_LE(double(m.coverage_mismatch), 0.001 * covered)
+      << m.coverage_mismatch << " of " << covered << " pixels";
+  if (m.all.psnr_db) {  // null: colours equal
+    EXPECT_GE(*m.all.psnr_db, 50.0)
+        << "max error " << m.all.max_abs_error << " at (" << m.all.max_abs_error_x << ", "
+        << m.all.max_abs_error_y << ")";
+  }
+  RecordProperty("psnr_db", m.all.psnr_db ? std::to_string(*m.all.psnr_db) : "inf");
+  RecordProperty("coverage_mismatch", std::to_string(m.coverage_mismatch));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SoftwareVsGl,
+                         ::testing::Values(Case{"DefaultPhong", "default", Shading::Phong},
+                                           Case{"DefaultGouraud", "default", Shading::Gouraud},
+                                           Case{"DefaultFlat", "default", Shading::Flat},
+                                           Case{"H3Phong", "h3/scene.json", Shading::Phong},
+                                           Case{"H3Gouraud", "h3/scene.json", Shading::Gouraud}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace phongdiff
