@@ -12,6 +12,7 @@
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/compare/Triptych.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
@@ -144,7 +145,10 @@ int runCheck(const CheckArgs& args) {
   compare::writeImage((out / "software.png").string(), sw.image);
   compare::writeImage((out / "gl.exr").string(), ref.image);
   compare::writeImage((out / "gl.png").string(), ref.image);
-  compare::writeHeatmap((out / "heatmap.png").string(), compare::errorMap(sw.image, ref.image));
+  const compare::ErrorMap errors = compare::errorMap(sw.image, ref.image);
+  compare::writeHeatmap((out / "heatmap.png").string(), errors);
+  compare::writeTriptych((out / "summary.png").string(), sw.image, ref.image, errors,
+                         {"software", "GL (" + args.render.backend + ")", "|software - GL|"});
 
   std::printf("phongdiff check: %s, %s shading, %dx%d, near %.6g far %.6g\n", s.name.c_str(),
               shadingName(args.render.options.shading), s.image.width, s.image.height,
