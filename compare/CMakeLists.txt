@@ -1,6 +1,7 @@
 add_library(phongdiff_compare
   src/AtomicWrite.cpp
   src/CvImage.cpp
+  src/DifferenceClasses.cpp
   src/EdgeMask.cpp
   src/Figures.cpp
   src/ErrorMap.cpp

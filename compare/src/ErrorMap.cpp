@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "PixelError.hpp"
+#include "phongdiff/compare/DifferenceClasses.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
 
 namespace phongdiff::compare {
@@ -16,6 +17,7 @@ ErrorMap errorMap(const scene::Image& a, const scene::Image& b) {
   ErrorMap map;
   map.width = a.width;
   map.height = a.height;
+  map.ids = hasTriangleIds(a, b);
   const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
   map.error.resize(n);
   map.flags.resize(n);
@@ -23,14 +25,16 @@ ErrorMap errorMap(const scene::Image& a, const scene::Image& b) {
     for (int x = 0; x < a.width; ++x) {
       const float* pa = a.pixel(x, y);
       const float* pb = b.pixel(x, y);
-      double e = 0.0;
-      for (int c = 0; c < 3; ++c) e = std::max(e, channelError(pa[c], pb[c]));
+      const double e = pixelError(pa, pb);
       const std::size_t i = static_cast<std::size_t>(y) * a.width + x;
       map.error[i] = static_cast<float>(e);
       std::uint8_t f = 0;
       if (covered(a, x, y)) f |= ErrorMap::kCoveredA;
       if (covered(b, x, y)) f |= ErrorMap::kCoveredB;
       if (!pixelFinite(pa) || !pixelFinite(pb)) f |= ErrorMap::kNonFinite;
+      const PixelClass k = classifyPixel(a, b, x, y, map.ids);
+      if (k == PixelClass::kVisibility) f |= ErrorMap::kVisibility;
+      if (k == PixelClass::kQuantization) f |= ErrorMap::kQuantization;
       map.flags[i] = f;
     }
   }

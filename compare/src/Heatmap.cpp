@@ -39,6 +39,7 @@ const std::vector<cv::Vec3b>& lut() {
 // Position of an error on the scale, 0 (bottom) .. 1 (full scale, also above it).
 struct Scale {
   bool log = false;
+  bool fixed_full = false;  // HeatmapOptions::max given
   double lo = 0.0, full = 1.0;
   double t(double e) const {
     if (std::isnan(e)) return 1.0;  // only in a hand-made map; errorMap() gives 1 already
@@ -53,12 +54,25 @@ std::uint8_t flagsAt(const ErrorMap& map, std::size_t i) {
   return i < map.flags.size() ? map.flags[i] : ErrorMap::kCoveredA | ErrorMap::kCoveredB;
 }
 
-// Mismatch and NaN/Inf pixels have their own colours; leaving them out of the
-// automatic range keeps a few silhouette pixels from flattening the whole map.
+// Every class but shading has its own colour; leaving them out of the automatic
+// range keeps a few silhouette pixels from flattening the whole map.
 bool marked(std::uint8_t f) {
   const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
-  return (f & ErrorMap::kNonFinite) || a != b;
+  return (f & (ErrorMap::kNonFinite | ErrorMap::kVisibility | ErrorMap::kQuantization)) || a != b;
 }
+
+// Rows of the legend, in the order drawn.
+enum Row {
+  kRowCoverage,
+  kRowVisibility,
+  kRowShading,
+  kRowQuantization,
+  kRowNonFinite,
+  kRowUncovered
+};
+constexpr int kRows = 6;
+constexpr int kRowHeight = 19;
+constexpr int kLegendHeight = 26 + kRowHeight * (kRows + 1);  // the rows and the ring
 
 Scale makeScale(const ErrorMap& map, const HeatmapOptions& o) {
   double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
@@ -71,6 +85,7 @@ Scale makeScale(const ErrorMap& map, const HeatmapOptions& o) {
   Scale s;
   s.log = o.log;
   s.full = o.max.value_or(largest);
+  s.fixed_full = o.max.has_value();
   if (!(s.full > 0.0) || !std::isfinite(s.full)) s.full = 1.0;
   if (s.log) {
     s.lo = o.min.value_or(std::max(std::min(smallest, s.full), s.full * 1e-6));
@@ -83,16 +98,30 @@ void text(cv::Mat& m, const std::string& s, int x, int y, double scale = 0.45) {
   cv::putText(m, s, cv::Point(x, y), kFont, scale, kTextColour, 1, cv::LINE_AA);
 }
 
-void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, double max_error,
-               const long (&counts)[3]) {
+// A swatch: one colour, or (colours.size() > 1) a left-to-right ramp.
+void swatch(cv::Mat& out, int x, int y, const std::vector<cv::Vec3b>& colours) {
+  constexpr int kSize = 14;
+  for (int i = 0; i < kSize; ++i) {
+    const cv::Vec3b c = colours[colours.size() * i / kSize];
+    out(cv::Rect(x + i, y, 1, kSize)).setTo(cv::Scalar(c));
+  }
+  cv::rectangle(out, cv::Rect(x, y, kSize, kSize), kTextColour, 1);
+}
+
+void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, double max_error, bool ids,
+               const long (&counts)[kRows]) {
   const int x0 = l.map_width;
   out(cv::Rect(x0, 0, l.panel_width, l.height)).setTo(kPanelColour);
   text(out, "|error|", x0 + 14, 22, 0.6);
-  text(out, std::string(s.log ? "log" : "linear") + ", full " + formatTick(s.full), x0 + 14, 42,
-       0.4);
+  // Without shading differences the bar has nothing to show; say so rather than a made-up range.
+  const std::string range =
+      counts[kRowShading] > 0 || s.fixed_full
+          ? std::string(s.log ? "log" : "linear") + ", full " + formatTick(s.full)
+          : std::string("no shading diffs");
+  text(out, range, x0 + 14, 42, 0.4);
   text(out, "max " + formatTick(max_error), x0 + 14, 58, 0.4);
   // Bar: top = full scale, bottom = 0 (linear) or lo (log).
-  const int bx = x0 + 16, bw = 22, top = 76, bottom = l.height - 106;
+  const int bx = x0 + 16, bw = 22, top = 76, bottom = l.height - kLegendHeight;
   const auto& colours = lut();
   for (int y = top; y <= bottom; ++y) {
     const double t = static_cast<double>(bottom - y) / (bottom - top);
@@ -114,17 +143,22 @@ void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, double max_
     cv::line(out, cv::Point(bx + bw, y), cv::Point(bx + bw + 5, y), kTextColour, 1);
     text(out, formatTick(v), bx + bw + 9, y + 5);
   }
-  // Legend of the marked classes, with how many pixels each has.
-  const unsigned char* swatch[3] = {kMismatchColour, kUncoveredColour, kNonFiniteColour};
-  const char* name[3] = {"cov. mismatch", "uncovered", "NaN/Inf"};
-  for (int i = 0; i < 3; ++i) {
-    const int y = bottom + 22 + 20 * i;
-    const cv::Scalar c(swatch[i][2], swatch[i][1], swatch[i][0]);
-    cv::rectangle(out, cv::Rect(bx, y - 11, 14, 14), c, cv::FILLED);
-    cv::rectangle(out, cv::Rect(bx, y - 11, 14, 14), kTextColour, 1);
-    text(out, std::string(name[i]) + " " + std::to_string(counts[i]), bx + 22, y, 0.4);
+  // Legend: every class with how many pixels it has.
+  std::vector<cv::Vec3b> grey;
+  for (int g = kQuantizationGrey[0]; g <= kQuantizationGrey[1]; ++g) grey.emplace_back(g, g, g);
+  const std::vector<cv::Vec3b> swatches[kRows] = {
+      {bgr(kMismatchColour)},  {bgr(kVisibilityColour)}, colours, grey,
+      {bgr(kNonFiniteColour)}, {bgr(kUncoveredColour)}};
+  const char* name[kRows] = {"coverage",     "visibility", "shading",
+                             "quantization", "NaN/Inf",    "uncovered"};
+  for (int i = 0; i < kRows; ++i) {
+    const int y = bottom + 26 + kRowHeight * i;
+    swatch(out, bx, y - 11, swatches[i]);
+    const std::string count =
+        i == kRowVisibility && !ids ? std::string("n/a (no ids)") : std::to_string(counts[i]);
+    text(out, std::string(name[i]) + " " + count, bx + 22, y, 0.4);
   }
-  const int y = bottom + 82;
+  const int y = bottom + 26 + kRowHeight * kRows;
   cv::circle(out, cv::Point(bx + 7, y - 4), 6, kRingColour, 1, cv::LINE_AA);
   text(out, "largest error", bx + 22, y, 0.4);
 }
@@ -151,6 +185,16 @@ HeatmapLayout heatmapLayout(int width, int height) {
   return l;
 }
 
+unsigned char quantizationGrey(double e) {
+  const double t =
+      e <= kQuantizationLow
+          ? 0.0
+          : std::clamp(std::log10(e / kQuantizationLow) / std::log10(kHalfStep / kQuantizationLow),
+                       0.0, 1.0);
+  return static_cast<unsigned char>(kQuantizationGrey[0] +
+                                    std::lround(t * (kQuantizationGrey[1] - kQuantizationGrey[0])));
+}
+
 scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options) {
   if (map.width < 0 || map.height < 0 ||
       map.error.size() != static_cast<std::size_t>(map.width) * map.height)
@@ -159,31 +203,44 @@ scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options) {
   const Scale s = makeScale(map, options);
   cv::Mat out(l.height, l.width, CV_8UC3, kPanelColour);
   cv::Mat small(map.height, map.width, CV_8UC3);
-  long counts[3] = {0, 0, 0};  // mismatch, uncovered, non-finite
-  float largest = 0.0f;
-  int largest_x = -1, largest_y = -1;
+  long counts[kRows] = {};
+  // The ring goes to the largest colormapped error, else to the largest quantization one.
+  float largest[2] = {0.0f, 0.0f};
+  int largest_x[2] = {-1, -1}, largest_y[2] = {-1, -1};
   const auto& colours = lut();
   for (int y = 0; y < map.height; ++y) {
     for (int x = 0; x < map.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
       const std::uint8_t f = flagsAt(map, i);
       const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
-      cv::Vec3b c = colours[std::lround(s.t(map.error[i]) * 255)];
-      if (!marked(f) && map.error[i] > largest) {
-        largest = map.error[i];
-        largest_x = x;
-        largest_y = y;
+      const float e = map.error[i];
+      cv::Vec3b c = colours[std::lround(s.t(e) * 255)];
+      const bool quantization = f & ErrorMap::kQuantization;
+      const int kind = quantization ? 1 : 0;
+      if ((!marked(f) || quantization) && e > largest[kind]) {
+        largest[kind] = e;
+        largest_x[kind] = x;
+        largest_y[kind] = y;
       }
       if (f & ErrorMap::kNonFinite) {
         c = bgr(kNonFiniteColour);
-        ++counts[2];
+        ++counts[kRowNonFinite];
       } else if (a != b) {
         c = bgr(kMismatchColour);
-        ++counts[0];
-      } else if (!a && map.error[i] == 0.0f) {
+        ++counts[kRowCoverage];
+      } else if (f & ErrorMap::kVisibility) {
+        c = bgr(kVisibilityColour);
+        ++counts[kRowVisibility];
+      } else if (quantization) {
+        const unsigned char g = quantizationGrey(e);
+        c = cv::Vec3b(g, g, g);
+        ++counts[kRowQuantization];
+      } else if (!a && e == 0.0f) {
         // Background in both that agrees: dark, so the object stands out.
         c = bgr(kUncoveredColour);
-        ++counts[1];
+        ++counts[kRowUncovered];
+      } else if (a && e > 0.0f) {
+        ++counts[kRowShading];
       }
       small.at<cv::Vec3b>(y, x) = c;
     }
@@ -193,8 +250,9 @@ scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options) {
     cv::resize(small, zoomed, cv::Size(l.map_width, l.map_height), 0, 0, cv::INTER_NEAREST);
     zoomed.copyTo(out(cv::Rect(0, 0, l.map_width, l.map_height)));
   }
-  if (largest_x >= 0) drawRing(out, l, largest_x, largest_y);
-  drawPanel(out, l, s, map.maxError(), counts);
+  const int ring = largest_x[0] >= 0 ? 0 : 1;
+  if (largest_x[ring] >= 0) drawRing(out, l, largest_x[ring], largest_y[ring]);
+  drawPanel(out, l, s, map.maxError(), map.ids, counts);
   return fromBgr8(out);
 }
 

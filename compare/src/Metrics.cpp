@@ -37,20 +37,20 @@ Metrics computeMetrics(const scene::Image& a, const scene::Image& b,
   }
   Metrics m;
   m.all = all.finish();
-  static_cast<Figures&>(m) = m.all;
   m.width = a.width;
   m.height = a.height;
-  m.identical = m.mse == 0.0 && m.coverage_mismatch == 0 && m.non_finite == 0;
+  m.identical = m.all.mse == 0.0 && m.all.coverage_mismatch == 0 && m.all.non_finite == 0;
   m.covered_a = covered_a;
   m.covered_b = covered_b;
   m.edge_tolerance_px = options.edge_tolerance_px;
   m.excluded_pixels = excluded_pixels;
   m.tolerant = tolerant.finish();
+  m.classes = differenceClasses(a, b);
   return m;
 }
 
 nlohmann::json Metrics::toJson() const {
-  nlohmann::json j = Figures::toJson();
+  nlohmann::json j = all.toJson();
   j["width"] = width;
   j["height"] = height;
   j["identical"] = identical;
@@ -59,6 +59,7 @@ nlohmann::json Metrics::toJson() const {
   j["edge_tolerance_px"] = edge_tolerance_px;
   j["excluded_pixels"] = excluded_pixels;
   j["tolerant"] = tolerant.toJson();
+  j["classes"] = classes.toJson();
   return j;
 }
 

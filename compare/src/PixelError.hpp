@@ -1,5 +1,6 @@
 #pragma once
 // The one definition of a channel's error, shared by the metrics and the error map.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,13 @@ inline double channelError(float a, float b) {
   return std::fabs(static_cast<double>(a) - static_cast<double>(b));
 }
 
+// max over R, G, B of channelError.
+inline double pixelError(const float* a, const float* b) {
+  double e = 0.0;
+  for (int c = 0; c < 3; ++c) e = std::max(e, channelError(a[c], b[c]));
+  return e;
+}
+
 inline bool pixelFinite(const float* p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
 }
@@ -25,6 +33,10 @@ inline void requireSameSize(const scene::Image& a, const scene::Image& b) {
     if (image->width < 0 || image->height < 0 ||
         image->rgba.size() != static_cast<std::size_t>(image->width) * image->height * 4)
       throw std::invalid_argument("image: rgba size does not match width x height x 4");
+  for (const scene::Image* image : {&a, &b})
+    if (!image->primitive.empty() &&
+        image->primitive.size() != static_cast<std::size_t>(image->width) * image->height)
+      throw std::invalid_argument("image: primitive size is neither 0 nor width x height");
   if (a.width != b.width || a.height != b.height)
     throw scene::InputError("image sizes differ: " + std::to_string(a.width) + "x" +
                             std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +

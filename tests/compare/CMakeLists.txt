@@ -1,4 +1,5 @@
 phongdiff_test(compare_tests
+  DifferenceClassesTest.cpp
   EdgeToleranceTest.cpp
   HeatmapTest.cpp
   ImageIOTest.cpp

@@ -64,11 +64,11 @@ TEST(Metrics, EdgeToleranceReportsBothAllAndTolerantFigures) {
   EXPECT_EQ(m.edge_tolerance_px, 1);
   EXPECT_EQ(m.excluded_pixels, 30);
   // All pixels: column 5 has 10 pixels x 3 channels off by 0.5, plus the interior one.
-  EXPECT_EQ(m.coverage_mismatch, 10);
-  EXPECT_DOUBLE_EQ(m.mse, (30 * 0.25 + 0.015625) / 300.0);
-  EXPECT_DOUBLE_EQ(m.max_abs_error, 0.5);
-  EXPECT_EQ(m.max_abs_error_x, 5);
-  EXPECT_EQ(m.max_abs_error_y, 0);
+  EXPECT_EQ(m.all.coverage_mismatch, 10);
+  EXPECT_DOUBLE_EQ(m.all.mse, (30 * 0.25 + 0.015625) / 300.0);
+  EXPECT_DOUBLE_EQ(m.all.max_abs_error, 0.5);
+  EXPECT_EQ(m.all.max_abs_error_x, 5);
+  EXPECT_EQ(m.all.max_abs_error_y, 0);
   // Tolerant: the edge columns are gone, the interior error remains.
   EXPECT_EQ(m.tolerant.pixels, 70);
   EXPECT_EQ(m.tolerant.coverage_mismatch, 0);
@@ -88,9 +88,8 @@ TEST(Metrics, WithoutToleranceTolerantEqualsAll) {
   const Metrics m = computeMetrics(a, b);
   EXPECT_EQ(m.excluded_pixels, 0);
   EXPECT_EQ(m.tolerant.pixels, 100);
-  EXPECT_EQ(m.tolerant.mse, m.mse);
-  EXPECT_EQ(m.tolerant.coverage_mismatch, m.coverage_mismatch);
-  EXPECT_EQ(m.all.mse, m.mse);
+  EXPECT_EQ(m.tolerant.mse, m.all.mse);
+  EXPECT_EQ(m.tolerant.coverage_mismatch, m.all.coverage_mismatch);
   EXPECT_EQ(m.all.pixels, 100);
 }
 
@@ -101,7 +100,7 @@ TEST(Metrics, LargeCoverageDifferenceIsNotExcusedByTolerance) {
   for (int y = 4; y < 8; ++y)
     for (int x = 4; x < 8; ++x) b.pixel(x, y)[3] = 0.0f;
   const Metrics m = computeMetrics(a, b, {.edge_tolerance_px = 1});
-  EXPECT_EQ(m.coverage_mismatch, 16);
+  EXPECT_EQ(m.all.coverage_mismatch, 16);
   // The block's ring of 12 and the 16 pixels around it are edge pixels; its 2x2 core is not.
   EXPECT_EQ(m.excluded_pixels, 28);
   EXPECT_EQ(m.tolerant.coverage_mismatch, 4);

@@ -111,6 +111,98 @@ TEST(Heatmap, MarksMismatchUncoveredAndNonFinitePixels) {
   EXPECT_EQ(at(heat, l, 7, 2), magma(255));
 }
 
+// 5x2 on triangle 7: (0,0) coverage, (1,0) visibility (R + 0.25), (2,0) shading
+// (G + 0.125), (3,0) quantization (B + 2^-10), (4,0) NaN in b, (0,1) equal,
+// (1,1) uncovered in both, the rest equal.
+std::pair<scene::Image, scene::Image> classPair() {
+  scene::Image a = test::filled(5, 2, 0.5f, 0.5f, 0.5f, 1.0f);
+  float* p = a.pixel(1, 1);
+  p[0] = p[1] = p[2] = 1.0f;
+  p[3] = 0.0f;
+  a = test::withIds(a, 7);
+  scene::Image b = a;
+  b.pixel(0, 0)[3] = 0.0f;
+  b.primitive[0] = -1;
+  b.pixel(1, 0)[0] = 0.75f;
+  b.primitive[1] = 8;
+  b.pixel(2, 0)[1] = 0.625f;
+  b.pixel(3, 0)[2] = 0.5f + 0.0009765625f;
+  b.pixel(4, 0)[0] = std::numeric_limits<float>::quiet_NaN();
+  return {a, b};
+}
+
+TEST(Heatmap, EachDifferenceClassHasItsColour) {
+  const auto [a, b] = classPair();
+  const ErrorMap map = errorMap(a, b);
+  EXPECT_TRUE(map.ids);
+  EXPECT_TRUE(map.flags[1] & ErrorMap::kVisibility);
+  EXPECT_TRUE(map.flags[3] & ErrorMap::kQuantization);
+  const scene::Image heat = renderHeatmap(map);
+  const HeatmapLayout l = heatmapLayout(5, 2);
+  EXPECT_EQ(at(heat, l, 0, 0), rgb(kMismatchColour));
+  EXPECT_EQ(at(heat, l, 1, 0), rgb(kVisibilityColour));
+  EXPECT_EQ(at(heat, l, 2, 0), magma(255));  // the only colormapped error: full scale
+  // log10(2^-10 / 1e-7) / log10((0.5 / 255) / 1e-7) = 0.9295 of the grey ramp 64..128.
+  EXPECT_EQ(at(heat, l, 3, 0), cv::Vec3b(123, 123, 123));
+  EXPECT_EQ(at(heat, l, 4, 0), rgb(kNonFiniteColour));
+  EXPECT_EQ(at(heat, l, 0, 1), magma(0));  // covered in both, equal
+  EXPECT_EQ(at(heat, l, 1, 1), rgb(kUncoveredColour));
+}
+
+TEST(Heatmap, ClassColoursAreDistinctAndOutsideTheColormap) {
+  // Coverage, visibility, NaN/Inf must not be read as an error level; uncovered
+  // (dark grey, near magma's dark end on purpose) only has to differ from the rest.
+  const cv::Vec3b marks[] = {rgb(kMismatchColour), rgb(kVisibilityColour), rgb(kNonFiniteColour),
+                             rgb(kUncoveredColour)};
+  auto distance = [](const cv::Vec3b& x, const cv::Vec3b& y) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d += std::abs(int(x[c]) - int(y[c]));
+    return d;
+  };
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i + 1; j < 4; ++j) EXPECT_GT(distance(marks[i], marks[j]), 60) << i << " " << j;
+    for (int level = 0; i < 3 && level < 256; ++level)
+      EXPECT_GT(distance(marks[i], magma(level)), 60) << i << " vs magma " << level;
+    for (int g = kQuantizationGrey[0]; g <= kQuantizationGrey[1]; ++g)
+      EXPECT_GT(distance(marks[i], cv::Vec3b(g, g, g)), 60) << i << " vs grey " << g;
+  }
+}
+
+TEST(Heatmap, QuantizationGreyIsALogRampBelowHalfAStep) {
+  EXPECT_EQ(quantizationGrey(1e-9), kQuantizationGrey[0]);
+  EXPECT_EQ(quantizationGrey(kQuantizationLow), kQuantizationGrey[0]);
+  EXPECT_EQ(quantizationGrey(kHalfStep), kQuantizationGrey[1]);
+  // Half way in log: sqrt(1e-7 x 0.5 / 255) = 1.4003e-5 -> 64 + 32.
+  EXPECT_EQ(quantizationGrey(std::sqrt(kQuantizationLow * kHalfStep)), 96);
+}
+
+TEST(Heatmap, WithoutIdsAVisibilityPixelIsColouredByItsError) {
+  auto [a, b] = classPair();
+  b.primitive.clear();
+  const ErrorMap map = errorMap(a, b);
+  EXPECT_FALSE(map.ids);
+  EXPECT_FALSE(map.flags[1] & ErrorMap::kVisibility);
+  const scene::Image heat = renderHeatmap(map);
+  const HeatmapLayout l = heatmapLayout(5, 2);
+  // Colormapped now: 0.25 at (1,0) is the full scale, 0.125 at (2,0) the log bottom.
+  EXPECT_EQ(at(heat, l, 1, 0), magma(255));
+  EXPECT_EQ(at(heat, l, 2, 0), magma(0));
+}
+
+TEST(Heatmap, WithOnlyQuantizationTheRingCirclesTheLargestOne) {
+  scene::Image a = test::withIds(test::filled(10, 10, 0.5f, 0.5f, 0.5f), 0);
+  scene::Image b = a;
+  b.pixel(2, 3)[0] = 0.5f + std::ldexp(1.0f, -14);
+  b.pixel(6, 8)[1] = 0.5f + std::ldexp(1.0f, -10);  // the largest
+  const scene::Image heat = renderHeatmap(errorMap(a, b));
+  const HeatmapLayout l = heatmapLayout(10, 10);
+  const int radius = (l.zoom * 3 + 3) / 4 + 4;
+  const float* p = heat.pixel(6 * l.zoom + l.zoom / 2 + radius, 8 * l.zoom + l.zoom / 2);
+  EXPECT_GT(std::min({p[0], p[1], p[2]}), 0.95f);  // white ring
+  const unsigned char g = quantizationGrey(std::ldexp(1.0, -10));
+  EXPECT_EQ(at(heat, l, 6, 8), cv::Vec3b(g, g, g));
+}
+
 TEST(Heatmap, FixedFullScaleSaturatesAboveIt) {
   const ErrorMap map = ramp();
   const scene::Image heat = renderHeatmap(map, {.log = false, .max = 0.01, .min = {}});

@@ -1,5 +1,7 @@
 #pragma once
 // Small synthetic renders for the compare tests.
+#include <cstdint>
+
 #include "phongdiff/scene/Image.hpp"
 
 namespace phongdiff::compare::test {
@@ -26,6 +28,16 @@ inline scene::Image leftCovered(int w, int h, int split) {
       p[0] = p[1] = p[2] = 0.5f;
       p[3] = 1.0f;
     }
+  return image;
+}
+
+// Every pixel's triangle id set to `id` (-1 where alpha <= 0.5: background).
+inline scene::Image withIds(scene::Image image, std::int32_t id) {
+  image.primitive.assign(static_cast<std::size_t>(image.width) * image.height, id);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (!(image.pixel(x, y)[3] > 0.5f))
+        image.primitive[static_cast<std::size_t>(y) * image.width + x] = -1;
   return image;
 }
 

@@ -12,9 +12,14 @@ struct ErrorMap {
   static constexpr std::uint8_t kCoveredA = 1;  // alpha > 0.5 in a
   static constexpr std::uint8_t kCoveredB = 2;
   static constexpr std::uint8_t kNonFinite = 4;  // a NaN/Inf value in a or b
+  // Difference class (DifferenceClasses.hpp) where the bits above and the error do
+  // not tell it; a pixel covered in both with neither bit and error > 0 is shading.
+  static constexpr std::uint8_t kVisibility = 8;     // covered in both, other triangle
+  static constexpr std::uint8_t kQuantization = 16;  // same triangle, 0 < error < kHalfStep
 
   int width = 0;
   int height = 0;
+  bool ids = false;  // both images had triangle ids (otherwise no kVisibility bit is set)
   std::vector<float>
       error;  // per pixel max over R, G, B of |a - b| (non-finite -> 1), row 0 at top
   std::vector<std::uint8_t> flags;  // per pixel; may be empty (a hand-made map: nothing marked)
@@ -22,7 +27,8 @@ struct ErrorMap {
   float maxError() const;  // 0 for an empty map
 };
 
-// Throws scene::InputError("image sizes differ: WxH vs WxH").
+// Throws scene::InputError("image sizes differ: WxH vs WxH"); the class bits follow
+// classifyPixel, so the heatmap agrees with Metrics::classes.
 ErrorMap errorMap(const scene::Image& a, const scene::Image& b);
 
 }  // namespace phongdiff::compare

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "phongdiff/compare/DifferenceClasses.hpp"
 #include "phongdiff/compare/ErrorMap.hpp"
 #include "phongdiff/scene/Image.hpp"
 
@@ -14,8 +15,8 @@ struct HeatmapOptions {
   // large ones leave the rest black.
   bool log = true;
   // Full scale (errors above it get the top colour). Default: the largest error of
-  // the pixels that are not marked (coverage mismatch, NaN/Inf have their own
-  // colours), or 1 if that is 0.
+  // the pixels that are not marked (coverage, visibility, quantization, NaN/Inf have
+  // their own colours), or 1 if that is 0.
   std::optional<double> max;
   // Log scale only: the bottom of the scale (errors at or below it get the bottom
   // colour). Default: max(smallest unmarked error > 0, full / 1e6).
@@ -32,14 +33,24 @@ struct HeatmapLayout {
   int width = 0, height = 0;          // map_width + panel_width, max(map_height, kMinHeight)
 };
 constexpr int kHeatmapPanelWidth = 190;
-constexpr int kHeatmapMinHeight = 300;
+constexpr int kHeatmapMinHeight = 360;
 HeatmapLayout heatmapLayout(int width, int height);
 
-// Colours (8-bit RGB) of the marked classes; they take precedence over the colormap.
-// The pixel with the largest unmarked error is circled in white (outside the pixel).
+// Colours (8-bit RGB) of the marked classes; they take precedence over the colormap,
+// in this order: NaN/Inf, coverage, visibility, quantization, uncovered. Shading
+// differences (and unflagged pixels of a hand-made map) go through the colormap.
+// The pixel with the largest colormapped error (if none, the largest quantization
+// error) is circled in white (outside the pixel).
+constexpr unsigned char kNonFiniteColour[3] = {0, 80, 255};  // NaN/Inf: blue
 constexpr unsigned char kMismatchColour[3] = {0, 255, 255};  // coverage mismatch: cyan
-constexpr unsigned char kNonFiniteColour[3] = {0, 255, 0};   // NaN/Inf: green
+constexpr unsigned char kVisibilityColour[3] = {0, 255, 0};  // other triangle: green
 constexpr unsigned char kUncoveredColour[3] = {40, 40, 40};  // uncovered in both: dark grey
+// Quantization: a dim grey ramp, log scale from kQuantizationLow (and below) to
+// kHalfStep, grey level kQuantizationGrey[0] .. kQuantizationGrey[1].
+constexpr double kQuantizationLow = 1e-7;
+constexpr unsigned char kQuantizationGrey[2] = {64, 128};
+// The grey level of a quantization error e (8-bit, the same in R, G and B).
+unsigned char quantizationGrey(double e);
 
 // RGB picture with alpha 1; values are k / 255 so writing it as PNG is exact.
 scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options = {});

@@ -3,6 +3,7 @@
 // Values are taken as they are in [0, 1]; a NaN/Inf channel value counts as error 1.
 #include <nlohmann/json.hpp>
 
+#include "phongdiff/compare/DifferenceClasses.hpp"
 #include "phongdiff/compare/Figures.hpp"
 #include "phongdiff/scene/Image.hpp"
 
@@ -15,21 +16,23 @@ struct CompareOptions {
   int edge_tolerance_px = 0;
 };
 
-// The all-pixel figures are the Figures base (m.mse, m.psnr_db, ...) and, as the
-// same values, `all` (so code can pick m.all or m.tolerant alike).
-struct Metrics : Figures {
+struct Metrics {
   int width = 0;
   int height = 0;
-  bool identical = false;  // mse == 0, no coverage mismatch, no non-finite value
-  long covered_a = 0;      // pixels with alpha > 0.5 in a
+  // all.mse == 0, all.coverage_mismatch == 0, all.non_finite == 0 (triangle ids are
+  // not compared: see classes.visibility).
+  bool identical = false;
+  long covered_a = 0;  // pixels with alpha > 0.5 in a
   long covered_b = 0;
   int edge_tolerance_px = 0;
-  long excluded_pixels = 0;  // left out of `tolerant`
-  Figures all;               // a copy of the base
-  Figures tolerant;          // over the pixels not excluded; equals the base when PX == 0
+  long excluded_pixels = 0;   // left out of `tolerant`
+  Figures all;                // over all pixels
+  Figures tolerant;           // over the pixels not excluded; equals `all` when PX == 0
+  DifferenceClasses classes;  // all pixels, sorted by the cause of their difference
 
-  // The Figures keys plus width, height, identical, covered_a, covered_b,
-  // edge_tolerance_px, excluded_pixels and tolerant {Figures keys}.
+  // all's Figures keys at the top level, plus width, height, identical, covered_a,
+  // covered_b, edge_tolerance_px, excluded_pixels, tolerant {Figures keys} and
+  // classes {DifferenceClasses::toJson()}.
   nlohmann::json toJson() const;
 };
 
