@@ -1,5 +1,7 @@
 #include "phongdiff/gl_reference/GlProbe.hpp"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "Framebuffer.hpp"
@@ -83,6 +85,60 @@ glm::vec4 GlProbe::evaluate(const std::string& expression, glm::vec4 in) {
                {glm::vec2(-1.0f, -1.0f), glm::vec2(3.0f, -1.0f), glm::vec2(-1.0f, 3.0f)});
   const std::vector<float> rgba = fb.readColor();
   return {rgba[0], rgba[1], rgba[2], rgba[3]};
+}
+
+std::vector<glm::vec4> GlProbe::evaluateMany(const std::string& expression,
+                                             const std::vector<glm::vec4>& inputs,
+                                             const std::string& functions) {
+  if (inputs.empty()) return {};
+  context_->makeCurrent();
+  // Rows of kRowWidth fragments; the last row is padded with zeros (results dropped).
+  constexpr std::size_t kRowWidth = 1024;
+  const std::size_t width = std::min(inputs.size(), kRowWidth);
+  const std::size_t height = (inputs.size() + width - 1) / width;
+  std::vector<glm::vec4> texels(inputs);
+  texels.resize(width * height, glm::vec4(0.0f));
+  const Framebuffer fb(static_cast<int>(width), static_cast<int>(height));
+
+  struct Texture {  // deleted also when a GL call below throws
+    GLuint id = 0;
+    Texture() { glGenTextures(1, &id); }
+    ~Texture() {
+      glDeleteTextures(1, &id);
+      glActiveTexture(GL_TEXTURE0);
+    }
+  } texture;
+  // Unit 1: unit 0 is uIdMap's (a buffer sampler; two sampler types on one unit is an error).
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, texture.id);
+  // One level and NEAREST: complete without mipmaps; texelFetch does no filtering.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, static_cast<GLsizei>(width),
+               static_cast<GLsizei>(height), 0, GL_RGBA, GL_FLOAT, texels.data());
+  checkGl("GlProbe input texture");
+
+  // The sampler is declared in the defines (the probe shaders stay untouched); the
+  // pixel centre (i + 0.5) truncates to the texel index.
+  const GlProgram program =
+      probeProgram(*context_,
+                   "uniform sampler2D uProbeInputs;\n"
+                   "#define probeIn texelFetch(uProbeInputs, ivec2(gl_FragCoord.xy), 0)\n"
+                   "#define PHONGDIFF_PROBE_EXPRESSION " +
+                       expression + "\n" + functions + "\n");
+  program.use();
+  glUniform1i(program.uniform("uProbeInputs"), 1);
+  drawTriangle(program, fb,
+               {glm::vec2(-1.0f, -1.0f), glm::vec2(3.0f, -1.0f), glm::vec2(-1.0f, 3.0f)});
+  const std::vector<float> rgba = fb.readColor();
+
+  std::vector<glm::vec4> results(inputs.size());
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    results[i] = glm::vec4(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2], rgba[4 * i + 3]);
+  }
+  return results;
 }
 
 std::string GlProbe::glRenderer() const {

@@ -5,3 +5,8 @@ phongdiff_test(gl_tests
   GlVisibilityTest.cpp
   TestScenes.cpp)
 target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene)
+
+phongdiff_test(glsl_deviation_tests
+  GlslDeviationPowTest.cpp GlslDeviationNanTest.cpp GlslDeviationArithmeticTest.cpp
+  GlslDeviationProbeTest.cpp)
+target_link_libraries(glsl_deviation_tests PRIVATE phongdiff::gl_reference)

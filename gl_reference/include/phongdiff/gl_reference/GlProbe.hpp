@@ -32,6 +32,14 @@ class GlProbe final {
   // phong_model.glsl in scope and `uIn` (vec4 uniform) = in.
   glm::vec4 evaluate(const std::string& expression, glm::vec4 in);
 
+  // The same for many inputs in one draw: fragment i of a w x h target reads its
+  // input bit for bit from an RGBA32F texture as `probeIn` (a vec4). Result i is
+  // the expression at input i; each input is independent of the others. `functions`
+  // (GLSL, built-ins only) is compiled before the model, for candidate rewrites.
+  std::vector<glm::vec4> evaluateMany(const std::string& expression,
+                                      const std::vector<glm::vec4>& inputs,
+                                      const std::string& functions = "");
+
   std::string glRenderer() const;
 
  private:
