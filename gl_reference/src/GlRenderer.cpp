@@ -35,6 +35,22 @@ void checkMesh(const scene::Object& object, std::size_t index) {
   }
 }
 
+// RenderOptions::coordinates: the scene moved by -origin in double (positions, lights,
+// eye and lookat; normals unchanged), the twin of software::moveOrigin, so that both
+// renderers see the same float inputs.
+scene::Scene inFrame(const scene::Scene& world, scene::Coordinates coordinates) {
+  glm::dvec3 origin(0.0);
+  if (coordinates == scene::Coordinates::CameraRelative) origin = world.camera.eye;
+  if (coordinates == scene::Coordinates::LookAtRelative) origin = world.camera.lookat;
+  scene::Scene s = world;
+  for (scene::Object& o : s.objects)
+    for (glm::dvec3& p : o.mesh.positions) p -= origin;
+  for (scene::Light& l : s.lights) l.position -= origin;
+  s.camera.eye -= origin;
+  s.camera.lookat -= origin;
+  return s;
+}
+
 }  // namespace
 
 struct GlRenderer::State {
@@ -101,9 +117,12 @@ GlRenderer::~GlRenderer() {
   }
 }
 
-void GlRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& options) {
+void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& options) {
   context_->makeCurrent();
   state_.reset();
+  std::optional<scene::Scene> moved;
+  if (options.coordinates != scene::Coordinates::World) moved = inFrame(world, options.coordinates);
+  const scene::Scene& scene = moved ? *moved : world;
   auto state = std::make_unique<State>();
   std::int64_t nextId = 0;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -127,7 +146,7 @@ void GlRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& 
   state->visibility = options.visibility;
   state->framebuffer.emplace(scene.image.width, scene.image.height);
   state->program.emplace(options.shading, options.interpolation, context_->needsPrimitiveIdStage());
-  if (options.visibility == scene::Visibility::Painter) state->preparePainter(scene);
+  if (options.visibility == scene::Visibility::Painter) state->preparePainter(world);
   checkGl("GlRenderer::prepare");
   state_ = std::move(state);
 }

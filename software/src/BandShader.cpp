@@ -22,7 +22,8 @@ Vec3<T> shadePixel(const ShadeInputs<T>& in, std::int32_t i, int px, int py) {
     (void)py;
     return s.flat;
   } else {
-    const T fx = static_cast<T>(px), fy = static_cast<T>(py);
+    // Exact for llvmpipe's planes (origin 0): no per-pixel choice between the two kinds.
+    const T fx = static_cast<T>(px) - s.originX, fy = static_cast<T>(py) - s.originY;
     T w = T(1);
     if constexpr (Perspective) w = T(1) / s.oow.at(fx, fy);
     auto varying = [&](int a) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -9,6 +10,7 @@
 #include "phongdiff/scene/VertexNormals.hpp"
 #include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
+#include "phongdiff/software/SceneFrame.hpp"
 #include "phongdiff/software/TileRasterizer.hpp"
 
 namespace phongdiff::software {
@@ -29,13 +31,17 @@ bool finite(const V& v) {
 }  // namespace
 
 template <typename T>
-Pipeline<T>::Pipeline(const scene::Scene& s, const scene::RenderOptions& options)
+Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& options)
     : options_(options),
-      width_(s.image.width),
-      height_(s.image.height),
-      background_(s.image.background) {
+      width_(world.image.width),
+      height_(world.image.height),
+      background_(world.image.background) {
   if (width_ <= 0 || height_ <= 0)
-    throw scene::InputError(s.sourcePath, "/image", "a positive width and height");
+    throw scene::InputError(world.sourcePath, "/image", "a positive width and height");
+  std::optional<scene::Scene> moved;
+  if (options.coordinates != scene::Coordinates::World)
+    moved = moveOrigin(world, frameOrigin(world, options.coordinates));
+  const scene::Scene& s = moved ? *moved : world;
   const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
   mvpF_ = glm::mat4(mvp);
   if constexpr (std::is_same_v<T, float>)
@@ -68,7 +74,7 @@ Pipeline<T>::Pipeline(const scene::Scene& s, const scene::RenderOptions& options
     terms_.push_back(scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms));
   }
   if (options.visibility == scene::Visibility::Painter) {
-    drawOrder_ = scene::painterOrder(s);
+    drawOrder_ = scene::painterOrder(world);  // the same order in either frame
   } else {
     for (std::uint32_t oi = 0; oi < objects_.size(); ++oi)
       for (std::uint32_t t = 0; t < objects_[oi].triangles.size(); ++t)
@@ -160,6 +166,7 @@ void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const Cli
   if (!setupTriangle(win, width_, height_, r, order)) return;
   ShadeTriangle<T> s;
   s.flat = flat;
+  s.originX = s.originY = T(0);
   if (options_.shading != scene::Shading::Flat) {
     // Planes over the window positions in T (for the oracle from its double clip
     // positions), in setup vertex order.
@@ -172,7 +179,9 @@ void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const Cli
       y[k] = p.y * iw * T(sy) + T(hh);
       oow[k] = persp ? iw : T(1);
     }
-    const PlaneSetup<T> planes(x, y);
+    const PlaneSetup<T> planes(x, y, options_.planes == scene::Planes::Precise);
+    s.originX = planes.origin()[0];
+    s.originY = planes.origin()[1];
     s.oow = planes(oow[0], oow[1], oow[2]);
     const int first = options_.shading == scene::Shading::Gouraud ? kColour : 0;
     for (int a = first; a < 3; ++a)

@@ -5,5 +5,7 @@ phongdiff_test(software_tests
   ShadingTest.cpp
   RendererTest.cpp
   H3Test.cpp
+  AccuracyTest.cpp
+  HardScenesTest.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)

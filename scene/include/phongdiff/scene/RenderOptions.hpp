@@ -6,6 +6,15 @@ namespace phongdiff::scene {
 enum class Shading { Gouraud, Phong, Flat };
 enum class Interpolation { Perspective, Affine };
 enum class Visibility { ZBuffer, Painter };
+// Interpolation planes of the float path (docs/accuracy-stability.md). Llvmpipe: the
+// plane refers to pixel (0, 0) as lp_state_setup.c builds it (agrees with GL best).
+// Precise: the same float gradients, referred to the triangle's first vertex.
+enum class Planes { Llvmpipe, Precise };
+// Origin of the frame the vertex stage and shading work in (docs/accuracy-stability.md):
+// positions, lights and the eye minus that origin in double before the cast to float, the
+// view matrix with the same rotation. World: 0; CameraRelative: the eye; LookAtRelative:
+// the camera's lookat point. Every renderer honours it, so coverage still matches.
+enum class Coordinates { World, CameraRelative, LookAtRelative };
 
 // The seed's term selection: whole terms on or off.
 struct Terms {
@@ -20,6 +29,8 @@ struct RenderOptions {
   Interpolation interpolation = Interpolation::Perspective;
   Visibility visibility = Visibility::ZBuffer;
   int threads = 0;  // 0: one per hardware thread
+  Planes planes = Planes::Llvmpipe;
+  Coordinates coordinates = Coordinates::LookAtRelative;
 };
 
 }  // namespace phongdiff::scene

@@ -7,19 +7,24 @@
 namespace phongdiff::software {
 
 // A quantity linear in screen space: its value at pixel (px, py), i.e. at the sample
-// (px + 0.5, py + 0.5), is (a0 + dadx * px) + dady * py.
+// (px + 0.5, py + 0.5), is (a0 + dadx * u) + dady * v with (u, v) the pixel relative
+// to the plane's origin (PlaneSetup::origin): (px, py) itself for llvmpipe's planes.
 template <typename T>
 struct Plane {
   T a0, dadx, dady;
-  T at(T px, T py) const { return (a0 + dadx * px) + dady * py; }
+  T at(T u, T v) const { return (a0 + dadx * u) + dady * v; }
 };
 
 // The plane through three vertex values, built as lp_state_setup.c builds it from the
-// (unsnapped) window positions of the set-up vertices.
+// (unsnapped) window positions of the set-up vertices. relative = false: a0 refers to
+// pixel (0, 0) as in llvmpipe, whose a0 = a_0 - (dadx x_0 + dady y_0) cancels and loses
+// bits far from (0, 0). relative = true: the same gradients, a0 = a_0 exactly and the
+// origin at vertex 0, so the error scales with the distance to vertex 0 instead.
 template <typename T>
 class PlaneSetup {
  public:
-  PlaneSetup(const std::array<T, 3>& x, const std::array<T, 3>& y) {
+  PlaneSetup(const std::array<T, 3>& x, const std::array<T, 3>& y, bool relative = false)
+      : relative_(relative) {
     const T dx01 = x[0] - x[1], dy01 = y[0] - y[1];
     const T dx20 = x[2] - x[0], dy20 = y[2] - y[0];
     const T ooa = T(1) / (dx01 * dy20 - dy01 * dx20);
@@ -37,12 +42,19 @@ class PlaneSetup {
     const T da01 = a0 - a1, da20 = a2 - a0;
     const T dadx = da01 * dy20o_ - da20 * dy01o_;
     const T dady = da20 * dx01o_ - da01 * dx20o_;
+    if (relative_) return {a0, dadx, dady};
     return {a0 - (dadx * x0c_ + dady * y0c_), dadx, dady};
+  }
+  // Pixel (px, py) is evaluated at (px - origin.x, py - origin.y).
+  std::array<T, 2> origin() const {
+    if (relative_) return {x0c_, y0c_};
+    return {T(0), T(0)};
   }
 
  private:
   T dx20o_, dy20o_, dx01o_, dy01o_, x0c_, y0c_;
   bool degenerate_;
+  bool relative_;
 };
 
 }  // namespace phongdiff::software

@@ -11,7 +11,8 @@ namespace phongdiff::software {
 
 template <typename T>
 struct ShadeTriangle {
-  Plane<T> oow;  // 1/w; perspective mode only
+  Plane<T> oow;        // 1/w; perspective mode only
+  T originX, originY;  // every plane is evaluated at (px - originX, py - originY)
   // [varying][component], of the varying times 1/w when perspective-correct.
   std::array<std::array<Plane<T>, 3>, 3> attr;
   scene::Vec3<T> flat;     // the one colour of flat shading
