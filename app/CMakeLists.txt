@@ -1,5 +1,6 @@
 add_executable(phongdiff
   src/main.cpp
+  src/AccuracyCommand.cpp
   src/Commands.cpp
   src/OptionParsing.cpp
   src/RendererFactory.cpp

@@ -55,14 +55,15 @@ std::vector<std::string> failedThresholds(const compare::Metrics& m, const Thres
   }
   if (t.maxCoverageMismatch) {
     const long covered = std::max(m.covered_a, m.covered_b);
-    const double frac = covered ? double(m.coverage_mismatch) / covered : 0.0;
+    const double frac = covered ? double(m.all.coverage_mismatch) / covered : 0.0;
     if (frac > *t.maxCoverageMismatch) {
       std::snprintf(buf, sizeof buf, "coverage mismatch %.4f%% > %.4f%%", 100 * frac,
                     100 * *t.maxCoverageMismatch);
       failed.push_back(buf);
     }
   }
-  if (m.non_finite > 0) failed.push_back(std::to_string(m.non_finite) + " non-finite pixels");
+  if (m.all.non_finite > 0)
+    failed.push_back(std::to_string(m.all.non_finite) + " non-finite pixels");
   return failed;
 }
 
@@ -88,9 +89,22 @@ void printMetrics(const compare::Metrics& m) {
                 f.max_abs_error, f.max_abs_error_x, f.max_abs_error_y,
                 "RGB"[std::max(f.max_abs_error_channel, 0)], f.mean_abs_error);
   }
-  std::printf("  coverage mismatch %ld px (%.4f%% of %ld covered)\n", m.coverage_mismatch,
-              covered ? 100.0 * m.coverage_mismatch / covered : 0.0, covered);
-  if (m.non_finite > 0) std::printf("  non-finite pixels %ld\n", m.non_finite);
+  std::printf("  coverage mismatch %ld px (%.4f%% of %ld covered)\n", m.all.coverage_mismatch,
+              covered ? 100.0 * m.all.coverage_mismatch / covered : 0.0, covered);
+  if (m.all.non_finite > 0) std::printf("  non-finite pixels %ld\n", m.all.non_finite);
+  const compare::DifferenceClasses& c = m.classes;
+  if (c.ids) {
+    const auto psnr = [](const compare::ClassFigures& k) {
+      return k.psnr_db ? std::to_string(*k.psnr_db).substr(0, 6) + " dB" : std::string("equal");
+    };
+    std::printf(
+        "  by cause: coverage %ld, visibility %ld, shading %ld (max %.3g), quantization %ld px\n",
+        c.coverage.pixels, c.visibility.pixels, c.shading.pixels, c.shading.max_abs_error,
+        c.quantization.pixels);
+    std::printf("  same triangle: PSNR %s, max error %.3g over %ld px\n",
+                psnr(c.same_triangle).c_str(), c.same_triangle.max_abs_error,
+                c.same_triangle.pixels);
+  }
 }
 
 int verdict(const compare::Metrics& m, const Thresholds& t) {
@@ -112,7 +126,8 @@ int runRender(const RenderArgs& args) {
 }
 
 int runCompare(const CompareArgs& args) {
-  if (!args.heatmap.empty()) checkImageOutputPath(args.heatmap);
+  if (!args.heatmap.empty()) checkOutputFile(args.heatmap, {".png"});
+  if (!args.json.empty()) checkOutputFile(args.json, {".json"});
   const scene::Image a = compare::readImage(args.a);
   const scene::Image b = compare::readImage(args.b);
   const compare::Metrics m = compare::computeMetrics(a, b, {args.thresholds.edgeTolerancePx});

@@ -82,10 +82,15 @@ std::pair<int, int> parseSize(const std::string& s) {
   return {w, h};
 }
 
-void checkImageOutputPath(const std::string& path) {
+void checkOutputFile(const std::string& path, std::initializer_list<const char*> extensions) {
   const std::string ext = fs::path(path).extension().string();
-  if (ext != ".png" && ext != ".exr")
-    throw InputError(path + ": expected an output file ending in .png or .exr");
+  std::string expected;
+  bool known = false;
+  for (const char* e : extensions) {
+    known = known || ext == e;
+    expected += (expected.empty() ? "" : " or ") + std::string(e);
+  }
+  if (!known) throw InputError(path + ": expected an output file ending in " + expected);
   fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) parent = ".";
   std::error_code ec;

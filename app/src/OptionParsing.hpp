@@ -1,5 +1,6 @@
 #pragma once
 // Turning command-line words into options; every fault is an InputError naming the option.
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -15,9 +16,12 @@ std::pair<int, int> parseSize(const std::string& s);  // "WxH"
 
 const char* shadingName(scene::Shading s);
 
-// Fails early (before any rendering) when OUT cannot be written: unknown
-// extension, or a parent that is not an existing directory.
-void checkImageOutputPath(const std::string& path);
+// Fail early (before any rendering) when an output file cannot be written: an
+// extension not in the list, or a parent that is not a writable directory.
+void checkOutputFile(const std::string& path, std::initializer_list<const char*> extensions);
+inline void checkImageOutputPath(const std::string& path) {
+  checkOutputFile(path, {".png", ".exr"});
+}
 // Creates DIR (and parents) if needed; fails when it cannot.
 void prepareOutputDir(const std::string& dir);
 // Writes text via a temporary file in the same directory and a rename, so a

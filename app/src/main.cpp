@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "AccuracyCommand.hpp"
 #include "Commands.hpp"
 #include "OptionParsing.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
@@ -97,6 +98,17 @@ int main(int argc, char** argv) {
   checkCmd->add_option("--out", check.outDir, "output directory")->capture_default_str();
   addThresholds(*checkCmd, check.thresholds);
 
+  app::AccuracyArgs accuracy;
+  RenderWords accuracyWords;
+  auto* accuracyCmd = cli.add_subcommand(
+      "accuracy", "render scenes with software, oracle and GL; one table row per scene");
+  accuracyCmd->add_option("scenes", accuracy.scenes, "scene files")->required();
+  addRenderOptions(*accuracyCmd, accuracy.render, accuracyWords);
+  accuracyCmd->add_option("--markdown", accuracy.markdown, "write the table (.md)");
+  accuracyCmd->add_option("--json", accuracy.json, "write all metrics per scene (.json)");
+  accuracyCmd->add_option("--bounds", accuracy.bounds,
+                          "JSON of per-scene bounds; exit 1 when one is not met");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -114,6 +126,10 @@ int main(int argc, char** argv) {
       return app::runRender(render);
     }
     if (*compareCmd) return app::runCompare(compare);
+    if (*accuracyCmd) {
+      applyRenderWords(accuracy.render, accuracyWords);
+      return app::runAccuracy(accuracy);
+    }
     applyRenderWords(check.render, checkWords);
     return app::runCheck(check);
   } catch (const scene::InputError& e) {

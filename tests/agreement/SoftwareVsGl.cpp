@@ -54,16 +54,16 @@ TEST_P(SoftwareVsGl, CoverageAndColourAgreeWithinBounds) {
   const compare::Metrics m = compare::computeMetrics(a, b);
   const long covered = std::max(m.covered_a, m.covered_b);
   ASSERT_GT(covered, 0) << "the scene must cover something";
-  EXPECT_EQ(m.non_finite, 0);
-  EXPECT_LE(double(m.coverage_mismatch), 0.001 * covered)
-      << m.coverage_mismatch << " of " << covered << " pixels";
+  EXPECT_EQ(m.all.non_finite, 0);
+  EXPECT_LE(double(m.all.coverage_mismatch), 0.001 * covered)
+      << m.all.coverage_mismatch << " of " << covered << " pixels";
   if (m.all.psnr_db) {  // null: colours equal
     EXPECT_GE(*m.all.psnr_db, 50.0)
         << "max error " << m.all.max_abs_error << " at (" << m.all.max_abs_error_x << ", "
         << m.all.max_abs_error_y << ")";
   }
   RecordProperty("psnr_db", m.all.psnr_db ? std::to_string(*m.all.psnr_db) : "inf");
-  RecordProperty("coverage_mismatch", std::to_string(m.coverage_mismatch));
+  RecordProperty("coverage_mismatch", std::to_string(m.all.coverage_mismatch));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SoftwareVsGl,
