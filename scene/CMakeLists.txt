@@ -24,6 +24,7 @@ add_library(phongdiff_scene
   src/Primitives.cpp
   src/SceneLoader.cpp
   src/Transform.cpp
+  src/SceneFrame.cpp
   src/VertexNormals.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultSceneText.cpp
 )

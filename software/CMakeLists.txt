@@ -2,7 +2,6 @@ add_library(phongdiff_software
   src/BandShader.cpp
   src/Clipper.cpp
   src/Pipeline.cpp
-  src/SceneFrame.cpp
   src/SoftwareRenderer.cpp
   src/ThreadPool.cpp
   src/TileRasterizer.cpp

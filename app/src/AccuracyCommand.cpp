@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -61,6 +62,22 @@ struct Row {
   json bound;
   std::vector<std::string> failures;
 };
+
+// Every entry of the bounds file uses known keys only ("why" says where a bound comes from).
+void validateBounds(const json& bounds, const std::string& file) {
+  static const std::set<std::string> keys = {"why", "max_coverage_px_vs_gl",
+                                             "max_visibility_px_vs_gl", "min_psnr_vs_gl_db",
+                                             "min_psnr_vs_oracle_db"};
+  if (!bounds.is_object()) throw scene::InputError(file, "/", "expected an object of scene names");
+  for (const auto& [name, entry] : bounds.items()) {
+    if (!entry.is_object()) throw scene::InputError(file, "/" + name, "expected an object");
+    for (const auto& [key, value] : entry.items()) {
+      if (!keys.count(key)) throw scene::InputError(file, "/" + name + "/" + key, "unknown bound");
+      if (key != "why" && !value.is_number())
+        throw scene::InputError(file, "/" + name + "/" + key, "expected a number");
+    }
+  }
+}
 
 const json& boundFor(const json& bounds, const std::string& name) {
   static const json none = json::object();
@@ -134,6 +151,7 @@ int runAccuracy(const AccuracyArgs& args) {
   if (!args.markdown.empty()) checkOutputFile(args.markdown, {".md"});
   if (!args.json.empty()) checkOutputFile(args.json, {".json"});
   const json bounds = args.bounds.empty() ? json::object() : readJsonFile(args.bounds);
+  validateBounds(bounds, args.bounds);
   auto software = makeRenderer("software", args.render.backend);
   auto oracle = makeRenderer("oracle", args.render.backend);
   auto gl = makeRenderer("gl", args.render.backend);

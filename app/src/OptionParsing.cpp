@@ -69,6 +69,19 @@ scene::Visibility parseVisibility(const std::string& s) {
   throw InputError("--visibility: expected zbuffer or painter, got '" + s + "'");
 }
 
+scene::Planes parsePlanes(const std::string& s) {
+  if (s == "llvmpipe") return scene::Planes::Llvmpipe;
+  if (s == "precise") return scene::Planes::Precise;
+  throw InputError("--planes: expected llvmpipe or precise, got '" + s + "'");
+}
+
+scene::Coordinates parseCoordinates(const std::string& s) {
+  if (s == "world") return scene::Coordinates::World;
+  if (s == "eye") return scene::Coordinates::CameraRelative;
+  if (s == "lookat") return scene::Coordinates::LookAtRelative;
+  throw InputError("--coordinates: expected world, eye or lookat, got '" + s + "'");
+}
+
 std::pair<int, int> parseSize(const std::string& s) {
   const auto x = s.find('x');
   int w = 0, h = 0;

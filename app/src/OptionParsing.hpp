@@ -12,6 +12,8 @@ scene::Shading parseShading(const std::string& s);
 scene::Terms parseTerms(const std::string& s);  // "ambient,diffuse,specular", any subset
 scene::Interpolation parseInterpolation(const std::string& s);
 scene::Visibility parseVisibility(const std::string& s);
+scene::Planes parsePlanes(const std::string& s);
+scene::Coordinates parseCoordinates(const std::string& s);
 std::pair<int, int> parseSize(const std::string& s);  // "WxH"
 
 const char* shadingName(scene::Shading s);

@@ -21,7 +21,7 @@ constexpr int kExitRendererUnavailable = 3;  // no GL context: the machine, not 
 
 struct RenderWords {
   std::string shader = "phong", terms = "ambient,diffuse,specular", interp = "perspective",
-              visibility = "zbuffer", size;
+              visibility = "zbuffer", planes = "llvmpipe", coordinates = "lookat", size;
 };
 
 void addRenderOptions(CLI::App& cmd, app::RenderArgs& r, RenderWords& w) {
@@ -30,6 +30,12 @@ void addRenderOptions(CLI::App& cmd, app::RenderArgs& r, RenderWords& w) {
       ->capture_default_str();
   cmd.add_option("--interp", w.interp, "perspective | affine")->capture_default_str();
   cmd.add_option("--visibility", w.visibility, "zbuffer | painter")->capture_default_str();
+  cmd.add_option("--planes", w.planes,
+                 "software attribute planes: llvmpipe (as GL) | precise (closer to the model)")
+      ->capture_default_str();
+  cmd.add_option("--coordinates", w.coordinates,
+                 "origin of the float frame: world | eye | lookat (docs/accuracy-stability.md)")
+      ->capture_default_str();
   cmd.add_option("--backend", r.backend, "GL driver: llvmpipe | softpipe")->capture_default_str();
   cmd.add_option("--threads", r.options.threads, "software threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
@@ -41,6 +47,8 @@ void applyRenderWords(app::RenderArgs& r, const RenderWords& w) {
   r.options.terms = app::parseTerms(w.terms);
   r.options.interpolation = app::parseInterpolation(w.interp);
   r.options.visibility = app::parseVisibility(w.visibility);
+  r.options.planes = app::parsePlanes(w.planes);
+  r.options.coordinates = app::parseCoordinates(w.coordinates);
   if (!w.size.empty()) r.size = app::parseSize(w.size);
   if (r.backend != "llvmpipe" && r.backend != "softpipe")
     throw scene::InputError("--backend: expected llvmpipe or softpipe, got '" + r.backend + "'");

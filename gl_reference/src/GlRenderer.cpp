@@ -1,5 +1,7 @@
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 
+#include "phongdiff/scene/SceneFrame.hpp"
+
 #include <algorithm>
 #include <optional>
 
@@ -33,22 +35,6 @@ void checkMesh(const scene::Object& object, std::size_t index) {
     throw GlError(where + ": " + std::to_string(m.colors.size()) + " colours for " +
                   std::to_string(m.positions.size()) + " positions");
   }
-}
-
-// RenderOptions::coordinates: the scene moved by -origin in double (positions, lights,
-// eye and lookat; normals unchanged), the twin of software::moveOrigin, so that both
-// renderers see the same float inputs.
-scene::Scene inFrame(const scene::Scene& world, scene::Coordinates coordinates) {
-  glm::dvec3 origin(0.0);
-  if (coordinates == scene::Coordinates::CameraRelative) origin = world.camera.eye;
-  if (coordinates == scene::Coordinates::LookAtRelative) origin = world.camera.lookat;
-  scene::Scene s = world;
-  for (scene::Object& o : s.objects)
-    for (glm::dvec3& p : o.mesh.positions) p -= origin;
-  for (scene::Light& l : s.lights) l.position -= origin;
-  s.camera.eye -= origin;
-  s.camera.lookat -= origin;
-  return s;
 }
 
 }  // namespace
@@ -121,7 +107,8 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
   context_->makeCurrent();
   state_.reset();
   std::optional<scene::Scene> moved;
-  if (options.coordinates != scene::Coordinates::World) moved = inFrame(world, options.coordinates);
+  if (options.coordinates != scene::Coordinates::World)
+    moved = scene::inFrame(world, options.coordinates);
   const scene::Scene& scene = moved ? *moved : world;
   auto state = std::make_unique<State>();
   std::int64_t nextId = 0;

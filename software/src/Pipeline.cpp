@@ -7,10 +7,10 @@
 #include <type_traits>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/SceneFrame.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 #include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
-#include "phongdiff/software/SceneFrame.hpp"
 #include "phongdiff/software/TileRasterizer.hpp"
 
 namespace phongdiff::software {
@@ -40,7 +40,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     throw scene::InputError(world.sourcePath, "/image", "a positive width and height");
   std::optional<scene::Scene> moved;
   if (options.coordinates != scene::Coordinates::World)
-    moved = moveOrigin(world, frameOrigin(world, options.coordinates));
+    moved = scene::inFrame(world, options.coordinates);
   const scene::Scene& s = moved ? *moved : world;
   const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
   mvpF_ = glm::mat4(mvp);
@@ -84,6 +84,10 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
   bins_.resize(static_cast<std::size_t>(bands));
   depth_.resize(static_cast<std::size_t>(width_) * height_);
   winner_.resize(static_cast<std::size_t>(width_) * height_);
+  // Room for every triangle unclipped, so that frames neither regrow nor copy these
+  // (on 2M triangles the regrowth cost more than the rasterization).
+  raster_.reserve(drawOrder_.size());
+  shade_.reserve(drawOrder_.size());
 }
 
 template <typename T>

@@ -4,12 +4,11 @@ target_link_libraries(agreement_tests PRIVATE
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare)
 
 # Every hard case is a test: software, oracle and GL rendered by `phongdiff accuracy`
-# and held to the bounds in data/hard/bounds.json (the same command makes docs/accuracy.md).
+# and held to the bounds in data/accuracy-bounds.json (the same command makes docs/accuracy.md).
 file(GLOB hard_scenes CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/hard/*.json)
-list(FILTER hard_scenes EXCLUDE REGEX "bounds\\.json$")
 foreach(scene ${hard_scenes})
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME HardCase.${name}
-           COMMAND phongdiff accuracy ${scene} --bounds ${CMAKE_SOURCE_DIR}/data/hard/bounds.json)
+           COMMAND phongdiff accuracy ${scene} --bounds ${CMAKE_SOURCE_DIR}/data/accuracy-bounds.json)
   set_tests_properties(HardCase.${name} PROPERTIES TIMEOUT 900 LABELS hard)
 endforeach()

@@ -4,15 +4,21 @@
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
-namespace phongdiff::software {
+namespace phongdiff::scene {
 
 // World: 0; CameraRelative: the eye; LookAtRelative: the camera's lookat point.
-glm::dvec3 frameOrigin(const scene::Scene& world, scene::Coordinates coordinates);
+glm::dvec3 frameOrigin(const Scene& world, Coordinates coordinates);
 
 // The scene moved by -origin, in double: positions, lights, eye and lookat minus the
 // origin, up, near/far and normals unchanged. The view matrix keeps its rotation (the
 // same difference lookat - eye is normalised) and only loses translation; every shaded
 // value is the same as in the world scene, but float sees small coordinates near origin.
-scene::Scene moveOrigin(const scene::Scene& world, glm::dvec3 origin);
+Scene moveOrigin(const Scene& world, glm::dvec3 origin);
 
-}  // namespace phongdiff::software
+// The scene as every renderer sees it: moveOrigin(world, frameOrigin(world, coordinates)).
+// Computed here once so that software and GL shade the very same numbers.
+inline Scene inFrame(const Scene& world, Coordinates coordinates) {
+  return moveOrigin(world, frameOrigin(world, coordinates));
+}
+
+}  // namespace phongdiff::scene
