@@ -89,7 +89,9 @@ Scale makeScale(const ErrorMap& map, const HeatmapOptions& o) {
   if (!(s.full > 0.0) || !std::isfinite(s.full)) s.full = 1.0;
   if (s.log) {
     s.lo = o.min.value_or(std::max(std::min(smallest, s.full), s.full * 1e-6));
-    if (!(s.lo > 0.0) || s.lo >= s.full) s.lo = s.full / 10.0;
+    // Nothing to scale (no shading pixel): show the range shading pixels would take,
+    // half an 8-bit step up to 1, rather than an arbitrary decade.
+    if (!(s.lo > 0.0) || s.lo >= s.full) s.lo = largest > 0.0 ? s.full / 10.0 : kHalfStep;
   }
   return s;
 }
