@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 namespace phongdiff::test {
@@ -34,29 +33,6 @@ CliResult runPhongdiff(const std::string& args) {
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
-}
-
-TempDir::TempDir() {
-  std::random_device rd;
-  path_ =
-      fs::temp_directory_path() / ("phongdiff-test-" + std::to_string(rd()) + std::to_string(rd()));
-  fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
-
-std::vector<std::string> TempDir::entries() const {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-void TempDir::write(const std::string& name, const std::string& text) const {
-  std::ofstream(path_ / name, std::ios::binary) << text;
 }
 
 }  // namespace phongdiff::test

@@ -6,11 +6,11 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
-#include "TempDir.hpp"
 #include "TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Triptych.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
 namespace {
@@ -59,7 +59,7 @@ TEST(Heatmap, LayoutZoomsSmallImagesAndAddsThePanel) {
 }
 
 TEST(Heatmap, WritesPngOfLayoutSizeWithMaxErrorInTopColour) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const ErrorMap map = ramp();
   writeHeatmap(dir.file("h.png"), map, {.log = false, .max = {}, .min = {}});
   const scene::Image heat = readImage(dir.file("h.png"));
@@ -264,7 +264,7 @@ TEST(ErrorMap, IsMaxOverChannelsWithCoverageFlags) {
 }
 
 TEST(Triptych, ShowsBothImagesAndTheHeatmapSideBySide) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const scene::Image a = test::filled(10, 10, 1.0f, 0.0f, 0.0f);
   const scene::Image b = test::filled(10, 10, 0.0f, 0.0f, 1.0f);
   const ErrorMap map = errorMap(a, b);

@@ -9,9 +9,9 @@
 #include <functional>
 #include <opencv2/imgcodecs.hpp>
 
-#include "TempDir.hpp"
 #include "TestImages.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
 namespace {
@@ -43,7 +43,7 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 TEST(ImageIO, ExrRoundTripIsBitExactRgba) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const scene::Image image = varied(13, 7);
   writeImage(dir.file("x.exr"), image);
   const scene::Image back = readImage(dir.file("x.exr"));
@@ -54,7 +54,7 @@ TEST(ImageIO, ExrRoundTripIsBitExactRgba) {
 }
 
 TEST(ImageIO, PngRoundTripIsWithinHalfAQuantisationStep) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   scene::Image image = varied(9, 5);
   writeImage(dir.file("x.png"), image);
   const scene::Image back = readImage(dir.file("x.png"));
@@ -70,7 +70,7 @@ TEST(ImageIO, PngRoundTripIsWithinHalfAQuantisationStep) {
 }
 
 TEST(ImageIO, PngChannelsAreRgbNotBgr) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   writeImage(dir.file("red.png"), test::filled(2, 2, 1.0f, 0.0f, 0.0f));
   const cv::Mat m = cv::imread(dir.file("red.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(m.type(), CV_8UC3);
@@ -78,7 +78,7 @@ TEST(ImageIO, PngChannelsAreRgbNotBgr) {
 }
 
 TEST(ImageIO, ReadsPngAlphaAndTopRowFirst) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   cv::Mat bgra(2, 3, CV_8UC4, cv::Scalar(0, 0, 0, 255));
   bgra.at<cv::Vec4b>(0, 2) = cv::Vec4b(10, 20, 30, 0);  // top row, right column
   ASSERT_TRUE(cv::imwrite(dir.file("a.png"), bgra));
@@ -92,7 +92,7 @@ TEST(ImageIO, ReadsPngAlphaAndTopRowFirst) {
 }
 
 TEST(ImageIO, ReadsSixteenBitGreyPngAndRgbExr) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   cv::Mat grey(1, 2, CV_16UC1);
   grey.at<unsigned short>(0, 0) = 65535;
   grey.at<unsigned short>(0, 1) = 13107;  // 0.2 of 65535
@@ -113,7 +113,7 @@ TEST(ImageIO, ReadsSixteenBitGreyPngAndRgbExr) {
 }
 
 TEST(ImageIO, WriteLeavesNoTempFile) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   writeImage(dir.file("out.exr"), varied(4, 4));
   writeImage(dir.file("out.PNG"), varied(4, 4));  // extension case does not matter
   auto names = dir.entries();
@@ -122,7 +122,7 @@ TEST(ImageIO, WriteLeavesNoTempFile) {
 }
 
 TEST(ImageIO, FailedWriteLeavesNeitherTempFileNorOutput) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   // A directory in the way: rename must fail (even for root, unlike chmod).
   std::filesystem::create_directory(dir.file("taken.png"));
   const std::string msg = errorOf([&] { writeImage(dir.file("taken.png"), varied(4, 4)); });
@@ -132,14 +132,14 @@ TEST(ImageIO, FailedWriteLeavesNeitherTempFileNorOutput) {
 }
 
 TEST(ImageIO, WriteIntoMissingDirectoryThrowsInputError) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const std::string path = dir.file("no/such/dir/x.png");
   EXPECT_TRUE(contains(errorOf([&] { writeImage(path, varied(4, 4)); }), path + ": cannot write"));
   EXPECT_FALSE(std::filesystem::exists(dir.file("no")));
 }
 
 TEST(ImageIO, FailedWriteKeepsThePreviousFile) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const std::string path = dir.file("keep.png");
   writeImage(path, test::filled(3, 3, 1, 0, 0));
   EXPECT_THROW(writeImage(path, scene::Image()), std::invalid_argument);
@@ -147,34 +147,34 @@ TEST(ImageIO, FailedWriteKeepsThePreviousFile) {
 }
 
 TEST(ImageIO, UnknownExtensionThrowsAndWritesNothing) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   EXPECT_TRUE(contains(errorOf([&] { writeImage(dir.file("x.jpg"), varied(2, 2)); }),
                        "x.jpg: unknown image extension '.jpg'"));
   EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(ImageIO, MissingFileThrowsNamingIt) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const std::string path = dir.file("absent.exr");
   EXPECT_EQ(errorOf([&] { readImage(path); }), path + ": cannot open file");
 }
 
 TEST(ImageIO, DirectoryThrowsNamingIt) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   std::filesystem::create_directory(dir.file("d.exr"));
   EXPECT_EQ(errorOf([&] { readImage(dir.file("d.exr")); }),
             dir.file("d.exr") + ": is a directory, expected a PNG or EXR file");
 }
 
 TEST(ImageIO, NonImageThrowsNamingIt) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   const std::string path = dir.file("scene.png");
   std::ofstream(path) << "{\"not\": \"an image\"}\n";
   EXPECT_EQ(errorOf([&] { readImage(path); }), path + ": not a PNG or EXR image");
 }
 
 TEST(ImageIO, TruncatedPngThrowsNamingIt) {
-  test::TempDir dir;
+  phongdiff::test::TempDir dir;
   writeImage(dir.file("full.png"), varied(32, 32));
   std::ifstream in(dir.file("full.png"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), {});

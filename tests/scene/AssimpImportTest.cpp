@@ -5,9 +5,9 @@
 #include <cstring>
 
 #include "MeshTopology.hpp"
-#include "TempDir.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::scene {
 namespace {
@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 TEST(AssimpImport, PlyWithVertexColoursAndAQuad) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path =
       dir.write("quad.ply",
                 "ply\n"
@@ -66,7 +66,7 @@ const char* const kTetraStl =
     "endsolid tetra\n";
 
 TEST(AssimpImport, AsciiStlVerticesAreSharedSoTheMeshIsClosed) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const Mesh m = importMesh(dir.write("tetra.STL", kTetraStl));
   EXPECT_EQ(m.positions.size(), 4u);
   EXPECT_EQ(m.triangles.size(), 4u);
@@ -82,7 +82,7 @@ TEST(AssimpImport, BinaryStl) {
   const float facet[12] = {0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3, 0};
   bytes.append(reinterpret_cast<const char*>(facet), sizeof facet);
   bytes.append(2, '\0');
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const Mesh m = importMesh(dir.write("tri.stl", bytes));
   ASSERT_EQ(m.triangles.size(), 1u);
   ASSERT_EQ(m.positions.size(), 3u);
@@ -102,7 +102,7 @@ std::string importError(const std::string& path) {
 }
 
 TEST(AssimpImport, AssimpErrorIsPrefixedWithTheFile) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string stl =
       dir.write("cut.stl", "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n");
   EXPECT_THAT(importError(stl), StartsWith(stl + ": assimp: "));
@@ -112,7 +112,7 @@ TEST(AssimpImport, AssimpErrorIsPrefixedWithTheFile) {
 
 TEST(AssimpImport, PlyWithoutEndOfHeaderIsRejectedBeforeAssimp) {
   // Assimp 5.2 would loop forever on this one.
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path = dir.write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
   EXPECT_EQ(importError(path), path + ": expected a PLY header closed by 'end_header'");
   const std::string notPly = dir.write("other.ply", "solid x\n");
@@ -120,7 +120,7 @@ TEST(AssimpImport, PlyWithoutEndOfHeaderIsRejectedBeforeAssimp) {
 }
 
 TEST(AssimpImport, PlyWithoutFacesIsAnEmptyMeshError) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path =
       dir.write("points.ply",
                 "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"

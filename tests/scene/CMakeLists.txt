@@ -7,7 +7,7 @@ phongdiff_test(scene_tests
   PrimitivesTest.cpp
   SceneLoaderErrorsTest.cpp
   SceneLoaderTest.cpp
-  TempDir.cpp
+ 
   VertexNormalsTest.cpp
 )
 target_link_libraries(scene_tests PRIVATE phongdiff::scene GTest::gmock)

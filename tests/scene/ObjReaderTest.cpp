@@ -4,9 +4,9 @@
 #include <chrono>
 #include <filesystem>
 
-#include "TempDir.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::scene {
 namespace {
@@ -121,13 +121,13 @@ TEST(ObjReader, MalformedFacesNameTheLine) {
 }
 
 TEST(ObjReader, ImportMeshDispatchesOnCaseInsensitiveExtension) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path = dir.write("Tri.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(importMesh(path).triangles.size(), 1u);
 }
 
 TEST(ObjReader, FileErrorsNameThePath) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string bad = dir.write("bad.obj", "v 0 0 0\nv 1 0\n");
   try {
     importMesh(bad);
@@ -149,7 +149,7 @@ TEST(ObjReader, FileErrorsNameThePath) {
   EXPECT_THROW(
       {
         try {
-          importMesh(dir.path("missing.obj"));
+          importMesh(dir.file("missing.obj"));
         } catch (const InputError& e) {
           EXPECT_THAT(e.what(), HasSubstr("missing.obj: cannot read"));
           throw;
@@ -159,7 +159,7 @@ TEST(ObjReader, FileErrorsNameThePath) {
 }
 
 TEST(ObjReader, UnknownExtensionIsAnInputError) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path = dir.write("mesh.xyz", "1 2 3\n");
   try {
     importMesh(path);

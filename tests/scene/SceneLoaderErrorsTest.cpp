@@ -7,9 +7,9 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "TempDir.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::scene {
 namespace {
@@ -243,7 +243,7 @@ TEST_P(SceneLoaderErrors, MessageNamesFilePlaceAndExpectation) {
   const Case& c = cases()[GetParam()];
   json doc = baseScene();
   c.edit(doc);
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path = dir.write("scene.json", doc.dump(2));
   try {
     loadScene(path);
@@ -285,27 +285,27 @@ TEST(SceneLoaderErrorsMore, NonFiniteNumberInADocument) {
 }
 
 TEST(SceneLoaderErrorsMore, MissingFileIsNamed) {
-  const test::TempDir dir;
-  EXPECT_THAT(errorOf([&] { loadScene(dir.path("nope.json")); }),
-              StartsWith(dir.path("nope.json") + ": cannot read"));
+  const phongdiff::test::TempDir dir;
+  EXPECT_THAT(errorOf([&] { loadScene(dir.file("nope.json")); }),
+              StartsWith(dir.file("nope.json") + ": cannot read"));
 }
 
 TEST(SceneLoaderErrorsMore, DirectoryIsNotAReadableFile) {
-  const test::TempDir dir;
-  std::filesystem::create_directories(dir.path("sub.json"));
-  EXPECT_EQ(errorOf([&] { loadScene(dir.path("sub.json")); }),
-            dir.path("sub.json") + ": cannot read: not a regular file");
+  const phongdiff::test::TempDir dir;
+  std::filesystem::create_directories(dir.file("sub.json"));
+  EXPECT_EQ(errorOf([&] { loadScene(dir.file("sub.json")); }),
+            dir.file("sub.json") + ": cannot read: not a regular file");
 }
 
 TEST(SceneLoaderErrorsMore, MalformedJsonGivesLineAndColumn) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   const std::string path = dir.write("bad.json", "{\n  \"name\": \"x\",\n  oops\n}\n");
   EXPECT_THAT(errorOf([&] { loadScene(path); }),
               StartsWith(path + ": line 3, column 3: malformed JSON (syntax error"));
 }
 
 TEST(SceneLoaderErrorsMore, NumberOverflowGivesItsPosition) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   json d = baseScene();
   std::string text = d.dump(1);
   text.replace(text.find("0.2"), 3, "1e400");
@@ -316,17 +316,17 @@ TEST(SceneLoaderErrorsMore, NumberOverflowGivesItsPosition) {
 }
 
 TEST(SceneLoaderErrorsMore, MeshFileFaultsNameTheMeshFileAndLine) {
-  const test::TempDir dir;
+  const phongdiff::test::TempDir dir;
   dir.write("bad.obj", "v 0 0 0\nv 1 0\n");
   json d = baseScene();
   d["mesh"] = {{"file", "bad.obj"}};
   const std::string path = dir.write("scene.json", d.dump());
   EXPECT_EQ(errorOf([&] { loadScene(path); }),
-            dir.path("bad.obj") + ": line 2: expected 3 or 6 numbers after 'v'");
+            dir.file("bad.obj") + ": line 2: expected 3 or 6 numbers after 'v'");
   d["mesh"] = {{"file", "missing.obj"}};
   dir.write("scene.json", d.dump());
   EXPECT_THAT(errorOf([&] { loadScene(path); }),
-              StartsWith(dir.path("missing.obj") + ": cannot read"));
+              StartsWith(dir.file("missing.obj") + ": cannot read"));
 }
 
 }  // namespace

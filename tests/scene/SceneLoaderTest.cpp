@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "TempDir.hpp"
 #include "phongdiff/scene/Bounds.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/scene/Transform.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::scene {
 namespace {
@@ -148,8 +148,8 @@ TEST(SceneLoader, NormalsAreComputedAfterTheTransform) {
 }
 
 TEST(SceneLoader, MeshFileIsRelativeToTheSceneFileAndColourOverridesIt) {
-  const test::TempDir dir;
-  std::filesystem::create_directories(dir.path("meshes"));
+  const phongdiff::test::TempDir dir;
+  std::filesystem::create_directories(dir.file("meshes"));
   dir.write("meshes/tri.obj", "v 0 0 0 1 0 0\nv 1 0 0 1 0 0\nv 0 1 0 1 0 0\nf 1 2 3\n");
   json d = triangleScene();
   d["mesh"] = {{"file", "meshes/tri.obj"}};
