@@ -154,12 +154,18 @@ int runCheck(const CheckArgs& args) {
   const TimedRender ref = renderTimed(*gl, s, args.render);
   const compare::Metrics m =
       compare::computeMetrics(sw.image, ref.image, {args.thresholds.edgeTolerancePx});
+  // Ground truth for the model: which of the two is closer to it.
+  auto oracle = makeRenderer("oracle", args.render.backend);
+  const TimedRender exact = renderTimed(*oracle, s, args.render);
+  const compare::Metrics swExact = compare::computeMetrics(sw.image, exact.image);
+  const compare::Metrics glExact = compare::computeMetrics(ref.image, exact.image);
 
   const std::filesystem::path out(args.outDir);
   compare::writeImage((out / "software.exr").string(), sw.image);
   compare::writeImage((out / "software.png").string(), sw.image);
   compare::writeImage((out / "gl.exr").string(), ref.image);
   compare::writeImage((out / "gl.png").string(), ref.image);
+  compare::writeImage((out / "oracle.exr").string(), exact.image);
   const compare::ErrorMap errors = compare::errorMap(sw.image, ref.image);
   compare::writeHeatmap((out / "heatmap.png").string(), errors);
   compare::writeTriptych((out / "summary.png").string(), sw.image, ref.image, errors,
@@ -170,7 +176,16 @@ int runCheck(const CheckArgs& args) {
               s.camera.near, s.camera.far);
   std::printf("  software  %-60s %s\n", sw.description.c_str(), sw.times.summary().c_str());
   std::printf("  gl        %-60s %s\n", ref.description.c_str(), ref.times.summary().c_str());
+  std::printf("  oracle    %-60s %s\n", exact.description.c_str(), exact.times.summary().c_str());
   printMetrics(m);
+  const auto vsExact = [](const compare::Metrics& e) {
+    char buf[64];
+    if (!e.all.psnr_db) return std::string("equal");
+    std::snprintf(buf, sizeof buf, "%.2f dB (max %.3g)", *e.all.psnr_db, e.all.max_abs_error);
+    return std::string(buf);
+  };
+  std::printf("  vs the exact model (oracle): software %s, GL %s\n", vsExact(swExact).c_str(),
+              vsExact(glExact).c_str());
   const int code = verdict(m, args.thresholds);
   std::printf("  %s -> %s\n", code == 0 ? "PASS" : "FAIL", args.outDir.c_str());
 
@@ -186,8 +201,10 @@ int runCheck(const CheckArgs& args) {
                           {"frame_ms_min", r.times.min()},
                           {"frames", r.times.ms.size()}};
   };
-  j["renderers"] = {{"software", rendererJson(sw)}, {"gl", rendererJson(ref)}};
+  j["renderers"] = {
+      {"software", rendererJson(sw)}, {"gl", rendererJson(ref)}, {"oracle", rendererJson(exact)}};
   j["metrics"] = m.toJson();
+  j["vs_oracle"] = {{"software", swExact.all.toJson()}, {"gl", glExact.all.toJson()}};
   j["thresholds"] = thresholdsJson(args.thresholds);
   j["pass"] = code == 0;
   writeTextFileAtomic((out / "metrics.json").string(), j.dump(2) + "\n");

@@ -246,11 +246,14 @@ TEST(Cli, CheckWritesAllOutputsAndHonoursThresholds) {
   const CliResult ok = runPhongdiff("check '" + s.scene + "' --out '" + out + "'");
   ASSERT_EQ(ok.exitCode, 0) << ok.out << ok.err;
   for (const char* f : {"software.png", "software.exr", "gl.png", "gl.exr", "heatmap.png",
-                        "summary.png", "metrics.json"})
+                        "summary.png", "oracle.exr", "metrics.json"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   EXPECT_NE(ok.out.find("PSNR"), std::string::npos) << ok.out;
   const auto m = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   EXPECT_TRUE(m.at("pass").get<bool>());
+  // The oracle shares coverage with the software renderer: no coverage mismatch against it.
+  EXPECT_EQ(m.at("vs_oracle").at("software").at("coverage_mismatch").get<long>(), 0);
+  EXPECT_NE(ok.out.find("vs the exact model"), std::string::npos) << ok.out;
   EXPECT_TRUE(m.at("renderers").at("gl").at("description").get<std::string>().find("llvmpipe") !=
               std::string::npos);
 
