@@ -82,6 +82,12 @@ scene::Coordinates parseCoordinates(const std::string& s) {
   throw InputError("--coordinates: expected world, eye or lookat, got '" + s + "'");
 }
 
+scene::GlslPow parseGlslPow(const std::string& s) {
+  if (s == "builtin") return scene::GlslPow::Builtin;
+  if (s == "accurate") return scene::GlslPow::Accurate;
+  throw InputError("--glsl-pow: expected builtin or accurate, got '" + s + "'");
+}
+
 std::pair<int, int> parseSize(const std::string& s) {
   const auto x = s.find('x');
   int w = 0, h = 0;

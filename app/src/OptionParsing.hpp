@@ -14,6 +14,7 @@ scene::Interpolation parseInterpolation(const std::string& s);
 scene::Visibility parseVisibility(const std::string& s);
 scene::Planes parsePlanes(const std::string& s);
 scene::Coordinates parseCoordinates(const std::string& s);
+scene::GlslPow parseGlslPow(const std::string& s);
 std::pair<int, int> parseSize(const std::string& s);  // "WxH"
 
 const char* shadingName(scene::Shading s);

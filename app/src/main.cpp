@@ -21,7 +21,8 @@ constexpr int kExitRendererUnavailable = 3;  // no GL context: the machine, not 
 
 struct RenderWords {
   std::string shader = "phong", terms = "ambient,diffuse,specular", interp = "perspective",
-              visibility = "zbuffer", planes = "llvmpipe", coordinates = "lookat", size;
+              visibility = "zbuffer", planes = "llvmpipe", coordinates = "lookat",
+              glslPow = "builtin", size;
 };
 
 void addRenderOptions(CLI::App& cmd, app::RenderArgs& r, RenderWords& w) {
@@ -36,6 +37,9 @@ void addRenderOptions(CLI::App& cmd, app::RenderArgs& r, RenderWords& w) {
   cmd.add_option("--coordinates", w.coordinates,
                  "origin of the float frame: world | eye | lookat (docs/accuracy-stability.md)")
       ->capture_default_str();
+  cmd.add_option("--glsl-pow", w.glslPow,
+                 "pow in the GLSL model: builtin | accurate (docs/accuracy.md)")
+      ->capture_default_str();
   cmd.add_option("--backend", r.backend, "GL driver: llvmpipe | softpipe")->capture_default_str();
   cmd.add_option("--threads", r.options.threads, "software threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
@@ -49,6 +53,7 @@ void applyRenderWords(app::RenderArgs& r, const RenderWords& w) {
   r.options.visibility = app::parseVisibility(w.visibility);
   r.options.planes = app::parsePlanes(w.planes);
   r.options.coordinates = app::parseCoordinates(w.coordinates);
+  r.options.glslPow = app::parseGlslPow(w.glslPow);
   if (!w.size.empty()) r.size = app::parseSize(w.size);
   if (r.backend != "llvmpipe" && r.backend != "softpipe")
     throw scene::InputError("--backend: expected llvmpipe or softpipe, got '" + r.backend + "'");

@@ -13,9 +13,26 @@ uniform vec3 uLightPosition[PHONGDIFF_MAX_LIGHTS];
 uniform vec3 uLightIntensity[PHONGDIFF_MAX_LIGHTS];
 uniform vec3 uLightAttenuation[PHONGDIFF_MAX_LIGHTS];  // (kc, kl, kq); (1, 0, 0) means none
 
+#ifdef PHONGDIFF_ACCURATE_POW
+// x^n for n != 0 with the accuracy of std::pow (RenderOptions::glslPow): llvmpipe's
+// pow is exp2(n log2 x) and the ~1e-7 error of its log2 near x = 1 is multiplied by n.
+// There ln x = 2 atanh(s), s = (x - 1) / (x + 1): x - 1 is exact on [0.5, 1] and
+// |s| <= 1/3, so 7 terms of the series reach 1e-8.
+float powerOf(float x, float n) {
+  if (x <= 0.5) return pow(x, n);
+  float s = (x - 1.0) / (x + 1.0);
+  float s2 = s * s;
+  float series = 1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 +
+                 s2 * (1.0 / 11.0 + s2 * (1.0 / 13.0))))));
+  return exp2(n * (2.0 * s * series) * 1.4426950408889634);
+}
+#else
+float powerOf(float x, float n) { return pow(x, n); }
+#endif
+
 // x^n with x^0 = 1, also for x = 0 (GLSL leaves pow(0, 0) undefined).
 float phongPower(float x, float n) {
-  return n == 0.0 ? 1.0 : pow(x, n);
+  return n == 0.0 ? 1.0 : powerOf(x, n);
 }
 
 // A zero vector stays zero (no diffuse or specular), never NaN.

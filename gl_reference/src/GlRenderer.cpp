@@ -132,7 +132,8 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
   state->background = glm::vec3(scene.image.background);
   state->visibility = options.visibility;
   state->framebuffer.emplace(scene.image.width, scene.image.height);
-  state->program.emplace(options.shading, options.interpolation, context_->needsPrimitiveIdStage());
+  state->program.emplace(options.shading, options.interpolation, options.glslPow,
+                         context_->needsPrimitiveIdStage());
   if (options.visibility == scene::Visibility::Painter) state->preparePainter(world);
   checkGl("GlRenderer::prepare");
   state_ = std::move(state);

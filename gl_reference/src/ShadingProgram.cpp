@@ -34,15 +34,16 @@ std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage
 
 }  // namespace
 
-std::string shaderDefines(scene::Interpolation interpolation) {
+std::string shaderDefines(scene::Interpolation interpolation, scene::GlslPow pow) {
   return "#define PHONGDIFF_MAX_LIGHTS " + std::to_string(GlRenderer::maxLights()) + "\n" +
          "#define PHONGDIFF_INTERP " +
-         (interpolation == scene::Interpolation::Affine ? "noperspective" : "smooth") + "\n";
+         (interpolation == scene::Interpolation::Affine ? "noperspective" : "smooth") + "\n" +
+         (pow == scene::GlslPow::Accurate ? "#define PHONGDIFF_ACCURATE_POW 1\n" : "");
 }
 
 ShadingProgram::ShadingProgram(scene::Shading shading, scene::Interpolation interpolation,
-                               bool primitiveIdStage)
-    : program_(shaderDefines(interpolation) +
+                               scene::GlslPow pow, bool primitiveIdStage)
+    : program_(shaderDefines(interpolation, pow) +
                    (shading == scene::Shading::Gouraud ? "#define PHONGDIFF_GOURAUD 1\n" : ""),
                stagesFor(shading, primitiveIdStage)) {}
 

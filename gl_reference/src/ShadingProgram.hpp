@@ -15,7 +15,8 @@ class ShadingProgram {
  public:
   // primitiveIdStage: add the pass-through geometry stage that softpipe needs for
   // gl_PrimitiveID (shaders/primitive_id_geometry.glsl); flat has its own.
-  ShadingProgram(scene::Shading shading, scene::Interpolation interpolation, bool primitiveIdStage);
+  ShadingProgram(scene::Shading shading, scene::Interpolation interpolation, scene::GlslPow pow,
+                 bool primitiveIdStage);
 
   // Also binds uIdMap to texture unit 0.
   void use() const;
@@ -32,6 +33,7 @@ class ShadingProgram {
 };
 
 // The #defines every program is compiled with (also those of GlProbe).
-std::string shaderDefines(scene::Interpolation interpolation);
+std::string shaderDefines(scene::Interpolation interpolation,
+                          scene::GlslPow pow = scene::GlslPow::Builtin);
 
 }  // namespace phongdiff::gl_reference

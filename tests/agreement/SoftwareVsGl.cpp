@@ -74,5 +74,27 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SoftwareVsGl,
                                            Case{"H3Gouraud", "h3/scene.json", Shading::Gouraud}),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// llvmpipe's pow is exp2(n log2 x); at n = 1e5 its error is the largest difference
+// between the renderers (measured 90.6 dB, max 2.2e-3). --glsl-pow accurate removes it
+// (measured 172 dB, max 1.2e-7): the residual before and after, pinned.
+TEST(SoftwareVsGl, AccurateGlslPowRemovesTheHighExponentResidual) {
+  const scene::Scene s =
+      scene::loadScene(std::string(PHONGDIFF_SOURCE_DIR) + "/data/hard/highlight_n1e5.json");
+  scene::RenderOptions options;
+  software::SoftwareRenderer sw;
+  sw.prepare(s, options);
+  const scene::Image a = sw.render();
+  gl().prepare(s, options);
+  const compare::Metrics builtin = compare::computeMetrics(a, gl().render());
+  options.glslPow = scene::GlslPow::Accurate;
+  gl().prepare(s, options);
+  const compare::Metrics accurate = compare::computeMetrics(a, gl().render());
+  ASSERT_TRUE(builtin.all.psnr_db && accurate.all.psnr_db);
+  EXPECT_LT(*builtin.all.psnr_db, 100.0) << "llvmpipe's pow no longer deviates: update the docs";
+  EXPECT_GT(builtin.all.max_abs_error, 1e-3);
+  EXPECT_GT(*accurate.all.psnr_db, 160.0);
+  EXPECT_LT(accurate.all.max_abs_error, 1e-6);
+}
+
 }  // namespace
 }  // namespace phongdiff

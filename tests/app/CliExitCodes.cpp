@@ -172,8 +172,8 @@ TEST(Cli, BadOptionValuesExitTwo) {
   SceneDir s;
   for (const std::string& opt : std::vector<std::string>{
            "--shader toon", "--terms ambient,glow", "--interp cubic", "--visibility raytrace",
-           "--planes exact", "--coordinates polar", "--size 0x64", "--size 64", "--threads -1",
-           "--backend swiftshader", "--renderer vulkan", "--repeat -2"}) {
+           "--planes exact", "--coordinates polar", "--glsl-pow fast", "--size 0x64", "--size 64",
+           "--threads -1", "--backend swiftshader", "--renderer vulkan", "--repeat -2"}) {
     const CliResult r =
         runPhongdiff("render '" + s.scene + "' " + opt + " -o '" + s.out("o.png") + "'");
     EXPECT_EQ(r.exitCode, 2) << opt << ": " << r.err;

@@ -17,6 +17,11 @@ enum class Planes { Llvmpipe, Precise };
 enum class Coordinates { World, CameraRelative, LookAtRelative };
 
 // The seed's term selection: whole terms on or off.
+// pow in the GLSL model (docs/accuracy.md §4). Builtin: GLSL pow, on llvmpipe
+// exp2(n log2 x) whose error grows with n (1.1e-4 at n = 1000). Accurate: ln x from
+// its atanh series near x = 1, below 3e-7 for every n. The C++ model uses std::pow.
+enum class GlslPow { Builtin, Accurate };
+
 struct Terms {
   bool ambient = true;
   bool diffuse = true;
@@ -31,6 +36,7 @@ struct RenderOptions {
   int threads = 0;  // 0: one per hardware thread
   Planes planes = Planes::Llvmpipe;
   Coordinates coordinates = Coordinates::LookAtRelative;
+  GlslPow glslPow = GlslPow::Builtin;
 };
 
 }  // namespace phongdiff::scene
