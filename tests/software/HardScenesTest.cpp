@@ -14,15 +14,16 @@ namespace {
 
 TEST(HardScenes, NoNonFiniteValueInFloatOrOracle) {
   const std::filesystem::path dir = PHONGDIFF_SOURCE_DIR "/data/hard";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " not present";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
   int scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::filesystem::path path = entry.path();
-    // subpixel.json: 2 million triangles, 8-10 s per render (checked by hand: finite).
+    // subpixel.json: 2 million triangles, six renders of it would dominate the sanitizer
+    // run; HardCase.subpixel checks it (phong, software, oracle and GL).
     if (path.extension() != ".json" || path.filename() == "subpixel.json") continue;
     std::ifstream in(path);
     const nlohmann::json doc = nlohmann::json::parse(in);
-    if (!doc.contains("camera")) continue;  // not a scene (e.g. bounds.json)
+    if (!doc.contains("camera")) continue;  // not a scene
     const scene::Scene s = scene::loadScene(path.string());
     ++scenes;
     for (scene::Shading sh : {scene::Shading::Gouraud, scene::Shading::Phong, scene::Shading::Flat})
