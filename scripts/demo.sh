@@ -5,5 +5,5 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
-"$root/build/app/phongdiff" check --shader phong --out "$root/out/demo" "$@"
+"$root/build/app/phongdiff" check --shader phong --repeat 5 --out "$root/out/demo" "$@"
 echo "demo: open $root/out/demo/{software,gl,heatmap}.png and $root/out/demo/metrics.json"
