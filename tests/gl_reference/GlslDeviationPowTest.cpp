@@ -165,20 +165,10 @@ TEST(GlslDeviation, SoftpipePowZeroZeroIsOneOtherSpecialValuesAsC) {
   expectSpecialValues(measureOnSoftpipe("pow_special", measureSpecial), 1.0);
 }
 
-// Candidate rewrites of phongPower (measured here, not in the model): the error comes
-// from log2 near x = 1, so take ln(x) = 2 atanh(s), s = (x - 1) / (x + 1), from its
-// series there (x - 1 is exact for x in [0.5, 1]; |s| <= 1/3, 7 terms reach 1e-8).
-const char* const kAtanhPow = R"(
-float atanhPow(float x, float n) {
-  if (n == 0.0) return 1.0;
-  if (x <= 0.5) return pow(x, n);
-  float s = (x - 1.0) / (x + 1.0);
-  float s2 = s * s;
-  float series = 1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 +
-                 s2 * (1.0 / 11.0 + s2 * (1.0 / 13.0))))));
-  return exp2(n * (2.0 * s * series) * 1.4426950408889634);
-}
-)";
+// The model's accurate pow (RenderOptions::glslPow = Accurate, `powerOf` in
+// phong_model.glsl): ln(x) = 2 atanh(s), s = (x - 1) / (x + 1), from its series near
+// x = 1, where llvmpipe's log2 loses the digits that n multiplies.
+const char* const kAccuratePow = "#define PHONGDIFF_ACCURATE_POW 1\n";
 
 std::vector<double> measurePowOptions(GlProbe& probe) {
   const std::vector<float> xs = powSamples();
@@ -187,9 +177,9 @@ std::vector<double> measurePowOptions(GlProbe& probe) {
     std::vector<glm::vec4> inputs;
     for (float x : xs) inputs.emplace_back(x, y, 0.0f, 0.0f);
     const std::vector<glm::vec4> got = probe.evaluateMany(
-        "vec4(atanhPow(probeIn.x, probeIn.y), "
+        "vec4(powerOf(probeIn.x, probeIn.y), "
         "     probeIn.y == 1.0 ? probeIn.x : pow(probeIn.x, probeIn.y), 0.0, 0.0)",
-        inputs, kAtanhPow);
+        inputs, kAccuratePow);
     ErrorStats atanh;
     ErrorStats oneBranch;
     for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -210,7 +200,7 @@ TEST(GlslDeviation, LlvmpipeAtanhLogPowBelow3em7AbsoluteForEveryExponent) {
   for (std::size_t k = 0; k < kExponents.size(); ++k) {
     const ErrorStats atanh = ErrorStats::from(v, 10 * k);
     const ErrorStats oneBranch = ErrorStats::from(v, 10 * k + 5);
-    std::cout << "llvmpipe atanhPow y=" << kExponents[k] << ": max abs " << atanh.maxAbs
+    std::cout << "llvmpipe accurate powerOf y=" << kExponents[k] << ": max abs " << atanh.maxAbs
               << ", max rel " << atanh.maxRel << " | n == 1 ? x : pow: max abs " << oneBranch.maxAbs
               << "\n";
     EXPECT_LT(atanh.maxAbs, 3e-7) << "y = " << kExponents[k];
