@@ -54,10 +54,7 @@ nlohmann::json ClassFigures::toJson() const {
   j["psnr_db"] = psnr_db ? nlohmann::json(*psnr_db) : nlohmann::json(nullptr);
   j["max_abs_error"] = max_abs_error;
   j["max_abs_error_at"] =
-      max_abs_error_channel < 0
-          ? nlohmann::json(nullptr)
-          : nlohmann::json{
-                {"x", max_abs_error_x}, {"y", max_abs_error_y}, {"channel", max_abs_error_channel}};
+      maxAbsErrorAtJson(max_abs_error_x, max_abs_error_y, max_abs_error_channel);
   j["mean_abs_error"] = mean_abs_error;
   return j;
 }

@@ -10,6 +10,11 @@ nlohmann::json optionalNumber(const std::optional<double>& v) {
 
 }  // namespace
 
+nlohmann::json maxAbsErrorAtJson(int x, int y, int channel) {
+  return channel < 0 ? nlohmann::json(nullptr)
+                     : nlohmann::json{{"x", x}, {"y", y}, {"channel", channel}};
+}
+
 nlohmann::json ChannelMetrics::toJson() const {
   return {{"mse", mse},
           {"rmse", rmse},
@@ -26,10 +31,7 @@ nlohmann::json Figures::toJson() const {
   j["psnr_db"] = optionalNumber(psnr_db);
   j["max_abs_error"] = max_abs_error;
   j["max_abs_error_at"] =
-      max_abs_error_channel < 0
-          ? nlohmann::json(nullptr)
-          : nlohmann::json{
-                {"x", max_abs_error_x}, {"y", max_abs_error_y}, {"channel", max_abs_error_channel}};
+      maxAbsErrorAtJson(max_abs_error_x, max_abs_error_y, max_abs_error_channel);
   j["mean_abs_error"] = mean_abs_error;
   j["per_channel"] = {{"r", per_channel[0].toJson()},
                       {"g", per_channel[1].toJson()},

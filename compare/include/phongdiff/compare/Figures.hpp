@@ -6,6 +6,10 @@
 
 namespace phongdiff::compare {
 
+// {x, y, channel} of the largest error, or null when channel is -1 (no error):
+// the one form of "max_abs_error_at" in every JSON the module writes.
+nlohmann::json maxAbsErrorAtJson(int x, int y, int channel);
+
 struct ChannelMetrics {
   double mse = 0.0;
   double rmse = 0.0;
