@@ -17,6 +17,7 @@ add_library(phongdiff_scene
   src/ImageSize.cpp
   src/JsonNode.cpp
   src/MeshImport.cpp
+  src/MemoryBudget.cpp
   src/MeshSpec.cpp
   src/ObjReader.cpp
   src/OffReader.cpp
