@@ -2,6 +2,7 @@ add_executable(phongdiff
   src/main.cpp
   src/AccuracyCommand.cpp
   src/Commands.cpp
+  src/ExitCode.cpp
   src/OptionParsing.cpp
   src/RendererFactory.cpp
   src/FrameTimer.cpp

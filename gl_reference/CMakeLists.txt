@@ -46,6 +46,7 @@ add_custom_command(
 add_library(phongdiff_gl_reference
   src/GlRenderer.cpp
   src/GlProbe.cpp
+  src/GlMemoryNeed.cpp
   src/GlContext.cpp
   src/GlProgram.cpp
   src/Framebuffer.cpp

@@ -1,6 +1,7 @@
 add_library(phongdiff_software
   src/BandShader.cpp
   src/Clipper.cpp
+  src/MemoryNeed.cpp
   src/Pipeline.cpp
   src/SoftwareRenderer.cpp
   src/ThreadPool.cpp

@@ -11,6 +11,7 @@
 
 #include "OptionParsing.hpp"
 #include "RendererFactory.hpp"
+#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
@@ -150,6 +151,10 @@ std::string markdownTable(const std::vector<Row>& rows) {
 int runAccuracy(const AccuracyArgs& args) {
   if (!args.markdown.empty()) checkOutputFile(args.markdown, {".md"});
   if (!args.json.empty()) checkOutputFile(args.json, {".json"});
+  std::vector<std::string> inputs = args.scenes;
+  inputs.push_back(args.bounds);
+  for (const std::string& out : {args.markdown, args.json})
+    if (!out.empty()) checkNotAnInput(out, inputs);
   const json bounds = args.bounds.empty() ? json::object() : readJsonFile(args.bounds);
   validateBounds(bounds, args.bounds);
   auto software = makeRenderer("software", args.render.backend);
@@ -192,8 +197,8 @@ int runAccuracy(const AccuracyArgs& args) {
   }
   const std::string table = markdownTable(rows);
   std::printf("\n%s", table.c_str());
-  if (!args.markdown.empty()) writeTextFileAtomic(args.markdown, table);
-  if (!args.json.empty()) writeTextFileAtomic(args.json, all.dump(2) + "\n");
+  if (!args.markdown.empty()) compare::writeTextFileAtomic(args.markdown, table);
+  if (!args.json.empty()) compare::writeTextFileAtomic(args.json, all.dump(2) + "\n");
   for (const Row& r : rows)
     if (!r.failures.empty()) return 1;
   return 0;

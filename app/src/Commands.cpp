@@ -9,11 +9,15 @@
 #include "FrameTimer.hpp"
 #include "OptionParsing.hpp"
 #include "RendererFactory.hpp"
+#include "phongdiff/compare/AtomicFile.hpp"
+#include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/compare/OutputDirectory.hpp"
 #include "phongdiff/compare/Triptych.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
@@ -39,6 +43,22 @@ TimedRender renderTimed(scene::Renderer& r, const scene::Scene& s, const RenderA
   out.description = r.description();
   return out;
 }
+
+// Renders with a renderer that lives only as long as this call, so that its buffers
+// are freed before the next renderer starts.
+TimedRender renderWith(const std::string& name, const scene::Scene& s, const RenderArgs& args) {
+  auto renderer = makeRenderer(name, args.backend);
+  return renderTimed(*renderer, s, args);
+}
+
+std::string sizeText(const scene::Scene& s) {
+  return std::to_string(s.image.width) + "x" + std::to_string(s.image.height);
+}
+
+// The names check writes into its output directory (an earlier set may be replaced).
+const std::vector<std::string> kCheckOutputs = {"software.exr", "software.png", "gl.exr",
+                                                "gl.png",       "oracle.exr",   "heatmap.png",
+                                                "summary.png",  "metrics.json"};
 
 // The failed thresholds, each as a short sentence; empty means within thresholds.
 std::vector<std::string> failedThresholds(const compare::Metrics& m, const Thresholds& t) {
@@ -119,6 +139,10 @@ int runRender(const RenderArgs& args) {
   checkImageOutputPath(args.output);
   const scene::Scene s = loadFor(args);
   auto renderer = makeRenderer(args.renderer, args.backend);
+  scene::MemoryBudget::require(
+      rendererMemoryNeed(args.renderer, s) + compare::imageWriteNeed(s.image.width, s.image.height),
+      "a " + sizeText(s) + " render of " + std::to_string(s.triangleCount()) + " triangles (" +
+          args.renderer + ")");
   const TimedRender r = renderTimed(*renderer, s, args);
   if (args.repeat > 0) std::fprintf(stderr, "%s\n", r.times.summary().c_str());
   compare::writeImage(args.output, r.image);
@@ -128,8 +152,14 @@ int runRender(const RenderArgs& args) {
 int runCompare(const CompareArgs& args) {
   if (!args.heatmap.empty()) checkOutputFile(args.heatmap, {".png"});
   if (!args.json.empty()) checkOutputFile(args.json, {".json"});
+  for (const std::string& out : {args.heatmap, args.json})
+    if (!out.empty()) checkNotAnInput(out, {args.a, args.b});
   const scene::Image a = compare::readImage(args.a);
   const scene::Image b = compare::readImage(args.b);
+  scene::MemoryBudget::require(
+      compare::imageNeed(a.width, a.height) + compare::imageNeed(b.width, b.height) +
+          compare::comparisonNeed(a.width, a.height),
+      "comparing two " + std::to_string(a.width) + "x" + std::to_string(a.height) + " images");
   const compare::Metrics m = compare::computeMetrics(a, b, {args.thresholds.edgeTolerancePx});
   std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), args.b.c_str(), a.width,
               a.height);
@@ -139,37 +169,48 @@ int runCompare(const CompareArgs& args) {
     nlohmann::json j = m.toJson();
     j["thresholds"] = thresholdsJson(args.thresholds);
     j["pass"] = code == 0;
-    writeTextFileAtomic(args.json, j.dump(2) + "\n");
+    compare::writeTextFileAtomic(args.json, j.dump(2) + "\n");
   }
   if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, compare::errorMap(a, b));
   return code;
 }
 
 int runCheck(const CheckArgs& args) {
-  prepareOutputDir(args.outDir);
+  compare::OutputDirectory out(args.outDir, kCheckOutputs);
   const scene::Scene s = loadFor(args.render);
-  auto software = makeRenderer("software", args.render.backend);
-  auto gl = makeRenderer("gl", args.render.backend);
-  const TimedRender sw = renderTimed(*software, s, args.render);
-  const TimedRender ref = renderTimed(*gl, s, args.render);
+  // The renderers run one after the other; their three images stay for the comparison.
+  const int w = s.image.width, h = s.image.height;
+  const std::uint64_t renderPeak =
+      std::max({rendererMemoryNeed("software", s), rendererMemoryNeed("gl", s),
+                rendererMemoryNeed("oracle", s)});
+  scene::MemoryBudget::require(renderPeak + 3 * compare::imageNeed(w, h) +
+                                   compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
+                               "a " + sizeText(s) + " check of " +
+                                   std::to_string(s.triangleCount()) +
+                                   " triangles (three renders, their comparison and outputs)");
+  const TimedRender sw = renderWith("software", s, args.render);
+  const TimedRender ref = renderWith("gl", s, args.render);
   const compare::Metrics m =
       compare::computeMetrics(sw.image, ref.image, {args.thresholds.edgeTolerancePx});
   // Ground truth for the model: which of the two is closer to it.
-  auto oracle = makeRenderer("oracle", args.render.backend);
-  const TimedRender exact = renderTimed(*oracle, s, args.render);
+  const TimedRender exact = renderWith("oracle", s, args.render);
   const compare::Metrics swExact = compare::computeMetrics(sw.image, exact.image);
   const compare::Metrics glExact = compare::computeMetrics(ref.image, exact.image);
 
-  const std::filesystem::path out(args.outDir);
-  compare::writeImage((out / "software.exr").string(), sw.image);
-  compare::writeImage((out / "software.png").string(), sw.image);
-  compare::writeImage((out / "gl.exr").string(), ref.image);
-  compare::writeImage((out / "gl.png").string(), ref.image);
-  compare::writeImage((out / "oracle.exr").string(), exact.image);
+  const auto image = [&out](const char* name, const scene::Image& im) {
+    out.write(name, [&im](const std::string& path) { compare::writeImage(path, im); });
+  };
+  image("software.exr", sw.image);
+  image("software.png", sw.image);
+  image("gl.exr", ref.image);
+  image("gl.png", ref.image);
+  image("oracle.exr", exact.image);
   const compare::ErrorMap errors = compare::errorMap(sw.image, ref.image);
-  compare::writeHeatmap((out / "heatmap.png").string(), errors);
-  compare::writeTriptych((out / "summary.png").string(), sw.image, ref.image, errors,
-                         {"software", "GL (" + args.render.backend + ")", "|software - GL|"});
+  out.write("heatmap.png", [&](const std::string& path) { compare::writeHeatmap(path, errors); });
+  out.write("summary.png", [&](const std::string& path) {
+    compare::writeTriptych(path, sw.image, ref.image, errors,
+                           {"software", "GL (" + args.render.backend + ")", "|software - GL|"});
+  });
 
   std::printf("phongdiff check: %s, %s shading, %dx%d, near %.6g far %.6g\n", s.name.c_str(),
               shadingName(args.render.options.shading), s.image.width, s.image.height,
@@ -187,7 +228,6 @@ int runCheck(const CheckArgs& args) {
   std::printf("  vs the exact model (oracle): software %s, GL %s\n", vsExact(swExact).c_str(),
               vsExact(glExact).c_str());
   const int code = verdict(m, args.thresholds);
-  std::printf("  %s -> %s\n", code == 0 ? "PASS" : "FAIL", args.outDir.c_str());
 
   nlohmann::json j;
   j["scene"] = {
@@ -207,7 +247,11 @@ int runCheck(const CheckArgs& args) {
   j["vs_oracle"] = {{"software", swExact.all.toJson()}, {"gl", glExact.all.toJson()}};
   j["thresholds"] = thresholdsJson(args.thresholds);
   j["pass"] = code == 0;
-  writeTextFileAtomic((out / "metrics.json").string(), j.dump(2) + "\n");
+  out.write("metrics.json", [&j](const std::string& path) {
+    compare::writeTextFileAtomic(path, j.dump(2) + "\n");
+  });
+  out.commit();
+  std::printf("  %s -> %s\n", code == 0 ? "PASS" : "FAIL", args.outDir.c_str());
   return code;
 }
 

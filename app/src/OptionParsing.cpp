@@ -1,15 +1,17 @@
 #include "OptionParsing.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include <unistd.h>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::app {
 
@@ -20,7 +22,7 @@ scene::Shading parseShading(const std::string& s) {
   if (s == "gouraud") return scene::Shading::Gouraud;
   if (s == "phong") return scene::Shading::Phong;
   if (s == "flat") return scene::Shading::Flat;
-  throw InputError("--shader: expected gouraud, phong or flat, got '" + s + "'");
+  throw InputError("--shader: expected gouraud, phong or flat, got '" + shortText(s) + "'");
 }
 
 const char* shadingName(scene::Shading s) {
@@ -49,8 +51,8 @@ scene::Terms parseTerms(const std::string& s) {
     else if (word == "all")
       t = scene::Terms{};
     else
-      throw InputError("--terms: expected a list of ambient, diffuse, specular, got '" + word +
-                       "'");
+      throw InputError("--terms: expected a list of ambient, diffuse, specular, got '" +
+                       shortText(word) + "'");
   }
   if (!t.ambient && !t.diffuse && !t.specular)
     throw InputError("--terms: expected at least one term");
@@ -60,32 +62,32 @@ scene::Terms parseTerms(const std::string& s) {
 scene::Interpolation parseInterpolation(const std::string& s) {
   if (s == "perspective") return scene::Interpolation::Perspective;
   if (s == "affine") return scene::Interpolation::Affine;
-  throw InputError("--interp: expected perspective or affine, got '" + s + "'");
+  throw InputError("--interp: expected perspective or affine, got '" + shortText(s) + "'");
 }
 
 scene::Visibility parseVisibility(const std::string& s) {
   if (s == "zbuffer") return scene::Visibility::ZBuffer;
   if (s == "painter") return scene::Visibility::Painter;
-  throw InputError("--visibility: expected zbuffer or painter, got '" + s + "'");
+  throw InputError("--visibility: expected zbuffer or painter, got '" + shortText(s) + "'");
 }
 
 scene::Planes parsePlanes(const std::string& s) {
   if (s == "llvmpipe") return scene::Planes::Llvmpipe;
   if (s == "precise") return scene::Planes::Precise;
-  throw InputError("--planes: expected llvmpipe or precise, got '" + s + "'");
+  throw InputError("--planes: expected llvmpipe or precise, got '" + shortText(s) + "'");
 }
 
 scene::Coordinates parseCoordinates(const std::string& s) {
   if (s == "world") return scene::Coordinates::World;
   if (s == "eye") return scene::Coordinates::CameraRelative;
   if (s == "lookat") return scene::Coordinates::LookAtRelative;
-  throw InputError("--coordinates: expected world, eye or lookat, got '" + s + "'");
+  throw InputError("--coordinates: expected world, eye or lookat, got '" + shortText(s) + "'");
 }
 
 scene::GlslPow parseGlslPow(const std::string& s) {
   if (s == "builtin") return scene::GlslPow::Builtin;
   if (s == "accurate") return scene::GlslPow::Accurate;
-  throw InputError("--glsl-pow: expected builtin or accurate, got '" + s + "'");
+  throw InputError("--glsl-pow: expected builtin or accurate, got '" + shortText(s) + "'");
 }
 
 std::pair<int, int> parseSize(const std::string& s) {
@@ -95,9 +97,11 @@ std::pair<int, int> parseSize(const std::string& s) {
     const auto r = std::from_chars(part.data(), part.data() + part.size(), v);
     return r.ec == std::errc() && r.ptr == part.data() + part.size();
   };
+  constexpr int kMax = scene::limits::kMaxImageSide;
   if (x == std::string::npos || !parse(s.substr(0, x), w) || !parse(s.substr(x + 1), h) || w < 1 ||
-      h < 1 || w > 16384 || h > 16384)
-    throw InputError("--size: expected WxH with 1 <= W, H <= 16384, got '" + s + "'");
+      h < 1 || w > kMax || h > kMax)
+    throw InputError("--size: expected WxH with 1 <= W, H <= " + std::to_string(kMax) + ", got '" +
+                     shortText(s) + "'");
   return {w, h};
 }
 
@@ -113,35 +117,30 @@ void checkOutputFile(const std::string& path, std::initializer_list<const char*>
   fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) parent = ".";
   std::error_code ec;
-  if (!fs::is_directory(parent, ec) || access(parent.c_str(), W_OK) != 0)
-    throw InputError(path + ": output directory " + parent.string() +
-                     " is not a writable directory");
-}
-
-void prepareOutputDir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
-    throw InputError(dir + ": cannot create a writable output directory" +
+  if (!fs::is_directory(parent, ec))
+    throw InputError(path + ": output directory " + parent.string() + " is not a directory" +
                      (ec ? " (" + ec.message() + ")" : std::string()));
+  if (access(parent.c_str(), W_OK) != 0)
+    throw InputError(path + ": output directory " + parent.string() + " is not writable (" +
+                     std::strerror(errno) + ")");
 }
 
-void writeTextFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": cannot write");
-    }
-  }
+void checkNotAnInput(const std::string& output, const std::vector<std::string>& inputs) {
   std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write (" + ec.message() + ")");
+  for (const std::string& input : inputs) {
+    if (input.empty()) continue;
+    const bool same = fs::exists(output, ec) && fs::exists(input, ec)
+                          ? fs::equivalent(output, input, ec)
+                          : fs::weakly_canonical(output, ec) == fs::weakly_canonical(input, ec);
+    if (same)
+      throw InputError(output + ": is also an input of this run (" + input +
+                       "); expected a different output file");
   }
+}
+
+std::string shortText(const std::string& text) {
+  if (text.size() <= 40) return text;
+  return text.substr(0, 24) + "...(" + std::to_string(text.size()) + " characters)";
 }
 
 }  // namespace phongdiff::app

@@ -3,6 +3,7 @@
 #include <initializer_list>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "phongdiff/scene/RenderOptions.hpp"
 
@@ -25,10 +26,11 @@ void checkOutputFile(const std::string& path, std::initializer_list<const char*>
 inline void checkImageOutputPath(const std::string& path) {
   checkOutputFile(path, {".png", ".exr"});
 }
-// Creates DIR (and parents) if needed; fails when it cannot.
-void prepareOutputDir(const std::string& dir);
-// Writes text via a temporary file in the same directory and a rename, so a
-// failure never leaves a half-written file.
-void writeTextFileAtomic(const std::string& path, const std::string& text);
+// Refuses an output that would overwrite one of the inputs (same file, also through
+// a link): the run would destroy what it reads.
+void checkNotAnInput(const std::string& output, const std::vector<std::string>& inputs);
+
+// A user's text quoted in a message: at most 40 characters ("1234...(300 characters)").
+std::string shortText(const std::string& text);
 
 }  // namespace phongdiff::app

@@ -9,6 +9,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include "phongdiff/compare/AtomicFile.hpp"
+#include "phongdiff/compare/CleanupOnSignal.hpp"
+#include "phongdiff/compare/FaultPoint.hpp"
 #include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::compare {
@@ -18,12 +21,12 @@ namespace {
 std::string tempPathFor(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path target(path);
-  // Same directory so that rename() is atomic (never across file systems).
-  // Built with append: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
-  std::string name(1, '.');
-  name.append(target.stem().string()).append(".tmp");
+  // Same directory so that rename() is atomic (never across file systems); a short
+  // hidden name of its own, so that a name near NAME_MAX still has a temp file, with
+  // the target's extension for encoders that choose by name.
+  std::string name(".phongdiff-tmp-");
   name.append(std::to_string(::getpid())).append("-").append(std::to_string(counter++));
-  name.append(target.extension().string());
+  name.append(target.extension().string().substr(0, 16));
   return (target.parent_path() / name).string();
 }
 
@@ -31,12 +34,14 @@ std::string tempPathFor(const std::string& path) {
   throw scene::InputError(path, "", std::string("cannot write: ") + std::strerror(error));
 }
 
-// Removes the temp file unless released (after the rename).
+// Removes the temp file unless released (after the rename), also on SIGINT/SIGTERM.
 class TempFile {
  public:
-  explicit TempFile(std::string p) : path_(std::move(p)) {}
+  explicit TempFile(std::string p) : path_(std::move(p)) { CleanupOnSignal::add(path_); }
   ~TempFile() {
-    if (!path_.empty()) ::unlink(path_.c_str());
+    if (path_.empty()) return;
+    ::unlink(path_.c_str());
+    CleanupOnSignal::remove(path_);
   }
   TempFile(const TempFile&) = delete;
   TempFile& operator=(const TempFile&) = delete;
@@ -51,14 +56,28 @@ class TempFile {
 void writeAtomic(const std::string& path, const std::function<void(const std::string&)>& fill) {
   if (std::filesystem::path(path).filename().empty()) fail(path, EISDIR);
   const std::string temp = tempPathFor(path);
+  TempFile guard(temp);  // registered before it exists: a signal can come at any time
   // Created here, not by the encoder, so that a bad directory gives a clear errno.
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) fail(path, errno);
+  if (fd < 0) {
+    const int error = errno;
+    guard.release();
+    CleanupOnSignal::remove(temp);
+    fail(path, error);
+  }
   ::close(fd);
-  TempFile guard(temp);
+  faultPoint("write", path);
   fill(temp);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) fail(path, errno);
-  guard.release();
+  faultPoint("rename", path);
+  CleanupOnSignal::publish([&] {
+    if (std::rename(temp.c_str(), path.c_str()) != 0) fail(path, errno);
+    CleanupOnSignal::remove(temp);
+    guard.release();
+  });
+}
+
+void writeTextFileAtomic(const std::string& path, const std::string& text) {
+  writeFileAtomic(path, std::vector<unsigned char>(text.begin(), text.end()));
 }
 
 void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& bytes) {

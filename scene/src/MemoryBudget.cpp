@@ -31,15 +31,16 @@ std::uint64_t MemoryBudget::limit() {
   return set != 0 ? set : defaultBytes();
 }
 
-void MemoryBudget::setLimit(std::uint64_t bytes) { gLimit.store(bytes, std::memory_order_relaxed); }
+void MemoryBudget::setLimit(std::uint64_t bytes) {
+  gLimit.store(bytes, std::memory_order_relaxed);
+}
 
 void MemoryBudget::require(std::uint64_t bytes, const std::string& what, const std::string& file,
                            const std::string& place) {
   const std::uint64_t max = limit();
   if (bytes <= max) return;
   const std::string message = "needs " + formatBytes(bytes) + " for " + what +
-                              ", above the memory limit of " + formatBytes(max) +
-                              " (--max-memory)";
+                              ", above the memory limit of " + formatBytes(max) + " (--max-memory)";
   if (file.empty()) throw InputError(place.empty() ? message : place + ": " + message);
   throw InputError(file, place, message);
 }

@@ -1,4 +1,4 @@
-phongdiff_test(cli_tests CliExitCodes.cpp CliRun.cpp)
+phongdiff_test(cli_tests CliExitCodes.cpp CliReliabilityTest.cpp CliRun.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE PHONGDIFF_EXE="$<TARGET_FILE:phongdiff>")
 add_dependencies(cli_tests phongdiff)

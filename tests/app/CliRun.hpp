@@ -13,6 +13,28 @@ struct CliResult {
   int errLines() const;
 };
 
-CliResult runPhongdiff(const std::string& args);
+// `env`: extra environment, "NAME=value ...".
+CliResult runPhongdiff(const std::string& args, const std::string& env = "");
+
+// phongdiff started in the background with extra environment ("NAME=value ..."), for
+// the tests that interrupt it. wait() returns the exit code, or 128 + the signal.
+class RunningPhongdiff {
+ public:
+  RunningPhongdiff(const std::string& env, const std::string& args);
+  ~RunningPhongdiff();
+  RunningPhongdiff(const RunningPhongdiff&) = delete;
+  RunningPhongdiff& operator=(const RunningPhongdiff&) = delete;
+
+  // Waits (at most `seconds`) until the file `path` exists; false on time-out or exit.
+  bool waitForFile(const std::string& path, double seconds);
+  void signal(int sig) const;
+  int wait();
+  std::string err() const;
+
+ private:
+  TempDir capture_;
+  int pid_ = -1;
+  int status_ = -1;
+};
 
 }  // namespace phongdiff::test
