@@ -13,6 +13,7 @@
 #include "RendererFactory.hpp"
 #include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
@@ -168,7 +169,9 @@ int runAccuracy(const AccuracyArgs& args) {
   std::vector<Row> rows;
   json all = json::object();
   for (const std::string& path : args.scenes) {
-    const scene::Scene s = scene::loadScene(path);
+    scene::Scene s = scene::loadScene(path);
+    if (args.render.size) scene::setImageSize(s, args.render.size->first, args.render.size->second);
+    requireThreeRendererRun(s, "accuracy run", true);
     Row r;
     r.name = s.name;
     r.triangles = s.triangleCount();

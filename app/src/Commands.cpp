@@ -179,15 +179,7 @@ int runCheck(const CheckArgs& args) {
   compare::OutputDirectory out(args.outDir, kCheckOutputs);
   const scene::Scene s = loadFor(args.render);
   // The renderers run one after the other; their three images stay for the comparison.
-  const int w = s.image.width, h = s.image.height;
-  const std::uint64_t renderPeak =
-      std::max({rendererMemoryNeed("software", s), rendererMemoryNeed("gl", s),
-                rendererMemoryNeed("oracle", s)});
-  scene::MemoryBudget::require(renderPeak + 3 * compare::imageNeed(w, h) +
-                                   compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
-                               "a " + sizeText(s) + " check of " +
-                                   std::to_string(s.triangleCount()) +
-                                   " triangles (three renders, their comparison and outputs)");
+  requireThreeRendererRun(s, "check", false);
   const TimedRender sw = renderWith("software", s, args.render);
   const TimedRender ref = renderWith("gl", s, args.render);
   const compare::Metrics m =

@@ -1,8 +1,12 @@
 #include "RendererFactory.hpp"
 
+#include <algorithm>
+
+#include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/gl_reference/GlMemoryNeed.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/software/MemoryNeed.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
 
@@ -24,6 +28,20 @@ std::uint64_t rendererMemoryNeed(const std::string& name, const scene::Scene& sc
   if (name == "gl") return gl_reference::glMemoryNeed(scene);
   return software::memoryNeed(
       scene, name == "oracle" ? software::Precision::Double : software::Precision::Float);
+}
+
+void requireThreeRendererRun(const scene::Scene& scene, const std::string& what,
+                             bool renderersKept) {
+  const std::uint64_t sw = rendererMemoryNeed("software", scene);
+  const std::uint64_t gl = rendererMemoryNeed("gl", scene);
+  const std::uint64_t oracle = rendererMemoryNeed("oracle", scene);
+  const std::uint64_t renderers = renderersKept ? sw + gl + oracle : std::max({sw, gl, oracle});
+  const int w = scene.image.width, h = scene.image.height;
+  scene::MemoryBudget::require(renderers + 3 * compare::imageNeed(w, h) +
+                                   compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
+                               "a " + std::to_string(w) + "x" + std::to_string(h) + " " + what +
+                                   " of " + std::to_string(scene.triangleCount()) +
+                                   " triangles (three renders, their comparison and outputs)");
 }
 
 }  // namespace phongdiff::app

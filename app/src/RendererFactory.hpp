@@ -13,4 +13,10 @@ std::unique_ptr<scene::Renderer> makeRenderer(const std::string& name, const std
 // The peak memory one render of `scene` by renderer `name` holds (scene excluded).
 std::uint64_t rendererMemoryNeed(const std::string& name, const scene::Scene& scene);
 
+// check and accuracy: refuses (InputError, exit 2) a run of software, GL and oracle on
+// `scene` that needs more than --max-memory: the renderers (one at a time, or all three
+// when `renderersKept`), their three images, comparisons and written outputs.
+void requireThreeRendererRun(const scene::Scene& scene, const std::string& what,
+                             bool renderersKept);
+
 }  // namespace phongdiff::app
