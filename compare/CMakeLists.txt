@@ -12,6 +12,7 @@ add_library(phongdiff_compare
   src/Heatmap.cpp
   src/ImageIO.cpp
   src/Metrics.cpp
+  src/NonFinite.cpp
   src/ScaleBar.cpp
   src/Triptych.cpp
 )

@@ -13,6 +13,7 @@
 #include "RendererFactory.hpp"
 #include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
@@ -22,15 +23,6 @@ namespace phongdiff::app {
 namespace {
 
 using nlohmann::json;
-
-long countNonFinite(const scene::Image& image) {
-  long n = 0;
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-    if (!std::isfinite(image.rgba[i]) || !std::isfinite(image.rgba[i + 1]) ||
-        !std::isfinite(image.rgba[i + 2]) || !std::isfinite(image.rgba[i + 3]))
-      ++n;
-  return n;
-}
 
 std::string db(const std::optional<double>& psnr) {
   if (!psnr) return "equal";
@@ -178,9 +170,9 @@ int runAccuracy(const AccuracyArgs& args) {
     const json doc = readJsonFile(path);
     r.description = doc.value("description", "");
     const scene::Image a = draw(*software, s), b = draw(*gl, s), o = draw(*oracle, s);
-    r.nonFinite[0] = countNonFinite(a);
-    r.nonFinite[1] = countNonFinite(b);
-    r.nonFinite[2] = countNonFinite(o);
+    r.nonFinite[0] = compare::countNonFinitePixels(a);
+    r.nonFinite[1] = compare::countNonFinitePixels(b);
+    r.nonFinite[2] = compare::countNonFinitePixels(o);
     r.swGl = compare::computeMetrics(a, b);
     r.swOracle = compare::computeMetrics(a, o);
     r.glOracle = compare::computeMetrics(b, o);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/compare/OutputDirectory.hpp"
 #include "phongdiff/compare/Triptych.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
@@ -144,6 +146,11 @@ int runRender(const RenderArgs& args) {
       "a " + sizeText(s) + " render of " + std::to_string(s.triangleCount()) + " triangles (" +
           args.renderer + ")");
   const TimedRender r = renderTimed(*renderer, s, args);
+  // The loader accepts only scenes every renderer carries finitely: a non-finite pixel
+  // is a bug of ours, never written out as a result.
+  if (const long bad = compare::countNonFinitePixels(r.image); bad > 0)
+    throw std::logic_error(r.description + " wrote " + std::to_string(bad) +
+                           " non-finite pixels for a scene the loader accepted");
   if (args.repeat > 0) std::fprintf(stderr, "%s\n", r.times.summary().c_str());
   compare::writeImage(args.output, r.image);
   return 0;
