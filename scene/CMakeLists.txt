@@ -21,6 +21,7 @@ add_library(phongdiff_scene
   src/MeshSpec.cpp
   src/ObjReader.cpp
   src/OffReader.cpp
+  src/PlyHeader.cpp
   src/PainterOrder.cpp
   src/Primitives.cpp
   src/SceneLoader.cpp

@@ -1,30 +1,66 @@
 #include "phongdiff/scene/MeshImport.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <memory>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 
 namespace phongdiff::scene {
 
+namespace {
+
+// Closes the descriptor on every path out of readTextFile.
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+std::string errnoText(int error) {
+  return std::strerror(error);
+}
+
+}  // namespace
+
 std::string readTextFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, "",
-                     std::filesystem::exists(path, ec) ? "cannot read: not a regular file"
-                                                       : "cannot read: no such file");
-  // One fread of the whole file: the mesh readers then work on memory.
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(path, "", "cannot open for reading");
-  std::string text;
-  char buffer[1 << 16];
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below anyway.
+  const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
+  if (fd.get() < 0) throw InputError(path, "", "cannot read: " + errnoText(errno));
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) throw InputError(path, "", "cannot read: " + errnoText(errno));
+  // A directory, FIFO or device (/dev/zero) has no size to check and may never end.
+  if (!S_ISREG(st.st_mode)) throw InputError(path, "", "cannot read: not a regular file");
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+  MemoryBudget::require(size, "reading the file", path);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  // One read of the whole file: the readers then work on memory. A file that shrinks
+  // meanwhile is read as far as it goes; one that grows is read up to its size at open.
   std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, got);
-  if (std::ferror(f.get())) throw InputError(path, "", "read error");
-  return text;
+  while (got < bytes.size()) {
+    const ssize_t n = ::read(fd.get(), bytes.data() + got, bytes.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path, "", "cannot read: " + errnoText(errno));
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  bytes.resize(got);
+  return bytes;
 }
 
 Mesh importMesh(const std::string& path) {

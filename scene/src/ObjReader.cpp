@@ -5,6 +5,7 @@
 
 #include "TextLines.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -49,9 +50,19 @@ unsigned cornerIndex(std::string_view corner, std::size_t vertexCount, const std
   return static_cast<unsigned>(index);
 }
 
+// OBJ has no counts to check, but its mesh is bounded by the file: the densest
+// statements are "v 0 0 0\n" (8 bytes: a position, which a growing vector may hold
+// twice, a colour and a normal: (48 + 24 + 24) / 8 = 12 bytes per byte) and a polygon's
+// further corners (2 bytes each: a 12-byte triangle, held up to twice: 12 per byte).
+constexpr std::uint64_t kMeshBytesPerFileByte = 12;
+
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& file) {
+  MemoryBudget::require(MemoryBudget::product(text.size(), kMeshBytesPerFileByte),
+                        "the mesh of a " + std::to_string(text.size()) +
+                            "-byte OBJ (at most 12 bytes per byte of file)",
+                        file);
   Mesh mesh;
   bool anyColor = false;
   detail::TextLines lines(text);

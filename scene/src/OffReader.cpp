@@ -1,9 +1,11 @@
 // Our own OFF / COFF reader, for the same reasons as the OBJ one: line numbers in
 // every message and the file's own vertex numbering.
+#include <algorithm>
 #include <vector>
 
 #include "TextLines.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -30,6 +32,45 @@ std::vector<std::string_view> tokens(std::string_view line) {
   return out;
 }
 
+// The shortest lines that can hold a vertex ("0 0 0\n") and a face ("3 0 1 2\n").
+constexpr std::uint64_t kMinVertexLineBytes = 6;
+constexpr std::uint64_t kMinFaceLineBytes = 8;
+// Vertex indices are unsigned 32-bit in Mesh; 2^28 also keeps the arrays below 20 GiB.
+constexpr std::int64_t kMaxCount = std::int64_t(1) << 28;
+// Bytes of Mesh per vertex (position, colour, normal: 3 dvec3) and per triangle (uvec3).
+constexpr std::uint64_t kBytesPerVertex = 3 * sizeof(glm::dvec3);
+constexpr std::uint64_t kBytesPerTriangle = sizeof(glm::uvec3);
+
+// The header's counts are believed only as far as the file can hold them, so that a
+// tiny file cannot reserve gigabytes.
+void checkHeaderCounts(std::int64_t nv, std::int64_t nf, std::size_t fileBytes,
+                       const std::string& file, const std::string& place) {
+  if (nv > kMaxCount)
+    throw InputError(file, place,
+                     "header declares " + std::to_string(nv) + " vertices, expected at most " +
+                         std::to_string(kMaxCount) + " vertices");
+  if (nf > kMaxCount)
+    throw InputError(file, place,
+                     "header declares " + std::to_string(nf) + " faces, expected at most " +
+                         std::to_string(kMaxCount) + " faces");
+  // +1: the last line may lack its newline.
+  const std::uint64_t need = static_cast<std::uint64_t>(nv) * kMinVertexLineBytes +
+                             static_cast<std::uint64_t>(nf) * kMinFaceLineBytes;
+  if (need > fileBytes + 1)
+    throw InputError(file, place,
+                     "header declares " + std::to_string(nv) + " vertices and " +
+                         std::to_string(nf) + " faces, at least " + std::to_string(need) +
+                         " bytes; expected counts that fit the file's " +
+                         std::to_string(fileBytes) +
+                         " bytes (a vertex line takes at least 6, a face line 8)");
+  // One triangle per face: polygons add more, but at most one per 2 bytes of the file.
+  MemoryBudget::require(
+      MemoryBudget::product(static_cast<std::uint64_t>(nv), kBytesPerVertex) +
+          MemoryBudget::product(static_cast<std::uint64_t>(nf), kBytesPerTriangle),
+      "the mesh (" + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)", file,
+      place);
+}
+
 }  // namespace
 
 Mesh parseOff(std::string_view text, const std::string& file) {
@@ -50,8 +91,9 @@ Mesh parseOff(std::string_view text, const std::string& file) {
   }
   const auto nv = header.size() >= 2 ? parseInt(header[0]) : std::nullopt;
   const auto nf = header.size() >= 2 ? parseInt(header[1]) : std::nullopt;
-  if (!nv || !nf || *nv < 0 || *nf < 0 || header.size() > 3 || *nv > (1 << 28) || *nf > (1 << 28))
+  if (!nv || !nf || *nv < 0 || *nf < 0 || header.size() > 3)
     throw InputError(file, lines.place(), "expected 'vertices faces [edges]' counts");
+  checkHeaderCounts(*nv, *nf, text.size(), file, lines.place());
 
   Mesh mesh;
   mesh.positions.reserve(static_cast<std::size_t>(*nv));

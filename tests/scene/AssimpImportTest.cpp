@@ -1,11 +1,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <limits>
+#include <vector>
 
 #include "MeshTopology.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 #include "support/TempDir.hpp"
 
@@ -107,7 +115,9 @@ TEST(AssimpImport, AssimpErrorIsPrefixedWithTheFile) {
       dir.write("cut.stl", "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n");
   EXPECT_THAT(importError(stl), StartsWith(stl + ": assimp: "));
   const std::string tiny = dir.write("tiny.stl", "xyz");
-  EXPECT_THAT(importError(tiny), StartsWith(tiny + ": assimp: "));
+  EXPECT_EQ(importError(tiny), tiny +
+                                   ": file has 3 bytes; expected an ASCII STL starting with "
+                                   "'solid' or a binary STL of at least 84 bytes");
 }
 
 TEST(AssimpImport, PlyWithoutEndOfHeaderIsRejectedBeforeAssimp) {
@@ -126,6 +136,192 @@ TEST(AssimpImport, PlyWithoutFacesIsAnEmptyMeshError) {
                 "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                 "property float z\nend_header\n0 0 0\n");
   EXPECT_THAT(importError(path), StartsWith(path + ": "));
+}
+
+// A binary little-endian PLY: vertices of float x y z, faces as a uchar count then int indices.
+struct BinaryPly {
+  std::vector<float> xyz;
+  std::vector<std::vector<std::int32_t>> faces;
+  std::vector<std::uint8_t> counts;  // the count written per face; its size if absent
+
+  std::string header(std::size_t vertices, std::size_t faceCount) const {
+    return "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertices) +
+           "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+           std::to_string(faceCount) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  }
+  std::string bytes() const {
+    std::string out = header(xyz.size() / 3, faces.size());
+    out.append(reinterpret_cast<const char*>(xyz.data()), xyz.size() * sizeof(float));
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const auto count = f < counts.size() ? counts[f] : static_cast<std::uint8_t>(faces[f].size());
+      out.push_back(static_cast<char>(count));
+      out.append(reinterpret_cast<const char*>(faces[f].data()),
+                 faces[f].size() * sizeof(std::int32_t));
+    }
+    return out;
+  }
+};
+
+BinaryPly triangle() {
+  BinaryPly ply;
+  ply.xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  ply.faces = {{0, 1, 2}};
+  return ply;
+}
+
+TEST(AssimpImport, BinaryPlyTriangleIsRead) {
+  const phongdiff::test::TempDir dir;
+  const Mesh m = importMesh(dir.write("t.ply", triangle().bytes()));
+  EXPECT_EQ(m.positions.size(), 3u);
+  EXPECT_EQ(m.triangles.size(), 1u);
+}
+
+TEST(AssimpImport, BinaryPlyFaceIndexBeyondVerticesIsRefused) {
+  // Was a SIGSEGV in assimp's post-processing.
+  const phongdiff::test::TempDir dir;
+  BinaryPly ply = triangle();
+  ply.faces[0][2] = 2000000000;
+  const std::string path = dir.write("index.ply", ply.bytes());
+  EXPECT_EQ(importError(path),
+            path +
+                ": face 0: vertex index 2000000000 out of range (expected below the vertex "
+                "count 3)");
+  ply.faces[0][2] = -5;
+  dir.write("index.ply", ply.bytes());
+  EXPECT_EQ(importError(path),
+            path +
+                ": face 0: vertex index 4294967291 out of range (expected below the vertex "
+                "count 3)");
+}
+
+TEST(AssimpImport, BinaryPlyFaceListCountBeyondTheFileIsRefused) {
+  // A count of 255 with 3 indices written: assimp reads past them. Was a SIGSEGV.
+  const phongdiff::test::TempDir dir;
+  BinaryPly ply = triangle();
+  ply.counts = {255};
+  const std::string path = dir.write("count.ply", ply.bytes());
+  EXPECT_THAT(importError(path), StartsWith(path + ": face 0: vertex index "));
+}
+
+TEST(AssimpImport, BinaryPlyTruncatedBodyIsRefused) {
+  // Was a SIGSEGV: the last index and a half cut off.
+  const phongdiff::test::TempDir dir;
+  std::string bytes = triangle().bytes();
+  bytes.resize(bytes.size() - 6);
+  const std::string path = dir.write("cut.ply", bytes);
+  EXPECT_THAT(importError(path), StartsWith(path + ": "));
+  // Cut inside the vertices: refused from the header, before assimp.
+  bytes.resize(triangle().header(3, 1).size() + 20);
+  dir.write("cut.ply", bytes);
+  EXPECT_EQ(importError(path),
+            path +
+                ": line 3: element 'vertex' declares 3 instances of at least 12 bytes each; "
+                "expected counts that fit the file's 20 bytes after the header");
+}
+
+TEST(AssimpImport, BinaryPlyHeaderCountBeyondFileSizeIsRefused) {
+  // Was a 30 s hang for 10^8 faces declared in a 226-byte file.
+  const phongdiff::test::TempDir dir;
+  const BinaryPly ply = triangle();
+  std::string bytes = ply.bytes();
+  bytes.replace(0, ply.header(3, 1).size(), ply.header(100000000, 1));
+  const std::string path = dir.write("many.ply", bytes);
+  EXPECT_EQ(importError(path),
+            path +
+                ": line 3: element 'vertex' declares 100000000 instances of at least 12 "
+                "bytes each; expected counts that fit the file's 49 bytes after the header");
+}
+
+TEST(AssimpImport, AsciiPlyHeaderCountBeyondFileSizeIsRefused) {
+  const phongdiff::test::TempDir dir;
+  const std::string path =
+      dir.write("many.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 4000000000\nproperty list uchar int "
+                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(importError(path),
+            path +
+                ": line 7: element 'face' declares 4000000000 instances of at least 2 bytes "
+                "each; expected counts that fit the file's 26 bytes after the header");
+}
+
+TEST(AssimpImport, PlyNonFinitePositionIsRefused) {
+  const phongdiff::test::TempDir dir;
+  BinaryPly ply = triangle();
+  ply.xyz[4] = std::numeric_limits<float>::quiet_NaN();
+  const std::string path = dir.write("nan.ply", ply.bytes());
+  EXPECT_EQ(importError(path), path + ": vertex 1: expected a finite position");
+}
+
+TEST(AssimpImport, PlyBeyondTheMemoryBudgetIsRefusedBeforeAssimp) {
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.write("t.ply", triangle().bytes());
+  // 3 x 288 + 1 x 64 bytes, one more than the limit.
+  MemoryBudget::setLimit(927);
+  const std::string error = importError(path);
+  MemoryBudget::setLimit(0);
+  EXPECT_EQ(error, path +
+                       ": needs 928 B for importing 3 vertices and 1 faces, above the memory "
+                       "limit of 927 B (--max-memory)");
+}
+
+std::string binaryStl(std::uint32_t declared, std::size_t written) {
+  std::string bytes(80, ' ');
+  bytes.append(reinterpret_cast<const char*>(&declared), 4);
+  const float facet[12] = {0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3, 0};
+  for (std::size_t i = 0; i < written; ++i) {
+    bytes.append(reinterpret_cast<const char*>(facet), sizeof facet);
+    bytes.append(2, '\0');
+  }
+  return bytes;
+}
+
+TEST(AssimpImport, BinaryStlTriangleCountThatWrapsIsRefused) {
+  // 85899346 * 50 + 84 = 88 in 32 bits: assimp takes the 88-byte file as binary.
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.write("wrap.stl", binaryStl(85899346, 0) + std::string(4, '\0'));
+  EXPECT_EQ(importError(path),
+            path +
+                ": byte 80: binary STL declares 85899346 triangles, 4294967384 bytes; "
+                "expected 84 + 50 x count = the file's 88 bytes");
+}
+
+TEST(AssimpImport, BinaryStlCountOtherThanTheFileHoldsIsRefused) {
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.write("short.stl", binaryStl(3, 2));
+  EXPECT_EQ(importError(path), path +
+                                   ": byte 80: binary STL declares 3 triangles, 234 bytes; "
+                                   "expected 84 + 50 x count = the file's 184 bytes");
+}
+
+TEST(MeshImport, SymlinkLoopIsReportedWithItsErrno) {
+  // Was "cannot read: no such file".
+  const phongdiff::test::TempDir dir;
+  std::filesystem::create_symlink(dir.file("b.obj"), dir.file("a.obj"));
+  std::filesystem::create_symlink(dir.file("a.obj"), dir.file("b.obj"));
+  EXPECT_EQ(importError(dir.file("a.obj")),
+            dir.file("a.obj") + ": cannot read: Too many levels of symbolic links");
+  EXPECT_EQ(importError(dir.file("a.ply")),
+            dir.file("a.ply") + ": cannot read: No such file or directory");
+}
+
+TEST(MeshImport, UnreadableFileIsReportedWithItsErrno) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.write("locked.off", "OFF\n0 0 0\n");
+  ::chmod(path.c_str(), 0);
+  EXPECT_EQ(importError(path), path + ": cannot read: Permission denied");
+}
+
+TEST(MeshImport, FifoIsRefusedWithoutWaitingForAWriter) {
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.file("pipe.stl");
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  EXPECT_EQ(importError(path), path + ": cannot read: not a regular file");
+  // A device would never end.
+  std::filesystem::create_symlink("/dev/zero", dir.file("zero.obj"));
+  EXPECT_EQ(importError(dir.file("zero.obj")),
+            dir.file("zero.obj") + ": cannot read: not a regular file");
 }
 
 }  // namespace

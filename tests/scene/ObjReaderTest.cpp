@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 #include "support/TempDir.hpp"
 
@@ -183,6 +184,23 @@ TEST(ObjReader, H3LoadsWithColoursAndItsTopology) {
   EXPECT_NEAR(m.positions[0].x, -1204.78918, 1e-9);
   EXPECT_NEAR(m.colors[0].r, 0.741176486, 1e-12);
   RecordProperty("h3_load_ms", std::to_string(ms));  // reported, not asserted
+}
+
+TEST(ObjReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
+  const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";  // 32 bytes
+  MemoryBudget::setLimit(383);
+  std::string error;
+  try {
+    parseObj(text, "t.obj");
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  MemoryBudget::setLimit(384);  // 32 x 12 bytes fit
+  EXPECT_EQ(parseObj(text, "t.obj").triangles.size(), 1u);
+  MemoryBudget::setLimit(0);
+  EXPECT_EQ(error,
+            "t.obj: needs 384 B for the mesh of a 32-byte OBJ (at most 12 bytes per byte of "
+            "file), above the memory limit of 383 B (--max-memory)");
 }
 
 }  // namespace

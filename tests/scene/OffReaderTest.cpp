@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -69,6 +70,38 @@ TEST(OffReader, ErrorsNameTheLine) {
   EXPECT_THAT(offError("OFF\n1 0 0\n0 nan 0\n"),
               HasSubstr("t.off: line 3: expected a finite number"));
   EXPECT_THAT(offError("OFF\n1 0 0\n0 0 0 300 0 0\n"), HasSubstr("t.off: line 3: expected colour"));
+}
+
+TEST(OffReader, HeaderCountBeyondFileSizeIsRefused) {
+  // 60 bytes claiming 2^28 vertices: reserved 6 GiB from the header and failed with bad_alloc.
+  std::string text = "OFF\n268435456 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  text.append(60 - text.size(), '\n');
+  ASSERT_EQ(text.size(), 60u);
+  EXPECT_EQ(offError(text),
+            "t.off: line 2: header declares 268435456 vertices and 1 faces, at least 1610612744 "
+            "bytes; expected counts that fit the file's 60 bytes (a vertex line takes at least 6, "
+            "a face line 8)");
+  EXPECT_EQ(offError("OFF 3 1 0\n0 0 0\n"),
+            "t.off: line 1: header declares 3 vertices and 1 faces, at least 26 bytes; expected "
+            "counts that fit the file's 16 bytes (a vertex line takes at least 6, a face line 8)");
+}
+
+TEST(OffReader, HeaderCountAboveTheLimitNamesTheLimit) {
+  EXPECT_EQ(offError("OFF\n268435457 0 0\n"),
+            "t.off: line 2: header declares 268435457 vertices, expected at most 268435456 "
+            "vertices");
+  EXPECT_EQ(offError("OFF\n3 9999999999 0\n"),
+            "t.off: line 2: header declares 9999999999 faces, expected at most 268435456 faces");
+}
+
+TEST(OffReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
+  MemoryBudget::setLimit(200);
+  const std::string error = offError("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  MemoryBudget::setLimit(0);
+  // 3 x 72 + 1 x 12 bytes.
+  EXPECT_EQ(error,
+            "t.off: line 1: needs 228 B for the mesh (3 vertices, 1 faces), above the memory "
+            "limit of 200 B (--max-memory)");
 }
 
 }  // namespace
