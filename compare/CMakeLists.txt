@@ -5,16 +5,23 @@ add_library(phongdiff_compare
   src/EdgeMask.cpp
   src/Figures.cpp
   src/ErrorMap.cpp
+  src/ExrCodec.cpp
+  src/ExrHeader.cpp
   src/Heatmap.cpp
   src/ImageIO.cpp
   src/Metrics.cpp
+  src/PngCodec.cpp
   src/ScaleBar.cpp
   src/Triptych.cpp
 )
 add_library(phongdiff::compare ALIAS phongdiff_compare)
 target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# OpenCV stays private: no public header names a cv:: type.
+# Images are read by libpng and OpenEXR themselves (their faults become our one-line
+# errors; OpenCV's decoders print their own lines); OpenCV draws and encodes PNG. All private:
+# no public header names their types.
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 target_link_libraries(phongdiff_compare
   PUBLIC phongdiff::scene nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::LIBPNG PkgConfig::OPENEXR)
 phongdiff_warnings(phongdiff_compare)

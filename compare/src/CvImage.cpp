@@ -1,10 +1,6 @@
 #include "CvImage.hpp"
 
 #include <cmath>
-#include <cstdlib>
-#include <mutex>
-#include <opencv2/imgcodecs.hpp>
-#include <stdexcept>
 
 namespace phongdiff::compare {
 
@@ -17,16 +13,6 @@ unsigned char toByte(float v) {
 }
 
 }  // namespace
-
-void enableOpenExr() {
-  static std::once_flag once;
-  static bool available = false;
-  std::call_once(once, [] {
-    ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 1);
-    available = cv::haveImageWriter(".exr");
-  });
-  if (!available) throw std::runtime_error("this OpenCV was built without OpenEXR support");
-}
 
 cv::Mat toBgr8(const scene::Image& image) {
   cv::Mat bgr(image.height, image.width, CV_8UC3);

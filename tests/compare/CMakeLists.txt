@@ -2,10 +2,13 @@ phongdiff_test(compare_tests
   DifferenceClassesTest.cpp
   EdgeToleranceTest.cpp
   HeatmapTest.cpp
+  ImageDecodeTest.cpp
   ImageIOTest.cpp
   MetricsTest.cpp
   ScaleBarTest.cpp
 )
-# OpenCV directly, to check our files and colours against it independently.
+# OpenCV, libpng and OpenEXR directly, to write test files and check ours independently.
+pkg_check_modules(TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng16)
+pkg_check_modules(TEST_OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 target_link_libraries(compare_tests PRIVATE phongdiff::compare opencv_core opencv_imgproc
-  opencv_imgcodecs)
+  opencv_imgcodecs PkgConfig::TEST_LIBPNG PkgConfig::TEST_OPENEXR)

@@ -102,7 +102,7 @@ TEST(ImageIO, ReadsSixteenBitGreyPngAndRgbExr) {
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(g.pixel(1, 0)[c], 0.2f);
   EXPECT_EQ(g.pixel(1, 0)[3], 1.0f);
 
-  writeImage(dir.file("probe.exr"), test::filled(1, 1, 0, 0, 0));  // switches EXR on in OpenCV
+  ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 1);  // OpenCV writes EXR only when asked to
   cv::Mat bgr(1, 1, CV_32FC3, cv::Scalar(0.25, 0.5, 2.0));
   ASSERT_TRUE(cv::imwrite(dir.file("rgb.exr"), bgr));
   const scene::Image e = readImage(dir.file("rgb.exr"));
@@ -156,7 +156,7 @@ TEST(ImageIO, UnknownExtensionThrowsAndWritesNothing) {
 TEST(ImageIO, MissingFileThrowsNamingIt) {
   phongdiff::test::TempDir dir;
   const std::string path = dir.file("absent.exr");
-  EXPECT_EQ(errorOf([&] { readImage(path); }), path + ": cannot open file");
+  EXPECT_EQ(errorOf([&] { readImage(path); }), path + ": cannot read: No such file or directory");
 }
 
 TEST(ImageIO, DirectoryThrowsNamingIt) {

@@ -1,0 +1,173 @@
+#include "ExrCodec.hpp"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfThreading.h>
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "ExrHeader.hpp"
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
+
+namespace phongdiff::compare {
+
+using scene::MemoryBudget;
+
+namespace {
+
+// OpenEXR reads the file we already hold and checked, not the path again.
+class MemoryStream : public Imf::IStream {
+ public:
+  MemoryStream(const std::string& bytes, const std::string& path)
+      : Imf::IStream(path.c_str()), bytes_(bytes) {}
+  bool isMemoryMapped() const override { return true; }
+  bool read(char c[], int n) override {
+    std::memcpy(c, readMemoryMapped(n), static_cast<std::size_t>(n));
+    return pos_ < bytes_.size();
+  }
+  char* readMemoryMapped(int n) override {
+    if (n < 0 || static_cast<std::size_t>(n) > bytes_.size() - pos_)
+      throw std::runtime_error("file ends early (truncated?)");
+    char* p = const_cast<char*>(bytes_.data()) + pos_;  // OpenEXR only reads through it
+    pos_ += static_cast<std::size_t>(n);
+    return p;
+  }
+  uint64_t tellg() override { return pos_; }
+  void seekg(uint64_t pos) override {
+    if (pos > bytes_.size()) throw std::runtime_error("seek beyond the end of the file");
+    pos_ = static_cast<std::size_t>(pos);
+  }
+
+ private:
+  const std::string& bytes_;
+  std::size_t pos_ = 0;
+};
+
+void useAllCores() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  });
+}
+
+std::string channelList(const ExrHeader& header) {
+  std::string names;
+  for (const ExrChannel& ch : header.channels) names += (names.empty() ? "" : ", ") + ch.name;
+  return names;
+}
+
+bool has(const ExrHeader& header, const std::string& name) {
+  return std::any_of(header.channels.begin(), header.channels.end(),
+                     [&](const ExrChannel& ch) { return ch.name == name; });
+}
+
+// Which of our rules the file's channels follow: true for Y[,A], false for R,G,B[,A].
+bool checkChannels(const ExrHeader& header, const std::string& path) {
+  const bool rgb = has(header, "R") && has(header, "G") && has(header, "B");
+  const bool grey = !rgb && has(header, "Y");
+  const std::size_t expected = (rgb ? 3 : 1) + (has(header, "A") ? 1 : 0);
+  if ((!rgb && !grey) || header.channels.size() != expected)
+    throw scene::InputError(path, "channels",
+                            "found " + channelList(header) + "; expected R, G, B [, A] or Y [, A]");
+  for (const ExrChannel& ch : header.channels) {
+    if (ch.pixelType == 0)
+      throw scene::InputError(path, "channel " + ch.name,
+                              "is 32-bit unsigned integer (UINT); expected HALF or FLOAT");
+    if (ch.xSampling != 1 || ch.ySampling != 1)
+      throw scene::InputError(path, "channel " + ch.name,
+                              "is subsampled; expected one sample per pixel");
+  }
+  return grey;
+}
+
+}  // namespace
+
+scene::Image decodeExr(const std::string& bytes, const std::string& path) {
+  const ExrHeader header = parseExrHeader(bytes, path);
+  const bool grey = checkChannels(header, path);
+  // Decoded straight into our float RGBA (16 bytes a pixel); OpenEXR adds its line or tile
+  // buffers (a row of tiles at most: the tile height by the width in 4-byte channels).
+  const std::uint64_t pixels = MemoryBudget::product(static_cast<std::uint64_t>(header.width),
+                                                     static_cast<std::uint64_t>(header.height));
+  const std::uint64_t tileRow =
+      header.tiled ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileHeight),
+                                           static_cast<std::uint64_t>(header.width),
+                                           4 * header.channels.size())
+                   : 0;
+  MemoryBudget::require(MemoryBudget::product(pixels, 16) + tileRow,
+                        "decoding " + std::to_string(header.width) + "x" +
+                            std::to_string(header.height) + " pixels (16 bytes each)",
+                        path);
+  if (header.width > std::numeric_limits<int>::max() ||
+      header.height > std::numeric_limits<int>::max())
+    throw scene::InputError(path, "dataWindow", "expected a width and height below 2^31");
+  useAllCores();
+  scene::Image image(static_cast<int>(header.width), static_cast<int>(header.height));
+  try {
+    MemoryStream stream(bytes, path);
+    Imf::InputFile file(stream);
+    const Imath::Box2i window = file.header().dataWindow();
+    if (window.max.x - window.min.x + 1 != header.width ||
+        window.max.y - window.min.y + 1 != header.height)
+      throw std::runtime_error("data window differs from the one read first");
+    Imf::FrameBuffer frame;
+    char* base = reinterpret_cast<char*>(image.rgba.data());
+    const std::size_t xStride = 4 * sizeof(float);
+    const std::size_t yStride = xStride * static_cast<std::size_t>(header.width);
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c) {
+      if (grey && c > 0 && c < 3) continue;  // copied from Y below
+      const char* name = grey && c == 0 ? "Y" : names[c];
+      frame.insert(name, Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), window, xStride,
+                                          yStride, 1, 1, c == 3 ? 1.0 : 0.0));
+    }
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+  } catch (const scene::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw scene::InputError(path, "", "cannot decode image (OpenEXR: " + what + ")");
+  }
+  if (grey)
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+      image.rgba[i + 1] = image.rgba[i + 2] = image.rgba[i];
+  return image;
+}
+
+void encodeExr(const scene::Image& image, const std::string& path, const std::string& messageName) {
+  try {
+    Imf::Header header(image.width, image.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::FrameBuffer frame;
+    char* base = reinterpret_cast<char*>(const_cast<float*>(image.rgba.data()));
+    const std::size_t xStride = 4 * sizeof(float);
+    const std::size_t yStride = xStride * static_cast<std::size_t>(image.width);
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c) {
+      header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+      frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
+    }
+    useAllCores();
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(image.height);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw scene::InputError(messageName, "", "cannot write: " + what);
+  }
+}
+
+}  // namespace phongdiff::compare

@@ -1,0 +1,279 @@
+// The PNG and EXR decoders on files other writers make and on bad files: what each
+// layout reads as, and that every fault is one InputError and nothing on stderr.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <half.h>
+#include <png.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
+
+#include "TestImages.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
+#include "support/TempDir.hpp"
+
+namespace phongdiff::compare {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+// The InputError's message, and whatever was printed on stderr meanwhile.
+struct Outcome {
+  std::string error;
+  std::string printed;
+};
+
+Outcome readFault(const std::string& path) {
+  Outcome o;
+  ::testing::internal::CaptureStderr();
+  try {
+    readImage(path);
+    o.error = "no InputError";
+  } catch (const scene::InputError& e) {
+    o.error = e.what();
+  }
+  o.printed = ::testing::internal::GetCapturedStderr();
+  return o;
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// A limit the messages can name exactly, restored by the destructor.
+struct BudgetOfOneGiB {
+  BudgetOfOneGiB() { scene::MemoryBudget::setLimit(std::uint64_t(1) << 30); }
+  ~BudgetOfOneGiB() { scene::MemoryBudget::setLimit(0); }
+};
+
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+          static_cast<char>(v)};
+}
+
+std::string chunk(const std::string& type, const std::string& data) {
+  return bigEndian(static_cast<std::uint32_t>(data.size())) + type + data +
+         bigEndian(crc32(type + data));
+}
+
+TEST(ImageDecode, PngLargerThanTheMemoryBudgetIsRefusedBeforeDecoding) {
+  // A 30000x30000 RGB header and the start of its pixels: was decoded to 2.7 GB for 28 s.
+  const phongdiff::test::TempDir dir;
+  const std::string ihdr = bigEndian(30000) + bigEndian(30000) + std::string("\x08\x02\0\0\0", 5);
+  const std::string path = dir.write(
+      "huge.png", "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", std::string(64, 'x')));
+  const BudgetOfOneGiB budget;
+  const Outcome o = readFault(path);
+  // 9e8 pixels x (4 bytes of RGBA8 + 16 of float RGBA).
+  EXPECT_EQ(o.error, path +
+                         ": needs 17 GiB for decoding 30000x30000 pixels (20 bytes each), "
+                         "above the memory limit of 1.0 GiB (--max-memory)");
+  EXPECT_EQ(o.printed, "");
+}
+
+TEST(ImageDecode, TruncatedPngPrintsNothingButOurError) {
+  // libpng used to print "libpng error: ..." before our line.
+  const phongdiff::test::TempDir dir;
+  writeImage(dir.file("full.png"), test::filled(32, 32, 0.3f, 0.6f, 0.9f));
+  const std::string bytes = fileBytes(dir.file("full.png"));
+  const std::string path = dir.write("cut.png", bytes.substr(0, bytes.size() / 2));
+  const Outcome o = readFault(path);
+  EXPECT_EQ(o.error, path + ": cannot decode image (libpng: file ends early (truncated?))");
+  EXPECT_EQ(o.printed, "");
+}
+
+TEST(ImageDecode, PngWithABadChecksumNamesLibpngsReason) {
+  const phongdiff::test::TempDir dir;
+  writeImage(dir.file("full.png"), test::filled(8, 8, 0.3f, 0.6f, 0.9f));
+  std::string bytes = fileBytes(dir.file("full.png"));
+  const std::size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const auto byte = [&](std::size_t i) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i]));
+  };
+  const std::uint32_t length =
+      byte(idat - 4) << 24 | byte(idat - 3) << 16 | byte(idat - 2) << 8 | byte(idat - 1);
+  bytes[idat + 4 + length] = static_cast<char>(bytes[idat + 4 + length] ^ 0x55);  // its CRC
+  const std::string path = dir.write("crc.png", bytes);
+  const Outcome o = readFault(path);
+  EXPECT_EQ(o.error, path + ": cannot decode image (libpng: IDAT: CRC error)");
+  EXPECT_EQ(o.printed, "");
+}
+
+// Written by libpng's simplified API, which makes the palette and tRNS chunks itself.
+void writeSimplePng(const std::string& path, png_uint_32 format, int w, int h,
+                    const std::vector<unsigned char>& pixels,
+                    const std::vector<unsigned char>& colormap = {}) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(w);
+  image.height = static_cast<png_uint_32>(h);
+  image.format = format;
+  image.colormap_entries = static_cast<png_uint_32>(colormap.size() / 4);
+  ASSERT_TRUE(png_image_write_to_file(&image, path.c_str(), 0, pixels.data(), 0,
+                                      colormap.empty() ? nullptr : colormap.data()))
+      << image.message;
+}
+
+TEST(ImageDecode, PalettePngWithTransparencyReadsItsColoursAndAlpha) {
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.file("palette.png");
+  writeSimplePng(path, PNG_FORMAT_RGBA_COLORMAP, 2, 1, {0, 1},
+                 {255, 0, 0, 255, /**/ 0, 51, 102, 0});
+  const scene::Image image = readImage(path);
+  ASSERT_EQ(image.width, 2);
+  EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.end()),
+            (std::vector<float>{1, 0, 0, 1, 0, 0.2f, 0.4f, 0}));
+}
+
+TEST(ImageDecode, GreyAlphaPngIsGreyWithItsAlpha) {
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.file("ga.png");
+  writeSimplePng(path, PNG_FORMAT_GA, 2, 1, {51, 255, 204, 0});
+  const scene::Image image = readImage(path);
+  EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.end()),
+            (std::vector<float>{0.2f, 0.2f, 0.2f, 1, 0.8f, 0.8f, 0.8f, 0}));
+}
+
+TEST(ImageDecode, SixteenBitRgbaPngIsOver65535) {
+  const phongdiff::test::TempDir dir;
+  cv::Mat bgra(1, 1, CV_16UC4, cv::Scalar(13107, 0, 65535, 26214));  // B G R A
+  ASSERT_TRUE(cv::imwrite(dir.file("rgba16.png"), bgra));
+  const scene::Image image = readImage(dir.file("rgba16.png"));
+  EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.end()),
+            (std::vector<float>{1, 0, 0.2f, 0.4f}));
+}
+
+// An EXR with the given channels of one type, every sample `value`.
+void writeExr(const std::string& path, const std::vector<std::string>& names, Imf::PixelType type,
+              float value, int w = 2, int h = 1) {
+  Imf::Header header(w, h);
+  Imf::FrameBuffer frame;
+  static std::vector<float> floats;
+  static std::vector<half> halves;
+  static std::vector<unsigned> uints;
+  floats.assign(static_cast<std::size_t>(w * h), value);
+  halves.assign(static_cast<std::size_t>(w * h), half(value));
+  uints.assign(static_cast<std::size_t>(w * h), static_cast<unsigned>(value));
+  char* base = type == Imf::UINT   ? reinterpret_cast<char*>(uints.data())
+               : type == Imf::HALF ? reinterpret_cast<char*>(halves.data())
+                                   : reinterpret_cast<char*>(floats.data());
+  const std::size_t size = type == Imf::HALF ? 2 : 4;
+  for (const std::string& name : names) {
+    header.channels().insert(name, Imf::Channel(type));
+    frame.insert(name, Imf::Slice(type, base, size, size * static_cast<std::size_t>(w)));
+  }
+  Imf::OutputFile file(path.c_str(), header);
+  file.setFrameBuffer(frame);
+  file.writePixels(h);
+}
+
+TEST(ImageDecode, LuminanceExrIsGreyAndWithoutAlphaCovered) {
+  const phongdiff::test::TempDir dir;
+  writeExr(dir.file("y.exr"), {"Y"}, Imf::HALF, 0.25f);
+  const scene::Image y = readImage(dir.file("y.exr"));
+  EXPECT_EQ(std::vector<float>(y.rgba.begin(), y.rgba.begin() + 4),
+            (std::vector<float>{0.25f, 0.25f, 0.25f, 1}));
+  writeExr(dir.file("ya.exr"), {"Y", "A"}, Imf::FLOAT, 0.5f);
+  const scene::Image ya = readImage(dir.file("ya.exr"));
+  EXPECT_EQ(std::vector<float>(ya.rgba.begin(), ya.rgba.begin() + 4),
+            (std::vector<float>{0.5f, 0.5f, 0.5f, 0.5f}));
+}
+
+TEST(ImageDecode, HalfRgbExrIsReadAsIs) {
+  const phongdiff::test::TempDir dir;
+  writeExr(dir.file("rgb.exr"), {"R", "G", "B"}, Imf::HALF, 0.375f);
+  const scene::Image image = readImage(dir.file("rgb.exr"));
+  EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.begin() + 4),
+            (std::vector<float>{0.375f, 0.375f, 0.375f, 1}));
+}
+
+TEST(ImageDecode, ExrWithUintOrOtherChannelsIsRefusedNamingThem) {
+  const phongdiff::test::TempDir dir;
+  const std::string uint = dir.file("uint.exr");
+  writeExr(uint, {"R", "G", "B"}, Imf::UINT, 7);
+  EXPECT_EQ(readFault(uint).error,
+            uint + ": channel B: is 32-bit unsigned integer (UINT); expected HALF or FLOAT");
+  const std::string rg = dir.file("rg.exr");
+  writeExr(rg, {"R", "G"}, Imf::FLOAT, 1);
+  EXPECT_EQ(readFault(rg).error, rg + ": channels: found G, R; expected R, G, B [, A] or Y [, A]");
+  const std::string extra = dir.file("extra.exr");
+  writeExr(extra, {"R", "G", "B", "Z"}, Imf::FLOAT, 1);
+  EXPECT_EQ(readFault(extra).error,
+            extra + ": channels: found B, G, R, Z; expected R, G, B [, A] or Y [, A]");
+}
+
+TEST(ImageDecode, ExrWithALyingDataWindowIsRefusedBeforeAllocating) {
+  // A 1x1 file whose header claims 10^9 x 10^9 pixels.
+  const phongdiff::test::TempDir dir;
+  writeImage(dir.file("one.exr"), test::filled(1, 1, 1, 0, 0));
+  std::string bytes = fileBytes(dir.file("one.exr"));
+  const std::string key("dataWindow\0box2i\0", 17);
+  const std::size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::int32_t box[4] = {0, 0, 999999999, 999999999};
+  bytes.replace(at + key.size() + 4, 16, reinterpret_cast<const char*>(box), 16);
+  const std::string path = dir.write("lying.exr", bytes);
+  const BudgetOfOneGiB budget;
+  const Outcome o = readFault(path);
+  EXPECT_EQ(o.error, path +
+                         ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
+                         "each), above the memory limit of 1.0 GiB (--max-memory)");
+  EXPECT_EQ(o.printed, "");
+}
+
+TEST(ImageDecode, TruncatedExrPrintsNothingButOurError) {
+  const phongdiff::test::TempDir dir;
+  writeImage(dir.file("full.exr"), test::filled(64, 64, 0.1f, 0.2f, 0.3f));
+  const std::string bytes = fileBytes(dir.file("full.exr"));
+  const std::string path = dir.write("cut.exr", bytes.substr(0, bytes.size() / 2));
+  const Outcome o = readFault(path);
+  EXPECT_THAT(o.error, StartsWith(path + ": cannot decode image (OpenEXR: "));
+  EXPECT_EQ(o.printed, "");
+  const std::string header = dir.write("header.exr", bytes.substr(0, 40));
+  EXPECT_THAT(readFault(header).error, StartsWith(header + ": byte "));
+}
+
+TEST(ImageDecode, ExrWrittenByUsIsFloatRgbaAsOpenCvReadsIt) {
+  // The same channels as when OpenCV wrote our EXRs, so old and new files compare alike.
+  ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 1);
+  const phongdiff::test::TempDir dir;
+  writeImage(dir.file("ours.exr"), test::filled(1, 1, 0.25f, 0.5f, 2.0f, 0.0f));
+  const cv::Mat m = cv::imread(dir.file("ours.exr"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(m.type(), CV_32FC4);
+  EXPECT_EQ(m.at<cv::Vec4f>(0, 0), cv::Vec4f(2.0f, 0.5f, 0.25f, 0.0f));  // BGRA
+}
+
+TEST(ImageDecode, SymlinkLoopIsReportedWithItsErrno) {
+  // Was "cannot open file".
+  const phongdiff::test::TempDir dir;
+  std::filesystem::create_symlink(dir.file("b.png"), dir.file("a.png"));
+  std::filesystem::create_symlink(dir.file("a.png"), dir.file("b.png"));
+  EXPECT_EQ(readFault(dir.file("a.png")).error,
+            dir.file("a.png") + ": cannot read: Too many levels of symbolic links");
+}
+
+}  // namespace
+}  // namespace phongdiff::compare
