@@ -16,6 +16,7 @@ add_library(phongdiff_scene
   src/Camera.cpp
   src/ImageSize.cpp
   src/JsonNode.cpp
+  src/JsonText.cpp
   src/MeshImport.cpp
   src/MemoryBudget.cpp
   src/MeshSpec.cpp
