@@ -9,9 +9,13 @@ uniform bool uUseAmbient;
 uniform bool uUseDiffuse;
 uniform bool uUseSpecular;
 uniform int uLightCount;  // 0 when neither diffuse nor specular is used
-uniform vec3 uLightPosition[PHONGDIFF_MAX_LIGHTS];
-uniform vec3 uLightIntensity[PHONGDIFF_MAX_LIGHTS];
-uniform vec3 uLightAttenuation[PHONGDIFF_MAX_LIGHTS];  // (kc, kl, kq); (1, 0, 0) means none
+// The lights in one std140 uniform block (ShadingProgram fills it; .w unused): plain
+// uniform arrays would hold only a few dozen lights, the block holds kMaxLights.
+layout(std140) uniform PhongLights {
+  vec4 uLightPosition[PHONGDIFF_MAX_LIGHTS];
+  vec4 uLightIntensity[PHONGDIFF_MAX_LIGHTS];
+  vec4 uLightAttenuation[PHONGDIFF_MAX_LIGHTS];  // (kc, kl, kq); (1, 0, 0) means none
+};
 
 #ifdef PHONGDIFF_ACCURATE_POW
 // x^n for n != 0 with the accuracy of std::pow (RenderOptions::glslPow): llvmpipe's
@@ -49,12 +53,15 @@ vec3 phongShade(vec3 p, vec3 N, vec3 c, vec3 e) {
   if (uLightCount > 0) {
     vec3 V = safeNormalize(e - p);  // eye on the surface: no highlight
     for (int i = 0; i < uLightCount; ++i) {
-      vec3 toLight = uLightPosition[i] - p;
+      vec3 toLight = uLightPosition[i].xyz - p;
       float d = length(toLight);
       if (d == 0.0) continue;  // light on the surface: direction undefined, no contribution
       vec3 L = toLight / d;
-      float att = 1.0 / (uLightAttenuation[i].x + uLightAttenuation[i].y * d +
-                         uLightAttenuation[i].z * d * d);
+      // The denominator is floored at 1e-20 (the factor capped at 1e20): it underflows to 0
+      // in float when kc = 0 and d is tiny, and 1 / 0 would make the pixel inf or NaN.
+      float att = 1.0 / max(uLightAttenuation[i].x + uLightAttenuation[i].y * d +
+                                uLightAttenuation[i].z * d * d,
+                            1e-20);
       float NdotL = dot(N, L);
       vec3 lit = vec3(0.0);
       if (uUseDiffuse) lit += uKd * c * max(NdotL, 0.0);
@@ -62,7 +69,7 @@ vec3 phongShade(vec3 p, vec3 N, vec3 c, vec3 e) {
         vec3 R = 2.0 * NdotL * N - L;
         lit += uKs * phongPower(max(dot(R, V), 0.0), uN);
       }
-      I += att * uLightIntensity[i] * lit;
+      I += att * uLightIntensity[i].xyz * lit;
     }
   }
   return clamp(I, vec3(0.0), vec3(1.0));

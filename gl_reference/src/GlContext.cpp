@@ -70,6 +70,9 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
   }
   renderer_ = glString(GL_RENDERER);
   version_ = glString(GL_VERSION);
+  GLint blockBytes = 0;
+  glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &blockBytes);
+  maxUniformBlockBytes_ = blockBytes;
   if (renderer_.rfind(backendName(backend), 0) != 0) {
     OSMesaDestroyContext(context_);
     throw GlError("GL backend " + backendName(backend) + " requested, but GL_RENDERER is '" +

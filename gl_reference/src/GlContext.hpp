@@ -27,6 +27,7 @@ class GlContext {
   bool needsPrimitiveIdStage() const { return backend_ == GlBackend::Softpipe; }
   const std::string& renderer() const { return renderer_; }
   const std::string& version() const { return version_; }
+  int maxUniformBlockBytes() const { return maxUniformBlockBytes_; }  // GL_MAX_UNIFORM_BLOCK_SIZE
 
  private:
   GlBackend backend_;
@@ -34,6 +35,7 @@ class GlContext {
   std::vector<unsigned char> dummy_ = std::vector<unsigned char>(4);
   std::string renderer_;
   std::string version_;
+  int maxUniformBlockBytes_ = 0;
 };
 
 // Throws GlError naming `where` when glGetError reports an error.

@@ -63,6 +63,11 @@ GlProgram::GlProgram(const std::string& defines, const std::vector<ShaderStage>&
   }
 }
 
+void GlProgram::bindUniformBlock(const char* name, GLuint binding) const {
+  const GLuint index = glGetUniformBlockIndex(program_, name);
+  if (index != GL_INVALID_INDEX) glUniformBlockBinding(program_, index, binding);
+}
+
 GlProgram::~GlProgram() {
   glDeleteProgram(program_);
 }

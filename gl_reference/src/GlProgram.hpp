@@ -23,6 +23,9 @@ class GlProgram {
 
   void use() const { glUseProgram(program_); }
   GLint uniform(const char* name) const { return glGetUniformLocation(program_, name); }
+  // Binds the uniform block `name` to `binding`; nothing when the program has no such
+  // active block (a variant that does not use it).
+  void bindUniformBlock(const char* name, GLuint binding) const;
 
  private:
   GLuint program_ = 0;

@@ -91,7 +91,18 @@ struct GlRenderer::State {
   }
 };
 
-GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {}
+GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {
+  // GL 3.3 promises only 16 KiB per uniform block; llvmpipe and softpipe give 64 KiB.
+  const std::size_t needed = phongLightsBlockBytes(maxLights());
+  if (static_cast<std::size_t>(maxUniformBlockBytes()) < needed)
+    throw GlError("this GL driver's uniform blocks hold " + std::to_string(maxUniformBlockBytes()) +
+                  " bytes; the " + std::to_string(maxLights()) + " lights of the shaders need " +
+                  std::to_string(needed));
+}
+
+int GlRenderer::maxUniformBlockBytes() const {
+  return context_->maxUniformBlockBytes();
+}
 
 GlRenderer::~GlRenderer() {
   if (state_) {

@@ -1,5 +1,7 @@
 #include "ShadingProgram.hpp"
 
+#include <vector>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "ShaderSources.hpp"
@@ -9,6 +11,8 @@
 namespace phongdiff::gl_reference {
 
 namespace {
+
+constexpr GLuint kLightsBinding = 0;  // the uniform buffer binding of PhongLights
 
 std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage) {
   using namespace shaders;
@@ -45,11 +49,23 @@ ShadingProgram::ShadingProgram(scene::Shading shading, scene::Interpolation inte
                                scene::GlslPow pow, bool primitiveIdStage)
     : program_(shaderDefines(interpolation, pow) +
                    (shading == scene::Shading::Gouraud ? "#define PHONGDIFF_GOURAUD 1\n" : ""),
-               stagesFor(shading, primitiveIdStage)) {}
+               stagesFor(shading, primitiveIdStage)) {
+  program_.bindUniformBlock("PhongLights", kLightsBinding);
+  glGenBuffers(1, &lightBuffer_);
+  glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_);
+  glBufferData(GL_UNIFORM_BUFFER,
+               static_cast<GLsizeiptr>(phongLightsBlockBytes(GlRenderer::maxLights())), nullptr,
+               GL_DYNAMIC_DRAW);
+}
+
+ShadingProgram::~ShadingProgram() {
+  glDeleteBuffers(1, &lightBuffer_);
+}
 
 void ShadingProgram::use() const {
   program_.use();
   glUniform1i(program_.uniform("uIdMap"), 0);
+  glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightBuffer_);
 }
 
 void ShadingProgram::setFrame(const glm::mat4& mvp, const glm::vec3& eye) const {
@@ -72,21 +88,23 @@ void ShadingProgram::setObject(const scene::PhongTerms<float>& terms) const {
   glUniform1i(program_.uniform("uUseDiffuse"), terms.useDiffuse ? 1 : 0);
   glUniform1i(program_.uniform("uUseSpecular"), terms.useSpecular ? 1 : 0);
   glUniform1i(program_.uniform("uLightCount"), count);
-  for (int i = 0; i < count; ++i) {
-    const scene::PhongLight<float>& light = terms.lights[static_cast<std::size_t>(i)];
-    // Built with append, not operator+ on a literal (GCC 12 -Wrestrict false positive).
-    const auto name = [i](const char* array) {
-      std::string n(array);
-      n.append(1, '[').append(std::to_string(i)).append(1, ']');
-      return n;
-    };
-    glUniform3fv(program_.uniform(name("uLightPosition").c_str()), 1,
-                 glm::value_ptr(light.position));
-    glUniform3fv(program_.uniform(name("uLightIntensity").c_str()), 1,
-                 glm::value_ptr(light.intensity));
-    glUniform3fv(program_.uniform(name("uLightAttenuation").c_str()), 1,
-                 glm::value_ptr(light.attenuation));
+  if (count == 0) return;
+  // The three std140 arrays, each of maxLights() vec4; only the first `count` are written.
+  const std::size_t lights = static_cast<std::size_t>(count);
+  std::vector<glm::vec4> block(3 * lights);
+  for (std::size_t i = 0; i < lights; ++i) {
+    const scene::PhongLight<float>& light = terms.lights[i];
+    block[i] = glm::vec4(light.position, 0.0f);
+    block[lights + i] = glm::vec4(light.intensity, 0.0f);
+    block[2 * lights + i] = glm::vec4(light.attenuation, 0.0f);
   }
+  const GLsizeiptr arrayBytes =
+      static_cast<GLsizeiptr>(phongLightsBlockBytes(GlRenderer::maxLights()) / 3);
+  const GLsizeiptr usedBytes = static_cast<GLsizeiptr>(lights * sizeof(glm::vec4));
+  glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_);
+  for (GLsizeiptr a = 0; a < 3; ++a)
+    glBufferSubData(GL_UNIFORM_BUFFER, a * arrayBytes, usedBytes,
+                    block.data() + static_cast<std::size_t>(a) * lights);
 }
 
 void ShadingProgram::setIdOffset(int offset) const {

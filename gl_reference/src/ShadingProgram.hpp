@@ -17,11 +17,16 @@ class ShadingProgram {
   // gl_PrimitiveID (shaders/primitive_id_geometry.glsl); flat has its own.
   ShadingProgram(scene::Shading shading, scene::Interpolation interpolation, scene::GlslPow pow,
                  bool primitiveIdStage);
+  ~ShadingProgram();
+  ShadingProgram(const ShadingProgram&) = delete;
+  ShadingProgram& operator=(const ShadingProgram&) = delete;
 
   // Also binds uIdMap to texture unit 0.
+  // Also binds the lights' uniform buffer.
   void use() const;
   void setFrame(const glm::mat4& mvp, const glm::vec3& eye) const;
-  // Throws GlError when terms has more lights than the shaders hold.
+  // Throws GlError when terms has more lights than the shaders hold; uploads the lights
+  // into the uniform buffer.
   void setObject(const scene::PhongTerms<float>& terms) const;
   // Triangle ids: offset + gl_PrimitiveID (scene order) ...
   void setIdOffset(int offset) const;
@@ -30,7 +35,14 @@ class ShadingProgram {
 
  private:
   GlProgram program_;
+  GLuint lightBuffer_ = 0;  // the PhongLights block (std140)
 };
+
+// Bytes of the PhongLights block for `lights` lights: three vec4 arrays (std140 pads a
+// vec3 array element to 16 bytes anyway).
+constexpr std::size_t phongLightsBlockBytes(int lights) {
+  return 3 * 16 * static_cast<std::size_t>(lights);
+}
 
 // The #defines every program is compiled with (also those of GlProbe).
 std::string shaderDefines(scene::Interpolation interpolation,

@@ -3,13 +3,15 @@
 #include <string>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::scene {
 
 void setImageSize(Scene& scene, int width, int height) {
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+  constexpr int side = limits::kMaxImageSide;
+  if (width < 1 || height < 1 || width > side || height > side)
     throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                     ": expected 1..16384 pixels each way");
+                     ": expected 1.." + std::to_string(side) + " pixels each way");
   scene.image.width = width;
   scene.image.height = height;
   Camera& c = scene.camera;

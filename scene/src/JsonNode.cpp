@@ -1,9 +1,11 @@
 #include "JsonNode.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::scene::detail {
 
@@ -82,6 +84,12 @@ double JsonNode::numberAtLeast(double lo, bool inclusive) const {
   return x;
 }
 
+double JsonNode::numberInRange(double lo, double hi, const char* why) const {
+  const double x = numberAtLeast(lo, true);
+  if (x > hi) fail("expected a number <= " + fmt(hi) + " (" + why + "), got " + fmt(x));
+  return x;
+}
+
 long long JsonNode::integer(long long lo, long long hi) const {
   if (!value_->is_number_integer())
     fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
@@ -108,6 +116,16 @@ glm::dvec3 JsonNode::vec3() const {
   return {(*this)[0].number(), (*this)[1].number(), (*this)[2].number()};
 }
 
+glm::dvec3 JsonNode::coordinates() const {
+  const glm::dvec3 p = vec3();
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(p[k]) > limits::kMaxCoordinate)
+      (*this)[static_cast<std::size_t>(k)].fail(
+          "expected a coordinate within +-" + fmt(limits::kMaxCoordinate) +
+          " (float renderers square distances), got " + fmt(p[k]));
+  return p;
+}
+
 glm::dvec2 JsonNode::vec2() const {
   if (!value_->is_array() || value_->size() != 2)
     fail("expected an array of 2 numbers, got " + describe(*value_));
@@ -127,11 +145,15 @@ glm::dvec3 JsonNode::rgb01() const {
 }
 
 glm::dvec3 JsonNode::scalarOrTriple(double lo) const {
-  if (value_->is_number()) return glm::dvec3(numberAtLeast(lo, true));
+  return scalarOrTriple(lo, std::numeric_limits<double>::max(), "");
+}
+
+glm::dvec3 JsonNode::scalarOrTriple(double lo, double hi, const char* why) const {
+  if (value_->is_number()) return glm::dvec3(numberInRange(lo, hi, why));
   if (!value_->is_array() || value_->size() != 3)
     fail("expected a number or an array of 3 numbers, got " + describe(*value_));
-  return {(*this)[0].numberAtLeast(lo, true), (*this)[1].numberAtLeast(lo, true),
-          (*this)[2].numberAtLeast(lo, true)};
+  return {(*this)[0].numberInRange(lo, hi, why), (*this)[1].numberInRange(lo, hi, why),
+          (*this)[2].numberInRange(lo, hi, why)};
 }
 
 }  // namespace phongdiff::scene::detail

@@ -32,12 +32,18 @@ class JsonNode {
 
   double number() const;  // finite
   double numberAtLeast(double lo, bool inclusive) const;
+  // In [lo, hi]; above hi the message gives `why` (the reason for the limit).
+  double numberInRange(double lo, double hi, const char* why) const;
   long long integer(long long lo, long long hi) const;
   std::string string() const;
   glm::dvec3 vec3() const;  // [x, y, z]
+  // [x, y, z], each within +-limits::kMaxCoordinate.
+  glm::dvec3 coordinates() const;
   glm::dvec2 vec2() const;
   glm::dvec3 rgb01() const;                    // [r, g, b], each in [0, 1]
   glm::dvec3 scalarOrTriple(double lo) const;  // s or [a, b, c], each >= lo
+  // The same, each also <= hi (`why` the reason for hi).
+  glm::dvec3 scalarOrTriple(double lo, double hi, const char* why) const;
 
  private:
   const nlohmann::json* value_;

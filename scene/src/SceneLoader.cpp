@@ -1,13 +1,17 @@
 #include "phongdiff/scene/SceneLoader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "JsonNode.hpp"
+#include "JsonText.hpp"
 #include "MeshSpec.hpp"
 #include "phongdiff/scene/Bounds.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 
@@ -20,28 +24,46 @@ namespace {
 
 using detail::JsonNode;
 
-constexpr long long kMaxImageSide = 16384;
+std::string fmt(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+constexpr const char* kCoefficientReason =
+    "the result is clamped to 1; larger only overflows float";
 
 Material readMaterial(const JsonNode& node) {
   node.expectObject({"ka", "kd", "ks", "n"});
   Material m;
-  m.ka = node.at("ka").scalarOrTriple(0.0);
-  m.kd = node.at("kd").scalarOrTriple(0.0);
-  m.ks = node.at("ks").scalarOrTriple(0.0);
-  m.n = node.at("n").numberAtLeast(0.0, true);
+  m.ka = node.at("ka").scalarOrTriple(0.0, limits::kMaxCoefficient, kCoefficientReason);
+  m.kd = node.at("kd").scalarOrTriple(0.0, limits::kMaxCoefficient, kCoefficientReason);
+  m.ks = node.at("ks").scalarOrTriple(0.0, limits::kMaxCoefficient, kCoefficientReason);
+  const JsonNode n = node.at("n");
+  m.n = n.numberInRange(0.0, limits::kMaxPhongExponent,
+                        "a sharper highlight is below float's resolution");
+  if (m.n > 0.0 && m.n < limits::kMinPhongExponent)
+    n.fail("expected n = 0 or n >= " + fmt(limits::kMinPhongExponent) +
+           " (a smaller n is 0 in float but not in double), got " + fmt(m.n));
   return m;
 }
 
 Light readLight(const JsonNode& node) {
   node.expectObject({"position", "intensity", "attenuation"});
   Light l;
-  l.position = node.at("position").vec3();
+  l.position = node.at("position").coordinates();
   l.intensity = node.at("intensity").rgb01();
   if (const auto a = node.find("attenuation")) {
-    const glm::dvec3 k = a->scalarOrTriple(0.0);
+    const glm::dvec3 k =
+        a->scalarOrTriple(0.0, limits::kMaxAttenuation, "each must be a normal float");
     if (!a->value().is_array()) a->fail("expected [kc, kl, kq]");
     if (k == glm::dvec3(0.0))
       a->fail("expected [kc, kl, kq] not all zero (the factor would be infinite)");
+    for (int i = 0; i < 3; ++i)
+      if (k[i] > 0.0 && k[i] < limits::kMinAttenuation)
+        (*a)[static_cast<std::size_t>(i)].fail(
+            "expected 0 or a number >= " + fmt(limits::kMinAttenuation) +
+            " (each must be a normal float: GL flushes smaller ones to 0), got " + fmt(k[i]));
     l.attenuation = Attenuation{k.x, k.y, k.z};
   }
   return l;
@@ -50,10 +72,24 @@ Light readLight(const JsonNode& node) {
 ImageSpec readImage(const JsonNode& node) {
   node.expectObject({"width", "height", "background"});
   ImageSpec im;
-  im.width = static_cast<int>(node.at("width").integer(1, kMaxImageSide));
-  im.height = static_cast<int>(node.at("height").integer(1, kMaxImageSide));
+  im.width = static_cast<int>(node.at("width").integer(1, limits::kMaxImageSide));
+  im.height = static_cast<int>(node.at("height").integer(1, limits::kMaxImageSide));
   if (const auto b = node.find("background")) im.background = b->rgb01();
   return im;
+}
+
+// Vertices as the renderers get them (after the transform), within the coordinate limit;
+// a fault is reported at the transform when there is one, else at the mesh.
+void checkCoordinates(const Mesh& mesh, const JsonNode& place) {
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::dvec3& p = mesh.positions[i];
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(p[k]) <= limits::kMaxCoordinate))
+        place.fail("expected vertex coordinates within +-" + fmt(limits::kMaxCoordinate) +
+                   " (float renderers square distances), vertex " + std::to_string(i) + " is at (" +
+                   fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) + ")" +
+                   (place.place().ends_with("transform") ? " after the transform" : ""));
+  }
 }
 
 Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material* fallback,
@@ -67,20 +103,55 @@ Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material
     node.fail("missing key \"material\" (and no top-level \"material\" to default to)");
   }
   o.mesh = detail::readMeshSpec(meshNode, baseDir);
-  if (const auto t = node.find("transform")) applyTransform(o.mesh, detail::readTransform(*t));
+  const auto t = node.find("transform");
+  if (t) applyTransform(o.mesh, detail::readTransform(*t));
+  checkCoordinates(o.mesh, t ? *t : meshNode);
   computeVertexNormals(o.mesh);
   return o;
+}
+
+// A length the camera divides by or normalises: at least limits::kMinLength.
+double lengthAtLeastMin(const JsonNode& node, double x, const char* what) {
+  if (x < limits::kMinLength)
+    node.fail(std::string("expected ") + what + " >= " + fmt(limits::kMinLength) +
+              " (float renderers must carry it), got " + fmt(x));
+  return x;
+}
+
+double largestComponent(glm::dvec3 v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+// A positive length within the coordinate limit.
+double positiveLength(const JsonNode& node) {
+  const double x = node.numberAtLeast(0.0, false);
+  if (x > limits::kMaxCoordinate)
+    node.fail("expected a number <= " + fmt(limits::kMaxCoordinate) +
+              " (float renderers must carry it), got " + fmt(x));
+  return x;
+}
+
+// The half field of view's tangent, in the range the projection can carry in float.
+void checkHalfFovTangent(const JsonNode& node, double tangent, const std::string& what) {
+  if (tangent < limits::kMinHalfFovTangent || tangent > limits::kMaxHalfFovTangent)
+    node.fail("expected " + what + " in [" + fmt(limits::kMinHalfFovTangent) + ", " +
+              fmt(limits::kMaxHalfFovTangent) +
+              "] (the projection's scale must stay a modest float), got " + fmt(tangent));
 }
 
 // The camera needs the geometry (near/far are fitted to it), so it is read last.
 Camera readCamera(const JsonNode& node, const Scene& scene) {
   node.expectObject({"eye", "lookat", "up", "focal", "sensor", "fovy_deg", "near", "far"});
-  const glm::dvec3 eye = node.at("eye").vec3();
-  const glm::dvec3 lookat = node.at("lookat").vec3();
-  const glm::dvec3 up = node.at("up").vec3();
+  const glm::dvec3 eye = node.at("eye").coordinates();
+  const glm::dvec3 lookat = node.at("lookat").coordinates();
+  const glm::dvec3 up = node.at("up").coordinates();
   const glm::dvec3 dir = lookat - eye;
-  if (glm::length(dir) == 0.0) node.at("lookat").fail("expected lookat different from eye");
-  if (glm::length(up) == 0.0 ||
+  if (dir == glm::dvec3(0.0)) node.at("lookat").fail("expected lookat different from eye");
+  lengthAtLeastMin(node.at("lookat"), largestComponent(dir),
+                   "the largest component of lookat - eye");
+  if (up != glm::dvec3(0.0))
+    lengthAtLeastMin(node.at("up"), largestComponent(up), "the largest component of up");
+  if (up == glm::dvec3(0.0) ||
       glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
     node.at("up").fail("expected up not parallel to the view direction lookat - eye");
 
@@ -93,27 +164,52 @@ Camera readCamera(const JsonNode& node, const Scene& scene) {
     const JsonNode f = node.at("fovy_deg");
     fovyDeg = f.number();
     if (fovyDeg <= 0.0 || fovyDeg >= 180.0) f.fail("expected a field of view in (0, 180) degrees");
+    checkHalfFovTangent(f, std::tan(glm::radians(fovyDeg) * 0.5), "tan(fovy_deg / 2)");
   } else {
-    focal = node.at("focal").numberAtLeast(0.0, false);
+    const JsonNode f = node.at("focal");
+    focal = lengthAtLeastMin(f, positiveLength(f), "a focal length");
     const JsonNode s = node.at("sensor");
     sensor = s.vec2();
-    for (std::size_t k = 0; k < 2; ++k)
-      if (sensor[static_cast<int>(k)] <= 0.0) s[k].fail("expected a sensor size > 0");
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double size = sensor[static_cast<int>(k)];
+      if (size <= 0.0) s[k].fail("expected a sensor size > 0");
+      if (size > limits::kMaxCoordinate)
+        s[k].fail("expected a sensor size <= " + fmt(limits::kMaxCoordinate) + ", got " +
+                  fmt(size));
+      lengthAtLeastMin(s[k], size, "a sensor size");
+      checkHalfFovTangent(s[k], size / (2.0 * focal), "sensor / (2 focal)");
+    }
   }
 
   const BoundingSphere bounds = boundingSphere(scene);
   NearFar nf = fitNearFar(eye, lookat, bounds.centre, bounds.radius);
   const auto nearNode = node.find("near");
   const auto farNode = node.find("far");
-  if (nearNode) nf.near = nearNode->numberAtLeast(0.0, false);
-  if (farNode) nf.far = farNode->numberAtLeast(0.0, false);
+  if (nearNode) nf.near = positiveLength(*nearNode);
+  if (farNode) nf.far = positiveLength(*farNode);
   if (nf.far <= nf.near) {
     if (!nearNode && !farNode)
-      node.fail("cannot fit near/far to a scene of zero extent; give \"near\" and \"far\"");
+      node.fail("cannot fit near/far: the scene (radius " + fmt(bounds.radius) +
+                ") is too small at its distance from the eye to separate them in double; give "
+                "\"near\" and \"far\"");
     const std::string pair = "near " + std::to_string(nf.near) + ", far " + std::to_string(nf.far);
     if (farNode)
       farNode->fail("expected far > near (" + pair + (nearNode ? "" : ", near fitted") + ")");
     nearNode->fail("expected near < far (" + pair + ", far fitted to the scene; give \"far\")");
+  }
+  if (nf.near < limits::kMinLength) {
+    if (nearNode) lengthAtLeastMin(*nearNode, nf.near, "near");
+    node.fail("the fitted near " + fmt(nf.near) + " is below " + fmt(limits::kMinLength) +
+              " (float renderers must carry it): the scene is too small; scale it up or give "
+              "\"near\"");
+  }
+  if (nf.far / nf.near > limits::kMaxFarOverNear) {
+    const std::string ratio = "far / near = " + fmt(nf.far) + " / " + fmt(nf.near);
+    (farNode    ? *farNode
+     : nearNode ? *nearNode
+                : node)
+        .fail("expected far / near <= " + fmt(limits::kMaxFarOverNear) +
+              " (float depth cannot separate surfaces beyond), got " + ratio);
   }
   const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
   return fovy ? fovyCamera(eye, lookat, up, fovyDeg, aspect, nf.near, nf.far)
@@ -124,6 +220,7 @@ Camera readCamera(const JsonNode& node, const Scene& scene) {
 
 Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
                 const std::string& sourceName) {
+  detail::checkJsonDepth(doc, sourceName);
   const JsonNode root(doc, "", sourceName);
   root.expectObject({"name", "description", "mesh", "material", "transform", "objects", "camera",
                      "image", "ambient", "lights"});
@@ -135,6 +232,10 @@ Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
   scene.image = readImage(root.at("image"));
   scene.ambient = root.at("ambient").rgb01();
   const JsonNode lights = root.at("lights");
+  if (lights.arraySize() > static_cast<std::size_t>(limits::kMaxLights))
+    lights.fail("expected at most " + std::to_string(limits::kMaxLights) + " lights, got " +
+                std::to_string(lights.arraySize()) +
+                " (the GL reference carries them in one uniform block)");
   for (std::size_t i = 0; i < lights.arraySize(); ++i) scene.lights.push_back(readLight(lights[i]));
 
   if (root.has("objects")) {
@@ -163,50 +264,8 @@ Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
   return scene;
 }
 
-namespace {
-
-// "line L, column C" of the byte at `offset` (0-based) of `text`.
-std::string lineColumn(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-}  // namespace
-
 Scene loadScene(const std::string& path) {
-  const std::string text = readTextFile(path);
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann reports a 1-based byte offset; people want line and column.
-    std::string detail = e.what();
-    if (const std::size_t p = detail.find("syntax error"); p != std::string::npos)
-      detail = detail.substr(p);
-    throw InputError(path, lineColumn(text, e.byte == 0 ? 0 : e.byte - 1),
-                     "malformed JSON (" + detail + ")");
-  } catch (const nlohmann::json::exception& e) {
-    // Number overflow ("1e400"): nlohmann names the token but not where it is.
-    const std::string what = e.what();
-    const std::size_t q = what.find('\'');
-    const std::size_t q2 = q == std::string::npos ? q : what.find('\'', q + 1);
-    std::string place;
-    if (q2 != std::string::npos) {
-      const std::size_t at = text.find(what.substr(q + 1, q2 - q - 1));
-      if (at != std::string::npos) place = lineColumn(text, at);
-    }
-    throw InputError(path, place,
-                     "expected a finite number (" + what.substr(what.find(']') + 2) + ")");
-  }
+  const nlohmann::json doc = detail::parseSceneText(readTextFile(path), path);
   return loadScene(doc, std::filesystem::path(path).parent_path().string(), path);
 }
 

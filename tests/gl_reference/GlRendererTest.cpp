@@ -3,6 +3,8 @@
 // in double precision at the point the pixel sees.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "TestScenes.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
@@ -196,18 +198,30 @@ TEST(GlRenderer, AffineInterpolationDiffersFromPerspectiveOnATiltedTriangle) {
   EXPECT_NEAR(a[0], 0.5f, 0.1f);
 }
 
+// The loader refuses such a scene first (limits::kMaxLights); a scene built in code
+// still gets a GlError, not a silent truncation.
 TEST(GlRenderer, MoreLightsThanTheShadersHoldIsAGlError) {
   scene::Scene s = litTriangleScene();
   s.lights.assign(GlRenderer::maxLights() + 1, {dvec3(0, 0, 3), dvec3(0.1), std::nullopt});
   GlRenderer r;
   try {
     r.prepare(s, {});
-    FAIL() << "17 lights must be refused";
+    FAIL() << "1025 lights must be refused";
   } catch (const GlError& e) {
-    EXPECT_NE(std::string(e.what()).find("at most 16 lights"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most 1024 lights"), std::string::npos) << e.what();
   }
   s.lights.resize(GlRenderer::maxLights());
   EXPECT_NO_THROW(r.prepare(s, {}));
+}
+
+// The lights' std140 block (3 vec4 arrays of kMaxLights) fits llvmpipe's block size;
+// GL 3.3 promises only 16 KiB, which would hold 341 lights.
+TEST(GlRenderer, UniformBlockSizeHoldsTheLightLimit) {
+  const GlRenderer r;
+  EXPECT_EQ(GlRenderer::maxLights(), scene::limits::kMaxLights);
+  EXPECT_GE(r.maxUniformBlockBytes(), 3 * 16 * scene::limits::kMaxLights);
+  RecordProperty("GL_MAX_UNIFORM_BLOCK_SIZE", r.maxUniformBlockBytes());
+  std::cout << "GL_MAX_UNIFORM_BLOCK_SIZE " << r.maxUniformBlockBytes() << "\n";
 }
 
 TEST(GlRenderer, RenderBeforePrepareIsAGlError) {

@@ -6,6 +6,8 @@ phongdiff_test(scene_tests
   OffReaderTest.cpp
   PrimitivesTest.cpp
   SceneLoaderErrorsTest.cpp
+  SceneLoaderJsonTextTest.cpp
+  SceneLoaderLimitsTest.cpp
   SceneLoaderTest.cpp
  
   VertexNormalsTest.cpp

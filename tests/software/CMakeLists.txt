@@ -7,5 +7,6 @@ phongdiff_test(software_tests
   H3Test.cpp
   AccuracyTest.cpp
   HardScenesTest.cpp
+  AttenuationCapTest.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)

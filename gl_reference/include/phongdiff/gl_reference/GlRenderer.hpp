@@ -6,6 +6,7 @@
 
 #include "phongdiff/gl_reference/GlBackend.hpp"
 #include "phongdiff/gl_reference/GlError.hpp"
+#include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/Renderer.hpp"
 
 namespace phongdiff::gl_reference {
@@ -15,14 +16,15 @@ class GlContext;
 class GlRenderer final : public scene::Renderer {
  public:
   // Creates the OSMesa context; throws GlError, also when another backend was
-  // already used in this process.
+  // already used in this process or when the driver's uniform blocks cannot hold
+  // maxLights() lights.
   explicit GlRenderer(GlBackend backend = GlBackend::Llvmpipe);
   ~GlRenderer() override;
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
 
   // Uploads the meshes and compiles the program; throws GlError for more than
-  // maxLights() lights.
+  // maxLights() lights (the loader refuses such scenes first).
   void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
   // Draws, glFinish, reads back RGBA32F and triangle ids, flips to row 0 at the top.
   scene::Image render() override;
@@ -30,8 +32,11 @@ class GlRenderer final : public scene::Renderer {
 
   std::string glRenderer() const;
   std::string glVersion() const;
+  int maxUniformBlockBytes() const;  // the driver's GL_MAX_UNIFORM_BLOCK_SIZE
 
-  static constexpr int maxLights() { return 16; }
+  // The lights the shaders' uniform block holds: the scene limit, so that every scene
+  // the loader accepts renders here.
+  static constexpr int maxLights() { return scene::limits::kMaxLights; }
 
  private:
   struct State;

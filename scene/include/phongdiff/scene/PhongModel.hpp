@@ -88,8 +88,11 @@ Vec3<T> phongShade(const PhongTerms<T>& t, Vec3<T> p, Vec3<T> N, Vec3<T> c, Vec3
       const T d = glm::length(toLight);
       if (d == T(0)) continue;  // light on the surface: direction undefined, no contribution
       const Vec3<T> L = toLight / d;
-      const T att =
-          T(1) / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d);
+      // The denominator is floored at 1e-20 (the factor capped at 1e20): it underflows to 0
+      // in float when kc = 0 and d is tiny, and 1 / 0 would make the pixel inf or NaN.
+      const T att = T(1) / glm::max(light.attenuation.x + light.attenuation.y * d +
+                                        light.attenuation.z * d * d,
+                                    T(1e-20));
       const T NdotL = glm::dot(N, L);
       Vec3<T> lit(T(0));
       if (t.useDiffuse) lit += t.kd * c * glm::max(NdotL, T(0));
