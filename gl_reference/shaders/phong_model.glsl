@@ -1,4 +1,4 @@
-// The GLSL twin of scene/include/phongdiff/scene/PhongModel.hpp (SPEC §3); keep the two
+// The GLSL twin of scene/include/phongdiff/scene/PhongModel.hpp; keep the two
 // line for line the same. The uniforms are one scene::PhongTerms<float> per object,
 // made by scene::makePhongTerms<float>, so both sides switch the same terms off.
 uniform vec3 uAmbient;  // ka * Ia, or 0 when the ambient term is off

@@ -1,5 +1,5 @@
 #pragma once
-// Our offscreen target (SPEC §5-§6): attachment 0 RGBA32F colour, attachment 1
+// Our offscreen target: attachment 0 RGBA32F colour, attachment 1
 // R32I triangle id, DEPTH_COMPONENT32F depth; single-sampled, viewport = size.
 #include <cstdint>
 #include <vector>

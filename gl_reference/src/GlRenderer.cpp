@@ -137,7 +137,7 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
     if (nextId > INT32_MAX) throw GlError("more than 2^31 - 1 triangles");
     state->meshes.push_back(std::make_unique<GlMesh>(scene.objects[o].mesh));
   }
-  // SPEC conventions: MVP in double, cast to float once.
+  // MVP in double, cast to float once (as the software renderer does).
   state->mvp = glm::mat4(scene.camera.projection() * scene.camera.view());
   state->eye = glm::vec3(scene.camera.eye);
   state->background = glm::vec3(scene.image.background);

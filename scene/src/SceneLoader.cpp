@@ -270,7 +270,8 @@ Scene loadScene(const std::string& path) {
 }
 
 Scene defaultScene() {
-  return loadScene(nlohmann::json::parse(kDefaultSceneJson), "", "default.json (built in)");
+  const std::string name = "default.json (built in)";
+  return loadScene(detail::parseSceneText(kDefaultSceneJson, name), "", name);
 }
 
 }  // namespace phongdiff::scene

@@ -1,5 +1,5 @@
 #pragma once
-// The GLSL reference renderer (SPEC §3-§6) on an OSMesa core 3.3 context, drawing
+// The GLSL reference renderer on an OSMesa core 3.3 context, drawing
 // into its own FBO: RGBA32F colour, R32I triangle ids, 32-bit float depth.
 #include <memory>
 #include <string>

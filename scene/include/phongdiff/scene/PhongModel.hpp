@@ -1,5 +1,5 @@
 #pragma once
-// The Phong reflection model of SPEC §3: the one C++ definition, instantiated
+// The Phong reflection model (docs/gl_reference.md): the one C++ definition, instantiated
 // in float (software renderer) and double (oracle). The GLSL twin is
 // gl_reference/shaders/phong_model.glsl and reads line for line the same.
 #include <cmath>
