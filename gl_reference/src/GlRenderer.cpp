@@ -91,7 +91,18 @@ struct GlRenderer::State {
   }
 };
 
-GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {}
+GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {
+  // GL 3.3 promises only 16 KiB per uniform block; llvmpipe and softpipe give 64 KiB.
+  const std::size_t needed = phongLightsBlockBytes(maxLights());
+  if (static_cast<std::size_t>(maxUniformBlockBytes()) < needed)
+    throw GlError("this GL driver's uniform blocks hold " + std::to_string(maxUniformBlockBytes()) +
+                  " bytes; the " + std::to_string(maxLights()) + " lights of the shaders need " +
+                  std::to_string(needed));
+}
+
+int GlRenderer::maxUniformBlockBytes() const {
+  return context_->maxUniformBlockBytes();
+}
 
 GlRenderer::~GlRenderer() {
   if (state_) {
@@ -126,7 +137,7 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
     if (nextId > INT32_MAX) throw GlError("more than 2^31 - 1 triangles");
     state->meshes.push_back(std::make_unique<GlMesh>(scene.objects[o].mesh));
   }
-  // SPEC conventions: MVP in double, cast to float once.
+  // MVP in double, cast to float once (as the software renderer does).
   state->mvp = glm::mat4(scene.camera.projection() * scene.camera.view());
   state->eye = glm::vec3(scene.camera.eye);
   state->background = glm::vec3(scene.image.background);
