@@ -8,9 +8,11 @@ uniform vec3 uEye;
 
 out Gouraud {
   PHONGDIFF_INTERP vec3 color;
+  smooth vec4 colorW;  // (color w, w): the affine fallback, see fragment_outputs.glsl
 } vertexOut;
 
 void main() {
   vertexOut.color = phongShade(aPosition, aNormal, aColor, uEye);
   gl_Position = uMVP * vec4(aPosition, 1.0);
+  vertexOut.colorW = vec4(vertexOut.color * gl_Position.w, gl_Position.w);
 }

@@ -9,28 +9,43 @@ void copyVaryings(int k) {}
 #elif defined(PHONGDIFF_GOURAUD)
 in Gouraud {
   PHONGDIFF_INTERP vec3 color;
+  smooth vec4 colorW;
 } vertexIn[];
 out Gouraud {
   PHONGDIFF_INTERP vec3 color;
+  smooth vec4 colorW;
 } geometryOut;
 void copyVaryings(int k) {
   geometryOut.color = vertexIn[k].color;
+  geometryOut.colorW = vertexIn[k].colorW;
 }
 #else
 in Phong {
   PHONGDIFF_INTERP vec3 position;
   PHONGDIFF_INTERP vec3 normal;
   PHONGDIFF_INTERP vec3 color;
+  smooth vec3 positionW;
+  smooth vec3 normalW;
+  smooth vec3 colorW;
+  smooth float w;
 } vertexIn[];
 out Phong {
   PHONGDIFF_INTERP vec3 position;
   PHONGDIFF_INTERP vec3 normal;
   PHONGDIFF_INTERP vec3 color;
+  smooth vec3 positionW;
+  smooth vec3 normalW;
+  smooth vec3 colorW;
+  smooth float w;
 } geometryOut;
 void copyVaryings(int k) {
   geometryOut.position = vertexIn[k].position;
   geometryOut.normal = vertexIn[k].normal;
   geometryOut.color = vertexIn[k].color;
+  geometryOut.positionW = vertexIn[k].positionW;
+  geometryOut.normalW = vertexIn[k].normalW;
+  geometryOut.colorW = vertexIn[k].colorW;
+  geometryOut.w = vertexIn[k].w;
 }
 #endif
 

@@ -41,8 +41,10 @@ std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage
 std::string shaderDefines(scene::Interpolation interpolation, scene::GlslPow pow) {
   return "#define PHONGDIFF_MAX_LIGHTS " + std::to_string(GlRenderer::maxLights()) + "\n" +
          "#define PHONGDIFF_INTERP " +
-         (interpolation == scene::Interpolation::Affine ? "noperspective" : "smooth") + "\n" +
-         (pow == scene::GlslPow::Accurate ? "#define PHONGDIFF_ACCURATE_POW 1\n" : "");
+         (interpolation == scene::Interpolation::Affine
+              ? "noperspective\n#define PHONGDIFF_AFFINE 1"
+              : "smooth") +
+         "\n" + (pow == scene::GlslPow::Accurate ? "#define PHONGDIFF_ACCURATE_POW 1\n" : "");
 }
 
 ShadingProgram::ShadingProgram(scene::Shading shading, scene::Interpolation interpolation,

@@ -3,6 +3,7 @@ phongdiff_test(gl_tests
   GlProbeTest.cpp
   GlRendererTest.cpp
   GlVisibilityTest.cpp
+  GlAffineNearEyeTest.cpp
   TestScenes.cpp)
 target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene)
 
