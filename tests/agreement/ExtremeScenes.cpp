@@ -228,6 +228,40 @@ TEST_P(ExtremeScenes, RenderFiniteInAllThreeRenderers) {
   }
 }
 
+// The other render options change the arithmetic (world or eye coordinates, painter
+// order, affine interpolation, precise planes, the accurate GLSL pow): still finite.
+TEST_P(ExtremeScenes, RenderFiniteWithEveryOtherOption) {
+  const Extreme& e = GetParam();
+  json doc = baseScene();
+  e.edit(doc);
+  const scene::Scene s = scene::loadScene(doc, "", std::string(e.name) + ".json");
+  const std::function<void(scene::RenderOptions&)> variants[] = {
+      [](scene::RenderOptions& o) { o.coordinates = scene::Coordinates::World; },
+      [](scene::RenderOptions& o) { o.coordinates = scene::Coordinates::CameraRelative; },
+      [](scene::RenderOptions& o) { o.visibility = scene::Visibility::Painter; },
+      [](scene::RenderOptions& o) { o.interpolation = scene::Interpolation::Affine; },
+      [](scene::RenderOptions& o) { o.planes = scene::Planes::Precise; },
+      [](scene::RenderOptions& o) { o.glslPow = scene::GlslPow::Accurate; },
+  };
+  for (std::size_t v = 0; v < std::size(variants); ++v) {
+    for (scene::Shading shading : {scene::Shading::Phong, scene::Shading::Gouraud}) {
+      scene::RenderOptions options;
+      options.shading = shading;
+      options.threads = 1;
+      variants[v](options);
+      software::SoftwareRenderer product(software::Precision::Float);
+      product.prepare(s, options);
+      software::SoftwareRenderer oracle(software::Precision::Double);
+      oracle.prepare(s, options);
+      gl().prepare(s, options);
+      const int sh = static_cast<int>(shading);
+      EXPECT_EQ(nonFinite(product.render()), 0) << "software float, variant " << v << ", " << sh;
+      EXPECT_EQ(nonFinite(oracle.render()), 0) << "oracle, variant " << v << ", " << sh;
+      EXPECT_EQ(nonFinite(gl().render()), 0) << "GL, variant " << v << ", " << sh;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Limits, ExtremeScenes, ::testing::ValuesIn(kExtremes),
                          [](const auto& info) { return std::string(info.param.name); });
 
