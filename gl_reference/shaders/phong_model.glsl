@@ -39,10 +39,18 @@ float phongPower(float x, float n) {
   return n == 0.0 ? 1.0 : powerOf(x, n);
 }
 
-// A zero vector stays zero (no diffuse or specular), never NaN.
+// A zero vector stays zero (no diffuse or specular), never NaN. When dot(v, v) leaves
+// the normal float range, v is first divided by its largest component; a vector whose
+// components are not normal floats (0, denormal, NaN) stays zero.
 vec3 safeNormalize(vec3 v) {
+  const float lo = 1.17549435e-38, hi = 3.40282347e38;
   float len2 = dot(v, v);
-  return len2 > 0.0 ? v / sqrt(len2) : vec3(0.0);
+  if (len2 >= lo && len2 <= hi) return v / sqrt(len2);
+  if (!(len2 >= 0.0)) return vec3(0.0);  // NaN
+  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  if (!(m >= lo && m <= hi)) return vec3(0.0);
+  vec3 u = v / m;
+  return u / sqrt(dot(u, u));
 }
 
 // I at point p with unit normal N (or the zero vector: then only ambient),

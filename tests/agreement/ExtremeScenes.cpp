@@ -70,10 +70,6 @@ struct Extreme {
   // Largest |float - oracle| and |GL - oracle| on pixels that drew the same triangle;
   // negative: not meaningful here (only finiteness is asserted).
   double bound;
-  // False where float cannot carry the flat face normal: |cross(b - a, c - a)|^2 grows
-  // as an edge^4 and leaves float range for edges beyond ~1e9 or below ~1e-9, so both
-  // float renderers shade such a triangle ambient only (finite, unlike the oracle).
-  bool flatAgrees = true;
 };
 
 void PrintTo(const Extreme& e, std::ostream* os) {
@@ -81,7 +77,7 @@ void PrintTo(const Extreme& e, std::ostream* os) {
 }
 
 const Extreme kExtremes[] = {
-    {"LargestCoefficients", largestCoefficients, 1e-3},
+    {"LargestCoefficients", largestCoefficients, 1e-5},
     // 1024 lights, each with its factor at the cap (kq d^2 far below 1e-20): the largest
     // sum the model can make, 1024 * 1e20 * (kd + ks) = 2e29, still a float.
     {"LargestSumOf1024CappedLights",
@@ -93,22 +89,22 @@ const Extreme kExtremes[] = {
                                 {"intensity", {1, 1, 1}},
                                 {"attenuation", {0, 0, 1e-30}}});
      },
-     1e-3},
+     1e-5},
     {"SmallestConstantAttenuation",
      [](json& d) {
        set(d, "/lights/0/attenuation", {1e-30, 0, 0});
      },
-     1e-3},
+     1e-5},
     {"SmallestLinearAndQuadraticAttenuation",
      [](json& d) {
        set(d, "/lights/0/attenuation", {0, 1e-30, 1e-30});
      },
-     1e-3},
+     1e-5},
     {"LargestAttenuation",
      [](json& d) {
        set(d, "/lights/0/attenuation", {1e30, 1e30, 1e30});
      },
-     1e-3},
+     1e-5},
     // Pixels 1e-7 apart around the foot of a light 1e-9 above the plane, kc = 0: the
     // denominator kq d^2 ~ 1e-44 underflows in float (a denormal, or 0 in GL).
     {"TinyDistanceWithoutConstantTerm",
@@ -130,9 +126,12 @@ const Extreme kExtremes[] = {
            {{"position", {0, 0, 0}}, {"intensity", {1, 1, 1}}, {"attenuation", {0, 0, 1}}},
            {{"position", {0, 0.9, 0}}, {"intensity", {1, 0.5, 0.5}}}};
      },
-     1e-3},
-    {"LargestCoordinates", [](json& d) { scaleScene(d, 3e17); }, 1e-3, false},
-    {"SmallestScene", [](json& d) { scaleScene(d, 1e-17); }, 1e-3, false},
+     1e-5},
+    // Flat: |cross(b - a, c - a)|^2 goes as edge^4, outside float range at both ends;
+    // safeNormalize rescales it (before, both float renderers shaded ambient only, 0.97
+    // from the oracle).
+    {"LargestCoordinates", [](json& d) { scaleScene(d, 3e17); }, 1e-5},
+    {"SmallestScene", [](json& d) { scaleScene(d, 1e-17); }, 1e-5},
     // Close to the plane with a near plane close to the eye, so that the nearly 180
     // degree view still covers pixels (they look out at 89.998 degrees and more).
     {"WidestFieldOfView",
@@ -140,15 +139,15 @@ const Extreme kExtremes[] = {
        set(d, "/camera/fovy_deg", 179.9998);
        closeToThePlane(d);
      },
-     1e-3},
-    {"NarrowestFieldOfView", [](json& d) { set(d, "/camera/fovy_deg", 1.2e-4); }, 1e-3},
+     1e-5},
+    {"NarrowestFieldOfView", [](json& d) { set(d, "/camera/fovy_deg", 1.2e-4); }, 1e-5},
     {"SeedCameraNarrowest",
      [](json& d) {
        d["camera"].erase("fovy_deg");
        set(d, "/camera/focal", 1);
        set(d, "/camera/sensor", {2e-6, 2e-6});
      },
-     1e-3},
+     1e-5},
     {"SeedCameraWidest",
      [](json& d) {
        d["camera"].erase("fovy_deg");
@@ -156,20 +155,20 @@ const Extreme kExtremes[] = {
        set(d, "/camera/sensor", {2e-6, 2e-6});
        closeToThePlane(d);
      },
-     1e-3},
+     1e-5},
     {"LargestFarOverNear",
      [](json& d) {
        set(d, "/camera/near", 0.0625);
        set(d, "/camera/far", 6.25e6);
      },
-     1e-3},
+     1e-5},
     // n = 0 (x^0 = 1, also for x = 0) and the smallest n > 0 (0^n = 0).
     {"ExponentZeroAndSmallest",
      [](json& d) {
        set(d, "/objects/0/material", {{"ka", 0.1}, {"kd", 0.7}, {"ks", 0.5}, {"n", 0}});
        set(d, "/objects/1/material", {{"ka", 0.1}, {"kd", 0.7}, {"ks", 0.5}, {"n", 1e-30}});
      },
-     1e-3},
+     1e-5},
     {"EyeNextToTheSurface",
      [](json& d) {
        set(d, "/camera/eye", {0.3, 1e-12, 0.3});
@@ -220,7 +219,7 @@ TEST_P(ExtremeScenes, RenderFiniteInAllThreeRenderers) {
               << fo.classes.same_triangle.pixels << ", GL "
               << go.classes.same_triangle.max_abs_error << " over "
               << go.classes.same_triangle.pixels << "\n";
-    if (e.bound >= 0.0 && (e.flatAgrees || shading != scene::Shading::Flat)) {
+    if (e.bound >= 0.0) {
       EXPECT_GT(go.classes.same_triangle.pixels, 0) << "shading " << sh;
       EXPECT_LE(fo.classes.same_triangle.max_abs_error, e.bound) << "float, shading " << sh;
       EXPECT_LE(go.classes.same_triangle.max_abs_error, e.bound) << "GL, shading " << sh;

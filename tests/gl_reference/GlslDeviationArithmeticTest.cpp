@@ -391,7 +391,9 @@ TEST(GlslDeviation, LlvmpipeFlushesDenormalsToZeroCppKeepsThem) {
   EXPECT_EQ(v[kDenormalProduct], 0.0);
   EXPECT_EQ(v[kGreaterThanZero], 0.0);
   EXPECT_EQ(v[kTwice], 0.0);
-  EXPECT_EQ(v[kSafeTinyX], 0.0) << "1e-20^2 flushes: the zero-vector branch";
+  // 1e-20^2 flushes to 0; safeNormalize then rescales by the largest component (it
+  // gave the zero vector before, unlike C++), so both sides give the unit vector.
+  EXPECT_EQ(v[kSafeTinyX], 1.0);
   EXPECT_EQ(v[kCppTimesOne], double(1e-40f));
   EXPECT_GT(v[kCppProduct], 0.0);
   EXPECT_NEAR(v[kCppSafeTinyX], 1.0, 1e-4);

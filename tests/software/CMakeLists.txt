@@ -8,5 +8,6 @@ phongdiff_test(software_tests
   AccuracyTest.cpp
   HardScenesTest.cpp
   AttenuationCapTest.cpp
+  SafeNormalizeTest.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)

@@ -3,6 +3,7 @@
 // in float (software renderer) and double (oracle). The GLSL twin is
 // gl_reference/shaders/phong_model.glsl and reads line for line the same.
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -69,10 +70,20 @@ T phongPower(T x, T n) {
 
 // Per-pixel normal renormalisation with the documented rule for a zero vector:
 // it stays zero (no diffuse or specular), never NaN. Used by every renderer.
+// When dot(v, v) leaves the normal float range (a face normal cross(b - a, c - a) of
+// edges beyond ~1e9 or below ~1e-9: its square goes as edge^4), v is first divided by
+// its largest component; a vector whose components are not normal floats (0, denormal,
+// NaN: GL flushes denormals) stays zero.
 template <typename T>
 Vec3<T> safeNormalize(Vec3<T> v) {
+  constexpr T lo = std::numeric_limits<T>::min(), hi = std::numeric_limits<T>::max();
   const T len2 = glm::dot(v, v);
-  return len2 > T(0) ? v / std::sqrt(len2) : Vec3<T>(T(0));
+  if (len2 >= lo && len2 <= hi) return v / std::sqrt(len2);
+  if (!(len2 >= T(0))) return Vec3<T>(T(0));  // NaN
+  const T m = glm::max(glm::max(std::abs(v.x), std::abs(v.y)), std::abs(v.z));
+  if (!(m >= lo && m <= hi)) return Vec3<T>(T(0));
+  const Vec3<T> u = v / m;
+  return u / std::sqrt(glm::dot(u, u));
 }
 
 // I at point p with unit normal N (or the zero vector: then only ambient),
