@@ -1,5 +1,5 @@
 #pragma once
-// The subcommands of SPEC §7. Each returns the process exit code
+// The subcommands (docs/cli.md). Each returns the process exit code
 // (0 ok / within thresholds, 1 outside thresholds); bad input throws scene::InputError.
 #include <optional>
 #include <string>

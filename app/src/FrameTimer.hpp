@@ -1,5 +1,5 @@
 #pragma once
-// Frame times for --repeat: one warm-up frame, then N timed frames (SPEC §7).
+// Frame times for --repeat: one warm-up frame, then N timed frames (docs/cli.md).
 #include <functional>
 #include <string>
 #include <vector>

@@ -132,7 +132,7 @@ void Pipeline<T>::assemble(std::uint32_t object, std::uint32_t triangle, Chunk& 
 
   V3 flat(T(0));
   if (options_.shading == scene::Shading::Flat) {
-    // SPEC: centroid, unit face normal cross(b - a, c - a), mean vertex colour.
+    // Flat shading: centroid, unit face normal cross(b - a, c - a), mean vertex colour.
     const V3 &p0 = o.positions[idx.x], &p1 = o.positions[idx.y], &p2 = o.positions[idx.z];
     const V3 centroid = (p0 + p1 + p2) / T(3);
     const V3 normal = scene::safeNormalize(glm::cross(p1 - p0, p2 - p0));

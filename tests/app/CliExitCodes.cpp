@@ -1,5 +1,5 @@
-// Every exit code of the command line (SPEC §7) and every bad-input case of
-// SPEC §1: exit 2, one line on stderr naming the file and the fault, no output left behind.
+// Every exit code of the command line (docs/cli.md) and every bad-input case of
+// docs/scene.md: exit 2, one line on stderr naming the file and the fault, no output left behind.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -91,7 +91,7 @@ const std::string kMalformedObj = "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n";
 const std::string kEmptyObj = "# nothing here\n";
 
 INSTANTIATE_TEST_SUITE_P(
-    SpecSection1, CliBadScene,
+    SceneFaults, CliBadScene,
     ::testing::Values(
         BadInput{"MissingCamera", [](json& j) { j.erase("camera"); }, "", "camera"},
         BadInput{"WrongType", [](json& j) { j["image"]["width"] = "wide"; }, "", "/image/width"},

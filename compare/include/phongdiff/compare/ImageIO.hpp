@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing renders (SPEC §6). EXR holds 32-bit float RGBA for
+// Reading and writing renders (docs/metrics.md). EXR holds 32-bit float RGBA for
 // comparison; PNG holds 8-bit RGB for people.
 #include <string>
 

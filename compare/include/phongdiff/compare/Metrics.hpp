@@ -1,5 +1,5 @@
 #pragma once
-// Pixel-by-pixel comparison of two renders (SPEC §6, docs/metrics.md).
+// Pixel-by-pixel comparison of two renders (docs/metrics.md).
 // Values are taken as they are in [0, 1]; a NaN/Inf channel value counts as error 1.
 #include <nlohmann/json.hpp>
 

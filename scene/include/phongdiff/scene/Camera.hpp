@@ -1,5 +1,5 @@
 #pragma once
-// The seed's pinhole camera (SPEC §2), computed once by the loader and used by
+// The seed's pinhole camera (docs/scene.md, "Camera"), computed once by the loader and used by
 // every renderer: the same view and projection matrices, the same near/far.
 #include <glm/glm.hpp>
 

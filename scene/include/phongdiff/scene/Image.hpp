@@ -1,5 +1,5 @@
 #pragma once
-// A render: float RGBA, row 0 at the top (SPEC §6). RGB is the shaded colour
+// A render: float RGBA, row 0 at the top (docs/metrics.md). RGB is the shaded colour
 // or the background; alpha is coverage (1 covered, 0 background).
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Mesh files (SPEC §1). OBJ and OFF have our own readers so that every fault
+// Mesh files (docs/scene.md). OBJ and OFF have our own readers so that every fault
 // names its line and the indices keep the file's topology; PLY and STL go
 // through assimp. Positions are as in the file, colours in [0, 1] (empty when
 // the file has none), normals are left empty: the loader computes them after

@@ -1,6 +1,6 @@
 #pragma once
 // What a render is asked to do; shared by every renderer so that the command
-// line maps onto all of them the same way (SPEC §4, §7).
+// line maps onto all of them the same way (docs/cli.md).
 namespace phongdiff::scene {
 
 enum class Shading { Gouraud, Phong, Flat };

@@ -1,5 +1,5 @@
 #pragma once
-// Loads and validates a SPEC §1 scene file: meshes (files relative to the scene
+// Loads and validates a scene file (docs/scene.md): meshes (files relative to the scene
 // file, or built-in primitives), vertex normals, the camera with fitted
 // near/far. Throws InputError for every fault, naming the file and the place.
 #include <string>

@@ -3,7 +3,7 @@
 
 namespace phongdiff::scene {
 
-// SPEC §3: each vertex normal is the normalised sum of the un-normalised face
+// docs/scene.md: each vertex normal is the normalised sum of the un-normalised face
 // normals cross(b - a, c - a) of the faces using it (area-weighted).
 // Rule for a (near) zero sum, the same in every renderer because it is computed
 // here once: the unit normal of the largest incident face; a vertex with no

@@ -1,5 +1,5 @@
 #pragma once
-// The software rasterizer (SPEC §3-§6): llvmpipe's coverage and depth rules, the
+// The software rasterizer (docs/rasterization.md): llvmpipe's coverage and depth rules, the
 // shared Phong model, float shading (the product) or double shading (the oracle).
 #include <memory>
 #include <string>
