@@ -14,5 +14,5 @@ ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 BUILD_DIR="$root/build-asan" "$root/scripts/build.sh" -DPHONGDIFF_SANITIZE=ON -DPHONGDIFF_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
+LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0 \
   ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs"
