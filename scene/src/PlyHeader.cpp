@@ -1,5 +1,7 @@
 #include "PlyHeader.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <optional>
 #include <vector>
 
@@ -23,8 +25,18 @@ std::optional<std::uint64_t> scalarBytes(std::string_view type) {
   return std::nullopt;
 }
 
+// One property: a scalar of `itemBytes`, or a list whose count of `countBytes` comes first.
+struct Property {
+  bool list = false;
+  std::uint64_t countBytes = 0;
+  bool countSigned = false;
+  bool countFloat = false;
+  std::uint64_t itemBytes = 0;
+};
+
 struct Element {
   std::string name;
+  std::vector<Property> properties;
   std::uint64_t count = 0;
   std::uint64_t minBytes = 0;  // binary: the smallest instance (lists empty)
   bool hasProperties = false;
@@ -35,6 +47,98 @@ std::string place(int line) {
   return "line " + std::to_string(line);
 }
 
+std::string listFault(const Element& e, std::uint64_t instance, std::uint64_t count,
+                      const std::string& rest) {
+  return "element '" + e.name + "' " + std::to_string(instance) + " has a list of " +
+         std::to_string(count) + " items; " + rest;
+}
+
+// Assimp reserves a list's items from its count before reading them: walk the body so
+// that every count is one the file holds. Elements without lists were checked by size.
+void checkBinaryLists(const std::vector<Element>& elements, std::string_view bytes, std::size_t pos,
+                      bool bigEndian, const std::string& path) {
+  for (const Element& e : elements) {
+    const bool anyList = std::any_of(e.properties.begin(), e.properties.end(),
+                                     [](const Property& p) { return p.list; });
+    if (!anyList) {
+      pos += static_cast<std::size_t>(e.count * e.minBytes);
+      continue;
+    }
+    for (std::uint64_t i = 0; i < e.count; ++i)
+      for (const Property& p : e.properties) {
+        if (!p.list) {
+          pos += static_cast<std::size_t>(p.itemBytes);
+          continue;
+        }
+        if (p.countFloat)
+          throw InputError(path, "byte " + std::to_string(pos),
+                           "expected an integer list count type in element '" + e.name + "'");
+        if (p.countBytes > bytes.size() - std::min(pos, bytes.size()))
+          throw InputError(path, "byte " + std::to_string(pos),
+                           "element '" + e.name + "' " + std::to_string(i) +
+                               ": expected a list count, file ends");
+        std::uint64_t count = 0;
+        for (std::uint64_t k = 0; k < p.countBytes; ++k) {
+          const auto b =
+              static_cast<unsigned char>(bytes[pos + (bigEndian ? k : p.countBytes - 1 - k)]);
+          count = count << 8 | b;
+        }
+        if (p.countSigned && (count >> (8 * p.countBytes - 1)) != 0)
+          throw InputError(path, "byte " + std::to_string(pos),
+                           "element '" + e.name + "' " + std::to_string(i) +
+                               " has a negative list count; expected 0 or more");
+        pos += static_cast<std::size_t>(p.countBytes);
+        const std::uint64_t left = bytes.size() - std::min(pos, bytes.size());
+        if (count * p.itemBytes > left)
+          throw InputError(path, "byte " + std::to_string(pos - p.countBytes),
+                           listFault(e, i, count,
+                                     "expected at most the " + std::to_string(left) +
+                                         " bytes left in the file"));
+        pos += static_cast<std::size_t>(count * p.itemBytes);
+      }
+  }
+}
+
+// ASCII: one instance per line; a list's count must not exceed the values on its line.
+void checkAsciiLists(const std::vector<Element>& elements, std::string_view bytes, std::size_t pos,
+                     int firstLine, const std::string& path) {
+  TextLines lines(bytes.substr(pos));
+  std::string_view line;
+  for (const Element& e : elements)
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      do {
+        if (!lines.next(line)) return;  // short files are assimp's to report
+      } while (std::string_view(line).find_first_not_of(" \t\r") == std::string_view::npos);
+      const std::string place = "line " + std::to_string(firstLine + lines.number() - 1);
+      for (const Property& p : e.properties) {
+        const std::string_view token = nextToken(line);
+        if (token.empty())
+          throw InputError(path, place,
+                           "expected " + std::to_string(e.properties.size()) +
+                               " values for element '" + e.name + "' " + std::to_string(i));
+        if (!p.list) continue;
+        const auto count = parseInt(token);
+        const std::uint64_t maxCount =
+            p.countBytes >= 4 ? 0x7fffffffu : (std::uint64_t(1) << (8 * p.countBytes)) - 1;
+        if (!count || *count < 0)
+          throw InputError(path, place,
+                           "element '" + e.name + "' " + std::to_string(i) +
+                               ": expected a list count, got " + quoted(token));
+        const auto n = static_cast<std::uint64_t>(*count);
+        if (n > maxCount)
+          throw InputError(
+              path, place,
+              listFault(e, i, n,
+                        "expected at most " + std::to_string(maxCount) + " for its count type"));
+        for (std::uint64_t k = 0; k < n; ++k)
+          if (nextToken(line).empty())
+            throw InputError(
+                path, place,
+                listFault(e, i, n, "expected its items on the line, found " + std::to_string(k)));
+      }
+    }
+}
+
 }  // namespace
 
 PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
@@ -43,14 +147,21 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
   const std::size_t end = bytes.substr(0, kMaxHeaderBytes).find("\nend_header");
   if (end == std::string_view::npos)
     throw InputError(path, "", "expected a PLY header closed by 'end_header'");
-  std::size_t bodyStart = bytes.find('\n', end + 1);
-  bodyStart = bodyStart == std::string_view::npos ? bytes.size() : bodyStart + 1;
+  // Assimp 5.2 also loops forever when anything but blanks and a line end follows it.
+  std::size_t bodyStart = end + std::strlen("\nend_header");
+  while (bodyStart < bytes.size() &&
+         (bytes[bodyStart] == ' ' || bytes[bodyStart] == '\t' || bytes[bodyStart] == '\r'))
+    ++bodyStart;
+  if (bodyStart >= bytes.size() || bytes[bodyStart] != '\n')
+    throw InputError(path, "", "expected a line end after 'end_header'");
+  ++bodyStart;
   const std::uint64_t bodyBytes = bytes.size() - bodyStart;
 
   TextLines lines(bytes.substr(0, end + 1));
   std::string_view line;
   lines.next(line);  // "ply"
   bool binary = false;
+  bool bigEndian = false;
   bool haveFormat = false;
   std::vector<Element> elements;
   while (lines.next(line)) {
@@ -61,6 +172,7 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
         throw InputError(path, lines.place(),
                          "expected format ascii, binary_little_endian or binary_big_endian");
       binary = format != "ascii";
+      bigEndian = format == "binary_big_endian";
       haveFormat = true;
     } else if (keyword == "element") {
       Element e;
@@ -76,12 +188,19 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
       if (elements.empty())
         throw InputError(path, lines.place(), "expected 'element' before 'property'");
       std::string_view type = nextToken(line);
+      Property property;
       if (type == "list") {
         // The count comes first; the items may be none.
         type = nextToken(line);
         const auto item = scalarBytes(nextToken(line));
         if (!scalarBytes(type) || !item)
           throw InputError(path, lines.place(), "expected 'property list COUNTTYPE ITEMTYPE NAME'");
+        property.list = true;
+        property.countBytes = *scalarBytes(type);
+        property.countSigned = type == "char" || type == "short" || type == "int" ||
+                               type == "int8" || type == "int16" || type == "int32";
+        property.countFloat = type.find("float") == 0 || type == "double";
+        property.itemBytes = *item;
       }
       const auto size = scalarBytes(type);
       if (!size)
@@ -89,6 +208,8 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
                          "expected a property type (char, uchar, short, ushort, int, uint, "
                          "float, double), got " +
                              quoted(type));
+      if (!property.list) property.itemBytes = *size;
+      elements.back().properties.push_back(property);
       elements.back().minBytes += *size;
       elements.back().hasProperties = true;
     }
@@ -96,6 +217,11 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
   }
   if (!haveFormat) throw InputError(path, "line 2", "expected a 'format' line in the PLY header");
 
+  // Assimp 5.2 takes numbers of an unknown first element for sizes (a runaway
+  // allocation, found by MeshMutation); it wants the vertices before the faces anyway.
+  if (elements.empty() || elements.front().name != "vertex")
+    throw InputError(path, elements.empty() ? "" : place(elements.front().line),
+                     "expected the first element to be 'vertex'");
   PlyCounts counts;
   std::uint64_t need = 0;
   for (const Element& e : elements) {
@@ -113,6 +239,10 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
     if (e.name == "vertex") counts.vertices += e.count;
     if (e.name == "face") counts.faces += e.count;
   }
+  if (binary)
+    checkBinaryLists(elements, bytes, bodyStart, bigEndian, path);
+  else
+    checkAsciiLists(elements, bytes, bodyStart, lines.number() + 2, path);
   return counts;
 }
 

@@ -4,6 +4,7 @@ phongdiff_test(compare_tests
   HeatmapTest.cpp
   ImageDecodeTest.cpp
   ImageIOTest.cpp
+  ImageMutationTest.cpp
   MetricsTest.cpp
   ScaleBarTest.cpp
 )

@@ -129,6 +129,33 @@ TEST(AssimpImport, PlyWithoutEndOfHeaderIsRejectedBeforeAssimp) {
   EXPECT_EQ(importError(notPly), notPly + ": line 1: expected the PLY magic 'ply'");
 }
 
+TEST(AssimpImport, PlyEndOfHeaderWithoutALineEndIsRejectedBeforeAssimp) {
+  // Found by MeshMutation: assimp 5.2 loops forever when "end_header" is not followed by
+  // a line end; blanks before it are fine.
+  const phongdiff::test::TempDir dir;
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string glued = dir.write("glued.ply", header + "\x0e" + body);
+  EXPECT_EQ(importError(glued), glued + ": expected a line end after 'end_header'");
+  const std::string cut = dir.write("cut.ply", header);
+  EXPECT_EQ(importError(cut), cut + ": expected a line end after 'end_header'");
+  EXPECT_EQ(importMesh(dir.write("blank.ply", header + " \r\n" + body)).triangles.size(), 1u);
+}
+
+TEST(AssimpImport, PlyWhoseFirstElementIsNotVertexIsRejectedBeforeAssimp) {
+  // Found by MeshMutation: assimp 5.2 allocated gigabytes for this 194-byte file (its
+  // first value taken for a size) before failing with bad_alloc.
+  const phongdiff::test::TempDir dir;
+  const std::string path =
+      dir.write("other.ply",
+                "ply\nformat ascii 1.0\nelement foo 4\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                "end_header\n2684354560 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  EXPECT_EQ(importError(path), path + ": line 3: expected the first element to be 'vertex'");
+}
+
 TEST(AssimpImport, PlyWithoutFacesIsAnEmptyMeshError) {
   const phongdiff::test::TempDir dir;
   const std::string path =
@@ -200,7 +227,10 @@ TEST(AssimpImport, BinaryPlyFaceListCountBeyondTheFileIsRefused) {
   BinaryPly ply = triangle();
   ply.counts = {255};
   const std::string path = dir.write("count.ply", ply.bytes());
-  EXPECT_THAT(importError(path), StartsWith(path + ": face 0: vertex index "));
+  const std::size_t at = ply.bytes().size() - 13;  // the count, before 3 x 4 index bytes
+  EXPECT_EQ(importError(path), path + ": byte " + std::to_string(at) +
+                                   ": element 'face' 0 has a list of 255 items; expected at "
+                                   "most the 12 bytes left in the file");
 }
 
 TEST(AssimpImport, BinaryPlyTruncatedBodyIsRefused) {
@@ -209,7 +239,9 @@ TEST(AssimpImport, BinaryPlyTruncatedBodyIsRefused) {
   std::string bytes = triangle().bytes();
   bytes.resize(bytes.size() - 6);
   const std::string path = dir.write("cut.ply", bytes);
-  EXPECT_THAT(importError(path), StartsWith(path + ": "));
+  EXPECT_EQ(importError(path), path + ": byte " + std::to_string(bytes.size() - 7) +
+                                   ": element 'face' 0 has a list of 3 items; expected at most "
+                                   "the 6 bytes left in the file");
   // Cut inside the vertices: refused from the header, before assimp.
   bytes.resize(triangle().header(3, 1).size() + 20);
   dir.write("cut.ply", bytes);
@@ -263,6 +295,37 @@ TEST(AssimpImport, PlyBeyondTheMemoryBudgetIsRefusedBeforeAssimp) {
   EXPECT_EQ(error, path +
                        ": needs 928 B for importing 3 vertices and 1 faces, above the memory "
                        "limit of 927 B (--max-memory)");
+}
+
+TEST(AssimpImport, PlyListCountBeyondItsItemsIsRejectedBeforeAssimp) {
+  // Found by MeshMutation: assimp reserves a list's items from its count, so an ASCII face
+  // "42949672954 0 1 2 3" made it allocate until bad_alloc.
+  const phongdiff::test::TempDir dir;
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string huge = dir.write("huge.ply", header + "42949672954 0 1 2\n");
+  EXPECT_EQ(importError(huge), huge +
+                                   ": line 13: element 'face' 0 has a list of 42949672954 "
+                                   "items; expected at most 255 for its count type");
+  const std::string shy = dir.write("shy.ply", header + "4 0 1 2\n");
+  EXPECT_EQ(importError(shy),
+            shy +
+                ": line 13: element 'face' 0 has a list of 4 items; expected its items on "
+                "the line, found 3");
+  // Binary, with an int count: 2^30 indices announced, 3 written.
+  BinaryPly ply = triangle();
+  std::string bytes = ply.bytes();
+  const std::size_t at = bytes.find("list uchar int");
+  bytes.replace(at, 10, "list int  ");
+  const std::size_t count = bytes.size() - 12;  // the face's count, after 3 x 12 vertex bytes
+  bytes.replace(count - 1, 1, std::string("\0\0\0\x40", 4));
+  const std::string binary = dir.write("binary.ply", bytes);
+  EXPECT_EQ(importError(binary),
+            binary + ": byte " + std::to_string(count - 1) +
+                ": element 'face' 0 has a list of 1073741824 items; expected at most the 12 "
+                "bytes left in the file");
 }
 
 std::string binaryStl(std::uint32_t declared, std::size_t written) {

@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing renders (SPEC §6). EXR holds 32-bit float RGBA for
+// Reading and writing renders (docs/metrics.md). EXR holds 32-bit float RGBA for
 // comparison; PNG holds 8-bit RGB for people.
 #include <string>
 
@@ -7,10 +7,13 @@
 
 namespace phongdiff::compare {
 
-// .exr (float RGBA; RGB only -> alpha 1) or .png (8- or 16-bit gray/RGB/RGBA,
-// divided by the format's maximum, alpha 1 if absent). The format is taken from
-// the file's signature, not its name. Throws scene::InputError("path: what") when
-// the file is missing, unreadable or not a PNG/EXR image.
+// EXR (OpenEXR: R, G, B [, A] in HALF or FLOAT as they are; Y [, A] as grey; alpha 1 if
+// absent; UINT, subsampled or other channels refused) or PNG (libpng: any colour type,
+// 8 or 16 bit, divided by 255 or 65535, palette and tRNS expanded, alpha 1 if absent).
+// The format is taken from the file's signature, not its name. The decoded size is
+// checked against scene::MemoryBudget before decoding. Throws scene::InputError("path:
+// what") when the file is missing or unreadable (with strerror), not a PNG/EXR image,
+// too big for the budget or damaged (with the library's reason); nothing is printed.
 scene::Image readImage(const std::string& path);
 
 // By extension (case-insensitive): .exr writes 32-bit float RGBA, .png writes
