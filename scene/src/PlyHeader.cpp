@@ -1,6 +1,7 @@
 #include "PlyHeader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <optional>
 #include <vector>
@@ -42,6 +43,15 @@ struct Element {
   bool hasProperties = false;
   int line = 0;
 };
+
+// Assimp 5.2 misreads a name that starts with a digit ("268435456face") as a count (a
+// runaway allocation, found by MeshMutation), so names are held to identifiers.
+bool isName(std::string_view name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
 
 std::string place(int line) {
   return "line " + std::to_string(line);
@@ -178,9 +188,11 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
       Element e;
       e.name = std::string(nextToken(line));
       const auto count = parseInt(nextToken(line));
-      if (e.name.empty() || !count || *count < 0 || *count > 0xffffffffLL)
+      if (!isName(e.name) || !count || *count < 0 || *count > 0xffffffffLL ||
+          !nextToken(line).empty())
         throw InputError(path, lines.place(),
-                         "expected 'element NAME COUNT' with 0 <= COUNT < 2^32");
+                         "expected 'element NAME COUNT' with a NAME of letters, digits and _ "
+                         "and 0 <= COUNT < 2^32");
       e.count = static_cast<std::uint64_t>(*count);
       e.line = lines.number();
       elements.push_back(e);
@@ -208,6 +220,9 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
                          "expected a property type (char, uchar, short, ushort, int, uint, "
                          "float, double), got " +
                              quoted(type));
+      if (!isName(nextToken(line)) || !nextToken(line).empty())
+        throw InputError(path, lines.place(),
+                         "expected 'property TYPE NAME' with a NAME of letters, digits and _");
       if (!property.list) property.itemBytes = *size;
       elements.back().properties.push_back(property);
       elements.back().minBytes += *size;

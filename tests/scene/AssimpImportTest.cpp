@@ -156,6 +156,20 @@ TEST(AssimpImport, PlyWhoseFirstElementIsNotVertexIsRejectedBeforeAssimp) {
   EXPECT_EQ(importError(path), path + ": line 3: expected the first element to be 'vertex'");
 }
 
+TEST(AssimpImport, PlyNamesOtherThanIdentifiersAreRejectedBeforeAssimp) {
+  // Found by MeshMutation: assimp 5.2 took "268435456face" for a count and allocated until
+  // bad_alloc.
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.write(
+      "name.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement 268435456face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(importError(path), path +
+                                   ": line 7: expected 'element NAME COUNT' with a NAME of "
+                                   "letters, digits and _ and 0 <= COUNT < 2^32");
+}
+
 TEST(AssimpImport, PlyWithoutFacesIsAnEmptyMeshError) {
   const phongdiff::test::TempDir dir;
   const std::string path =
