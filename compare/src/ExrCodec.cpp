@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "ExrHeader.hpp"
+#include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
 
@@ -62,7 +63,8 @@ void useAllCores() {
 
 std::string channelList(const ExrHeader& header) {
   std::string names;
-  for (const ExrChannel& ch : header.channels) names += (names.empty() ? "" : ", ") + ch.name;
+  for (const ExrChannel& ch : header.channels)
+    names += (names.empty() ? "" : ", ") + printable(ch.name);
   return names;
 }
 
@@ -81,10 +83,10 @@ bool checkChannels(const ExrHeader& header, const std::string& path) {
                             "found " + channelList(header) + "; expected R, G, B [, A] or Y [, A]");
   for (const ExrChannel& ch : header.channels) {
     if (ch.pixelType == 0)
-      throw scene::InputError(path, "channel " + ch.name,
+      throw scene::InputError(path, "channel " + printable(ch.name),
                               "is 32-bit unsigned integer (UINT); expected HALF or FLOAT");
     if (ch.xSampling != 1 || ch.ySampling != 1)
-      throw scene::InputError(path, "channel " + ch.name,
+      throw scene::InputError(path, "channel " + printable(ch.name),
                               "is subsampled; expected one sample per pixel");
   }
   return grey;
@@ -136,9 +138,8 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   } catch (const scene::InputError&) {
     throw;
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw scene::InputError(path, "", "cannot decode image (OpenEXR: " + what + ")");
+    throw scene::InputError(path, "",
+                            "cannot decode image (OpenEXR: " + printable(e.what(), 200) + ")");
   }
   if (grey)
     for (std::size_t i = 0; i < image.rgba.size(); i += 4)
@@ -164,9 +165,7 @@ void encodeExr(const scene::Image& image, const std::string& path, const std::st
     file.setFrameBuffer(frame);
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw scene::InputError(messageName, "", "cannot write: " + what);
+    throw scene::InputError(messageName, "", "cannot write: " + printable(e.what(), 200));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::compare {
@@ -70,7 +71,7 @@ std::vector<ExrChannel> readChannels(Cursor& c, std::size_t end, std::size_t max
     ch.xSampling = c.int32();
     ch.ySampling = c.int32();
     if (ch.pixelType < 0 || ch.pixelType > 2)
-      c.fail("channel " + ch.name + " has pixel type " + std::to_string(ch.pixelType) +
+      c.fail("channel " + printable(ch.name) + " has pixel type " + std::to_string(ch.pixelType) +
              "; expected 0 (UINT), 1 (HALF) or 2 (FLOAT)");
     channels.push_back(ch);
   }
@@ -102,8 +103,8 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     if (name.empty()) break;  // end of the header
     const std::string type = c.name(maxName);
     const std::int32_t size = c.int32();
-    if (size < 0) c.fail("attribute '" + name + "' has a negative size");
-    c.need(static_cast<std::uint64_t>(size), "attribute '" + name + "'");
+    if (size < 0) c.fail("attribute '" + printable(name) + "' has a negative size");
+    c.need(static_cast<std::uint64_t>(size), "attribute '" + printable(name) + "'");
     const std::size_t end = c.offset() + static_cast<std::size_t>(size);
     if (name == "dataWindow") {
       if (type != "box2i" || size != 16)

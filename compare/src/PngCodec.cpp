@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
 
@@ -97,8 +98,9 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
 
   Layout layout;
   if (!readHeader(reader.png, reader.info, &layout))
-    throw scene::InputError(path, "",
-                            std::string("cannot decode image (libpng: ") + state.message + ")");
+    throw scene::InputError(
+        path, "",
+        std::string("cannot decode image (libpng: ") + printable(state.message, 200) + ")");
   const std::uint64_t bytesPerPixel = layout.bitDepth == 16 ? 8 : 4;
   if ((layout.bitDepth != 8 && layout.bitDepth != 16) ||
       layout.rowBytes != layout.width * bytesPerPixel)
@@ -113,8 +115,9 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
   std::vector<png_bytep> rows(layout.height);
   for (png_uint_32 y = 0; y < layout.height; ++y) rows[y] = pixels.data() + y * layout.rowBytes;
   if (!readRows(reader.png, rows.data()))
-    throw scene::InputError(path, "",
-                            std::string("cannot decode image (libpng: ") + state.message + ")");
+    throw scene::InputError(
+        path, "",
+        std::string("cannot decode image (libpng: ") + printable(state.message, 200) + ")");
 
   scene::Image image(static_cast<int>(layout.width), static_cast<int>(layout.height));
   const std::size_t values = image.rgba.size();

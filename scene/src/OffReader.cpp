@@ -26,9 +26,12 @@ bool nextContentLine(detail::TextLines& lines, std::string_view& line) {
   return false;
 }
 
-std::vector<std::string_view> tokens(std::string_view line) {
+// At most `most` + 1 tokens, enough to tell "too many": a long line must not become a
+// vector 8 times its size.
+std::vector<std::string_view> tokens(std::string_view line, std::size_t most = 8) {
   std::vector<std::string_view> out;
-  for (std::string_view t = nextToken(line); !t.empty(); t = nextToken(line)) out.push_back(t);
+  for (std::string_view t = nextToken(line); !t.empty() && out.size() <= most; t = nextToken(line))
+    out.push_back(t);
   return out;
 }
 
@@ -132,21 +135,26 @@ Mesh parseOff(std::string_view text, const std::string& file) {
       anyColor = true;
     }
   }
+  std::vector<unsigned> idx;
   for (std::int64_t i = 0; i < *nf; ++i) {
     if (!nextContentLine(lines, line))
       throw InputError(
           file, lines.place(),
           "expected " + std::to_string(*nf) + " faces, file ends after " + std::to_string(i));
-    const std::vector<std::string_view> t = tokens(line);
-    const auto k = parseInt(t[0]);
-    if (!k || *k < 3 || t.size() < static_cast<std::size_t>(*k) + 1)
+    std::string_view rest = line;
+    const auto k = parseInt(nextToken(rest));
+    // An index takes at least 2 bytes ("0 "): k is held to the line before idx grows.
+    if (!k || *k < 3 || static_cast<std::uint64_t>(*k) > (rest.size() + 1) / 2)
       throw InputError(file, lines.place(), "expected a face 'k i1 .. ik' with k >= 3");
-    std::vector<unsigned> idx;
+    idx.clear();
     for (std::int64_t c = 1; c <= *k; ++c) {
-      const auto j = parseInt(t[static_cast<std::size_t>(c)]);
+      const std::string_view token = nextToken(rest);
+      if (token.empty())
+        throw InputError(file, lines.place(), "expected a face 'k i1 .. ik' with k >= 3");
+      const auto j = parseInt(token);
       if (!j || *j < 0 || *j >= *nv)
         throw InputError(file, lines.place(),
-                         "vertex index " + std::string(t[static_cast<std::size_t>(c)]) +
+                         "vertex index " + std::string(token.substr(0, 40)) +
                              " out of range (expected 0.." + std::to_string(*nv - 1) + ")");
       idx.push_back(static_cast<unsigned>(*j));
     }

@@ -244,6 +244,15 @@ TEST(ImageDecode, ExrWithALyingDataWindowIsRefusedBeforeAllocating) {
   EXPECT_EQ(o.printed, "");
 }
 
+TEST(ImageDecode, ExrNamesInMessagesCannotBreakTheLine) {
+  // Found by ImageMutation: an attribute name with a newline went into the message as is.
+  const phongdiff::test::TempDir dir;
+  const std::string header("\x76\x2f\x31\x01\x02\0\0\0a\nb\0int\0\xe8\x03\0\0", 20);
+  const std::string path = dir.write("name.exr", header);
+  EXPECT_EQ(readFault(path).error,
+            path + ": byte 20: expected attribute 'a\\x0ab' of 1000 bytes, file ends after 0");
+}
+
 TEST(ImageDecode, TruncatedExrPrintsNothingButOurError) {
   const phongdiff::test::TempDir dir;
   writeImage(dir.file("full.exr"), test::filled(64, 64, 0.1f, 0.2f, 0.3f));

@@ -124,7 +124,11 @@ TEST(ImageMutation, EveryMutatedFileGivesAnImageOrOneQuietInputError) {
     dir.write(k < 6 ? "m.png" : "m.exr", all[k]);
     ASSERT_NO_THROW(readImage(path)) << "seed " << k << " must be valid before mutation";
     for (int i = 0; i < iterations(); ++i) {
-      dir.write(k < 6 ? "m.png" : "m.exr", mutate(all[k], rng));
+      const std::string bytes = mutate(all[k], rng);
+      dir.write(k < 6 ? "m.png" : "m.exr", bytes);
+      // On a failure, the input to reproduce it with.
+      SCOPED_TRACE("seed " + std::to_string(k) + " mutation " + std::to_string(i) + ": " +
+                   ::testing::PrintToString(bytes));
       ::testing::internal::CaptureStderr();
       try {
         const scene::Image image = readImage(path);
@@ -134,6 +138,8 @@ TEST(ImageMutation, EveryMutatedFileGivesAnImageOrOneQuietInputError) {
         const std::string what = e.what();
         ASSERT_EQ(what.rfind(path + ": ", 0), 0u) << what;
         ASSERT_EQ(what.find('\n'), std::string::npos) << what;
+        // A library's bad_alloc becomes an error too: a runaway allocation all the same.
+        ASSERT_EQ(what.find("bad_alloc"), std::string::npos) << what;
         ++refused;
       }
       const std::string printed = ::testing::internal::GetCapturedStderr();

@@ -94,6 +94,15 @@ TEST(OffReader, HeaderCountAboveTheLimitNamesTheLimit) {
             "t.off: line 2: header declares 9999999999 faces, expected at most 268435456 faces");
 }
 
+TEST(OffReader, FaceCountBeyondItsLineIsRefused) {
+  const std::string head = "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(offError(head + "2000000000 0 1 2\n"),
+            "t.off: line 5: expected a face 'k i1 .. ik' with k >= 3");
+  EXPECT_EQ(offError(head + "4 0 1 2\n"),
+            "t.off: line 5: expected a face 'k i1 .. ik' with k >= 3");
+  EXPECT_EQ(parseOff(head + "3 0 1 2\n", "t.off").triangles.size(), 1u);
+}
+
 TEST(OffReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
   MemoryBudget::setLimit(200);
   const std::string error = offError("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
