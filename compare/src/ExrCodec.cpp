@@ -113,6 +113,7 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   if (header.width > std::numeric_limits<int>::max() ||
       header.height > std::numeric_limits<int>::max())
     throw scene::InputError(path, "dataWindow", "expected a width and height below 2^31");
+  checkUncompressedChunks(bytes, header, path);
   useAllCores();
   scene::Image image(static_cast<int>(header.width), static_cast<int>(header.height));
   try {

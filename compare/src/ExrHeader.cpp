@@ -122,6 +122,11 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
         throw scene::InputError(path, "byte " + std::to_string(at),
                                 "expected channels to be a chlist");
       header.channels = readChannels(c, end, maxName);
+    } else if (name == "compression" && type == "compression") {
+      if (size != 1)
+        throw scene::InputError(path, "byte " + std::to_string(at),
+                                "expected compression to be 1 byte");
+      header.compression = c.byte();
     } else if (name == "tiles" && type == "tiledesc") {
       if (size != 9)
         throw scene::InputError(path, "byte " + std::to_string(at),
@@ -131,6 +136,7 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     }
     c.skip(end - c.offset());
   }
+  header.headerEnd = c.offset();
   if (!haveWindow || header.channels.empty())
     throw scene::InputError(path, "byte " + std::to_string(c.offset()),
                             "expected a header with dataWindow and channels");
@@ -138,6 +144,39 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     throw scene::InputError(path, "byte " + std::to_string(c.offset()),
                             "tiled file without a valid tiles attribute");
   return header;
+}
+
+void checkUncompressedChunks(std::string_view bytes, const ExrHeader& header,
+                             const std::string& path) {
+  if (header.compression != 0) return;
+  if (header.tiled)
+    throw scene::InputError(path, "compression",
+                            "uncompressed tiled file; expected a compressed or scan-line one");
+  std::uint64_t bytesPerLine = 0;
+  for (const ExrChannel& ch : header.channels)
+    bytesPerLine += static_cast<std::uint64_t>(header.width) * (ch.pixelType == 1 ? 2 : 4);
+  Cursor c(bytes, path);
+  c.skip(header.headerEnd);
+  const auto chunks = static_cast<std::uint64_t>(header.height);  // one line each
+  c.need(chunks * 8, "the chunk offset table");
+  for (std::uint64_t i = 0; i < chunks; ++i) {
+    const std::uint64_t low = static_cast<std::uint32_t>(c.int32());
+    const std::uint64_t high = static_cast<std::uint32_t>(c.int32());
+    const std::uint64_t offset = high << 32 | low;
+    if (offset > bytes.size() || bytes.size() - offset < 8)
+      throw scene::InputError(path, "byte " + std::to_string(c.offset() - 8),
+                              "chunk " + std::to_string(i) + " offset " + std::to_string(offset) +
+                                  " is beyond the file's " + std::to_string(bytes.size()) +
+                                  " bytes");
+    Cursor chunk(bytes, path);
+    chunk.skip(offset + 4);  // after its y
+    const auto declared = static_cast<std::uint32_t>(chunk.int32());
+    if (declared != bytesPerLine)
+      throw scene::InputError(path, "byte " + std::to_string(offset + 4),
+                              "uncompressed chunk " + std::to_string(i) + " declares " +
+                                  std::to_string(declared) + " bytes; expected " +
+                                  std::to_string(bytesPerLine) + " for a line of the data window");
+  }
 }
 
 }  // namespace phongdiff::compare

@@ -168,8 +168,10 @@ TEST(ImageDecode, SixteenBitRgbaPngIsOver65535) {
 
 // An EXR with the given channels of one type, every sample `value`.
 void writeExr(const std::string& path, const std::vector<std::string>& names, Imf::PixelType type,
-              float value, int w = 2, int h = 1) {
+              float value, int w = 2, int h = 1,
+              Imf::Compression compression = Imf::ZIP_COMPRESSION) {
   Imf::Header header(w, h);
+  header.compression() = compression;
   Imf::FrameBuffer frame;
   static std::vector<float> floats;
   static std::vector<half> halves;
@@ -251,6 +253,26 @@ TEST(ImageDecode, ExrNamesInMessagesCannotBreakTheLine) {
   const std::string path = dir.write("name.exr", header);
   EXPECT_EQ(readFault(path).error,
             path + ": byte 20: expected attribute 'a\\x0ab' of 1000 bytes, file ends after 0");
+}
+
+TEST(ImageDecode, UncompressedExrWhoseChunksDoNotFillTheDataWindowIsRefused) {
+  // Found by ImageMutation: the data window widened from 7 to 12807 columns in the header
+  // made OpenEXR 3.1 read past the 84-byte lines (SIGSEGV).
+  const phongdiff::test::TempDir dir;
+  writeExr(dir.file("flat.exr"), {"R", "G", "B"}, Imf::FLOAT, 0.5f, 7, 2, Imf::NO_COMPRESSION);
+  EXPECT_EQ(readImage(dir.file("flat.exr")).pixel(6, 1)[2], 0.5f);
+  std::string bytes = fileBytes(dir.file("flat.exr"));
+  const std::string key("dataWindow\0box2i\0", 17);
+  const std::size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::int32_t box[4] = {0, 0, 12806, 1};
+  bytes.replace(at + key.size() + 4, 16, reinterpret_cast<const char*>(box), 16);
+  const std::string path = dir.write("wide.exr", bytes);
+  const Outcome o = readFault(path);
+  EXPECT_THAT(o.error, HasSubstr(": uncompressed chunk 0 declares 84 bytes; expected 153684 for "
+                                 "a line of the data window"));
+  EXPECT_THAT(o.error, StartsWith(path + ": byte "));
+  EXPECT_EQ(o.printed, "");
 }
 
 TEST(ImageDecode, TruncatedExrPrintsNothingButOurError) {
