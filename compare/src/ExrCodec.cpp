@@ -61,6 +61,13 @@ void useAllCores() {
   });
 }
 
+// Scan lines per chunk by compression (0 none, 1 RLE, 2 ZIPS, 3 ZIP, 4 PIZ, 5 PXR24,
+// 6 B44, 7 B44A, 8 DWAA, 9 DWAB); an unknown one is OpenEXR's to refuse.
+std::uint64_t linesPerChunk(int compression) {
+  static constexpr std::uint64_t kLines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+  return compression >= 0 && compression < 10 ? kLines[compression] : 256;
+}
+
 std::string channelList(const ExrHeader& header) {
   std::string names;
   for (const ExrChannel& ch : header.channels)
@@ -97,24 +104,35 @@ bool checkChannels(const ExrHeader& header, const std::string& path) {
 scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   const ExrHeader header = parseExrHeader(bytes, path);
   const bool grey = checkChannels(header, path);
-  // Decoded straight into our float RGBA (16 bytes a pixel); OpenEXR adds its line or tile
-  // buffers (a row of tiles at most: the tile height by the width in 4-byte channels).
-  const std::uint64_t pixels = MemoryBudget::product(static_cast<std::uint64_t>(header.width),
-                                                     static_cast<std::uint64_t>(header.height));
+  // Decoded straight into our float RGBA (16 bytes a pixel). OpenEXR adds its buffers:
+  // 2 per thread, each of a chunk's lines (or a tile) three times (read, uncompressed and
+  // the compressor's own), and for tiled files a row of tiles in 4-byte channels. A wide
+  // PIZ file (32 lines a chunk) needs far more than its pixels (found by ImageMutation).
+  useAllCores();
+  const auto buffers = static_cast<std::uint64_t>(std::max(1, 2 * Imf::globalThreadCount()));
+  const auto width = static_cast<std::uint64_t>(header.width);
+  const auto height = static_cast<std::uint64_t>(header.height);
+  const std::uint64_t pixelBytes = 4 * header.channels.size();
+  const std::uint64_t chunkPixels =
+      header.tiled ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileWidth),
+                                           static_cast<std::uint64_t>(header.tileHeight))
+                   : MemoryBudget::product(
+                         width, std::min<std::uint64_t>(height, linesPerChunk(header.compression)));
   const std::uint64_t tileRow =
-      header.tiled ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileHeight),
-                                           static_cast<std::uint64_t>(header.width),
-                                           4 * header.channels.size())
-                   : 0;
-  MemoryBudget::require(MemoryBudget::product(pixels, 16) + tileRow,
+      header.tiled
+          ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileHeight), width, pixelBytes)
+          : 0;
+  const std::uint64_t need = MemoryBudget::product(width, height, 16) +
+                             MemoryBudget::product(buffers * 3, chunkPixels, pixelBytes) + tileRow;
+  MemoryBudget::require(need,
                         "decoding " + std::to_string(header.width) + "x" +
-                            std::to_string(header.height) + " pixels (16 bytes each)",
+                            std::to_string(header.height) +
+                            " pixels (16 bytes each, and OpenEXR's buffers)",
                         path);
   if (header.width > std::numeric_limits<int>::max() ||
       header.height > std::numeric_limits<int>::max())
     throw scene::InputError(path, "dataWindow", "expected a width and height below 2^31");
   checkUncompressedChunks(bytes, header, path);
-  useAllCores();
   scene::Image image(static_cast<int>(header.width), static_cast<int>(header.height));
   try {
     MemoryStream stream(bytes, path);

@@ -240,9 +240,10 @@ TEST(ImageDecode, ExrWithALyingDataWindowIsRefusedBeforeAllocating) {
   const std::string path = dir.write("lying.exr", bytes);
   const BudgetOfOneGiB budget;
   const Outcome o = readFault(path);
-  EXPECT_EQ(o.error, path +
-                         ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
-                         "each), above the memory limit of 1.0 GiB (--max-memory)");
+  EXPECT_EQ(o.error,
+            path +
+                ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
+                "each, and OpenEXR's buffers), above the memory limit of 1.0 GiB (--max-memory)");
   EXPECT_EQ(o.printed, "");
 }
 
@@ -272,6 +273,22 @@ TEST(ImageDecode, UncompressedExrWhoseChunksDoNotFillTheDataWindowIsRefused) {
   EXPECT_THAT(o.error, HasSubstr(": uncompressed chunk 0 declares 84 bytes; expected 153684 for "
                                  "a line of the data window"));
   EXPECT_THAT(o.error, StartsWith(path + ": byte "));
+  EXPECT_EQ(o.printed, "");
+}
+
+TEST(ImageDecode, ExrBuffersCountInTheMemoryBudget) {
+  // Found by ImageMutation: a PIZ file 786439 pixels wide and 5 high, 63 MB of pixels, was
+  // let through a 256 MiB budget while OpenEXR's line buffers (a chunk of 32 lines, 2 per
+  // thread, 3 copies) take over ten times as much.
+  const phongdiff::test::TempDir dir;
+  writeExr(dir.file("wide.exr"), {"R", "G", "B", "A"}, Imf::FLOAT, 0.5f, 786439, 5,
+           Imf::PIZ_COMPRESSION);
+  scene::MemoryBudget::setLimit(std::uint64_t(256) << 20);
+  const Outcome o = readFault(dir.file("wide.exr"));
+  scene::MemoryBudget::setLimit(0);
+  EXPECT_THAT(o.error, StartsWith(dir.file("wide.exr") + ": needs "));
+  EXPECT_THAT(o.error, HasSubstr(" for decoding 786439x5 pixels (16 bytes each, and OpenEXR's "
+                                 "buffers), above the memory limit of 256 MiB (--max-memory)"));
   EXPECT_EQ(o.printed, "");
 }
 
