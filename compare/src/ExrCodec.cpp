@@ -106,8 +106,9 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   const bool grey = checkChannels(header, path);
   // Decoded straight into our float RGBA (16 bytes a pixel). OpenEXR adds its buffers:
   // 2 per thread, each of a chunk's lines (or a tile) three times (read, uncompressed and
-  // the compressor's own), and for tiled files a row of tiles in 4-byte channels. A wide
-  // PIZ file (32 lines a chunk) needs far more than its pixels (found by ImageMutation).
+  // the compressor's own), sized for a whole chunk even when the image is less high, and
+  // for tiled files a row of tiles in 4-byte channels. A wide PIZ or B44 file (32 lines a
+  // chunk) needs far more than its pixels (found by ImageMutation).
   useAllCores();
   const auto buffers = static_cast<std::uint64_t>(std::max(1, 2 * Imf::globalThreadCount()));
   const auto width = static_cast<std::uint64_t>(header.width);
@@ -116,8 +117,7 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   const std::uint64_t chunkPixels =
       header.tiled ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileWidth),
                                            static_cast<std::uint64_t>(header.tileHeight))
-                   : MemoryBudget::product(
-                         width, std::min<std::uint64_t>(height, linesPerChunk(header.compression)));
+                   : MemoryBudget::product(width, linesPerChunk(header.compression));
   const std::uint64_t tileRow =
       header.tiled
           ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileHeight), width, pixelBytes)

@@ -278,8 +278,8 @@ TEST(ImageDecode, UncompressedExrWhoseChunksDoNotFillTheDataWindowIsRefused) {
 
 TEST(ImageDecode, ExrBuffersCountInTheMemoryBudget) {
   // Found by ImageMutation: a PIZ file 786439 pixels wide and 5 high, 63 MB of pixels, was
-  // let through a 256 MiB budget while OpenEXR's line buffers (a chunk of 32 lines, 2 per
-  // thread, 3 copies) take over ten times as much.
+  // let through a 256 MiB budget while OpenEXR's line buffers (a chunk of 32 lines even
+  // for 5, 2 per thread, 3 copies) take over twenty times as much.
   const phongdiff::test::TempDir dir;
   writeExr(dir.file("wide.exr"), {"R", "G", "B", "A"}, Imf::FLOAT, 0.5f, 786439, 5,
            Imf::PIZ_COMPRESSION);
