@@ -17,6 +17,7 @@ add_library(phongdiff_compare
   src/NonFinite.cpp
   src/PngCodec.cpp
   src/ScaleBar.cpp
+  src/StructuralSimilarity.cpp
   src/Triptych.cpp
 )
 add_library(phongdiff::compare ALIAS phongdiff_compare)

@@ -1,8 +1,11 @@
 #include "phongdiff/compare/Metrics.hpp"
 
+#include <cmath>
+
 #include "FigureAccumulator.hpp"
 #include "PixelError.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
+#include "phongdiff/compare/StructuralSimilarity.hpp"
 
 namespace phongdiff::compare {
 
@@ -46,6 +49,10 @@ Metrics computeMetrics(const scene::Image& a, const scene::Image& b,
   m.excluded_pixels = excluded_pixels;
   m.tolerant = tolerant.finish();
   m.classes = differenceClasses(a, b);
+  if (a.width >= kSsimMinSide && a.height >= kSsimMinSide) {
+    const double ssim = structuralSimilarity(a, b);
+    if (std::isfinite(ssim)) m.ssim = ssim;
+  }
   return m;
 }
 
@@ -58,6 +65,7 @@ nlohmann::json Metrics::toJson() const {
   j["covered_b"] = covered_b;
   j["edge_tolerance_px"] = edge_tolerance_px;
   j["excluded_pixels"] = excluded_pixels;
+  j["ssim"] = ssim ? nlohmann::json(*ssim) : nlohmann::json(nullptr);
   j["tolerant"] = tolerant.toJson();
   j["classes"] = classes.toJson();
   return j;

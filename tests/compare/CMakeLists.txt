@@ -6,6 +6,7 @@ phongdiff_test(compare_tests
   ImageIOTest.cpp
   MetricsTest.cpp
   ScaleBarTest.cpp
+  StructuralSimilarityTest.cpp
 )
 # OpenCV, libpng and OpenEXR directly, to write test files and check ours independently.
 pkg_check_modules(TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng16)

@@ -1,6 +1,8 @@
 #pragma once
 // Pixel-by-pixel comparison of two renders (docs/metrics.md).
 // Values are taken as they are in [0, 1]; a NaN/Inf channel value counts as error 1.
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "phongdiff/compare/DifferenceClasses.hpp"
@@ -29,9 +31,12 @@ struct Metrics {
   Figures all;                // over all pixels
   Figures tolerant;           // over the pixels not excluded; equals `all` when PX == 0
   DifferenceClasses classes;  // all pixels, sorted by the cause of their difference
+  // structuralSimilarity(a, b) (StructuralSimilarity.hpp); empty when a side is below
+  // kSsimMinSide or an RGB value is NaN/Inf (JSON null).
+  std::optional<double> ssim;
 
   // all's Figures keys at the top level, plus width, height, identical, covered_a,
-  // covered_b, edge_tolerance_px, excluded_pixels, tolerant {Figures keys} and
+  // covered_b, edge_tolerance_px, excluded_pixels, ssim, tolerant {Figures keys} and
   // classes {DifferenceClasses::toJson()}.
   nlohmann::json toJson() const;
 };

@@ -1,0 +1,201 @@
+#include "phongdiff/compare/StructuralSimilarity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <thread>
+
+#include "PixelError.hpp"
+
+namespace phongdiff::compare {
+namespace {
+
+constexpr int kRadius = 5;  // int(3.5 * 1.5 + 0.5): scikit-image's truncate of 3.5 sigma
+constexpr int kTaps = 2 * kRadius + 1;
+constexpr double kSigma = 1.5;
+constexpr double kC1 = 0.01 * 0.01;  // (K1 * data_range)^2
+constexpr double kC2 = 0.03 * 0.03;  // (K2 * data_range)^2
+
+// The five filtered quantities: a, b, a*a, b*b, a*b.
+constexpr int kFields = 5;
+
+struct Weights {
+  double w[kTaps];
+};
+
+Weights gaussianWeights() {
+  Weights g{};
+  double sum = 0.0;
+  for (int k = 0; k < kTaps; ++k) {
+    const double x = k - kRadius;
+    g.w[k] = std::exp(-0.5 * x * x / (kSigma * kSigma));
+    sum += g.w[k];
+  }
+  for (double& w : g.w) w /= sum;
+  return g;
+}
+
+// Mirror about the edge (d c b a | a b c d): one reflection suffices since n >= kTaps.
+int reflect(int i, int n) {
+  if (i < 0) return -i - 1;
+  if (i >= n) return 2 * n - 1 - i;
+  return i;
+}
+
+// Symmetric 11-tap filter of one row of `in` (padded by kRadius on both sides) into `out`.
+// Double throughout: the variances are differences of nearly equal second moments, and
+// float would leave errors of 1e-7 against C2 = 9e-4, i.e. up to 1e-4 in S.
+void filterRow(const double* in, double* out, int n, const Weights& g) {
+  for (int x = 0; x < n; ++x) {
+    const double* p = in + x;
+    double s = g.w[kRadius] * p[kRadius];
+    for (int k = 0; k < kRadius; ++k) s += g.w[k] * (p[k] + p[kTaps - 1 - k]);
+    out[x] = s;
+  }
+}
+
+// Buffers of one thread, allocated before the threads start so that they cannot throw.
+struct Workspace {
+  std::vector<double> padded;   // kFields rows of width + 2 kRadius
+  std::vector<double> ring;     // kTaps slots x kFields rows of width: row-filtered input rows
+  std::vector<double> moments;  // kFields rows of width: fully filtered, one output row
+};
+
+struct Job {
+  const scene::Image* a;
+  const scene::Image* b;
+  Weights g;
+  std::vector<double>* row_sums;  // [channel][y]: sum of S over the cropped columns of row y
+  float* map;                     // nullptr, or width x height
+};
+
+// Row-filters source row `y` of channel `c` into ring slot `slot`.
+void filterSourceRow(const Job& job, Workspace& ws, int c, int y, int slot) {
+  const int w = job.a->width;
+  const int padded_w = w + 2 * kRadius;
+  double* pa = ws.padded.data();
+  double* pb = pa + padded_w;
+  double* paa = pb + padded_w;
+  double* pbb = paa + padded_w;
+  double* pab = pbb + padded_w;
+  for (int i = 0; i < padded_w; ++i) {
+    const int x = reflect(i - kRadius, w);
+    const double va = job.a->pixel(x, y)[c];
+    const double vb = job.b->pixel(x, y)[c];
+    pa[i] = va;
+    pb[i] = vb;
+    paa[i] = va * va;
+    pbb[i] = vb * vb;
+    pab[i] = va * vb;
+  }
+  double* out = ws.ring.data() + static_cast<std::size_t>(slot) * kFields * w;
+  for (int f = 0; f < kFields; ++f)
+    filterRow(ws.padded.data() + static_cast<std::size_t>(f) * padded_w,
+              out + static_cast<std::size_t>(f) * w, w, job.g);
+}
+
+// Output rows [y0, y1) of every channel: each keeps the kTaps row-filtered source rows around
+// it in a ring, so a band costs 2 kRadius extra row filters, not a full-size intermediate.
+void runBand(const Job& job, Workspace& ws, int y0, int y1) {
+  const int w = job.a->width;
+  const int h = job.a->height;
+  const auto slotOf = [](int j) { return ((j % kTaps) + kTaps) % kTaps; };
+  for (int c = 0; c < 3; ++c) {
+    for (int j = y0 - kRadius; j < y0 + kRadius; ++j)
+      filterSourceRow(job, ws, c, reflect(j, h), slotOf(j));
+    for (int y = y0; y < y1; ++y) {
+      const int j = y + kRadius;
+      filterSourceRow(job, ws, c, reflect(j, h), slotOf(j));
+      for (int f = 0; f < kFields; ++f) {
+        const double* rows[kTaps];
+        for (int k = 0; k < kTaps; ++k)
+          rows[k] = ws.ring.data() +
+                    (static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields + f) * w;
+        double* out = ws.moments.data() + static_cast<std::size_t>(f) * w;
+        for (int x = 0; x < w; ++x) {
+          double s = job.g.w[kRadius] * rows[kRadius][x];
+          for (int k = 0; k < kRadius; ++k) s += job.g.w[k] * (rows[k][x] + rows[kTaps - 1 - k][x]);
+          out[x] = s;
+        }
+      }
+      const double* ma = ws.moments.data();
+      const double* mb = ma + w;
+      const double* maa = mb + w;
+      const double* mbb = maa + w;
+      const double* mab = mbb + w;
+      const bool cropped_row = y >= kRadius && y < h - kRadius;
+      double row_sum = 0.0;
+      float* map_row = job.map ? job.map + static_cast<std::size_t>(y) * w : nullptr;
+      for (int x = 0; x < w; ++x) {
+        const double va = maa[x] - ma[x] * ma[x];
+        const double vb = mbb[x] - mb[x] * mb[x];
+        const double cov = mab[x] - ma[x] * mb[x];
+        const double s = ((2.0 * ma[x] * mb[x] + kC1) * (2.0 * cov + kC2)) /
+                         ((ma[x] * ma[x] + mb[x] * mb[x] + kC1) * (va + vb + kC2));
+        if (cropped_row && x >= kRadius && x < w - kRadius) row_sum += s;
+        if (map_row) map_row[x] += static_cast<float>(s / 3.0);
+      }
+      job.row_sums[c][static_cast<std::size_t>(y)] = row_sum;
+    }
+  }
+}
+
+int threadCount(int requested, int height) {
+  int n = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
+  // Each band re-filters 2 kRadius rows: not worth it for bands of a few rows.
+  return std::clamp(n, 1, std::max(1, height / 32));
+}
+
+}  // namespace
+
+SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Image& b,
+                                        const SsimOptions& options) {
+  requireSameSize(a, b);
+  if (a.width < kSsimMinSide || a.height < kSsimMinSide)
+    throw scene::InputError("SSIM needs images of at least " + std::to_string(kSsimMinSide) + "x" +
+                            std::to_string(kSsimMinSide) + " pixels (its Gaussian window), got " +
+                            std::to_string(a.width) + "x" + std::to_string(a.height));
+  const int w = a.width;
+  const int h = a.height;
+  SsimResult result;
+  if (options.map) result.map.assign(static_cast<std::size_t>(w) * h, 0.0f);
+  std::vector<double> row_sums[3];
+  for (auto& r : row_sums) r.assign(static_cast<std::size_t>(h), 0.0);
+  const Job job{&a, &b, gaussianWeights(), row_sums, options.map ? result.map.data() : nullptr};
+
+  const int n = threadCount(options.threads, h);
+  std::vector<Workspace> workspaces(static_cast<std::size_t>(n));
+  for (Workspace& ws : workspaces) {
+    ws.padded.resize(static_cast<std::size_t>(kFields) * (w + 2 * kRadius));
+    ws.ring.resize(static_cast<std::size_t>(kTaps) * kFields * w);
+    ws.moments.resize(static_cast<std::size_t>(kFields) * w);
+  }
+  const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / n); };
+  {
+    std::vector<std::jthread> threads;
+    threads.reserve(static_cast<std::size_t>(n - 1));
+    for (int i = 1; i < n; ++i)
+      threads.emplace_back([&, i] {
+        runBand(job, workspaces[static_cast<std::size_t>(i)], bandStart(i), bandStart(i + 1));
+      });
+    runBand(job, workspaces[0], bandStart(0), bandStart(1));
+  }
+
+  // Rows summed in order: the result is the same for every thread count.
+  const double cropped_pixels = static_cast<double>(w - 2 * kRadius) * (h - 2 * kRadius);
+  for (int c = 0; c < 3; ++c) {
+    double sum = 0.0;
+    for (int y = kRadius; y < h - kRadius; ++y) sum += row_sums[c][static_cast<std::size_t>(y)];
+    result.per_channel[static_cast<std::size_t>(c)] = sum / cropped_pixels;
+  }
+  result.ssim = (result.per_channel[0] + result.per_channel[1] + result.per_channel[2]) / 3.0;
+  return result;
+}
+
+double structuralSimilarity(const scene::Image& a, const scene::Image& b,
+                            const SsimOptions& options) {
+  return structuralSimilarityDetailed(a, b, options).ssim;
+}
+
+}  // namespace phongdiff::compare
