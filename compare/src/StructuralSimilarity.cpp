@@ -20,6 +20,15 @@ constexpr double kC2 = 0.03 * 0.03;  // (K2 * data_range)^2
 // The five filtered quantities: a, b, a*a, b*b, a*b.
 constexpr int kFields = 5;
 
+// AVX2 where the CPU has it, chosen at load time (same IEEE operations in the same order, so
+// the same result as the baseline SSE2 code: no FMA).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define PHONGDIFF_SSIM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PHONGDIFF_SSIM_CLONES
+#endif
+
 struct Weights {
   double w[kTaps];
 };
@@ -46,12 +55,31 @@ int reflect(int i, int n) {
 // Symmetric 11-tap filter of one row of `in` (padded by kRadius on both sides) into `out`.
 // Double throughout: the variances are differences of nearly equal second moments, and
 // float would leave errors of 1e-7 against C2 = 9e-4, i.e. up to 1e-4 in S.
-void filterRow(const double* in, double* out, int n, const Weights& g) {
+PHONGDIFF_SSIM_CLONES void filterRow(const double* in, double* out, int n, const Weights& g) {
   for (int x = 0; x < n; ++x) {
     const double* p = in + x;
     double s = g.w[kRadius] * p[kRadius];
     for (int k = 0; k < kRadius; ++k) s += g.w[k] * (p[k] + p[kTaps - 1 - k]);
     out[x] = s;
+  }
+}
+
+// The column filter of one output row: out[i] = sum_k w[k] rows[k][i], for the kFields rows
+// of a slot at once (they are contiguous). Tap by tap over short chunks, which the compiler
+// vectorises and which stay in L1; the sum is taken in the same order as in filterRow.
+PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* out, int n,
+                                         const Weights& g) {
+  constexpr int kChunk = 512;
+  for (int x0 = 0; x0 < n; x0 += kChunk) {
+    const int x1 = std::min(n, x0 + kChunk);
+    const double* mid = rows[kRadius];
+    for (int x = x0; x < x1; ++x) out[x] = g.w[kRadius] * mid[x];
+    for (int k = 0; k < kRadius; ++k) {
+      const double* lo = rows[k];
+      const double* hi = rows[kTaps - 1 - k];
+      const double wk = g.w[k];
+      for (int x = x0; x < x1; ++x) out[x] += wk * (lo[x] + hi[x]);
+    }
   }
 }
 
@@ -107,18 +135,10 @@ void runBand(const Job& job, Workspace& ws, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const int j = y + kRadius;
       filterSourceRow(job, ws, c, reflect(j, h), slotOf(j));
-      for (int f = 0; f < kFields; ++f) {
-        const double* rows[kTaps];
-        for (int k = 0; k < kTaps; ++k)
-          rows[k] = ws.ring.data() +
-                    (static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields + f) * w;
-        double* out = ws.moments.data() + static_cast<std::size_t>(f) * w;
-        for (int x = 0; x < w; ++x) {
-          double s = job.g.w[kRadius] * rows[kRadius][x];
-          for (int k = 0; k < kRadius; ++k) s += job.g.w[k] * (rows[k][x] + rows[kTaps - 1 - k][x]);
-          out[x] = s;
-        }
-      }
+      const double* rows[kTaps];
+      for (int k = 0; k < kTaps; ++k)
+        rows[k] = ws.ring.data() + static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields * w;
+      filterColumns(rows, ws.moments.data(), kFields * w, job.g);
       const double* ma = ws.moments.data();
       const double* mb = ma + w;
       const double* maa = mb + w;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -244,18 +245,25 @@ TEST(StructuralSimilarity, MetricsHaveNullSsimBelowElevenOrWithNaN) {
 }
 
 // Run by hand: compare_tests --gtest_also_run_disabled_tests --gtest_filter='*Speed*'
+// Prints wall time and the process's CPU time (the machine may be shared: CPU time shows the
+// cost, wall time the speed-up).
 TEST(StructuralSimilarity, DISABLED_Speed4096) {
   const scene::Image a = noise(4096, 4096, 11);
   const scene::Image b = mixedWithNoise(a, 12);
   for (int threads : {1, 2}) {
-    double best = 1e30, value = 0.0;
-    for (int run = 0; run < 3; ++run) {
+    double best_wall = 1e30, best_cpu = 1e30, value = 0.0;
+    for (int run = 0; run < 5; ++run) {
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       value = structuralSimilarity(a, b, {.threads = threads});
+      const std::clock_t c1 = std::clock();
       const auto t1 = std::chrono::steady_clock::now();
-      best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+      best_wall = std::min(best_wall, std::chrono::duration<double, std::milli>(t1 - t0).count());
+      best_cpu = std::min(best_cpu, 1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
     }
-    std::printf("4096x4096, %d thread(s): %.0f ms (best of 3), ssim %.9f\n", threads, best, value);
+    std::printf("4096x4096, %d thread(s): wall %.0f ms, cpu %.0f ms (best of 5), ssim %.17g\n",
+                threads, best_wall, best_cpu, value);
+    EXPECT_GT(value, 0.5);
   }
 }
 
