@@ -66,7 +66,7 @@ double checkAgainstReference(const std::string& dir) {
     const scene::Image b = readBin(dir + "/" + pair["b"].get<std::string>());
     EXPECT_EQ(a.width, pair["width"].get<int>()) << name;
     EXPECT_EQ(a.height, pair["height"].get<int>()) << name;
-    const SsimResult ours = structuralSimilarityDetailed(a, b);
+    const SsimResult ours = structuralSimilarityDetailed(a, b, {.map = true});
     const double expected = pair["ssim"];
     const double diff = std::fabs(ours.ssim - expected);
     max_diff = std::max(max_diff, diff);
@@ -78,6 +78,17 @@ double checkAgainstReference(const std::string& dir) {
       const double d = std::fabs(ours.per_channel[static_cast<std::size_t>(c)] - channel);
       max_diff = std::max(max_diff, d);
       EXPECT_LE(d, 1e-4) << name << " channel " << c;
+    }
+    if (pair.contains("map")) {
+      // The map is float: 1e-6 is a few of its rounding steps.
+      const nlohmann::json& map = pair["map"];
+      EXPECT_EQ(map.size(), ours.map.size()) << name;
+      double max_map_diff = 0.0;
+      for (std::size_t i = 0; i < std::min(map.size(), ours.map.size()); ++i)
+        max_map_diff = std::max(max_map_diff, std::fabs(ours.map[i] - map[i].get<double>()));
+      std::printf("  %-24s map of %zu pixels: max diff %.2e\n", name.c_str(), map.size(),
+                  max_map_diff);
+      EXPECT_LE(max_map_diff, 1e-6) << name;
     }
   }
   return max_diff;

@@ -39,22 +39,23 @@ def write_image(path, rgb):
 
 
 def ssim_per_channel(a, b):
-    """scikit-image's SSIM of each channel, with the settings of Wang et al. 2004."""
+    """scikit-image's SSIM of each channel, with the settings of Wang et al. 2004, and
+    the full SSIM image averaged over the channels."""
     values = []
+    maps = []
     for c in range(3):
-        values.append(
-            float(
-                structural_similarity(
-                    a[:, :, c].astype(np.float64),
-                    b[:, :, c].astype(np.float64),
-                    gaussian_weights=True,
-                    sigma=1.5,
-                    use_sample_covariance=False,
-                    data_range=1.0,
-                )
-            )
+        value, full = structural_similarity(
+            a[:, :, c].astype(np.float64),
+            b[:, :, c].astype(np.float64),
+            gaussian_weights=True,
+            sigma=1.5,
+            use_sample_covariance=False,
+            data_range=1.0,
+            full=True,
         )
-    return values
+        values.append(float(value))
+        maps.append(full)
+    return values, np.mean(maps, axis=0)
 
 
 def pairs():
@@ -111,18 +112,21 @@ def write_reference(directory, named_pairs):
     for name, a, b in named_pairs:
         write_image(os.path.join(directory, name + "_a.bin"), a)
         write_image(os.path.join(directory, name + "_b.bin"), b)
-        per_channel = ssim_per_channel(a, b)
-        entries.append(
-            {
-                "name": name,
-                "a": name + "_a.bin",
-                "b": name + "_b.bin",
-                "width": int(a.shape[1]),
-                "height": int(a.shape[0]),
-                "per_channel": per_channel,
-                "ssim": float(np.mean(per_channel)),
-            }
-        )
+        per_channel, full = ssim_per_channel(a, b)
+        entry = {
+            "name": name,
+            "a": name + "_a.bin",
+            "b": name + "_b.bin",
+            "width": int(a.shape[1]),
+            "height": int(a.shape[0]),
+            "per_channel": per_channel,
+            "ssim": float(np.mean(per_channel)),
+        }
+        # The mirrored border only reaches the map's outer 5 pixels (the mean leaves them
+        # out), so small pairs carry the whole map, row-major, to check the border mode.
+        if full.size <= 500:
+            entry["map"] = [float(v) for v in full.ravel()]
+        entries.append(entry)
     reference = {
         "generator": "tests/compare/ssim_reference.py",
         "scikit_image": skimage.__version__,

@@ -5,7 +5,8 @@
 //
 // - Window: the 11-tap Gaussian of sigma 1.5 (radius 5 = int(3.5 sigma + 0.5)), weights
 //   exp(-x^2 / (2 sigma^2)) normalised to sum 1, applied separably (rows, then columns).
-// - Border: the image is mirrored about its edge for the filter (d c b a | a b c d).
+// - Border: the image is mirrored about its edge for the filter (d c b a | a b c d). Only
+//   the map's outer 5 pixels see mirrored values; the cropped means below never do.
 // - Per pixel: S = (2 ma mb + C1)(2 cov + C2) / ((ma^2 + mb^2 + C1)(va + vb + C2)) with the
 //   Gaussian-weighted means, population variances and covariance; C1 = 0.01^2, C2 = 0.03^2.
 // - The channel's SSIM is the mean of S over the pixels at least 5 from every edge.
