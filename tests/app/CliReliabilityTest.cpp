@@ -171,7 +171,7 @@ TEST(CliOutputs, SecondCheckReplacesTheWholeSet) {
   EXPECT_EQ(namesIn(before.d.path().string()), std::vector<std::string>{"out"});
 }
 
-class CheckInterrupted : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+class CheckInterrupted : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
 // Paused at each write point of a check that replaces an earlier set, then stopped by
 // SIGINT or SIGTERM: the earlier set stays whole and nothing else is left.
@@ -241,7 +241,7 @@ TEST(CliOutputs, FailedWriteLeavesThePreviousSetAndSaysWhy) {
   before.expectUnchanged();
 }
 
-class RenderInterrupted : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+class RenderInterrupted : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
 TEST_P(RenderInterrupted, LeavesNoTemporaryFileAndNoOutput) {
   const auto [point, sig] = GetParam();
@@ -259,7 +259,8 @@ TEST_P(RenderInterrupted, LeavesNoTemporaryFileAndNoOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EachWritePoint, RenderInterrupted,
-                         ::testing::Combine(::testing::Values("write:o.exr", "rename:o.exr"),
+                         ::testing::Combine(::testing::Values(std::string("write:o.exr"),
+                                                              std::string("rename:o.exr")),
                                             ::testing::Values(SIGINT, SIGTERM)),
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param)).substr(0, 5) +

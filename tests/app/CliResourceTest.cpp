@@ -76,7 +76,7 @@ std::uint64_t estimate(const std::string& renderer, const scene::Scene& s) {
          write;
 }
 
-class RenderPeak : public ::testing::TestWithParam<std::tuple<const char*, int, int, int>> {};
+class RenderPeak : public ::testing::TestWithParam<std::tuple<std::string, int, int, int>> {};
 
 TEST_P(RenderPeak, StaysBelowTheUpFrontEstimate) {
   if (kSanitized) GTEST_SKIP() << "peaks are not meaningful under AddressSanitizer";
@@ -91,8 +91,8 @@ TEST_P(RenderPeak, StaysBelowTheUpFrontEstimate) {
       measure("render '" + d.file("sphere.json") + "' --renderer " + renderer + " --size " +
               std::to_string(size) + "x" + std::to_string(size) + " -o '" + d.file("o.exr") + "'");
   ASSERT_EQ(p.exitCode, 0);
-  std::printf("%s %zu triangles %dx%d: peak %s, estimate %s, %.2f s\n", renderer, s.triangleCount(),
-              size, size, scene::formatBytes(p.residentBytes).c_str(),
+  std::printf("%s %zu triangles %dx%d: peak %s, estimate %s, %.2f s\n", renderer.c_str(),
+              s.triangleCount(), size, size, scene::formatBytes(p.residentBytes).c_str(),
               scene::formatBytes(need).c_str(), p.seconds);
   EXPECT_LE(p.residentBytes, need) << "the estimate is not an upper bound";
   // And not a wild one either: a budget far above the need refuses runs that would fit.
@@ -100,12 +100,12 @@ TEST_P(RenderPeak, StaysBelowTheUpFrontEstimate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LargeImageAndLargeMesh, RenderPeak,
-                         ::testing::Values(std::make_tuple("software", 16, 32, 4096),
-                                           std::make_tuple("oracle", 16, 32, 4096),
-                                           std::make_tuple("gl", 16, 32, 4096),
-                                           std::make_tuple("software", 512, 1024, 256),
-                                           std::make_tuple("oracle", 512, 1024, 256),
-                                           std::make_tuple("gl", 512, 1024, 256)),
+                         ::testing::Values(std::make_tuple(std::string("software"), 16, 32, 4096),
+                                           std::make_tuple(std::string("oracle"), 16, 32, 4096),
+                                           std::make_tuple(std::string("gl"), 16, 32, 4096),
+                                           std::make_tuple(std::string("software"), 512, 1024, 256),
+                                           std::make_tuple(std::string("oracle"), 512, 1024, 256),
+                                           std::make_tuple(std::string("gl"), 512, 1024, 256)),
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param)) + "_" +
                                   std::to_string(2 * std::get<1>(info.param) *
