@@ -12,9 +12,21 @@ endif()
 option(PHONGDIFF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(PHONGDIFF_BUILD_TESTS "Build the tests" ON)
 option(PHONGDIFF_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets in fuzz/ (clang only): the libraries get coverage instrumentation
+# and ASan/UBSan; gl_reference and the app are not fuzzed and not built then.
+option(PHONGDIFF_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 if(PHONGDIFF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PHONGDIFF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PHONGDIFF_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -44,9 +56,15 @@ endmacro()
 
 phongdiff_subdir(scene)
 phongdiff_subdir(software)
-phongdiff_subdir(gl_reference)
+if(NOT PHONGDIFF_FUZZ)
+  phongdiff_subdir(gl_reference)
+endif()
 phongdiff_subdir(compare)
-phongdiff_subdir(app)
+if(NOT PHONGDIFF_FUZZ)
+  phongdiff_subdir(app)
+endif()
+# The fuzz inputs library is also what tests/fuzz replays the corpus and regressions with.
+phongdiff_subdir(fuzz)
 
 if(PHONGDIFF_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ packages=(
   libglm-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libassimp-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,0 +1,38 @@
+// The image readers of compare (PNG and EXR): what `phongdiff compare A B` reads.
+#include <string>
+
+#include "FuzzInputs.hpp"
+#include "Promises.hpp"
+#include "Scratch.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::fuzz {
+
+namespace {
+
+Outcome readImageFile(Bytes data, const std::string& name, bool unitRange) {
+  const std::string path = writeScratchFile(
+      name, std::string_view(reinterpret_cast<const char*>(data.data()), data.size()));
+  scene::Image image;
+  try {
+    image = compare::readImage(path);
+  } catch (const scene::InputError&) {
+    return Outcome::kRefused;
+  }
+  checkImage(image, name, unitRange);
+  return Outcome::kAccepted;
+}
+
+}  // namespace
+
+// PNG samples are integers divided by the format's maximum: always in [0, 1].
+Outcome pngReaderInput(Bytes data) {
+  return readImageFile(data, "image.png", true);
+}
+
+Outcome exrReaderInput(Bytes data) {
+  return readImageFile(data, "image.exr", false);
+}
+
+}  // namespace phongdiff::fuzz

@@ -1,0 +1,22 @@
+#pragma once
+// What an accepted input promises, checked on every accepted input: a reader that
+// returns must have returned something every renderer can use. A broken promise
+// throws BrokenPromise naming the input and what is wrong.
+#include <string>
+
+#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/scene/Scene.hpp"
+
+namespace phongdiff::fuzz {
+
+// Indices in range, one colour per position or none, finite positions, colours in [0, 1];
+// with `withNormals`, one normal per position, unit or zero (the loader computes them).
+void checkMesh(const scene::Mesh& mesh, const std::string& where, bool withNormals);
+
+// At least one object, every mesh as above with normals, a finite camera and frustum.
+void checkScene(const scene::Scene& scene);
+
+// width x height > 0, 4 finite floats per pixel; `unitRange`: each in [0, 1] (PNG).
+void checkImage(const scene::Image& image, const std::string& where, bool unitRange);
+
+}  // namespace phongdiff::fuzz
