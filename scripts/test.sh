@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, build, run every test; then the same
-# tests again built with -fsanitize=address,undefined.
+# tests again built with -fsanitize=address,undefined; then a brief run of the fuzzers.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
@@ -16,3 +16,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
   ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs"
+
+# A brief fuzz of every input surface (fuzz/, docs/reliability.md): each target for
+# PHONGDIFF_CI_FUZZ_SECONDS (15) from its seeds; any crash, leak, timeout or runaway
+# allocation fails the run. The inputs it found are in out/fuzz/TARGET/.
+"$root/scripts/fuzz.sh" all "${PHONGDIFF_CI_FUZZ_SECONDS:-15}"
