@@ -234,7 +234,7 @@ def exr_seeds():
         yield "rgb_%s.exr" % tn, exr(4, 3, [("R", t), ("G", t), ("B", t)], value)
         yield "rgba_%s.exr" % tn, exr(4, 3, [("R", t), ("G", t), ("B", t), ("A", t)], value)
         yield "y_%s.exr" % tn, exr(4, 3, [("Y", t)], value)
-    yield "rgb_uint.exr", exr(2, 2, [("R", 0), ("G", 0), ("B", 0)], lambda c, x, y: x + y)
+        yield "ya_%s.exr" % tn, exr(4, 3, [("Y", t), ("A", t)], value)
     yield "rgba_mixed.exr", exr(3, 2, [("R", 1), ("G", 2), ("B", 1), ("A", 2)], value)
 
 

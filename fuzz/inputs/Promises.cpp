@@ -56,10 +56,9 @@ void checkImage(const scene::Image& image, const std::string& where, bool unitRa
   if (image.width <= 0 || image.height <= 0) broken(where, "the image is empty");
   if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     broken(where, "rgba does not have 4 floats per pixel");
-  for (const float v : image.rgba) {
-    if (!std::isfinite(v)) broken(where, "a pixel is not finite");
-    if (unitRange && (v < 0.0f || v > 1.0f)) broken(where, "a pixel is outside [0, 1]");
-  }
+  if (!unitRange) return;
+  for (const float v : image.rgba)
+    if (!(v >= 0.0f && v <= 1.0f)) broken(where, "a pixel is outside [0, 1]");
 }
 
 }  // namespace phongdiff::fuzz

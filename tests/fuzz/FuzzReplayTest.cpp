@@ -58,6 +58,15 @@ std::optional<Outcome> replay(const Target& target, const fs::path& file) {
 
 class FuzzReplay : public ::testing::TestWithParam<Target> {};
 
+}  // namespace
+
+// Test parameters print as their target's name.
+void PrintTo(const Target& target, std::ostream* os) {
+  *os << target.name;
+}
+
+namespace {
+
 TEST_P(FuzzReplay, EverySeedIsAcceptedWithItsPromisesKept) {
   const std::vector<fs::path> seeds = filesIn(kSource / "fuzz" / "corpus" / GetParam().name);
   ASSERT_FALSE(seeds.empty()) << "no seed corpus for " << GetParam().name;
