@@ -6,7 +6,8 @@
 # committed seeds (fuzz/corpus/TARGET/, read only) and writes what it finds into a
 # scratch corpus, out/fuzz/TARGET/corpus/, made afresh each run. Crash, leak, timeout and
 # out-of-memory inputs go to out/fuzz/TARGET/; after one the target is started again
-# for the rest of its time. Exit status 1 when any target found anything.
+# for the rest of its time (at most FUZZ_MAX_FINDINGS, 25, times). Exit status 1 when
+# any target found anything.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 targets=(scene_loader obj_reader off_reader mesh_import png_reader exr_reader)
@@ -24,7 +25,7 @@ fi
 seconds=$2
 build_dir=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 out_root=${FUZZ_OUT:-$root/out/fuzz}
-max_findings=10
+max_findings=${FUZZ_MAX_FINDINGS:-25}
 
 "$root/scripts/install-deps.sh"
 mkdir -p "$out_root"
