@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "ExrHeader.hpp"
+#include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
 
@@ -60,9 +61,17 @@ void useAllCores() {
   });
 }
 
+// Scan lines per chunk by compression (0 none, 1 RLE, 2 ZIPS, 3 ZIP, 4 PIZ, 5 PXR24,
+// 6 B44, 7 B44A, 8 DWAA, 9 DWAB); an unknown one is OpenEXR's to refuse.
+std::uint64_t linesPerChunk(int compression) {
+  static constexpr std::uint64_t kLines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+  return compression >= 0 && compression < 10 ? kLines[compression] : 256;
+}
+
 std::string channelList(const ExrHeader& header) {
   std::string names;
-  for (const ExrChannel& ch : header.channels) names += (names.empty() ? "" : ", ") + ch.name;
+  for (const ExrChannel& ch : header.channels)
+    names += (names.empty() ? "" : ", ") + printable(ch.name);
   return names;
 }
 
@@ -81,10 +90,10 @@ bool checkChannels(const ExrHeader& header, const std::string& path) {
                             "found " + channelList(header) + "; expected R, G, B [, A] or Y [, A]");
   for (const ExrChannel& ch : header.channels) {
     if (ch.pixelType == 0)
-      throw scene::InputError(path, "channel " + ch.name,
+      throw scene::InputError(path, "channel " + printable(ch.name),
                               "is 32-bit unsigned integer (UINT); expected HALF or FLOAT");
     if (ch.xSampling != 1 || ch.ySampling != 1)
-      throw scene::InputError(path, "channel " + ch.name,
+      throw scene::InputError(path, "channel " + printable(ch.name),
                               "is subsampled; expected one sample per pixel");
   }
   return grey;
@@ -95,23 +104,35 @@ bool checkChannels(const ExrHeader& header, const std::string& path) {
 scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   const ExrHeader header = parseExrHeader(bytes, path);
   const bool grey = checkChannels(header, path);
-  // Decoded straight into our float RGBA (16 bytes a pixel); OpenEXR adds its line or tile
-  // buffers (a row of tiles at most: the tile height by the width in 4-byte channels).
-  const std::uint64_t pixels = MemoryBudget::product(static_cast<std::uint64_t>(header.width),
-                                                     static_cast<std::uint64_t>(header.height));
+  // Decoded straight into our float RGBA (16 bytes a pixel). OpenEXR adds its buffers:
+  // 2 per thread, each of a chunk's lines (or a tile) three times (read, uncompressed and
+  // the compressor's own), sized for a whole chunk even when the image is less high, and
+  // for tiled files a row of tiles in 4-byte channels. A wide PIZ or B44 file (32 lines a
+  // chunk) needs far more than its pixels (found by ImageMutation).
+  useAllCores();
+  const auto buffers = static_cast<std::uint64_t>(std::max(1, 2 * Imf::globalThreadCount()));
+  const auto width = static_cast<std::uint64_t>(header.width);
+  const auto height = static_cast<std::uint64_t>(header.height);
+  const std::uint64_t pixelBytes = 4 * header.channels.size();
+  const std::uint64_t chunkPixels =
+      header.tiled ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileWidth),
+                                           static_cast<std::uint64_t>(header.tileHeight))
+                   : MemoryBudget::product(width, linesPerChunk(header.compression));
   const std::uint64_t tileRow =
-      header.tiled ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileHeight),
-                                           static_cast<std::uint64_t>(header.width),
-                                           4 * header.channels.size())
-                   : 0;
-  MemoryBudget::require(MemoryBudget::product(pixels, 16) + tileRow,
+      header.tiled
+          ? MemoryBudget::product(static_cast<std::uint64_t>(header.tileHeight), width, pixelBytes)
+          : 0;
+  const std::uint64_t need = MemoryBudget::product(width, height, 16) +
+                             MemoryBudget::product(buffers * 3, chunkPixels, pixelBytes) + tileRow;
+  MemoryBudget::require(need,
                         "decoding " + std::to_string(header.width) + "x" +
-                            std::to_string(header.height) + " pixels (16 bytes each)",
+                            std::to_string(header.height) +
+                            " pixels (16 bytes each, and OpenEXR's buffers)",
                         path);
   if (header.width > std::numeric_limits<int>::max() ||
       header.height > std::numeric_limits<int>::max())
     throw scene::InputError(path, "dataWindow", "expected a width and height below 2^31");
-  useAllCores();
+  checkUncompressedChunks(bytes, header, path);
   scene::Image image(static_cast<int>(header.width), static_cast<int>(header.height));
   try {
     MemoryStream stream(bytes, path);
@@ -136,9 +157,8 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   } catch (const scene::InputError&) {
     throw;
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw scene::InputError(path, "", "cannot decode image (OpenEXR: " + what + ")");
+    throw scene::InputError(path, "",
+                            "cannot decode image (OpenEXR: " + printable(e.what(), 200) + ")");
   }
   if (grey)
     for (std::size_t i = 0; i < image.rgba.size(); i += 4)
@@ -164,9 +184,7 @@ void encodeExr(const scene::Image& image, const std::string& path, const std::st
     file.setFrameBuffer(frame);
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw scene::InputError(messageName, "", "cannot write: " + what);
+    throw scene::InputError(messageName, "", "cannot write: " + printable(e.what(), 200));
   }
 }
 

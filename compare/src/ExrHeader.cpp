@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::compare {
@@ -70,7 +71,7 @@ std::vector<ExrChannel> readChannels(Cursor& c, std::size_t end, std::size_t max
     ch.xSampling = c.int32();
     ch.ySampling = c.int32();
     if (ch.pixelType < 0 || ch.pixelType > 2)
-      c.fail("channel " + ch.name + " has pixel type " + std::to_string(ch.pixelType) +
+      c.fail("channel " + printable(ch.name) + " has pixel type " + std::to_string(ch.pixelType) +
              "; expected 0 (UINT), 1 (HALF) or 2 (FLOAT)");
     channels.push_back(ch);
   }
@@ -102,8 +103,8 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     if (name.empty()) break;  // end of the header
     const std::string type = c.name(maxName);
     const std::int32_t size = c.int32();
-    if (size < 0) c.fail("attribute '" + name + "' has a negative size");
-    c.need(static_cast<std::uint64_t>(size), "attribute '" + name + "'");
+    if (size < 0) c.fail("attribute '" + printable(name) + "' has a negative size");
+    c.need(static_cast<std::uint64_t>(size), "attribute '" + printable(name) + "'");
     const std::size_t end = c.offset() + static_cast<std::size_t>(size);
     if (name == "dataWindow") {
       if (type != "box2i" || size != 16)
@@ -121,6 +122,11 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
         throw scene::InputError(path, "byte " + std::to_string(at),
                                 "expected channels to be a chlist");
       header.channels = readChannels(c, end, maxName);
+    } else if (name == "compression" && type == "compression") {
+      if (size != 1)
+        throw scene::InputError(path, "byte " + std::to_string(at),
+                                "expected compression to be 1 byte");
+      header.compression = c.byte();
     } else if (name == "tiles" && type == "tiledesc") {
       if (size != 9)
         throw scene::InputError(path, "byte " + std::to_string(at),
@@ -130,6 +136,7 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     }
     c.skip(end - c.offset());
   }
+  header.headerEnd = c.offset();
   if (!haveWindow || header.channels.empty())
     throw scene::InputError(path, "byte " + std::to_string(c.offset()),
                             "expected a header with dataWindow and channels");
@@ -137,6 +144,39 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     throw scene::InputError(path, "byte " + std::to_string(c.offset()),
                             "tiled file without a valid tiles attribute");
   return header;
+}
+
+void checkUncompressedChunks(std::string_view bytes, const ExrHeader& header,
+                             const std::string& path) {
+  if (header.compression != 0) return;
+  if (header.tiled)
+    throw scene::InputError(path, "compression",
+                            "uncompressed tiled file; expected a compressed or scan-line one");
+  std::uint64_t bytesPerLine = 0;
+  for (const ExrChannel& ch : header.channels)
+    bytesPerLine += static_cast<std::uint64_t>(header.width) * (ch.pixelType == 1 ? 2 : 4);
+  Cursor c(bytes, path);
+  c.skip(header.headerEnd);
+  const auto chunks = static_cast<std::uint64_t>(header.height);  // one line each
+  c.need(chunks * 8, "the chunk offset table");
+  for (std::uint64_t i = 0; i < chunks; ++i) {
+    const std::uint64_t low = static_cast<std::uint32_t>(c.int32());
+    const std::uint64_t high = static_cast<std::uint32_t>(c.int32());
+    const std::uint64_t offset = high << 32 | low;
+    if (offset > bytes.size() || bytes.size() - offset < 8)
+      throw scene::InputError(path, "byte " + std::to_string(c.offset() - 8),
+                              "chunk " + std::to_string(i) + " offset " + std::to_string(offset) +
+                                  " is beyond the file's " + std::to_string(bytes.size()) +
+                                  " bytes");
+    Cursor chunk(bytes, path);
+    chunk.skip(offset + 4);  // after its y
+    const auto declared = static_cast<std::uint32_t>(chunk.int32());
+    if (declared != bytesPerLine)
+      throw scene::InputError(path, "byte " + std::to_string(offset + 4),
+                              "uncompressed chunk " + std::to_string(i) + " declares " +
+                                  std::to_string(declared) + " bytes; expected " +
+                                  std::to_string(bytesPerLine) + " for a line of the data window");
+  }
 }
 
 }  // namespace phongdiff::compare

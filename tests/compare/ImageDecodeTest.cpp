@@ -168,8 +168,10 @@ TEST(ImageDecode, SixteenBitRgbaPngIsOver65535) {
 
 // An EXR with the given channels of one type, every sample `value`.
 void writeExr(const std::string& path, const std::vector<std::string>& names, Imf::PixelType type,
-              float value, int w = 2, int h = 1) {
+              float value, int w = 2, int h = 1,
+              Imf::Compression compression = Imf::ZIP_COMPRESSION) {
   Imf::Header header(w, h);
+  header.compression() = compression;
   Imf::FrameBuffer frame;
   static std::vector<float> floats;
   static std::vector<half> halves;
@@ -238,9 +240,55 @@ TEST(ImageDecode, ExrWithALyingDataWindowIsRefusedBeforeAllocating) {
   const std::string path = dir.write("lying.exr", bytes);
   const BudgetOfOneGiB budget;
   const Outcome o = readFault(path);
-  EXPECT_EQ(o.error, path +
-                         ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
-                         "each), above the memory limit of 1.0 GiB (--max-memory)");
+  EXPECT_EQ(o.error,
+            path +
+                ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
+                "each, and OpenEXR's buffers), above the memory limit of 1.0 GiB (--max-memory)");
+  EXPECT_EQ(o.printed, "");
+}
+
+TEST(ImageDecode, ExrNamesInMessagesCannotBreakTheLine) {
+  // Found by ImageMutation: an attribute name with a newline went into the message as is.
+  const phongdiff::test::TempDir dir;
+  const std::string header("\x76\x2f\x31\x01\x02\0\0\0a\nb\0int\0\xe8\x03\0\0", 20);
+  const std::string path = dir.write("name.exr", header);
+  EXPECT_EQ(readFault(path).error,
+            path + ": byte 20: expected attribute 'a\\x0ab' of 1000 bytes, file ends after 0");
+}
+
+TEST(ImageDecode, UncompressedExrWhoseChunksDoNotFillTheDataWindowIsRefused) {
+  // Found by ImageMutation: the data window widened from 7 to 12807 columns in the header
+  // made OpenEXR 3.1 read past the 84-byte lines (SIGSEGV).
+  const phongdiff::test::TempDir dir;
+  writeExr(dir.file("flat.exr"), {"R", "G", "B"}, Imf::FLOAT, 0.5f, 7, 2, Imf::NO_COMPRESSION);
+  EXPECT_EQ(readImage(dir.file("flat.exr")).pixel(6, 1)[2], 0.5f);
+  std::string bytes = fileBytes(dir.file("flat.exr"));
+  const std::string key("dataWindow\0box2i\0", 17);
+  const std::size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::int32_t box[4] = {0, 0, 12806, 1};
+  bytes.replace(at + key.size() + 4, 16, reinterpret_cast<const char*>(box), 16);
+  const std::string path = dir.write("wide.exr", bytes);
+  const Outcome o = readFault(path);
+  EXPECT_THAT(o.error, HasSubstr(": uncompressed chunk 0 declares 84 bytes; expected 153684 for "
+                                 "a line of the data window"));
+  EXPECT_THAT(o.error, StartsWith(path + ": byte "));
+  EXPECT_EQ(o.printed, "");
+}
+
+TEST(ImageDecode, ExrBuffersCountInTheMemoryBudget) {
+  // Found by ImageMutation: a PIZ file 786439 pixels wide and 5 high, 63 MB of pixels, was
+  // let through a 256 MiB budget while OpenEXR's line buffers (a chunk of 32 lines even
+  // for 5, 2 per thread, 3 copies) take over twenty times as much.
+  const phongdiff::test::TempDir dir;
+  writeExr(dir.file("wide.exr"), {"R", "G", "B", "A"}, Imf::FLOAT, 0.5f, 786439, 5,
+           Imf::PIZ_COMPRESSION);
+  scene::MemoryBudget::setLimit(std::uint64_t(256) << 20);
+  const Outcome o = readFault(dir.file("wide.exr"));
+  scene::MemoryBudget::setLimit(0);
+  EXPECT_THAT(o.error, StartsWith(dir.file("wide.exr") + ": needs "));
+  EXPECT_THAT(o.error, HasSubstr(" for decoding 786439x5 pixels (16 bytes each, and OpenEXR's "
+                                 "buffers), above the memory limit of 256 MiB (--max-memory)"));
   EXPECT_EQ(o.printed, "");
 }
 
