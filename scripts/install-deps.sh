@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libassimp-dev
   libpng-dev libopenexr-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()
