@@ -50,7 +50,10 @@ class Cursor {
       fail("expected " + what + " of " + std::to_string(n) + " bytes, file ends after " +
            std::to_string(bytes_.size() - pos_));
   }
-  void skip(std::uint64_t n) { pos_ += static_cast<std::size_t>(n); }
+  void skip(std::uint64_t n) {
+    need(n, "fields");
+    pos_ += static_cast<std::size_t>(n);
+  }
 
  private:
   std::string_view bytes_;
@@ -65,6 +68,10 @@ std::vector<ExrChannel> readChannels(Cursor& c, std::size_t end, std::size_t max
     ExrChannel ch;
     ch.name = c.name(maxName);
     if (ch.name.empty()) break;
+    // Each channel's 16 bytes of fields lie inside the attribute, not merely the file.
+    if (end < c.offset() + 16)
+      c.fail("channel " + printable(ch.name) +
+             " has its 16 bytes of fields beyond the channel list");
     ch.pixelType = c.int32();
     c.skip(4);  // pLinear and reserved
     c.need(8, "channel sampling");

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -77,6 +78,32 @@ bool readRows(png_structp png, png_bytepp rows) {
 }
 
 // Frees libpng's structures on every way out.
+// libpng reads each chunk other than IDAT whole, allocating what its length field
+// claims: a chunk that claims more than the file holds is refused before libpng sees it.
+// (IDAT is streamed, and a truncated one is libpng's to report.)
+void checkChunkLengths(const std::string& bytes, const std::string& path) {
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+  };
+  std::size_t at = 8;  // after the signature
+  while (at + 8 <= bytes.size()) {
+    const std::uint64_t length = u32(at);
+    const std::string type = bytes.substr(at + 4, 4);
+    const std::uint64_t left = bytes.size() - at - 8;
+    if (type == "IEND") return;
+    if (length + 4 > left) {
+      if (type == "IDAT") return;
+      throw scene::InputError(path, "byte " + std::to_string(at),
+                              "cannot decode image (chunk '" + printable(type, 8) + "' declares " +
+                                  std::to_string(length) + " bytes; the file has " +
+                                  std::to_string(left) + " left)");
+    }
+    at += 12 + static_cast<std::size_t>(length);
+  }
+}
+
 struct PngReader {
   png_structp png = nullptr;
   png_infop info = nullptr;
@@ -86,6 +113,7 @@ struct PngReader {
 }  // namespace
 
 scene::Image decodePng(const std::string& bytes, const std::string& path) {
+  checkChunkLengths(bytes, path);
   PngState state;
   state.data = reinterpret_cast<const unsigned char*>(bytes.data());
   state.size = bytes.size();
@@ -95,6 +123,9 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
   reader.info = png_create_info_struct(reader.png);
   if (reader.info == nullptr) throw std::bad_alloc();
   png_set_read_fn(reader.png, &state, &readBytes);
+  // No chunk can hold more than the file: without this cap libpng allocates what an
+  // ancillary chunk's length field claims (2 GB from a 107-byte file).
+  png_set_chunk_malloc_max(reader.png, std::max<std::size_t>(bytes.size(), 1));
 
   Layout layout;
   if (!readHeader(reader.png, reader.info, &layout))
