@@ -23,6 +23,7 @@ add_library(phongdiff_scene
   src/ObjReader.cpp
   src/OffReader.cpp
   src/PlyHeader.cpp
+  src/PlyReader.cpp
   src/PainterOrder.cpp
   src/Primitives.cpp
   src/SceneLoader.cpp

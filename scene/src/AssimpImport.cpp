@@ -1,7 +1,9 @@
-// PLY and STL through assimp: their binary variants are not worth a reader of our
-// own, and neither format has line numbers to report anyway. Assimp believes what a
-// file says (header counts, face indices), so the file is checked before assimp reads
-// it and what assimp returns is checked before its post-processing runs on it.
+// STL through assimp: its binary variant is not worth a reader of our own, and it has no
+// line numbers to report anyway. PLY went through assimp too until fuzzing found its
+// reader corrupting the heap on some files; it is ours now (PlyReader.cpp) and only
+// shares the memory budget here. Assimp believes what a file says (header counts, face
+// indices), so the file is checked before assimp reads it and what assimp returns is
+// checked before its post-processing runs on it.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -11,8 +13,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <map>
-#include <tuple>
 
 #include "PlyHeader.hpp"
 #include "phongdiff/scene/InputError.hpp"
@@ -102,14 +102,15 @@ Mesh importWithAssimp(const std::string& path) {
   const std::string bytes = readTextFile(path);
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  detail::PlyCounts counts;
-  if (ext == ".ply") counts = detail::checkPlyHeader(bytes, path);
-  if (ext == ".stl") counts = checkStlSize(bytes, path);
+  detail::PlyLayout ply;
+  if (ext == ".ply") ply = detail::checkPlyHeader(bytes, path);
+  const detail::PlyCounts counts = ext == ".stl" ? checkStlSize(bytes, path) : ply.counts;
   MemoryBudget::require(MemoryBudget::product(counts.vertices, kImportBytesPerVertex) +
                             MemoryBudget::product(counts.faces, kImportBytesPerFace),
                         "importing " + std::to_string(counts.vertices) + " vertices and " +
                             std::to_string(counts.faces) + " faces",
                         path);
+  if (ext == ".ply") return detail::readPlyBody(ply, bytes, path);
 
   Assimp::Importer importer;
   // Points and lines are of no use to a triangle renderer.
@@ -126,34 +127,18 @@ Mesh importWithAssimp(const std::string& path) {
 
   Mesh mesh;
   bool anyColor = false;
-  // STL stores three vertices per facet with the facet normal, so assimp's join keeps
-  // them apart; merging exact positions here restores the shared vertices (and smooth normals).
-  std::map<std::tuple<double, double, double>, unsigned> byPosition;
   for (unsigned mi = 0; mi < s->mNumMeshes; ++mi) {
     const aiMesh* am = s->mMeshes[mi];
     const bool colored = am->HasVertexColors(0);
-    std::vector<unsigned> remap(am->mNumVertices);
+    const auto first = static_cast<unsigned>(mesh.positions.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
-      const glm::dvec3 pos(p.x, p.y, p.z);
-      glm::dvec3 color(1.0);
+      mesh.positions.emplace_back(p.x, p.y, p.z);
       if (colored) {
         const aiColor4D& c = am->mColors[0][v];
-        color = glm::clamp(glm::dvec3(c.r, c.g, c.b), glm::dvec3(0.0), glm::dvec3(1.0));
-      }
-      // Only uncoloured vertices are merged: a coloured seam must keep both colours.
-      if (!colored) {
-        const auto [it, inserted] = byPosition.try_emplace(
-            {pos.x, pos.y, pos.z}, static_cast<unsigned>(mesh.positions.size()));
-        remap[v] = it->second;
-        if (!inserted) continue;
-      } else {
-        remap[v] = static_cast<unsigned>(mesh.positions.size());
-      }
-      mesh.positions.push_back(pos);
-      if (colored) {
         mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
-        mesh.colors.back() = color;
+        mesh.colors.back() =
+            glm::clamp(glm::dvec3(c.r, c.g, c.b), glm::dvec3(0.0), glm::dvec3(1.0));
         anyColor = true;
       }
     }
@@ -163,10 +148,14 @@ Mesh importWithAssimp(const std::string& path) {
       // Post-processing keeps indices in range; checked again as it costs nothing.
       if (std::max({face.mIndices[0], face.mIndices[1], face.mIndices[2]}) >= am->mNumVertices)
         throw InputError(path, "face " + std::to_string(f), "vertex index out of range");
-      mesh.triangles.emplace_back(remap[face.mIndices[0]], remap[face.mIndices[1]],
-                                  remap[face.mIndices[2]]);
+      mesh.triangles.emplace_back(first + face.mIndices[0], first + face.mIndices[1],
+                                  first + face.mIndices[2]);
     }
   }
+  // STL stores three vertices per facet with the facet normal, so assimp's join keeps
+  // them apart; merging exact positions restores the shared vertices (and smooth
+  // normals). A coloured mesh is left as it is: a coloured seam must keep both colours.
+  if (!anyColor) mergeIdenticalPositions(mesh);
   for (const glm::dvec3& p : mesh.positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InputError(path, "", "expected finite vertex positions");

@@ -9,6 +9,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <tuple>
+#include <vector>
 
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
@@ -61,6 +64,21 @@ std::string readTextFile(const std::string& path) {
   }
   bytes.resize(got);
   return bytes;
+}
+
+void mergeIdenticalPositions(Mesh& mesh) {
+  std::map<std::tuple<double, double, double>, unsigned> byPosition;
+  std::vector<unsigned> remap(mesh.positions.size());
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::dvec3 p = mesh.positions[v];
+    const auto [it, inserted] =
+        byPosition.try_emplace({p.x, p.y, p.z}, static_cast<unsigned>(kept));
+    remap[v] = it->second;
+    if (inserted) mesh.positions[kept++] = p;
+  }
+  mesh.positions.resize(kept);
+  for (glm::uvec3& t : mesh.triangles) t = glm::uvec3(remap[t.x], remap[t.y], remap[t.z]);
 }
 
 Mesh importMesh(const std::string& path) {

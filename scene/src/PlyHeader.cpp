@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstring>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "TextLines.hpp"
@@ -26,23 +27,19 @@ std::optional<std::uint64_t> scalarBytes(std::string_view type) {
   return std::nullopt;
 }
 
-// One property: a scalar of `itemBytes`, or a list whose count of `countBytes` comes first.
-struct Property {
-  bool list = false;
-  std::uint64_t countBytes = 0;
-  bool countSigned = false;
-  bool countFloat = false;
-  std::uint64_t itemBytes = 0;
-};
+std::optional<PlyScalar> scalarType(std::string_view type) {
+  const auto bytes = scalarBytes(type);
+  if (!bytes) return std::nullopt;
+  PlyScalar s;
+  s.bytes = *bytes;
+  s.isSigned = type == "char" || type == "short" || type == "int" || type == "int8" ||
+               type == "int16" || type == "int32";
+  s.isFloat = type.find("float") == 0 || type == "double";
+  return s;
+}
 
-struct Element {
-  std::string name;
-  std::vector<Property> properties;
-  std::uint64_t count = 0;
-  std::uint64_t minBytes = 0;  // binary: the smallest instance (lists empty)
-  bool hasProperties = false;
-  int line = 0;
-};
+using Property = PlyProperty;
+using Element = PlyElement;
 
 // Assimp 5.2 misreads a name that starts with a digit ("268435456face") as a count (a
 // runaway allocation, found by MeshMutation), so names are held to identifiers.
@@ -77,34 +74,34 @@ void checkBinaryLists(const std::vector<Element>& elements, std::string_view byt
     for (std::uint64_t i = 0; i < e.count; ++i)
       for (const Property& p : e.properties) {
         if (!p.list) {
-          pos += static_cast<std::size_t>(p.itemBytes);
+          pos += static_cast<std::size_t>(p.item.bytes);
           continue;
         }
-        if (p.countFloat)
+        if (p.count.isFloat)
           throw InputError(path, "byte " + std::to_string(pos),
                            "expected an integer list count type in element '" + e.name + "'");
-        if (p.countBytes > bytes.size() - std::min(pos, bytes.size()))
+        if (p.count.bytes > bytes.size() - std::min(pos, bytes.size()))
           throw InputError(path, "byte " + std::to_string(pos),
                            "element '" + e.name + "' " + std::to_string(i) +
                                ": expected a list count, file ends");
         std::uint64_t count = 0;
-        for (std::uint64_t k = 0; k < p.countBytes; ++k) {
+        for (std::uint64_t k = 0; k < p.count.bytes; ++k) {
           const auto b =
-              static_cast<unsigned char>(bytes[pos + (bigEndian ? k : p.countBytes - 1 - k)]);
+              static_cast<unsigned char>(bytes[pos + (bigEndian ? k : p.count.bytes - 1 - k)]);
           count = count << 8 | b;
         }
-        if (p.countSigned && (count >> (8 * p.countBytes - 1)) != 0)
+        if (p.count.isSigned && (count >> (8 * p.count.bytes - 1)) != 0)
           throw InputError(path, "byte " + std::to_string(pos),
                            "element '" + e.name + "' " + std::to_string(i) +
                                " has a negative list count; expected 0 or more");
-        pos += static_cast<std::size_t>(p.countBytes);
+        pos += static_cast<std::size_t>(p.count.bytes);
         const std::uint64_t left = bytes.size() - std::min(pos, bytes.size());
-        if (count * p.itemBytes > left)
-          throw InputError(path, "byte " + std::to_string(pos - p.countBytes),
+        if (count * p.item.bytes > left)
+          throw InputError(path, "byte " + std::to_string(pos - p.count.bytes),
                            listFault(e, i, count,
                                      "expected at most the " + std::to_string(left) +
                                          " bytes left in the file"));
-        pos += static_cast<std::size_t>(count * p.itemBytes);
+        pos += static_cast<std::size_t>(count * p.item.bytes);
       }
   }
 }
@@ -129,7 +126,7 @@ void checkAsciiLists(const std::vector<Element>& elements, std::string_view byte
         if (!p.list) continue;
         const auto count = parseInt(token);
         const std::uint64_t maxCount =
-            p.countBytes >= 4 ? 0x7fffffffu : (std::uint64_t(1) << (8 * p.countBytes)) - 1;
+            p.count.bytes >= 4 ? 0x7fffffffu : (std::uint64_t(1) << (8 * p.count.bytes)) - 1;
         if (!count || *count < 0)
           throw InputError(path, place,
                            "element '" + e.name + "' " + std::to_string(i) +
@@ -151,7 +148,7 @@ void checkAsciiLists(const std::vector<Element>& elements, std::string_view byte
 
 }  // namespace
 
-PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
+PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
   if (bytes.substr(0, 3) != "ply" || (bytes.size() > 3 && bytes[3] != '\n' && bytes[3] != '\r'))
     throw InputError(path, "line 1", "expected the PLY magic 'ply'");
   const std::size_t end = bytes.substr(0, kMaxHeaderBytes).find("\nend_header");
@@ -204,29 +201,27 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
       if (type == "list") {
         // The count comes first; the items may be none.
         type = nextToken(line);
-        const auto item = scalarBytes(nextToken(line));
-        if (!scalarBytes(type) || !item)
+        const auto item = scalarType(nextToken(line));
+        if (!scalarType(type) || !item)
           throw InputError(path, lines.place(), "expected 'property list COUNTTYPE ITEMTYPE NAME'");
         property.list = true;
-        property.countBytes = *scalarBytes(type);
-        property.countSigned = type == "char" || type == "short" || type == "int" ||
-                               type == "int8" || type == "int16" || type == "int32";
-        property.countFloat = type.find("float") == 0 || type == "double";
-        property.itemBytes = *item;
+        property.count = *scalarType(type);
+        property.item = *item;
       }
-      const auto size = scalarBytes(type);
-      if (!size)
+      const auto scalar = scalarType(type);
+      if (!scalar)
         throw InputError(path, lines.place(),
                          "expected a property type (char, uchar, short, ushort, int, uint, "
                          "float, double), got " +
                              quoted(type));
-      if (!isName(nextToken(line)) || !nextToken(line).empty())
+      property.name = std::string(nextToken(line));
+      if (!isName(property.name) || !nextToken(line).empty())
         throw InputError(path, lines.place(),
                          "expected 'property TYPE NAME' with a NAME of letters, digits and _");
-      if (!property.list) property.itemBytes = *size;
+      if (!property.list) property.item = *scalar;
+      const std::uint64_t size = scalar->bytes;
       elements.back().properties.push_back(property);
-      elements.back().minBytes += *size;
-      elements.back().hasProperties = true;
+      elements.back().minBytes += size;
     }
     // comment, obj_info: nothing to check.
   }
@@ -237,10 +232,11 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
   if (elements.empty() || elements.front().name != "vertex")
     throw InputError(path, elements.empty() ? "" : place(elements.front().line),
                      "expected the first element to be 'vertex'");
-  PlyCounts counts;
+  PlyLayout layout;
+  PlyCounts& counts = layout.counts;
   std::uint64_t need = 0;
   for (const Element& e : elements) {
-    if (e.count > 0 && !e.hasProperties)
+    if (e.count > 0 && e.properties.empty())
       throw InputError(path, place(e.line),
                        "element '" + e.name + "' has no properties; expected at least one");
     const std::uint64_t each = binary ? e.minBytes : 2;
@@ -258,7 +254,13 @@ PlyCounts checkPlyHeader(std::string_view bytes, const std::string& path) {
     checkBinaryLists(elements, bytes, bodyStart, bigEndian, path);
   else
     checkAsciiLists(elements, bytes, bodyStart, lines.number() + 2, path);
-  return counts;
+  layout.format = !binary     ? PlyFormat::Ascii
+                  : bigEndian ? PlyFormat::BinaryBigEndian
+                              : PlyFormat::BinaryLittleEndian;
+  layout.elements = std::move(elements);
+  layout.bodyStart = bodyStart;
+  layout.bodyLine = lines.number() + 2;
+  return layout;
 }
 
 }  // namespace phongdiff::scene::detail
