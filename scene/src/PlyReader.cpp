@@ -112,7 +112,7 @@ class AsciiBody {
     std::string_view line;
     do {
       if (!lines_.next(line))
-        throw InputError(path_, place(),
+        throw InputError(path_, "line " + std::to_string(firstLine_ + lines_.number()),
                          "element '" + e.name + "' " + std::to_string(i) +
                              ": expected a line of values, file ends");
     } while (line.find_first_not_of(" \t\r") == std::string_view::npos);

@@ -5,6 +5,7 @@ phongdiff_test(scene_tests
   MeshTopology.cpp
   ObjReaderTest.cpp
   OffReaderTest.cpp
+  PlyReaderTest.cpp
   PrimitivesTest.cpp
   SceneLoaderErrorsTest.cpp
   SceneLoaderJsonTextTest.cpp
