@@ -60,7 +60,7 @@ std::string listFault(const Element& e, std::uint64_t instance, std::uint64_t co
          std::to_string(count) + " items; " + rest;
 }
 
-// Assimp reserves a list's items from its count before reading them: walk the body so
+// Assimp reserved a list's items from its count, as a reader might: walk the body so
 // that every count is one the file holds. Elements without lists were checked by size.
 void checkBinaryLists(const std::vector<Element>& elements, std::string_view bytes, std::size_t pos,
                       bool bigEndian, const std::string& path) {
@@ -114,7 +114,7 @@ void checkAsciiLists(const std::vector<Element>& elements, std::string_view byte
   for (const Element& e : elements)
     for (std::uint64_t i = 0; i < e.count; ++i) {
       do {
-        if (!lines.next(line)) return;  // short files are assimp's to report
+        if (!lines.next(line)) return;  // short files are the reader's to report
       } while (std::string_view(line).find_first_not_of(" \t\r") == std::string_view::npos);
       const std::string place = "line " + std::to_string(firstLine + lines.number() - 1);
       for (const Property& p : e.properties) {
