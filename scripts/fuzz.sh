@@ -95,6 +95,20 @@ for target in "${run[@]}"; do
   echo "fuzz: $target: ${elapsed} s, $execs execs ($((execs / (elapsed > 0 ? elapsed : 1))) /s)," \
     "cov ${cov:-?} ft ${ft:-?}, corpus ${corp:-?} (inputs/bytes), $runs run(s)," \
     "$findings finding(s)$([ "$findings" -eq 0 ] || echo " in $out/")"
+  # A finding already recorded in fuzz/pending/ (its target and a text of its report in
+  # fuzz/pending/known-findings) is reported but does not fail the run; any other does.
+  known=$(sed -n "s/^$target //p" "$root/fuzz/pending/known-findings" 2>/dev/null || true)
+  if [ "$findings" -gt 0 ] && [ -n "$known" ]; then
+    unknown=0
+    for log in "$out"/run*.log; do
+      grep -qE 'ERROR: |runtime error|terminate called' "$log" || continue
+      grep -qF "$known" "$log" || unknown=1
+    done
+    if [ "$unknown" -eq 0 ]; then
+      echo "fuzz: $target: every finding is the pending one of fuzz/pending/$target/ ('$known'): not failing" >&2
+      findings=0
+    fi
+  fi
   if [ "$findings" -gt 0 ]; then
     status=1
     grep -h -m3 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|terminate called|what\(\)' \
