@@ -23,13 +23,6 @@ std::string q(const std::string& path) {
   return "'" + path + "' ";
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Every name in `dir`, sorted, hidden ones included.
 std::vector<std::string> namesIn(const std::string& dir) {
   std::vector<std::string> names;

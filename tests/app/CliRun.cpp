@@ -21,7 +21,7 @@ int CliResult::errLines() const {
   return static_cast<int>(std::count(err.begin(), err.end(), '\n'));
 }
 
-static std::string slurp(const fs::path& p) {
+std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();

@@ -14,6 +14,9 @@ struct CliResult {
 };
 
 // `env`: extra environment, "NAME=value ...".
+// The whole content of a file (empty when it cannot be read).
+std::string slurp(const std::filesystem::path& p);
+
 CliResult runPhongdiff(const std::string& args, const std::string& env = "");
 
 // phongdiff started in the background with extra environment ("NAME=value ..."), for
