@@ -1,6 +1,7 @@
 // The GLSL twin of scene/include/phongdiff/scene/PhongModel.hpp; keep the two
 // line for line the same. The uniforms are one scene::PhongTerms<float> per object,
-// made by scene::makePhongTerms<float>, so both sides switch the same terms off.
+// made by scene::makePhongTerms<float>, so both sides switch the same terms off. The
+// C++ ModelRules (mistakes that diagnose reproduces) are not here: GL draws the model.
 uniform vec3 uAmbient;  // ka * Ia, or 0 when the ambient term is off
 uniform vec3 uKd;
 uniform vec3 uKs;
@@ -71,13 +72,15 @@ vec3 phongShade(vec3 p, vec3 N, vec3 c, vec3 e) {
                                 uLightAttenuation[i].z * d * d,
                             1e-20);
       float NdotL = dot(N, L);
-      vec3 lit = vec3(0.0);
-      if (uUseDiffuse) lit += uKd * c * max(NdotL, 0.0);
+      vec3 diffuse = vec3(0.0), specular = vec3(0.0);
+      float RdotV = 0.0;
+      if (uUseDiffuse) diffuse = uKd * c * max(NdotL, 0.0);
       if (uUseSpecular && NdotL > 0.0) {
         vec3 R = 2.0 * NdotL * N - L;
-        lit += uKs * phongPower(max(dot(R, V), 0.0), uN);
+        RdotV = dot(R, V);
+        specular = uKs * phongPower(max(RdotV, 0.0), uN);
       }
-      I += att * uLightIntensity[i].xyz * lit;
+      I += att * uLightIntensity[i].xyz * (diffuse + specular);
     }
   }
   return clamp(I, vec3(0.0), vec3(1.0));

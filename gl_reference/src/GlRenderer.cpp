@@ -115,6 +115,8 @@ GlRenderer::~GlRenderer() {
 }
 
 void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& options) {
+  if (!(options.model == scene::ModelRules{}))
+    throw GlError("the GL reference draws the model only, not the mistakes of ModelRules");
   context_->makeCurrent();
   state_.reset();
   std::optional<scene::Scene> moved;

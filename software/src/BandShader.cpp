@@ -22,15 +22,8 @@ Vec3<T> shadePixel(const ShadeInputs<T>& in, std::int32_t i, int px, int py) {
     (void)py;
     return s.flat;
   } else {
-    // Exact for llvmpipe's planes (origin 0): no per-pixel choice between the two kinds.
-    const T fx = static_cast<T>(px) - s.originX, fy = static_cast<T>(py) - s.originY;
-    T w = T(1);
-    if constexpr (Perspective) w = T(1) / s.oow.at(fx, fy);
-    auto varying = [&](int a) {
-      const Vec3<T> v(s.attr[a][0].at(fx, fy), s.attr[a][1].at(fx, fy), s.attr[a][2].at(fx, fy));
-      if constexpr (Perspective) return v * w;
-      return v;
-    };
+    const PlanePoint<T> q = planePoint<Perspective>(s, px, py);
+    auto varying = [&](int a) { return varyingAt<Perspective>(s, q, a); };
     if constexpr (S == Shading::Gouraud) {
       return varying(kColour);
     } else {

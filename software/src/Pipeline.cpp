@@ -71,7 +71,8 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     o.firstPrimitive = first;
     first += static_cast<std::int32_t>(mesh.triangles.size());
     objects_.push_back(std::move(o));
-    terms_.push_back(scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms));
+    terms_.push_back(
+        scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms, options.model));
   }
   if (options.visibility == scene::Visibility::Painter) {
     drawOrder_ = scene::painterOrder(world);  // the same order in either frame

@@ -28,6 +28,18 @@ struct Terms {
   bool specular = true;
 };
 
+// The model's rules. The defaults are the model (docs/model.md); every other value is a
+// common implementation mistake, reproduced on purpose by `phongdiff diagnose` to tell a
+// user which one their render shows. Only the software renderer and the oracle follow
+// them; the GL renderer draws the model and refuses anything else.
+enum class Specular { Reflection, HalfVector };  // R.V (the model) or Blinn's N.H
+struct ModelRules {
+  bool specularGate = true;  // false: specular also where N.L <= 0
+  Specular specular = Specular::Reflection;
+  bool clamp = true;  // false: I is not clamped to [0, 1]
+  bool operator==(const ModelRules&) const = default;
+};
+
 struct RenderOptions {
   Shading shading = Shading::Phong;
   Terms terms;
@@ -37,6 +49,7 @@ struct RenderOptions {
   Planes planes = Planes::Llvmpipe;
   Coordinates coordinates = Coordinates::LookAtRelative;
   GlslPow glslPow = GlslPow::Builtin;
+  ModelRules model;  // the model unless diagnose asks for a mistake
 };
 
 }  // namespace phongdiff::scene

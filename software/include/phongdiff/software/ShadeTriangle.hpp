@@ -25,4 +25,29 @@ inline constexpr int kPosition = 0;
 inline constexpr int kNormal = 1;
 inline constexpr int kColour = 2;
 
+// Where pixel (px, py) is on triangle s: the plane arguments and, when perspective-correct,
+// w = 1 / (1/w interpolated).
+template <typename T>
+struct PlanePoint {
+  T u, v, w;
+};
+
+template <bool Perspective, typename T>
+PlanePoint<T> planePoint(const ShadeTriangle<T>& s, int px, int py) {
+  // Exact for llvmpipe's planes (origin 0): no per-pixel choice between the two kinds.
+  const T u = static_cast<T>(px) - s.originX, v = static_cast<T>(py) - s.originY;
+  T w = T(1);
+  if constexpr (Perspective) w = T(1) / s.oow.at(u, v);
+  return {u, v, w};
+}
+
+// Varying `slot` at that point, as the shading pass and `phongdiff explain` both use it.
+template <bool Perspective, typename T>
+scene::Vec3<T> varyingAt(const ShadeTriangle<T>& s, const PlanePoint<T>& q, int slot) {
+  const scene::Vec3<T> v(s.attr[slot][0].at(q.u, q.v), s.attr[slot][1].at(q.u, q.v),
+                         s.attr[slot][2].at(q.u, q.v));
+  if constexpr (Perspective) return v * q.w;
+  return v;
+}
+
 }  // namespace phongdiff::software
