@@ -152,6 +152,12 @@ CLI::Validator finiteIn(double lo, double hi, const std::string& range) {
       "NUMBER");
 }
 
+// A tolerance option accepts what the same field of a suite file accepts.
+CLI::Validator finiteIn(const std::string& key) {
+  const report::ToleranceRange& r = report::toleranceRange(key);
+  return finiteIn(r.lo, r.hi, r.text);
+}
+
 // The tolerance options of compare and check, as given (unset: not given).
 struct ToleranceWords {
   std::string preset;
@@ -162,7 +168,6 @@ struct ToleranceWords {
 };
 
 void addToleranceOptions(CLI::App& cmd, ToleranceWords& w) {
-  constexpr double kBig = 1e300;
   cmd.add_option("--tolerance", w.preset,
                  "a preset of limits: exact | piglit | blender | deqp (docs/verdicts.md); the "
                  "options below override its fields")
@@ -175,41 +180,41 @@ void addToleranceOptions(CLI::App& cmd, ToleranceWords& w) {
           "PRESET"));
   cmd.add_option("--fail", w.fail,
                  "fail (exit 1) when more than --failpercent % of pixels are above this error")
-      ->check(finiteIn(0.0, kBig, ">= 0"));
+      ->check(finiteIn("fail"));
   cmd.add_option("--failpercent", w.failpercent,
                  "the share of pixels allowed above --fail (default 0)")
-      ->check(finiteIn(0.0, 100.0, "in [0, 100]"));
+      ->check(finiteIn("failpercent"));
   cmd.add_option("--hardfail", w.hardfail, "fail (exit 1) when any pixel's error is above this")
-      ->check(finiteIn(0.0, kBig, ">= 0"));
+      ->check(finiteIn("hardfail"));
   cmd.add_option("--warn", w.warn,
                  "WARN (exit 0) when more than --warnpercent % of pixels are above this error")
-      ->check(finiteIn(0.0, kBig, ">= 0"));
+      ->check(finiteIn("warn"));
   cmd.add_option("--warnpercent", w.warnpercent,
                  "the share of pixels allowed above --warn (default 0)")
-      ->check(finiteIn(0.0, 100.0, "in [0, 100]"));
+      ->check(finiteIn("warnpercent"));
   cmd.add_option("--max-bad-pixels", w.maxBadPixels,
                  "fail (exit 1) when more pixels than this have an error above --bad-threshold")
       ->check(CLI::Range(0L, report::kMaxBadPixelsLimit));
   cmd.add_option("--bad-threshold", w.badThreshold,
                  "the error above which a pixel is bad (default 0)")
-      ->check(finiteIn(0.0, kBig, ">= 0"));
+      ->check(finiteIn("bad_threshold"));
   cmd.add_option("--position-radius", w.positionRadius,
                  "fail (exit 1) when a pixel has no match within this many pixels in the other "
                  "image (dEQP)")
       ->check(CLI::Range(0, report::kMaxPositionRadius));
   cmd.add_option("--position-threshold", w.positionThreshold,
                  "the largest channel difference of a match (default 0)")
-      ->check(finiteIn(0.0, kBig, ">= 0"));
+      ->check(finiteIn("position_threshold"));
   cmd.add_option("--min-psnr", w.minPsnrDb, "fail (exit 1) below this PSNR in dB")
-      ->check(finiteIn(0.0, kBig, ">= 0 (dB)"));
+      ->check(finiteIn("min_psnr_db"));
   cmd.add_option("--max-error", w.maxError, "fail (exit 1) above this max abs error")
-      ->check(finiteIn(0.0, kBig, ">= 0"));
+      ->check(finiteIn("max_error"));
   cmd.add_option("--max-coverage-mismatch", w.maxCoverageMismatch,
                  "fail (exit 1) above this fraction of covered pixels with differing coverage")
-      ->check(finiteIn(0.0, 1.0, "in [0, 1]"));
+      ->check(finiteIn("max_coverage_mismatch"));
   cmd.add_option("--edge-tolerance", w.edgeTolerancePx,
                  "exclude pixels within PX of a coverage edge from the thresholds")
-      ->check(CLI::Range(0, 64));
+      ->check(CLI::Range(0, static_cast<int>(report::toleranceRange("edge_tolerance_px").hi)));
 }
 
 // The preset (or the command's default tolerance without one), with every option given

@@ -13,9 +13,6 @@ namespace {
 using nlohmann::json;
 using scene::InputError;
 
-// As the command line's --edge-tolerance.
-constexpr int kMaxEdgeTolerancePx = 64;
-
 template <typename T>
 json optionalJson(const std::optional<T>& v) {
   return v ? json(*v) : json();
@@ -37,19 +34,22 @@ class FieldReader {
 
   bool isNull() const { return value_.is_null(); }
 
-  double number(double lo, double hi, const char* range) const {
-    if (!value_.is_number() || !std::isfinite(value_.get<double>()) || value_.get<double>() < lo ||
-        value_.get<double>() > hi)
-      throw InputError(where_, key_,
-                       std::string("expected a finite number ") + range + ", got " + value_.dump());
+  double number() const {
+    const ToleranceRange& r = toleranceRange(key_);
+    if (!value_.is_number() || !std::isfinite(value_.get<double>()) ||
+        value_.get<double>() < r.lo || value_.get<double>() > r.hi)
+      throw InputError(
+          where_, key_,
+          std::string("expected a finite number ") + r.text + ", got " + value_.dump());
     return value_.get<double>();
   }
 
-  long integer(long lo, long hi) const {
-    if (!value_.is_number_integer() || value_.get<long long>() < lo || value_.get<long long>() > hi)
+  long integer() const {
+    const ToleranceRange& r = toleranceRange(key_);
+    if (!value_.is_number_integer() || static_cast<double>(value_.get<long long>()) < r.lo ||
+        static_cast<double>(value_.get<long long>()) > r.hi)
       throw InputError(where_, key_,
-                       "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                           "], got " + value_.dump());
+                       std::string("expected an integer ") + r.text + ", got " + value_.dump());
     return static_cast<long>(value_.get<long long>());
   }
 
@@ -63,57 +63,48 @@ using Setter = std::function<void(Tolerance&, const FieldReader&)>;
 
 // Every key but "preset"; optional limits take null as "not checked".
 const std::map<std::string, Setter>& setters() {
-  constexpr double kBig = 1e300;
   static const std::map<std::string, Setter> all = {
       {"fail",
        [](Tolerance& t, const FieldReader& r) {
-         t.fail = r.isNull() ? std::nullopt : std::optional(r.number(0, kBig, ">= 0"));
+         t.fail = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
-      {"failpercent",
-       [](Tolerance& t, const FieldReader& r) { t.failpercent = r.number(0, 100, "in [0, 100]"); }},
+      {"failpercent", [](Tolerance& t, const FieldReader& r) { t.failpercent = r.number(); }},
       {"hardfail",
        [](Tolerance& t, const FieldReader& r) {
-         t.hardfail = r.isNull() ? std::nullopt : std::optional(r.number(0, kBig, ">= 0"));
+         t.hardfail = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"warn",
        [](Tolerance& t, const FieldReader& r) {
-         t.warn = r.isNull() ? std::nullopt : std::optional(r.number(0, kBig, ">= 0"));
+         t.warn = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
-      {"warnpercent",
-       [](Tolerance& t, const FieldReader& r) { t.warnpercent = r.number(0, 100, "in [0, 100]"); }},
+      {"warnpercent", [](Tolerance& t, const FieldReader& r) { t.warnpercent = r.number(); }},
       {"max_bad_pixels",
        [](Tolerance& t, const FieldReader& r) {
-         t.max_bad_pixels =
-             r.isNull() ? std::nullopt : std::optional(r.integer(0, kMaxBadPixelsLimit));
+         t.max_bad_pixels = r.isNull() ? std::nullopt : std::optional(r.integer());
        }},
-      {"bad_threshold",
-       [](Tolerance& t, const FieldReader& r) { t.bad_threshold = r.number(0, kBig, ">= 0"); }},
+      {"bad_threshold", [](Tolerance& t, const FieldReader& r) { t.bad_threshold = r.number(); }},
       {"position_radius",
        [](Tolerance& t, const FieldReader& r) {
          t.position_radius =
-             r.isNull() ? std::nullopt
-                        : std::optional(static_cast<int>(r.integer(0, kMaxPositionRadius)));
+             r.isNull() ? std::nullopt : std::optional(static_cast<int>(r.integer()));
        }},
       {"position_threshold",
-       [](Tolerance& t, const FieldReader& r) {
-         t.position_threshold = r.number(0, kBig, ">= 0");
-       }},
+       [](Tolerance& t, const FieldReader& r) { t.position_threshold = r.number(); }},
       {"min_psnr_db",
        [](Tolerance& t, const FieldReader& r) {
-         t.min_psnr_db = r.isNull() ? std::nullopt : std::optional(r.number(0, kBig, ">= 0 (dB)"));
+         t.min_psnr_db = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"max_error",
        [](Tolerance& t, const FieldReader& r) {
-         t.max_error = r.isNull() ? std::nullopt : std::optional(r.number(0, kBig, ">= 0"));
+         t.max_error = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"max_coverage_mismatch",
        [](Tolerance& t, const FieldReader& r) {
-         t.max_coverage_mismatch =
-             r.isNull() ? std::nullopt : std::optional(r.number(0, 1, "in [0, 1]"));
+         t.max_coverage_mismatch = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"edge_tolerance_px",
        [](Tolerance& t, const FieldReader& r) {
-         t.edge_tolerance_px = static_cast<int>(r.integer(0, kMaxEdgeTolerancePx));
+         t.edge_tolerance_px = static_cast<int>(r.integer());
        }},
   };
   return all;
@@ -136,6 +127,26 @@ Tolerance presetNamed(const json& name, const std::string& where, const std::str
 }
 
 }  // namespace
+
+const ToleranceRange& toleranceRange(const std::string& key) {
+  constexpr double kBig = 1e300;
+  static const std::map<std::string, ToleranceRange> ranges = {
+      {"fail", {0, kBig, ">= 0"}},
+      {"failpercent", {0, 100, "in [0, 100]"}},
+      {"hardfail", {0, kBig, ">= 0"}},
+      {"warn", {0, kBig, ">= 0"}},
+      {"warnpercent", {0, 100, "in [0, 100]"}},
+      {"max_bad_pixels", {0, static_cast<double>(kMaxBadPixelsLimit), "in [0, 1099511627776]"}},
+      {"bad_threshold", {0, kBig, ">= 0"}},
+      {"position_radius", {0, kMaxPositionRadius, "in [0, 16]"}},
+      {"position_threshold", {0, kBig, ">= 0"}},
+      {"min_psnr_db", {0, kBig, ">= 0 (dB)"}},
+      {"max_error", {0, kBig, ">= 0"}},
+      {"max_coverage_mismatch", {0, 1, "in [0, 1]"}},
+      {"edge_tolerance_px", {0, 64, "in [0, 64]"}},
+  };
+  return ranges.at(key);
+}
 
 json Tolerance::toJson() const {
   return json{{"preset", preset.empty() ? json() : json(preset)},

@@ -118,6 +118,30 @@ TEST(Tolerance, RefusesNonIntegerCountsAndRadii) {
   EXPECT_NE(refusal(json{{"edge_tolerance_px", 65}}).find("[0, 64]"), std::string::npos);
 }
 
+// The command line checks its options against toleranceRange too: every field has one,
+// and each range's bounds are what fromJson accepts and its first refusal outside them.
+TEST(Tolerance, EveryFieldHasOneRangeThatFromJsonEnforces) {
+  const json fields = everyFieldSet().toJson();
+  for (const auto& field : fields.items()) {
+    const std::string& key = field.key();
+    if (key == "preset") continue;
+    const ToleranceRange& r = toleranceRange(key);
+    // An integer field is given integers (everyFieldSet sets every field, so its type shows).
+    const auto number = [&](double x) {
+      return field.value().is_number_integer() ? json(static_cast<long long>(x)) : json(x);
+    };
+    EXPECT_EQ(refusal(json{{key, number(r.lo)}}), "") << key;
+    EXPECT_NE(refusal(json{{key, number(r.lo - 1)}}).find(std::string(": ") + key + ": expected "),
+              std::string::npos)
+        << key;
+    if (r.hi < 1e300) {
+      EXPECT_EQ(refusal(json{{key, number(r.hi)}}), "") << key;
+      EXPECT_NE(refusal(json{{key, number(r.hi + 1)}}).find(r.text), std::string::npos) << key;
+    }
+  }
+  EXPECT_THROW(toleranceRange("nope"), std::out_of_range);
+}
+
 TEST(Tolerance, RefusesAWrongTypeAndAnUnknownPreset) {
   EXPECT_EQ(refusal(json::array()).rfind("suite.json: /cases/0/tolerance: expected a preset", 0),
             0u);

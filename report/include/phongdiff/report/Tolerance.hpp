@@ -49,6 +49,16 @@ struct Tolerance {
   static Tolerance fromJson(const nlohmann::json& j, const std::string& where);
 };
 
+// The values one field accepts, by its JSON name ("fail", "failpercent", ...): checked the
+// same way in a suite file and on the command line (whose options take the same names with
+// dashes). Integer fields accept the integers in [lo, hi]. Throws std::out_of_range for a
+// name that is not a field.
+struct ToleranceRange {
+  double lo, hi;
+  const char* text;  // how a message states it: ">= 0", "in [0, 100]"
+};
+const ToleranceRange& toleranceRange(const std::string& key);
+
 // "exact", "piglit", "blender", "deqp" (docs/verdicts.md gives each one's origin).
 const std::vector<std::string>& presetNames();
 // Throws scene::InputError naming the known presets when `name` is not one.
