@@ -1,0 +1,11 @@
+# docs_links: every file README.md and docs/*.md cite is in the repository.
+# docs_links_finds_faults: the check finds the five faults planted in fixture/.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py)
+  add_test(NAME docs_links COMMAND Python3::Interpreter ${check} ${CMAKE_SOURCE_DIR})
+  add_test(NAME docs_links_finds_faults
+    COMMAND Python3::Interpreter ${check} ${CMAKE_CURRENT_SOURCE_DIR}/fixture)
+  set_tests_properties(docs_links_finds_faults PROPERTIES
+    PASS_REGULAR_EXPRESSION "2 documents, 5 faults")
+endif()
