@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """One pixel of a scene, worked through docs/model.md by hand: the worked example there.
 
-Usage: scripts/model-example.py SCENE.json [--pixel X Y] [--exr IMAGE.exr ...]
+Usage: scripts/model-example.py SCENE.json [--pixel X Y] [--exr IMAGE.exr ...] [--random N]
 
 Independent of phongdiff's code: plain Python 3 floats (double precision), no packages.
 It reads the scene and its OBJ mesh, computes the vertex normals, the camera, near/far,
@@ -9,7 +9,8 @@ finds the triangle visible at pixel (X, Y) (row 0 at the top) by testing every t
 at the pixel's sample, and shades it with Phong shading (perspective-correct
 interpolation of position, normal and colour), printing every intermediate value.
 With --exr it reads the same pixel from EXR files written by `phongdiff render` (RGBA
-and the phongdiff.triangle channel) and prints their difference from this result.
+and the phongdiff.triangle channel) and prints their difference from this result; with
+--random N also over N random covered pixels (seeded, so always the same ones).
 
 Only what the example needs is supported: one `mesh` with an OBJ `file`, no transform,
 no `objects`, a triangle that the frustum does not clip, and a sample inside it (not on
@@ -19,6 +20,7 @@ import argparse
 import json
 import math
 import os
+import random
 import struct
 import sys
 import zlib
@@ -28,6 +30,10 @@ DBL_MIN, DBL_MAX = sys.float_info.min, sys.float_info.max
 
 def fail(message):
     sys.exit("model-example.py: " + message)
+
+
+class OnEdge(Exception):
+    """The sample lies exactly on a triangle's edge, where the fill rule would decide."""
 
 
 # --- vectors -------------------------------------------------------------------------
@@ -179,12 +185,9 @@ def window(mvp, p, width, height):
             clip[2] / w * 0.5 + 0.5, w)
 
 
-def visible_triangle(mvp, positions, triangles, width, height, sx, sy):
-    """The triangle with the least depth at sample (sx, sy); ties keep the first drawn."""
-    win = [window(mvp, p, width, height) for p in positions]
-    clipped = sum(1 for corners in triangles if not all(win[v] for v in corners))
-    if clipped:
-        fail(f"{clipped} triangles reach outside the frustum; this script does not clip")
+def visible_triangle(win, triangles, sx, sy):
+    """The triangle with the least depth at sample (sx, sy); ties keep the first drawn.
+    win: the window position of every vertex."""
     best = None
     for t, corners in enumerate(triangles):
         (x0, y0, z0, _), (x1, y1, z1, _), (x2, y2, z2, _) = (win[v] for v in corners)
@@ -199,36 +202,36 @@ def visible_triangle(mvp, positions, triangles, width, height, sx, sy):
         if min(l0, l1, l2) < 0.0:
             continue
         if min(l0, l1, l2) == 0.0:
-            fail(f"the sample lies on an edge of triangle {t}; pick another pixel")
+            raise OnEdge(f"the sample lies on an edge of triangle {t}; pick another pixel")
         z = min(max(l0 * z0 + l1 * z1 + l2 * z2, 0.0), 1.0)
         if z < 1.0 and (best is None or z < best[1]):
             best = (t, z, (l0, l1, l2), [win[v] for v in corners])
     return best
 
 
-def shade(p, n_interp, c, eye, scene):
-    """docs/model.md, "Illumination", printing each term. Returns the clamped colour."""
+def shade(p, n_interp, c, eye, scene, log):
+    """docs/model.md, "Illumination", logging each term. Returns the clamped colour."""
     mat = scene["material"]
     ka, kd, ks = (rgb(mat[k], "/material/" + k) for k in ("ka", "kd", "ks"))
     n = float(mat["n"])
     ambient_light = rgb(scene["ambient"], "/ambient")
     N = safe_normalize(n_interp)
-    print(f"N = normalize(n)             = {fmt(N)}")
+    log(f"N = normalize(n)             = {fmt(N)}")
     ambient = mul(mul(ka, ambient_light), c)
-    print(f"ambient  ka Ia c             = {fmt(ambient)}")
+    log(f"ambient  ka Ia c             = {fmt(ambient)}")
     I = list(ambient)
     V = safe_normalize(sub(eye, p))
-    print(f"V = normalize(eye - p)       = {fmt(V)}")
+    log(f"V = normalize(eye - p)       = {fmt(V)}")
     for i, light in enumerate(scene["lights"]):
         intensity = rgb(light["intensity"], "intensity")
-        print(f"light {i}: position {fmt(light['position'])}, intensity {fmt(intensity)}")
+        log(f"light {i}: position {fmt(light['position'])}, intensity {fmt(intensity)}")
         if intensity == [0.0, 0.0, 0.0]:
-            print("  intensity 0: left out")
+            log("  intensity 0: left out")
             continue
         to_light = sub(light["position"], p)
         d = length(to_light)
         if d == 0.0:
-            print("  d = 0: the light is on the surface, no contribution")
+            log("  d = 0: the light is on the surface, no contribution")
             continue
         L = scale(to_light, 1.0 / d)
         kc, kl, kq = light.get("attenuation", [1.0, 0.0, 0.0])
@@ -244,22 +247,22 @@ def shade(p, n_interp, c, eye, scene):
             specular = scale(ks, power)
         contribution = mul(scale(intensity, att), add(diffuse, specular))
         I = add(I, contribution)
-        print(f"  d                          = {d:.17g}")
-        print(f"  L = (light - p) / d        = {fmt(L)}")
-        print(f"  attenuation                = {att:.17g}")
-        print(f"  N.L                        = {NdotL:.17g}")
+        log(f"  d                          = {d:.17g}")
+        log(f"  L = (light - p) / d        = {fmt(L)}")
+        log(f"  attenuation                = {att:.17g}")
+        log(f"  N.L                        = {NdotL:.17g}")
         if R is None:
-            print("  N.L <= 0: no specular")
+            log("  N.L <= 0: no specular")
         else:
-            print(f"  R = 2 (N.L) N - L          = {fmt(R)}")
-            print(f"  R.V                        = {RdotV:.17g}")
-            print(f"  max(R.V, 0)^n              = {power:.17g}")
-        print(f"  diffuse  kd c max(N.L, 0)  = {fmt(diffuse)}")
-        print(f"  specular ks max(R.V, 0)^n  = {fmt(specular)}")
-        print(f"  att Il (diffuse+specular)  = {fmt(contribution)}")
-    print(f"sum I                        = {fmt(I)}")
+            log(f"  R = 2 (N.L) N - L          = {fmt(R)}")
+            log(f"  R.V                        = {RdotV:.17g}")
+            log(f"  max(R.V, 0)^n              = {power:.17g}")
+        log(f"  diffuse  kd c max(N.L, 0)  = {fmt(diffuse)}")
+        log(f"  specular ks max(R.V, 0)^n  = {fmt(specular)}")
+        log(f"  att Il (diffuse+specular)  = {fmt(contribution)}")
+    log(f"sum I                        = {fmt(I)}")
     clamped = [min(max(x, 0.0), 1.0) for x in I]
-    print(f"clamp(I, 0, 1)               = {fmt(clamped)}")
+    log(f"clamp(I, 0, 1)               = {fmt(clamped)}")
     return clamped
 
 
@@ -328,59 +331,108 @@ def read_exr_pixel(path, x, y):
     return values
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("scene")
-    parser.add_argument("--pixel", nargs=2, type=int, metavar=("X", "Y"), default=[138, 298])
-    parser.add_argument("--exr", nargs="*", default=[], help="phongdiff render outputs to check")
-    args = parser.parse_args()
-    scene = json.load(open(args.scene))
+def load(path):
+    """Everything that does not depend on the pixel."""
+    scene = json.load(open(path))
     if "objects" in scene or "transform" in scene or "file" not in scene.get("mesh", {}):
         fail("only a scene with one OBJ `mesh` file and no transform is supported")
-    mesh = os.path.join(os.path.dirname(args.scene), scene["mesh"]["file"])
-    positions, colours, triangles = read_obj(mesh)
+    positions, colours, triangles = read_obj(os.path.join(os.path.dirname(path),
+                                                          scene["mesh"]["file"]))
     if "color" in scene["mesh"]:
         colours = [list(scene["mesh"]["color"])] * len(positions)
-    normals = vertex_normals(positions, triangles)
     width, height = scene["image"]["width"], scene["image"]["height"]
-    cam = scene["camera"]
-    mvp, near, far = camera_matrix(cam, width, height, positions)
-    x, y = args.pixel
-    sx, sy = x + 0.5, (height - 1 - y) + 0.5  # the sample: pixel centre, window y up
-    print(f"scene {os.path.basename(args.scene)}: {len(positions)} vertices, "
-          f"{len(triangles)} triangles, {width}x{height}, near {near:.17g}, far {far:.17g}")
-    print(f"pixel ({x}, {y}), row 0 at the top: window sample ({sx}, {sy})")
-    found = visible_triangle(mvp, positions, triangles, width, height, sx, sy)
+    mvp, near, far = camera_matrix(scene["camera"], width, height, positions)
+    win = [window(mvp, p, width, height) for p in positions]
+    clipped = sum(1 for corners in triangles if not all(win[v] for v in corners))
+    if clipped:
+        fail(f"{clipped} triangles reach outside the frustum; this script does not clip")
+    return dict(scene=scene, positions=positions, colours=colours, triangles=triangles,
+                normals=vertex_normals(positions, triangles), width=width, height=height,
+                near=near, far=far, win=win)
+
+
+def trace(m, x, y, log):
+    """(triangle, clamped colour) at pixel (x, y), or None for the background."""
+    positions, normals, colours, triangles = (m[k] for k in
+                                              ("positions", "normals", "colours", "triangles"))
+    sx, sy = x + 0.5, (m["height"] - 1 - y) + 0.5  # the sample: pixel centre, window y up
+    log(f"pixel ({x}, {y}), row 0 at the top: window sample ({sx}, {sy})")
+    found = visible_triangle(m["win"], triangles, sx, sy)
     if found is None:
-        print("background: no triangle covers the sample")
-        return
+        log("background: no triangle covers the sample")
+        return None
     t, z, lam, win = found
-    print(f"visible triangle {t} (depth {z:.17g})")
+    log(f"visible triangle {t} (depth {z:.17g})")
     for k, v in enumerate(triangles[t]):
-        print(f"  vertex {v}: position {fmt(positions[v])}, normal {fmt(normals[v])}, "
-              f"colour {fmt(colours[v])}")
-        print(f"            window ({win[k][0]:.12g}, {win[k][1]:.12g}, {win[k][2]:.12g}), "
-              f"w {win[k][3]:.12g}")
-    print(f"screen barycentrics l        = {fmt(lam)}")
+        log(f"  vertex {v}: position {fmt(positions[v])}, normal {fmt(normals[v])}, "
+            f"colour {fmt(colours[v])}")
+        log(f"            window ({win[k][0]:.12g}, {win[k][1]:.12g}, {win[k][2]:.12g}), "
+            f"w {win[k][3]:.12g}")
+    log(f"screen barycentrics l        = {fmt(lam)}")
     q = [lam[k] / win[k][3] for k in range(3)]
     b = [qk / sum(q) for qk in q]
-    print(f"perspective-correct b        = {fmt(b)}")
+    log(f"perspective-correct b        = {fmt(b)}")
 
     def interpolate(values):
         return [sum(b[k] * values[v][i] for k, v in enumerate(triangles[t])) for i in range(3)]
 
     p, n, c = interpolate(positions), interpolate(normals), interpolate(colours)
-    print(f"p (interpolated position)    = {fmt(p)}")
-    print(f"n (interpolated normal)      = {fmt(n)}")
-    print(f"c (interpolated colour)      = {fmt(c)}")
-    colour = shade(p, n, c, cam["eye"], scene)
-    print(f"8-bit (PNG)                  = {tuple(to_byte(v) for v in colour)}")
+    log(f"p (interpolated position)    = {fmt(p)}")
+    log(f"n (interpolated normal)      = {fmt(n)}")
+    log(f"c (interpolated colour)      = {fmt(c)}")
+    colour = shade(p, n, c, m["scene"]["camera"]["eye"], m["scene"], log)
+    log(f"8-bit (PNG)                  = {tuple(to_byte(v) for v in colour)}")
+    return t, colour
+
+
+def compare(m, path, x, y, colour):
+    """The pixel of a phongdiff EXR: (max |difference| over R, G, B, its triangle id)."""
+    v = read_exr_pixel(path, x, y)
+    got = [v["R"], v["G"], v["B"]]
+    ids = v.get("phongdiff.triangle")
+    return max(abs(got[i] - colour[i]) for i in range(3)), (ids - 1 if ids else None), got
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("scene")
+    parser.add_argument("--pixel", nargs=2, type=int, metavar=("X", "Y"), default=[138, 298])
+    parser.add_argument("--exr", nargs="*", default=[], help="phongdiff render outputs to check")
+    parser.add_argument("--random", type=int, default=0, metavar="N",
+                        help="also check N random covered pixels against each --exr")
+    args = parser.parse_args()
+    m = load(args.scene)
+    print(f"scene {os.path.basename(args.scene)}: {len(m['positions'])} vertices, "
+          f"{len(m['triangles'])} triangles, {m['width']}x{m['height']}, "
+          f"near {m['near']:.17g}, far {m['far']:.17g}")
+    x, y = args.pixel
+    try:
+        result = trace(m, x, y, print)
+    except OnEdge as e:
+        fail(str(e))
     for path in args.exr:
-        v = read_exr_pixel(path, x, y)
-        got = [v["R"], v["G"], v["B"]]
-        ids = v.get("phongdiff.triangle")
-        print(f"{path}: RGBA {fmt(got + [v['A']])}, triangle {ids - 1 if ids else None}, "
-              f"max |difference| {max(abs(got[i] - colour[i]) for i in range(3)):.3g}")
+        if result is not None:
+            difference, t, got = compare(m, path, x, y, result[1])
+            print(f"{path}: RGB {fmt(got)}, triangle {t}, max |difference| {difference:.3g}")
+    rng = random.Random(1)
+    for path in args.exr if args.random else []:
+        worst, other, checked = 0.0, 0, 0
+        while checked < args.random:
+            x, y = rng.randrange(m["width"]), rng.randrange(m["height"])
+            try:
+                result = trace(m, x, y, lambda *_: None)
+            except OnEdge:
+                continue  # the fill rule's case, which this script does not implement
+            if result is None:
+                continue
+            difference, t, _ = compare(m, path, x, y, result[1])
+            checked += 1
+            if t is not None and t != result[0]:
+                other += 1
+            else:
+                worst = max(worst, difference)
+        print(f"{path}: {checked} random covered pixels, {other} with another triangle, "
+              f"max |difference| {worst:.3g} on the others")
 
 
 if __name__ == "__main__":
