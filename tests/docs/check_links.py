@@ -45,7 +45,8 @@ def inside(root, path):
 
 def check(root, doc, names, tops, folders):
     faults = []
-    cited = re.compile(r"(?<![\w./-])((?:%s)/[\w./+*{},<>…-]*)" % "|".join(map(re.escape, sorted(tops))))
+    folders_alternation = "|".join(map(re.escape, sorted(tops)))
+    cited = re.compile(r"(?<![\w./-])((?:%s)/[\w./+*{},<>…-]*)" % folders_alternation)
     bare = re.compile(r"(?<![\w./*{}<>-])([\w+-]+(?:%s))(?![\w/])" %
                       "|".join(map(re.escape, SOURCE_EXTENSIONS)))
     here = os.path.dirname(doc)
