@@ -9,3 +9,14 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(docs_links_finds_faults PROPERTIES
     PASS_REGULAR_EXPRESSION "2 documents, 5 faults")
 endif()
+
+# docs_model_example: docs/model.md's worked pixel of h3, when the course data is here.
+if(Python3_Interpreter_FOUND AND TARGET phongdiff AND EXISTS ${PHONGDIFF_SHARED_DATA}/h3/scene.json)
+  add_test(NAME docs_model_example
+    COMMAND ${CMAKE_COMMAND} -DPHONGDIFF=$<TARGET_FILE:phongdiff>
+            -DPYTHON=${Python3_EXECUTABLE} -DSCENE=${PHONGDIFF_SHARED_DATA}/h3/scene.json
+            -DSCRIPT=${CMAKE_SOURCE_DIR}/scripts/model-example.py
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/model-example
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/ModelExample.cmake)
+  set_tests_properties(docs_model_example PROPERTIES TIMEOUT 120)
+endif()
