@@ -3,6 +3,12 @@
 
 Usage: scripts/model-example.py SCENE.json [--pixel X Y] [--exr IMAGE.exr ...] [--random N]
 
+The example of docs/model.md, section 7, is the default pixel (138, 298) of the course
+scene h3 (H3 is its folder, outside the repository):
+
+    build/app/phongdiff render H3/scene.json --shader phong --renderer oracle -o oracle.exr
+    scripts/model-example.py H3/scene.json --exr oracle.exr
+
 Independent of phongdiff's code: plain Python 3 floats (double precision), no packages.
 It reads the scene and its OBJ mesh, computes the vertex normals, the camera, near/far,
 finds the triangle visible at pixel (X, Y) (row 0 at the top) by testing every triangle
