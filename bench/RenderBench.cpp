@@ -45,7 +45,7 @@ void BM_Frame(benchmark::State& state) {
   const int kind = static_cast<int>(state.range(0));
   const int sceneIndex = static_cast<int>(state.range(1));
   if (!sceneAvailable(sceneIndex)) {
-    state.SkipWithError("../shared/data/h3 is absent");
+    state.SkipWithError("the course scene h3 is absent (PHONGDIFF_SHARED_DATA/h3/scene.json)");
     return;
   }
   scene::RenderOptions options;
