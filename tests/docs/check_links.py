@@ -28,8 +28,9 @@ OUTSIDE = re.compile(r"(?<![\w.])(\.\./[\w./-]+|/work/[\w./-]*|/home/[\w./-]*)")
 def repository_files(root):
     names, tops, folders = set(), set(), []
     for entry in os.listdir(root):
+        # build*/ folders are build trees (build-asan, build-fuzz): their paths are outputs.
         if os.path.isdir(os.path.join(root, entry)) and entry not in SKIP_DIRS:
-            if not entry.startswith("."):
+            if not entry.startswith(".") and not entry.startswith("build"):
                 tops.add(entry)
     for folder, dirs, files in os.walk(root):
         dirs[:] = [d for d in dirs if d not in SKIP_DIRS and not d.startswith("build")]
