@@ -15,6 +15,7 @@ add_library(phongdiff_compare
   src/ErrorMap.cpp
   src/ExrCodec.cpp
   src/ExrHeader.cpp
+  src/ExrScanlineDecoder.cpp
   src/Heatmap.cpp
   src/ImageIO.cpp
   src/Metrics.cpp
@@ -35,8 +36,12 @@ target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 # no public header names their types.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+# libdeflate inflates the ZIP chunks of scan-line EXRs (ExrScanlineDecoder.cpp): several
+# times as fast as zlib, which OpenEXR 3.1 uses (docs/compare-speed.md).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(phongdiff_compare
   PUBLIC phongdiff::scene nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::LIBPNG PkgConfig::OPENEXR
+          PkgConfig::LIBDEFLATE
           Threads::Threads)
 phongdiff_warnings(phongdiff_compare)

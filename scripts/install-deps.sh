@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libassimp-dev
   libpng-dev libopenexr-dev
+  libdeflate-dev  # EXR ZIP chunks (compare/src/ExrScanlineDecoder.cpp)
   clang libclang-rt-14-dev
   chromium  # the HTML report's browser test (tests/report/HtmlReportBrowserTest.cpp)
 )

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ExrHeader.hpp"
+#include "ExrScanlineDecoder.hpp"
 #include "HugePages.hpp"
 #include "Printable.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -202,6 +203,11 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   image.width = static_cast<int>(header.width);
   image.height = static_cast<int>(header.height);
   resizeWithHugePages(image.rgba, static_cast<std::size_t>(width * height * 4));
+  if (decodesExrScanlines(header)) {
+    if (layout.ids) resizeWithHugePages(image.primitive, static_cast<std::size_t>(width * height));
+    decodeExrScanlines(bytes, header, image, path);
+    return image;
+  }
   try {
     MemoryStream stream(bytes, path);
     Imf::InputFile file(stream);

@@ -193,6 +193,7 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
       const std::int64_t xMin = c.int32(), yMin = c.int32(), xMax = c.int32(), yMax = c.int32();
       header.width = xMax - xMin + 1;
       header.height = yMax - yMin + 1;
+      header.yMin = yMin;
       if (header.width < 1 || header.height < 1)
         throw scene::InputError(path, "byte " + std::to_string(at),
                                 "data window is empty; expected max >= min");

@@ -19,6 +19,7 @@ struct ExrChannel {
 struct ExrHeader {
   std::int64_t width = 0;  // of the data window
   std::int64_t height = 0;
+  std::int64_t yMin = 0;  // the data window's first line, as chunks name their lines
   bool tiled = false;
   std::int64_t tileWidth = 0;
   std::int64_t tileHeight = 0;

@@ -15,9 +15,12 @@ phongdiff_test(compare_tests
   ComparisonTest.cpp
   ComparisonAgreementTest.cpp
   ComparisonSummaryTest.cpp
+  ExrScanlineDecoderTest.cpp
 )
 # OpenCV, libpng and OpenEXR directly, to write test files and check ours independently.
 pkg_check_modules(TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(TEST_OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+pkg_check_modules(TEST_LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(compare_tests PRIVATE phongdiff::compare opencv_core opencv_imgproc
-  opencv_imgcodecs PkgConfig::TEST_LIBPNG PkgConfig::TEST_OPENEXR)
+  opencv_imgcodecs PkgConfig::TEST_LIBPNG PkgConfig::TEST_OPENEXR
+  PkgConfig::TEST_LIBDEFLATE)

@@ -497,7 +497,8 @@ TEST(ImageDecode, TruncatedExrPrintsNothingButOurError) {
   const std::string bytes = fileBytes(dir.file("full.exr"));
   const std::string path = dir.write("cut.exr", bytes.substr(0, bytes.size() / 2));
   const Outcome o = readFault(path);
-  EXPECT_THAT(o.error, StartsWith(path + ": cannot decode image (OpenEXR: "));
+  EXPECT_THAT(o.error, StartsWith(path + ": byte "));
+  EXPECT_THAT(o.error, HasSubstr(" bytes, file ends after "));
   EXPECT_EQ(o.printed, "");
   const std::string header = dir.write("header.exr", bytes.substr(0, 40));
   EXPECT_THAT(readFault(header).error, StartsWith(header + ": byte "));
