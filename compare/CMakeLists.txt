@@ -18,6 +18,7 @@ add_library(phongdiff_compare
   src/ExrScanlineDecoder.cpp
   src/Heatmap.cpp
   src/ImageIO.cpp
+  src/MappedFile.cpp
   src/Metrics.cpp
   src/NonFinite.cpp
   src/PictureDrawing.cpp

@@ -33,7 +33,7 @@ namespace {
 // OpenEXR reads the file we already hold and checked, not the path again.
 class MemoryStream : public Imf::IStream {
  public:
-  MemoryStream(const std::string& bytes, const std::string& path)
+  MemoryStream(std::string_view bytes, const std::string& path)
       : Imf::IStream(path.c_str()), bytes_(bytes) {}
   bool isMemoryMapped() const override { return true; }
   bool read(char c[], int n) override {
@@ -54,7 +54,7 @@ class MemoryStream : public Imf::IStream {
   }
 
  private:
-  const std::string& bytes_;
+  std::string_view bytes_;
   std::size_t pos_ = 0;
 };
 
@@ -165,7 +165,7 @@ std::vector<std::uint32_t> encodeTriangleIds(const scene::Image& image) {
 
 }  // namespace
 
-scene::Image decodeExr(const std::string& bytes, const std::string& path) {
+scene::Image decodeExr(std::string_view bytes, const std::string& path) {
   const ExrHeader header = parseExrHeader(bytes, path);
   const ExrLayout layout = checkChannels(header, path);
   const bool grey = layout.grey;

@@ -3,6 +3,7 @@
 // and the header is checked by us first (ExrHeader.hpp) so that the memory it asks for
 // is within the budget before OpenEXR allocates it.
 #include <string>
+#include <string_view>
 
 #include "phongdiff/scene/Image.hpp"
 
@@ -13,7 +14,7 @@ namespace phongdiff::compare {
 // An optional kTriangleIdChannel (UINT, id + 1) becomes Image::primitive. Other UINT
 // channels, subsampled channels and any other channel set are refused naming the
 // channels found. Throws scene::InputError("path: place: what").
-scene::Image decodeExr(const std::string& bytes, const std::string& path);
+scene::Image decodeExr(std::string_view bytes, const std::string& path);
 
 // 32-bit float R, G, B, A (and kTriangleIdChannel when the image has ids),
 // ZIP-compressed, into the file `path` (a temp file of writeAtomic). Throws

@@ -10,16 +10,16 @@
 #include "AtomicWrite.hpp"
 #include "CvImage.hpp"
 #include "ExrCodec.hpp"
+#include "MappedFile.hpp"
 #include "PngCodec.hpp"
 #include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::compare {
 
 namespace {
 
 // By signature, so a misnamed file is still read and a non-image gets a clear message.
-bool startsWith(const std::string& bytes, const unsigned char* magic, std::size_t n) {
+bool startsWith(std::string_view bytes, const unsigned char* magic, std::size_t n) {
   return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0;
 }
 
@@ -68,12 +68,12 @@ scene::Image readImage(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw scene::InputError(path, "", "is a directory, expected a PNG or EXR file");
-  // The whole file at once (errno text on failure, its size within the budget): the
-  // decoders then read memory and cannot be surprised by a file that changes meanwhile.
-  const std::string bytes = scene::readTextFile(path);
+  // The file mapped, not copied (MappedFile.hpp); the decoders read it as memory.
+  const MappedFile file(path);
+  const std::string_view bytes = file.bytes();
   static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static constexpr unsigned char kExr[4] = {0x76, 0x2f, 0x31, 0x01};
-  if (startsWith(bytes, kPng, sizeof kPng)) return decodePng(bytes, path);
+  if (startsWith(bytes, kPng, sizeof kPng)) return decodePng(std::string(bytes), path);
   if (startsWith(bytes, kExr, sizeof kExr)) return decodeExr(bytes, path);
   throw scene::InputError(path, "", "not a PNG or EXR image");
 }
