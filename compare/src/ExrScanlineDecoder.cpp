@@ -2,6 +2,9 @@
 
 #include <half.h>
 #include <libdeflate.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -189,7 +192,7 @@ class ExrScanlineDecoder {
   // OpenEXR's ZIP filter undone: a running sum of the byte deltas, then the two halves
   // (the even and the odd bytes) interleaved again.
   static void unpredict(unsigned char* in, unsigned char* out, std::size_t n) {
-    for (std::size_t i = 1; i < n; ++i) in[i] = static_cast<unsigned char>(in[i - 1] + in[i] - 128);
+    runningSum(in, n);
     const unsigned char* even = in;
     const unsigned char* odd = in + (n + 1) / 2;
     for (std::size_t i = 0; i + 1 < n; i += 2) {
@@ -197,6 +200,30 @@ class ExrScanlineDecoder {
       out[i + 1] = *odd++;
     }
     if (n % 2 != 0) out[n - 1] = *even;
+  }
+
+  // p[i] = p[i - 1] + p[i] - 128, mod 256. Bytes add mod 256 associatively, so 16 at a time
+  // (a prefix sum in 4 shifted adds, then the carry of the bytes before) gives the same bytes
+  // as one at a time, which is a chain of dependent adds and was three quarters of decoding.
+  static void runningSum(unsigned char* p, std::size_t n) {
+    std::size_t i = 1;
+#ifdef __SSE2__
+    if (n > 16) {
+      const __m128i bias = _mm_set1_epi8(static_cast<char>(0x80));
+      __m128i carry = _mm_set1_epi8(static_cast<char>(p[0]));
+      for (; i + 16 <= n; i += 16) {
+        __m128i v = _mm_sub_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)), bias);
+        v = _mm_add_epi8(v, _mm_slli_si128(v, 1));
+        v = _mm_add_epi8(v, _mm_slli_si128(v, 2));
+        v = _mm_add_epi8(v, _mm_slli_si128(v, 4));
+        v = _mm_add_epi8(v, _mm_slli_si128(v, 8));
+        v = _mm_add_epi8(v, carry);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i), v);
+        carry = _mm_set1_epi8(static_cast<char>(p[i + 15]));
+      }
+    }
+#endif
+    for (; i < n; ++i) p[i] = static_cast<unsigned char>(p[i - 1] + p[i] - 128);
   }
 
   // The chunk's lines, each channel after the other in the file's order, into the image.
