@@ -66,7 +66,12 @@ class ExrScanlineDecoder {
         path_(path),
         width_(static_cast<std::size_t>(header.width)),
         lines_(linesPerChunk(header.compression)) {
-    for (const ExrChannel& ch : header.channels) {
+    // A chunk holds the channels in name order, as OpenEXR reads them whatever the order
+    // of the header's list (which writers sort anyway).
+    std::vector<ExrChannel> channels = header.channels;
+    std::sort(channels.begin(), channels.end(),
+              [](const ExrChannel& l, const ExrChannel& r) { return l.name < r.name; });
+    for (const ExrChannel& ch : channels) {
       ChannelTarget t;
       t.pixelType = ch.pixelType;
       if (ch.name == kTriangleIdChannel)
@@ -145,7 +150,9 @@ class ExrScanlineDecoder {
     std::unique_ptr<libdeflate_decompressor, decltype(&libdeflate_free_decompressor)> inflater(
         nullptr, libdeflate_free_decompressor);
     std::vector<unsigned char> inflated, reordered;
-    for (std::size_t i; (i = next_.fetch_add(1)) < chunks_.size() && i < failedChunk_.load();) {
+    while (true) {
+      const std::size_t i = next_.fetch_add(1);
+      if (i >= chunks_.size() || i >= failedChunk_.load()) break;
       try {
         const unsigned char* pixels = bytes_ + chunks_[i].data;
         const std::size_t expected = chunks_[i].lines * lineBytes_;
