@@ -85,11 +85,16 @@ PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* out,
   }
 }
 
+// Columns are filtered in strips of this width, so that the ring of one strip (kTaps slots x
+// kFields rows, 230 KB) stays in the core's cache: over the whole width (1.8 MB at 4096
+// pixels) the column filter waited on memory. Every output is the same sum in the same order.
+constexpr int kStripWidth = 512;
+
 // Buffers of one thread, allocated before the threads start so that they cannot throw.
 struct Workspace {
-  std::vector<double> padded;   // kFields rows of width + 2 kRadius
-  std::vector<double> ring;     // kTaps slots x kFields rows of width: row-filtered input rows
-  std::vector<double> moments;  // kFields rows of width: fully filtered, one output row
+  std::vector<double> padded;   // kFields rows of strip width + 2 kRadius
+  std::vector<double> ring;     // kTaps slots x kFields rows of strip width: row-filtered rows
+  std::vector<double> moments;  // kFields rows of strip width: fully filtered, one output row
 };
 
 struct Job {
@@ -102,17 +107,23 @@ struct Job {
   const scene::Image* mask;       // nullptr, or pixels with R > 0.5 left out of the sums
 };
 
-// Row-filters source row `y` of channel `c` into ring slot `slot`.
-void filterSourceRow(const Job& job, Workspace& ws, int c, int y, int slot) {
+// Columns [x0, x0 + n) of one strip.
+struct Strip {
+  int x0;
+  int n;
+};
+
+// Row-filters columns `s` of source row `y` of channel `c` into ring slot `slot`.
+void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y, int slot) {
   const int w = job.a->width;
-  const int padded_w = w + 2 * kRadius;
+  const int padded_w = s.n + 2 * kRadius;
   double* pa = ws.padded.data();
   double* pb = pa + padded_w;
   double* paa = pb + padded_w;
   double* pbb = paa + padded_w;
   double* pab = pbb + padded_w;
   for (int i = 0; i < padded_w; ++i) {
-    const int x = reflect(i - kRadius, w);
+    const int x = reflect(s.x0 + i - kRadius, w);
     const double va = job.a->pixel(x, y)[c];
     const double vb = job.b->pixel(x, y)[c];
     pa[i] = va;
@@ -121,56 +132,66 @@ void filterSourceRow(const Job& job, Workspace& ws, int c, int y, int slot) {
     pbb[i] = vb * vb;
     pab[i] = va * vb;
   }
-  double* out = ws.ring.data() + static_cast<std::size_t>(slot) * kFields * w;
+  double* out = ws.ring.data() + static_cast<std::size_t>(slot) * kFields * s.n;
   for (int f = 0; f < kFields; ++f)
     filterRow(ws.padded.data() + static_cast<std::size_t>(f) * padded_w,
-              out + static_cast<std::size_t>(f) * w, w, job.g);
+              out + static_cast<std::size_t>(f) * s.n, s.n, job.g);
 }
 
-// Output rows [y0, y1) of every channel: each keeps the kTaps row-filtered source rows around
-// it in a ring, so a band costs 2 kRadius extra row filters, not a full-size intermediate.
-void runBand(const Job& job, Workspace& ws, int y0, int y1) {
+// Output rows [y0, y1) of columns `s` of every channel: each keeps the kTaps row-filtered
+// source rows around it in a ring, so a band costs 2 kRadius extra row filters, not a
+// full-size intermediate. The strips of a row are taken left to right and each row's sum
+// carried from one to the next: the same additions in the same order as over the whole row.
+void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
   const int w = job.a->width;
   const int h = job.a->height;
+  const int n = s.n;
   const auto slotOf = [](int j) { return ((j % kTaps) + kTaps) % kTaps; };
   for (int c = 0; c < 3; ++c) {
     for (int j = y0 - kRadius; j < y0 + kRadius; ++j)
-      filterSourceRow(job, ws, c, reflect(j, h), slotOf(j));
+      filterSourceRow(job, ws, s, c, reflect(j, h), slotOf(j));
     for (int y = y0; y < y1; ++y) {
       const int j = y + kRadius;
-      filterSourceRow(job, ws, c, reflect(j, h), slotOf(j));
+      filterSourceRow(job, ws, s, c, reflect(j, h), slotOf(j));
       const double* rows[kTaps];
       for (int k = 0; k < kTaps; ++k)
-        rows[k] = ws.ring.data() + static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields * w;
-      filterColumns(rows, ws.moments.data(), kFields * w, job.g);
+        rows[k] = ws.ring.data() + static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields * n;
+      filterColumns(rows, ws.moments.data(), kFields * n, job.g);
       const double* ma = ws.moments.data();
-      const double* mb = ma + w;
-      const double* maa = mb + w;
-      const double* mbb = maa + w;
-      const double* mab = mbb + w;
+      const double* mb = ma + n;
+      const double* maa = mb + n;
+      const double* mbb = maa + n;
+      const double* mab = mbb + n;
       const bool cropped_row = y >= kRadius && y < h - kRadius;
-      double row_sum = 0.0;
-      long row_count = 0;
-      float* map_row = job.map ? job.map + static_cast<std::size_t>(y) * w : nullptr;
+      double row_sum = job.row_sums[c][static_cast<std::size_t>(y)];
+      long row_count = (*job.row_counts)[static_cast<std::size_t>(y)];
+      float* map_row = job.map ? job.map + static_cast<std::size_t>(y) * w + s.x0 : nullptr;
       const float* mask_row =
-          job.mask ? job.mask->rgba.data() + static_cast<std::size_t>(y) * w * 4 : nullptr;
-      for (int x = 0; x < w; ++x) {
-        const double va = maa[x] - ma[x] * ma[x];
-        const double vb = mbb[x] - mb[x] * mb[x];
-        const double cov = mab[x] - ma[x] * mb[x];
-        const double s = ((2.0 * ma[x] * mb[x] + kC1) * (2.0 * cov + kC2)) /
-                         ((ma[x] * ma[x] + mb[x] * mb[x] + kC1) * (va + vb + kC2));
+          job.mask ? job.mask->rgba.data() + (static_cast<std::size_t>(y) * w + s.x0) * 4 : nullptr;
+      for (int i = 0; i < n; ++i) {
+        const int x = s.x0 + i;
+        const double va = maa[i] - ma[i] * ma[i];
+        const double vb = mbb[i] - mb[i] * mb[i];
+        const double cov = mab[i] - ma[i] * mb[i];
+        const double ssim = ((2.0 * ma[i] * mb[i] + kC1) * (2.0 * cov + kC2)) /
+                            ((ma[i] * ma[i] + mb[i] * mb[i] + kC1) * (va + vb + kC2));
         if (cropped_row && x >= kRadius && x < w - kRadius &&
-            !(mask_row && mask_row[4 * x] > 0.5f)) {
-          row_sum += s;
-          ++row_count;
+            !(mask_row && mask_row[4 * i] > 0.5f)) {
+          row_sum += ssim;
+          if (c == 0) ++row_count;
         }
-        if (map_row) map_row[x] += static_cast<float>(s / 3.0);
+        if (map_row) map_row[i] += static_cast<float>(ssim / 3.0);
       }
       job.row_sums[c][static_cast<std::size_t>(y)] = row_sum;
-      (*job.row_counts)[static_cast<std::size_t>(y)] = row_count;
+      if (c == 0) (*job.row_counts)[static_cast<std::size_t>(y)] = row_count;
     }
   }
+}
+
+void runBand(const Job& job, Workspace& ws, int y0, int y1) {
+  const int w = job.a->width;
+  for (int x0 = 0; x0 < w; x0 += kStripWidth)
+    runStrip(job, ws, {x0, std::min(kStripWidth, w - x0)}, y0, y1);
 }
 
 int threadCount(int requested, int height) {
@@ -207,9 +228,10 @@ SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Imag
   const int n = threadCount(options.threads, h);
   std::vector<Workspace> workspaces(static_cast<std::size_t>(n));
   for (Workspace& ws : workspaces) {
-    ws.padded.resize(static_cast<std::size_t>(kFields) * (w + 2 * kRadius));
-    ws.ring.resize(static_cast<std::size_t>(kTaps) * kFields * w);
-    ws.moments.resize(static_cast<std::size_t>(kFields) * w);
+    const int strip = std::min(kStripWidth, w);
+    ws.padded.resize(static_cast<std::size_t>(kFields) * (strip + 2 * kRadius));
+    ws.ring.resize(static_cast<std::size_t>(kTaps) * kFields * strip);
+    ws.moments.resize(static_cast<std::size_t>(kFields) * strip);
   }
   const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / n); };
   {

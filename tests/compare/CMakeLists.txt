@@ -16,6 +16,7 @@ phongdiff_test(compare_tests
   ComparisonAgreementTest.cpp
   ComparisonSummaryTest.cpp
   ExrScanlineDecoderTest.cpp
+  SsimLocalityTest.cpp
 )
 # OpenCV, libpng and OpenEXR directly, to write test files and check ours independently.
 pkg_check_modules(TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng16)
