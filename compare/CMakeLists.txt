@@ -32,8 +32,9 @@ add_library(phongdiff_compare
 )
 add_library(phongdiff::compare ALIAS phongdiff_compare)
 target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Images are read by libpng and OpenEXR themselves (their faults become our one-line
-# errors; OpenCV's decoders print their own lines); OpenCV draws and encodes PNG. All private:
+# Images are read by libpng, our scan-line EXR decoder on libdeflate, and OpenEXR for the
+# other EXRs (their faults become our one-line errors; OpenCV's decoders print their own
+# lines); OpenCV draws and encodes PNG. All private:
 # no public header names their types.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)

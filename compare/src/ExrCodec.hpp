@@ -1,7 +1,8 @@
 #pragma once
-// EXR through OpenEXR itself: it reports every fault by exception (nothing on stderr),
-// and the header is checked by us first (ExrHeader.hpp) so that the memory it asks for
-// is within the budget before OpenEXR allocates it.
+// EXR: scan-line NONE / ZIPS / ZIP files by our decoder (ExrScanlineDecoder.hpp), the others
+// through OpenEXR itself, which reports every fault by exception (nothing on stderr). The
+// header is checked by us first (ExrHeader.hpp) so that the memory it asks for is within
+// the budget before either allocates it.
 #include <string>
 #include <string_view>
 
