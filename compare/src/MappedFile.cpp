@@ -11,6 +11,7 @@
 
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::compare {
 
@@ -36,19 +37,23 @@ MappedFile::MappedFile(const std::string& path) {
     // Populated at once: one call faults the whole file in rather than a fault per page.
     void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
                      MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    if (p == MAP_FAILED) {
-      error = std::strerror(errno);
-    } else {
-      data_ = static_cast<const char*>(p);
-      size_ = static_cast<std::size_t>(st.st_size);
+    if (p == MAP_FAILED) {  // some file systems cannot map: the file is read as before
+      ::close(fd);
+      copy_ = scene::readTextFile(path);
+      data_ = copy_.data();
+      size_ = copy_.size();
+      return;
     }
+    data_ = static_cast<const char*>(p);
+    size_ = static_cast<std::size_t>(st.st_size);
+    mapped_ = true;
   }
   ::close(fd);  // the mapping keeps the file
   if (!error.empty()) throw scene::InputError(path, "", "cannot read: " + error);
 }
 
 MappedFile::~MappedFile() {
-  if (data_) ::munmap(const_cast<char*>(data_), size_);
+  if (mapped_) ::munmap(const_cast<char*>(data_), size_);
 }
 
 }  // namespace phongdiff::compare

@@ -24,6 +24,8 @@ class MappedFile {
  private:
   const char* data_ = nullptr;
   std::size_t size_ = 0;
+  bool mapped_ = false;
+  std::string copy_;  // the file read instead, where it cannot be mapped
 };
 
 }  // namespace phongdiff::compare
