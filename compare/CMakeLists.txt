@@ -15,8 +15,10 @@ add_library(phongdiff_compare
   src/ErrorMap.cpp
   src/ExrCodec.cpp
   src/ExrHeader.cpp
+  src/ExrScanlineDecoder.cpp
   src/Heatmap.cpp
   src/ImageIO.cpp
+  src/MappedFile.cpp
   src/Metrics.cpp
   src/NonFinite.cpp
   src/PictureDrawing.cpp
@@ -30,13 +32,18 @@ add_library(phongdiff_compare
 )
 add_library(phongdiff::compare ALIAS phongdiff_compare)
 target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Images are read by libpng and OpenEXR themselves (their faults become our one-line
-# errors; OpenCV's decoders print their own lines); OpenCV draws and encodes PNG. All private:
+# Images are read by libpng, our scan-line EXR decoder on libdeflate, and OpenEXR for the
+# other EXRs (their faults become our one-line errors; OpenCV's decoders print their own
+# lines); OpenCV draws and encodes PNG. All private:
 # no public header names their types.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+# libdeflate inflates the ZIP chunks of scan-line EXRs (ExrScanlineDecoder.cpp): several
+# times as fast as zlib, which OpenEXR 3.1 uses (docs/compare-speed.md).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(phongdiff_compare
   PUBLIC phongdiff::scene nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::LIBPNG PkgConfig::OPENEXR
+          PkgConfig::LIBDEFLATE
           Threads::Threads)
 phongdiff_warnings(phongdiff_compare)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ExrHeader.hpp"
+#include "ExrScanlineDecoder.hpp"
 #include "HugePages.hpp"
 #include "Printable.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -32,7 +33,7 @@ namespace {
 // OpenEXR reads the file we already hold and checked, not the path again.
 class MemoryStream : public Imf::IStream {
  public:
-  MemoryStream(const std::string& bytes, const std::string& path)
+  MemoryStream(std::string_view bytes, const std::string& path)
       : Imf::IStream(path.c_str()), bytes_(bytes) {}
   bool isMemoryMapped() const override { return true; }
   bool read(char c[], int n) override {
@@ -53,7 +54,7 @@ class MemoryStream : public Imf::IStream {
   }
 
  private:
-  const std::string& bytes_;
+  std::string_view bytes_;
   std::size_t pos_ = 0;
 };
 
@@ -164,7 +165,7 @@ std::vector<std::uint32_t> encodeTriangleIds(const scene::Image& image) {
 
 }  // namespace
 
-scene::Image decodeExr(const std::string& bytes, const std::string& path) {
+scene::Image decodeExr(std::string_view bytes, const std::string& path) {
   const ExrHeader header = parseExrHeader(bytes, path);
   const ExrLayout layout = checkChannels(header, path);
   const bool grey = layout.grey;
@@ -202,6 +203,11 @@ scene::Image decodeExr(const std::string& bytes, const std::string& path) {
   image.width = static_cast<int>(header.width);
   image.height = static_cast<int>(header.height);
   resizeWithHugePages(image.rgba, static_cast<std::size_t>(width * height * 4));
+  if (decodesExrScanlines(header)) {
+    if (layout.ids) resizeWithHugePages(image.primitive, static_cast<std::size_t>(width * height));
+    decodeExrScanlines(bytes, header, image, path);
+    return image;
+  }
   try {
     MemoryStream stream(bytes, path);
     Imf::InputFile file(stream);

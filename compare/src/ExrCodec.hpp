@@ -1,8 +1,10 @@
 #pragma once
-// EXR through OpenEXR itself: it reports every fault by exception (nothing on stderr),
-// and the header is checked by us first (ExrHeader.hpp) so that the memory it asks for
-// is within the budget before OpenEXR allocates it.
+// EXR: scan-line NONE / ZIPS / ZIP files by our decoder (ExrScanlineDecoder.hpp), the others
+// through OpenEXR itself, which reports every fault by exception (nothing on stderr). The
+// header is checked by us first (ExrHeader.hpp) so that the memory it asks for is within
+// the budget before either allocates it.
 #include <string>
+#include <string_view>
 
 #include "phongdiff/scene/Image.hpp"
 
@@ -13,7 +15,7 @@ namespace phongdiff::compare {
 // An optional kTriangleIdChannel (UINT, id + 1) becomes Image::primitive. Other UINT
 // channels, subsampled channels and any other channel set are refused naming the
 // channels found. Throws scene::InputError("path: place: what").
-scene::Image decodeExr(const std::string& bytes, const std::string& path);
+scene::Image decodeExr(std::string_view bytes, const std::string& path);
 
 // 32-bit float R, G, B, A (and kTriangleIdChannel when the image has ids),
 // ZIP-compressed, into the file `path` (a temp file of writeAtomic). Throws
