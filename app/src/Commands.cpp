@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -134,10 +135,13 @@ int runCompare(const CompareArgs& args) {
                       {args.a, args.b, sceneFile});
     outDir.emplace(args.outDir, names);
   }
+  // Two files are read at the same time: each read's serial parts (header, allocation)
+  // overlap the other's decoding. A reference is rendered after A, at A's size.
+  std::future<scene::Image> readB;
+  if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
   const scene::Image a = compare::readImage(args.a);
-  const scene::Image b = args.reference
-                             ? renderReference(*args.reference, a.width, a.height, args.a)
-                             : compare::readImage(args.b);
+  const scene::Image b =
+      args.reference ? renderReference(*args.reference, a.width, a.height, args.a) : readB.get();
   const std::string bName = args.reference ? referenceName(*args.reference) : args.b;
   scene::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
                                    compare::imageNeed(b.width, b.height) +

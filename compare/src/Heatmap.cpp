@@ -1,6 +1,7 @@
 #include "phongdiff/compare/Heatmap.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -8,6 +9,7 @@
 
 #include "CvImage.hpp"
 #include "ErrorScale.hpp"
+#include "ParallelBands.hpp"
 #include "PictureDrawing.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/ScaleBar.hpp"
@@ -181,38 +183,49 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
   const auto& colours = colormapTable(options.colormap);
   cv::Mat out(l.height, l.width, CV_8UC3, kPanelColour);
   cv::Mat small(r.height, r.width, CV_8UC3);
-  long counts[kRows] = {};
-  for (int y = 0; y < map.height; ++y) {
-    for (int x = 0; x < map.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
-      const std::uint8_t f = flagsAt(map, i);
-      const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
-      const float e = map.error[i];
-      cv::Vec3b c = bgr(colours[std::lround(s.t(e) * 255)]);
-      if (f & ErrorMap::kNonFinite) {
-        c = bgr(kNonFiniteColour);
-        ++counts[kRowNonFinite];
-      } else if (a != b) {
-        c = bgr(kMismatchColour);
-        ++counts[kRowCoverage];
-      } else if (f & ErrorMap::kVisibility) {
-        c = bgr(kVisibilityColour);
-        ++counts[kRowVisibility];
-      } else if (f & ErrorMap::kQuantization) {
-        const unsigned char g = quantizationGrey(e);
-        c = cv::Vec3b(g, g, g);
-        ++counts[kRowQuantization];
-      } else if (!a && e == 0.0f) {
-        // Background in both that agrees: dark, so the object stands out.
-        c = bgr(kUncoveredColour);
-        ++counts[kRowUncovered];
-      } else if (a && e > 0.0f) {
-        ++counts[kRowShading];
+  // Rows in bands on every core; each band counts its own rows, summed afterwards.
+  constexpr int kBandRows = 64;
+  const int bands = (map.height + kBandRows - 1) / kBandRows;
+  std::vector<std::array<long, kRows>> bandCounts(static_cast<std::size_t>(bands));
+  forEachBand(bands, [&](int band) {
+    std::array<long, kRows>& counts = bandCounts[static_cast<std::size_t>(band)];
+    counts.fill(0);
+    const int y1 = std::min(map.height, (band + 1) * kBandRows);
+    for (int y = band * kBandRows; y < y1; ++y) {
+      for (int x = 0; x < map.width; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
+        const std::uint8_t f = flagsAt(map, i);
+        const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
+        const float e = map.error[i];
+        cv::Vec3b c = bgr(colours[std::lround(s.t(e) * 255)]);
+        if (f & ErrorMap::kNonFinite) {
+          c = bgr(kNonFiniteColour);
+          ++counts[kRowNonFinite];
+        } else if (a != b) {
+          c = bgr(kMismatchColour);
+          ++counts[kRowCoverage];
+        } else if (f & ErrorMap::kVisibility) {
+          c = bgr(kVisibilityColour);
+          ++counts[kRowVisibility];
+        } else if (f & ErrorMap::kQuantization) {
+          const unsigned char g = quantizationGrey(e);
+          c = cv::Vec3b(g, g, g);
+          ++counts[kRowQuantization];
+        } else if (!a && e == 0.0f) {
+          // Background in both that agrees: dark, so the object stands out.
+          c = bgr(kUncoveredColour);
+          ++counts[kRowUncovered];
+        } else if (a && e > 0.0f) {
+          ++counts[kRowShading];
+        }
+        if (x >= r.x && y >= r.y && x < r.x + r.width && y < r.y + r.height)
+          small.at<cv::Vec3b>(y - r.y, x - r.x) = c;
       }
-      if (x >= r.x && y >= r.y && x < r.x + r.width && y < r.y + r.height)
-        small.at<cv::Vec3b>(y - r.y, x - r.x) = c;
     }
-  }
+  });
+  long counts[kRows] = {};
+  for (const auto& band : bandCounts)
+    for (int k = 0; k < kRows; ++k) counts[k] += band[static_cast<std::size_t>(k)];
   const std::vector<MarkedPixel> marks = worstPixels(map, options.marks);
   if (r.width > 0 && r.height > 0) {
     cv::Mat picture = out(cv::Rect(0, 0, l.map_width, l.map_height));
