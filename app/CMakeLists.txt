@@ -2,6 +2,7 @@ add_executable(phongdiff
   src/main.cpp
   src/AccuracyCommand.cpp
   src/Commands.cpp
+  src/DiagnoseCommand.cpp
   src/ExitCode.cpp
   src/OptionParsing.cpp
   src/PictureOptionParsing.cpp
@@ -12,6 +13,7 @@ add_executable(phongdiff
 )
 target_link_libraries(phongdiff PRIVATE
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare phongdiff::report
+  phongdiff::diagnose
   CLI11::CLI11)
 # Recorded with every golden a run writes (docs/regress.md).
 target_compile_definitions(phongdiff PRIVATE PHONGDIFF_VERSION="${PROJECT_VERSION}")

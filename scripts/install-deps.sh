@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libassimp-dev
   libpng-dev libopenexr-dev
   clang libclang-rt-14-dev
+  python3-numpy  # the independent course renderer of tests/diagnose (course_renderer.py)
   chromium  # the HTML report's browser test (tests/report/HtmlReportBrowserTest.cpp)
 )
 

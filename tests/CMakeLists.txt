@@ -18,6 +18,7 @@ foreach(dir scene software gl_reference compare report app agreement fuzz)
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(diagnose)  # phongdiff diagnose against an independent renderer
 
 # The project's own image regression suite (docs/regress.md); its outside-command case
 # runs data/regress/outside_renderer.sh, which finds phongdiff through PHONGDIFF.

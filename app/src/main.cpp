@@ -12,6 +12,7 @@
 
 #include "AccuracyCommand.hpp"
 #include "Commands.hpp"
+#include "DiagnoseCommand.hpp"
 #include "ExitCode.hpp"
 #include "OptionParsing.hpp"
 #include "PictureOptionParsing.hpp"
@@ -25,7 +26,8 @@ namespace {
 
 using namespace phongdiff;
 
-constexpr const char* kCommands[] = {"render", "compare", "check", "accuracy", "regress"};
+constexpr const char* kCommands[] = {"render",   "compare", "check",
+                                     "accuracy", "regress", "diagnose"};
 
 struct RenderWords {
   std::string terms = "ambient,diffuse,specular", size;
@@ -235,20 +237,21 @@ report::Tolerance toleranceFrom(const ToleranceWords& w, const report::Tolerance
 // CLI11 says "A subcommand is required" for a mistyped command; say what was wrong.
 bool knownCommand(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr,
-                 "phongdiff: expected a command: render, compare, check, accuracy or regress (see "
-                 "phongdiff --help)\n");
+    std::fprintf(
+        stderr,
+        "phongdiff: expected a command: render, compare, check, accuracy, regress or diagnose (see "
+        "phongdiff --help)\n");
     return false;
   }
   const std::string first = argv[1];
   if (!first.empty() && first[0] == '-') return true;  // --help, or CLI11's own error
   for (const char* c : kCommands)
     if (first == c) return true;
-  std::fprintf(
-      stderr,
-      "phongdiff: unknown command '%s' (expected render, compare, check, accuracy or regress; "
-      "see phongdiff --help)\n",
-      app::oneLine(app::shortText(first)).c_str());
+  std::fprintf(stderr,
+               "phongdiff: unknown command '%s' (expected render, compare, check, accuracy, "
+               "regress or diagnose; "
+               "see phongdiff --help)\n",
+               app::oneLine(app::shortText(first)).c_str());
   return false;
 }
 
@@ -342,6 +345,23 @@ int run(int argc, char** argv) {
   regressCmd->add_option("--case", regress.caseName, "run only this case");
   addCommonOptions(*regressCmd, regressCommon);
 
+  app::DiagnoseArgs diagnose;
+  RenderWords diagnoseWords;
+  CommonWords diagnoseCommon;
+  std::string diagnoseScene;
+  auto* diagnoseCmd = cli.add_subcommand(
+      "diagnose", "which common implementation mistake explains your render of a scene");
+  diagnoseCmd
+      ->add_option("scene", diagnoseScene, "scene file ('default': the built-in default scene)")
+      ->required();
+  diagnoseCmd->add_option("image", diagnose.image, "your render (.png or .exr)")->required();
+  addRenderOptions(*diagnoseCmd, diagnose.render, diagnoseWords);
+  diagnoseCmd->add_option("--json", diagnose.json, "write the ranking as JSON");
+  diagnoseCmd->add_option("--out", diagnose.outDir,
+                          "write the residual's pictures and diagnosis.json into DIR (replaced "
+                          "as a whole)");
+  addCommonOptions(*diagnoseCmd, diagnoseCommon);
+
   if (!knownCommand(argc, argv)) return app::kExitBadInput;
   try {
     cli.parse(argc, argv);
@@ -370,6 +390,12 @@ int run(int argc, char** argv) {
     applyCommonWords(accuracyCommon);
     applyRenderWords(accuracy.render, accuracyWords);
     return app::runAccuracy(accuracy);
+  }
+  if (*diagnoseCmd) {
+    applyCommonWords(diagnoseCommon);
+    applyRenderWords(diagnose.render, diagnoseWords);
+    diagnose.render.scene = diagnoseScene == "default" ? "" : diagnoseScene;
+    return app::runDiagnose(diagnose);
   }
   if (*regressCmd) {
     applyCommonWords(regressCommon);

@@ -1,0 +1,151 @@
+#include "DiagnoseCommand.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "ExitCode.hpp"
+#include "OptionParsing.hpp"
+#include "ReferenceRender.hpp"
+#include "phongdiff/compare/AtomicFile.hpp"
+#include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/compare/Heatmap.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/compare/OutputDirectory.hpp"
+#include "phongdiff/compare/Triptych.hpp"
+#include "phongdiff/diagnose/Diagnosis.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+
+namespace phongdiff::app {
+
+namespace {
+
+const std::vector<std::string> kDiagnoseOutputs = {
+    "user.png",    "best.png",      "correct.png", "residual.png", "correct_heatmap.png",
+    "summary.png", "diagnosis.json"};
+
+constexpr std::size_t kRowsShown = 12;
+
+void printRow(std::size_t rank, const diagnose::VariantResult& r) {
+  const compare::DifferenceClasses& c = r.metrics.classes;
+  std::printf("  %4zu  %-30s %10s %8.1f%% %9ld %9ld %9ld\n", rank, r.variant.name().c_str(),
+              diagnose::psnrText(r.metrics).c_str(), 100.0 * r.score.matchedShare,
+              c.coverage.over_threshold_pixels, c.shading.over_threshold_pixels,
+              c.background.over_threshold_pixels);
+}
+
+void printRanking(const diagnose::Diagnosis& d) {
+  // Matched: within 1/255; the unmatched pixels by difference class (docs/metrics.md).
+  std::printf("  %4s  %-30s %10s %9s   unmatched: coverage, shading, background\n", "rank",
+              "variant", "PSNR", "matched");
+  bool correctShown = false;
+  for (std::size_t i = 0; i < d.ranking.size() && i < kRowsShown; ++i) {
+    printRow(i + 1, d.ranking[i]);
+    correctShown = correctShown || d.ranking[i].variant.isCorrect();
+  }
+  if (d.ranking.size() > kRowsShown)
+    std::printf("  %4s  (%zu more in the JSON)\n", "...", d.ranking.size() - kRowsShown);
+  if (!correctShown)
+    for (std::size_t i = kRowsShown; i < d.ranking.size(); ++i)
+      if (d.ranking[i].variant.isCorrect()) printRow(i + 1, d.ranking[i]);
+}
+
+void printResidual(const diagnose::Diagnosis& d, const std::string& outDir) {
+  const compare::Figures& f = d.residual.metrics.all;
+  const long differing =
+      static_cast<long>(d.ranking.front().metrics.width) * d.ranking.front().metrics.height -
+      d.best().matchedPixels;
+  const double share = 100.0 * (1.0 - d.best().score.matchedShare);
+  std::printf("residual after %s: %ld pixels (%.2f%%) differ by more than 1/255",
+              d.best().variant.name().c_str(), differing, share);
+  if (f.max_abs_error_channel >= 0)
+    std::printf(", max %.3g at (%d, %d)", f.max_abs_error, f.max_abs_error_x, f.max_abs_error_y);
+  if (!outDir.empty()) std::printf("; heatmap %s/residual.png", outDir.c_str());
+  std::printf("\n");
+}
+
+}  // namespace
+
+int runDiagnose(const DiagnoseArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!args.json.empty()) {
+    checkOutputFile(args.json, {".json"});
+    checkNotAnInput(args.json, {args.image, args.render.scene});
+  }
+  std::optional<compare::OutputDirectory> out;
+  if (!args.outDir.empty()) {
+    for (const std::string& name : kDiagnoseOutputs)
+      checkNotAnInput((std::filesystem::path(args.outDir) / name).string(),
+                      {args.image, args.render.scene});
+    out.emplace(args.outDir, kDiagnoseOutputs);
+  }
+  const scene::Image user = compare::readImage(args.image);
+  if (args.render.size &&
+      (args.render.size->first != user.width || args.render.size->second != user.height))
+    throw scene::InputError("--size " +
+                            scene::sizeText(args.render.size->first, args.render.size->second) +
+                            ": differs from the size of " + args.image + ", " +
+                            scene::sizeText(user.width, user.height) +
+                            "; expected the scene rendered at the size of the image");
+  scene::Scene s =
+      args.render.scene.empty() ? scene::defaultScene() : scene::loadScene(args.render.scene);
+  scene::setImageSize(s, user.width, user.height);
+  // The renders are kept until the end: every distinct one, beside the comparisons.
+  scene::MemoryBudget::require(
+      20 * compare::imageNeed(user.width, user.height) +
+          2 * compare::comparisonNeed(user.width, user.height),
+      "diagnosing a " + scene::sizeText(user.width, user.height) + " image");
+
+  diagnose::DiagnoseOptions options;
+  options.render = args.render.options;
+  options.progress = [](const std::string& line) {
+    std::fprintf(stderr, "diagnose: %s\n", line.c_str());
+  };
+  const diagnose::Diagnosis d = diagnose::diagnose(s, user, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::string sceneName = args.render.scene.empty() ? "default" : args.render.scene;
+  std::printf(
+      "phongdiff diagnose: %s against %s (%s shading, %dx%d): %zu variants, %d renders, "
+      "%.2f s\n",
+      args.image.c_str(), sceneName.c_str(), shadingName(args.render.options.shading), user.width,
+      user.height, d.ranking.size(), d.renders, seconds);
+  printRanking(d);
+  std::printf("best: %s\n", d.headline().c_str());
+  printResidual(d, args.outDir);
+
+  nlohmann::json j = d.toJson();
+  j["image"] = args.image;
+  j["scene"] = sceneName;
+  j["shading"] = shadingName(args.render.options.shading);
+  if (!args.json.empty()) compare::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  if (out) {
+    const auto image = [&out](const char* name, const scene::Image& im) {
+      out->write(name, [&im](const std::string& path) { compare::writeImage(path, im); });
+    };
+    image("user.png", d.user);
+    image("best.png", d.bestImage);
+    image("correct.png", d.correctImage);
+    out->write("residual.png",
+               [&d](const std::string& path) { compare::writeHeatmap(path, d.residual.errors); });
+    out->write("correct_heatmap.png", [&](const std::string& path) {
+      compare::writeHeatmap(path, compare::compare(d.user, d.correctImage, {.ssim = false}).errors);
+    });
+    out->write("summary.png", [&d](const std::string& path) {
+      compare::writeTriptych(path, d.user, d.bestImage, d.residual.errors,
+                             {"your image", d.best().variant.name(), "residual"});
+    });
+    out->write("diagnosis.json", [&j](const std::string& path) {
+      compare::writeTextFileAtomic(path, j.dump(2) + "\n");
+    });
+    out->commit();
+  }
+  return d.finding == diagnose::Finding::Correct ? kExitOk : kExitOutsideThresholds;
+}
+
+}  // namespace phongdiff::app

@@ -1,0 +1,171 @@
+#include "phongdiff/diagnose/Diagnosis.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "phongdiff/diagnose/VariantRenderer.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::diagnose {
+
+namespace {
+
+bool nearColour(const float* p, const float* q) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(p[k] - q[k]) <= kMatchedError)) return false;
+  return true;
+}
+
+// A PNG carries no coverage (alpha 1 everywhere). Then a pixel counts as covered unless it
+// has the variant's background colour; one of that colour takes the variant's coverage
+// where the variant shows the same colour there (they agree). So the coverage class holds
+// the pixels drawn in one image and background in the other, as with two renders.
+scene::Image withCoverage(const scene::Image& user, const scene::Image& variant,
+                          const float* variantBackground) {
+  for (std::size_t i = 3; i < user.rgba.size(); i += 4)
+    if (user.rgba[i] <= 0.5f) return user;  // it has its own coverage
+  scene::Image out = user;
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+    const float* u = &out.rgba[i];
+    if (!nearColour(u, variantBackground)) continue;  // drawn: covered (alpha 1)
+    const bool sameAsVariant = nearColour(u, &variant.rgba[i]);
+    out.rgba[i + 3] = sameAsVariant ? variant.rgba[i + 3] : 0.0f;
+  }
+  return out;
+}
+
+// The scene's background as the variant's image shows it (its value mistakes applied).
+scene::Image backgroundOf(const Variant& v, const scene::Scene& scene) {
+  scene::Image background(1, 1);
+  for (int k = 0; k < 3; ++k) background.rgba[k] = static_cast<float>(scene.image.background[k]);
+  v.applyImageMistakes(background);
+  return background;
+}
+
+// The comparison of the user's image with a variant: over_threshold_pixels counts, in
+// every set of figures, the pixels that do not match.
+compare::Comparison compareWith(const scene::Image& user, const scene::Image& variant) {
+  return compare::compare(user, variant, {.over_threshold = kMatchedError, .ssim = false});
+}
+
+std::string format(const char* fmt, double a, double b = 0.0) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+}  // namespace
+
+std::string psnrText(const compare::Metrics& m) {
+  return m.all.psnr_db ? format("%.1f dB", *m.all.psnr_db) : "identical";
+}
+
+const char* findingName(Finding f) {
+  switch (f) {
+    case Finding::Correct:
+      return "correct";
+    case Finding::Mistake:
+      return "mistake";
+    case Finding::Unexplained:
+      return "unexplained";
+  }
+  return "?";
+}
+
+const VariantResult& Diagnosis::correct() const {
+  for (const VariantResult& r : ranking)
+    if (r.variant.isCorrect()) return r;
+  return ranking.front();  // unreachable: every set has correct
+}
+
+std::string Diagnosis::headline() const {
+  const VariantResult& b = best();
+  const std::string matched = format("%.1f%% of pixels within 1/255", 100.0 * b.score.matchedShare);
+  switch (finding) {
+    case Finding::Mistake:
+      return "your image matches " + b.variant.phrase() + " (" + b.variant.name() +
+             "): " + psnrText(b.metrics) + ", against " + psnrText(correct().metrics) +
+             " as it should be";
+    case Finding::Correct: {
+      std::string line =
+          "your image matches the scene as it should be (correct): " + psnrText(b.metrics) + ", " +
+          matched;
+      if (ranking.size() > 1)
+        line += "; the closest mistake, " + ranking[1].variant.name() + ", " +
+                psnrText(ranking[1].metrics);
+      return line;
+    }
+    case Finding::Unexplained:
+      break;
+  }
+  return "no variant explains your image: the closest, " + b.variant.name() + ", reaches " +
+         psnrText(b.metrics) + " with " + matched + " (correct: " + psnrText(correct().metrics) +
+         "); see the residual";
+}
+
+nlohmann::json Diagnosis::toJson() const {
+  nlohmann::json ranked = nlohmann::json::array();
+  for (const VariantResult& r : ranking) {
+    const compare::Metrics& m = r.metrics;
+    const compare::DifferenceClasses& c = m.classes;
+    ranked.push_back({{"name", r.variant.name()},
+                      {"mistakes", r.variant.complexity()},
+                      {"psnr_db", m.all.psnr_db ? nlohmann::json(*m.all.psnr_db) : nullptr},
+                      {"matched_share", r.score.matchedShare},
+                      {"matched_pixels", r.matchedPixels},
+                      {"mse", m.all.mse},
+                      {"max_abs_error", m.all.max_abs_error},
+                      {"mean_signed_error", m.all.mean_signed_error},
+                      {"unmatched",
+                       {{"coverage", c.coverage.over_threshold_pixels},
+                        {"shading", c.shading.over_threshold_pixels},
+                        {"background", c.background.over_threshold_pixels}}}});
+  }
+  return {{"best", best().variant.name()},
+          {"finding", findingName(finding)},
+          {"headline", headline()},
+          {"matched_error", kMatchedError},
+          {"renders", renders},
+          {"ranking", ranked},
+          {"residual", residual.toJson()}};
+}
+
+Diagnosis diagnose(const scene::Scene& scene, const scene::Image& user,
+                   const DiagnoseOptions& options) {
+  if (scene.image.width != user.width || scene.image.height != user.height)
+    throw scene::InputError(
+        "diagnose: the scene is " + scene::sizeText(scene.image.width, scene.image.height) +
+        " and the image " + scene::sizeText(user.width, user.height) + "; expected the same size");
+  const auto say = [&options](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+  VariantRenderer renderer(scene, options.render);
+  std::vector<VariantResult> results;
+  std::vector<VariantScore> scores;
+  const std::vector<Variant>& variants = options.variants.variants();
+  say("rendering and comparing " + std::to_string(variants.size()) + " variants");
+  for (const Variant& v : variants) {
+    const scene::Image image = renderer.render(v);
+    const scene::Image seen = withCoverage(user, image, backgroundOf(v, scene).rgba.data());
+    const compare::Comparison c = compareWith(seen, image);
+    VariantResult r{v, c.metrics, c.metrics.all.pixels - c.metrics.all.over_threshold_pixels, {}};
+    const double pixels = double(user.width) * user.height;
+    r.score = {v.name(), v.complexity(), c.metrics.all.psnr_db.value_or(kIdenticalPsnrDb),
+               double(r.matchedPixels) / pixels};
+    scores.push_back(r.score);
+    results.push_back(std::move(r));
+  }
+  const Ranking ranking = rank(scores, options.rule);
+  Diagnosis d;
+  d.finding = ranking.finding;
+  for (const std::size_t i : ranking.order) d.ranking.push_back(results[i]);
+  d.renders = renderer.renders();
+  d.bestImage = renderer.render(d.best().variant);
+  d.correctImage = renderer.render(Variant());
+  d.user = withCoverage(user, d.bestImage, backgroundOf(d.best().variant, scene).rgba.data());
+  d.residual = compareWith(d.user, d.bestImage);
+  return d;
+}
+
+}  // namespace phongdiff::diagnose

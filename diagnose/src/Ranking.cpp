@@ -1,0 +1,42 @@
+#include "phongdiff/diagnose/Ranking.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace phongdiff::diagnose {
+
+bool clearlyBetter(const VariantScore& a, const VariantScore& b, const RankingRule& rule) {
+  return a.psnrDb >= b.psnrDb + rule.clearDb && a.matchedShare >= b.matchedShare + rule.clearShare;
+}
+
+Ranking rank(const std::vector<VariantScore>& scores, const RankingRule& rule) {
+  if (scores.empty() || scores[0].complexity != 0)
+    throw std::invalid_argument("diagnose::rank: the first score must be correct's");
+  Ranking r;
+  r.order.resize(scores.size());
+  for (std::size_t i = 0; i < scores.size(); ++i) r.order[i] = i;
+  std::stable_sort(r.order.begin(), r.order.end(), [&](std::size_t a, std::size_t b) {
+    const VariantScore &x = scores[a], &y = scores[b];
+    if (x.psnrDb != y.psnrDb) return x.psnrDb > y.psnrDb;
+    return x.complexity < y.complexity;
+  });
+  // The simplest variant in a tie with the top (first in the order among the simplest).
+  const VariantScore& top = scores[r.order[0]];
+  std::size_t best = r.order[0];
+  for (const std::size_t i : r.order) {
+    const VariantScore& s = scores[i];
+    const bool tie =
+        s.psnrDb >= top.psnrDb - rule.tieDb && s.matchedShare >= top.matchedShare - rule.tieShare;
+    if (tie && s.complexity < scores[best].complexity) best = i;
+  }
+  if (best != 0 && !clearlyBetter(scores[best], scores[0], rule)) best = 0;
+  r.order.erase(std::find(r.order.begin(), r.order.end(), best));
+  r.order.insert(r.order.begin(), best);
+  if (scores[best].matchedShare < rule.explainsShare)
+    r.finding = Finding::Unexplained;
+  else
+    r.finding = best == 0 ? Finding::Correct : Finding::Mistake;
+  return r;
+}
+
+}  // namespace phongdiff::diagnose
