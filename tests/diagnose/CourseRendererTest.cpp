@@ -97,17 +97,26 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"mirror_x+painter", "mirror_x,painter"}, Case{"flip_y+blinn", "flip_y,blinn"}),
     [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
 
-// The course scene (9,999 triangles, three lights) when it is present.
-TEST(CourseH3, CorrectAndMirroredAreNamed) {
+// The course scene (9,999 triangles, three lights) when it is present, at 96x96.
+class CourseH3 : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CourseH3, IsNamedFirst) {
   const std::string h3 = PHONGDIFF_SHARED_DATA "/h3/scene.json";
   if (!fs::exists(h3)) GTEST_SKIP() << "no course scene at " << h3;
-  for (const Case& c : {Case{"correct", ""}, Case{"mirror_x", "mirror_x"}}) {
-    const std::string png = courseRender(h3, c, "96x96", "h3_" + caseName(c));
-    if (png.empty()) GTEST_SKIP() << "no Python 3 with numpy for the course renderer";
-    const Diagnosis d = diagnoseFile(h3, png, c.shading);
-    EXPECT_EQ(d.best().variant.name(), c.expected) << d.headline();
-  }
+  const Case& c = GetParam();
+  const std::string png = courseRender(h3, c, "96x96", "h3_" + caseName(c));
+  if (png.empty()) GTEST_SKIP() << "no Python 3 with numpy for the course renderer";
+  const Diagnosis d = diagnoseFile(h3, png, c.shading);
+  EXPECT_EQ(d.best().variant.name(), c.expected) << d.headline();
 }
+
+INSTANTIATE_TEST_SUITE_P(Vocabulary, CourseH3,
+                         ::testing::Values(Case{"correct", ""}, Case{"mirror_x", "mirror_x"},
+                                           Case{"other_shading", "other_shading"},
+                                           Case{"gamma", "gamma"}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return caseName(info.param);
+                         });
 
 }  // namespace
 }  // namespace phongdiff::diagnose
