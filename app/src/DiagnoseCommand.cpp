@@ -56,12 +56,11 @@ void printRanking(const diagnose::Diagnosis& d) {
 
 void printResidual(const diagnose::Diagnosis& d, const std::string& outDir) {
   const compare::Figures& f = d.residual.metrics.all;
-  const long differing =
-      static_cast<long>(d.ranking.front().metrics.width) * d.ranking.front().metrics.height -
-      d.best().matchedPixels;
-  const double share = 100.0 * (1.0 - d.best().score.matchedShare);
-  std::printf("residual after %s: %ld pixels (%.2f%%) differ by more than 1/255",
-              d.best().variant.name().c_str(), differing, share);
+  const long differing = f.over_threshold_pixels;  // the residual's threshold is 1/255
+  const double share = f.pixels > 0 ? 100.0 * double(differing) / double(f.pixels) : 0.0;
+  std::printf("residual after %s: %ld pixel%s (%.2f%%) differ%s by more than 1/255",
+              d.best().variant.name().c_str(), differing, differing == 1 ? "" : "s", share,
+              differing == 1 ? "s" : "");
   if (f.max_abs_error_channel >= 0)
     std::printf(", max %.3g at (%d, %d)", f.max_abs_error, f.max_abs_error_x, f.max_abs_error_y);
   if (!outDir.empty()) std::printf("; heatmap %s/residual.png", outDir.c_str());

@@ -99,6 +99,10 @@ std::string Diagnosis::headline() const {
     case Finding::Unexplained:
       break;
   }
+  if (b.variant.isCorrect())
+    return "no variant explains your image: the closest is the scene as it should be (correct), "
+           "with " +
+           psnrText(b.metrics) + " and " + matched + "; see the residual";
   return "no variant explains your image: the closest, " + b.variant.name() + ", reaches " +
          psnrText(b.metrics) + " with " + matched + " (correct: " + psnrText(correct().metrics) +
          "); see the residual";
