@@ -54,6 +54,21 @@ void printRanking(const diagnose::Diagnosis& d) {
       if (d.ranking[i].variant.isCorrect()) printRow(i + 1, d.ranking[i]);
 }
 
+// The tie rule, said: which variants explain the image as well as the best.
+void printTies(const diagnose::Diagnosis& d) {
+  const std::vector<std::string> tied = d.tiedWithBest();
+  if (tied.empty()) return;
+  std::string names;
+  for (std::size_t i = 0; i < tied.size() && i < 4; ++i) {
+    if (i > 0) names += ", ";
+    names += tied[i];
+  }
+  if (tied.size() > 4) names += " and " + std::to_string(tied.size() - 4) + " more";
+  std::printf("ties: %s match%s as well (within %.2g dB); the simpler explanation, %s, is named\n",
+              names.c_str(), tied.size() == 1 ? "es" : "", d.rule.tieDb,
+              d.best().variant.name().c_str());
+}
+
 void printResidual(const diagnose::Diagnosis& d, const std::string& outDir) {
   const compare::Figures& f = d.residual.metrics.all;
   const long differing = f.over_threshold_pixels;  // the residual's threshold is 1/255
@@ -116,6 +131,7 @@ int runDiagnose(const DiagnoseArgs& args) {
       user.height, d.ranking.size(), d.renders, seconds);
   printRanking(d);
   std::printf("best: %s\n", d.headline().c_str());
+  printTies(d);
   printResidual(d, args.outDir);
 
   nlohmann::json j = d.toJson();

@@ -79,6 +79,13 @@ const VariantResult& Diagnosis::correct() const {
   return ranking.front();  // unreachable: every set has correct
 }
 
+std::vector<std::string> Diagnosis::tiedWithBest() const {
+  std::vector<std::string> names;
+  for (std::size_t i = 1; i < ranking.size(); ++i)
+    if (tiesWith(ranking[i].score, best().score, rule)) names.push_back(ranking[i].variant.name());
+  return names;
+}
+
 std::string Diagnosis::headline() const {
   const VariantResult& b = best();
   const std::string matched = format("%.1f%% of pixels within 1/255", 100.0 * b.score.matchedShare);
@@ -91,9 +98,11 @@ std::string Diagnosis::headline() const {
       std::string line =
           "your image matches the scene as it should be (correct): " + psnrText(b.metrics) + ", " +
           matched;
-      if (ranking.size() > 1)
-        line += "; the closest mistake, " + ranking[1].variant.name() + ", " +
-                psnrText(ranking[1].metrics);
+      // The closest mistake that tells a different story (ties are the same image).
+      for (std::size_t i = 1; i < ranking.size(); ++i)
+        if (!tiesWith(ranking[i].score, b.score, rule))
+          return line + "; the closest mistake, " + ranking[i].variant.name() + ", " +
+                 psnrText(ranking[i].metrics);
       return line;
     }
     case Finding::Unexplained:
@@ -131,6 +140,7 @@ nlohmann::json Diagnosis::toJson() const {
           {"headline", headline()},
           {"matched_error", kMatchedError},
           {"renders", renders},
+          {"tied_with_best", tiedWithBest()},
           {"ranking", ranked},
           {"residual", residual.toJson()}};
 }
@@ -162,6 +172,7 @@ Diagnosis diagnose(const scene::Scene& scene, const scene::Image& user,
   }
   const Ranking ranking = rank(scores, options.rule);
   Diagnosis d;
+  d.rule = options.rule;
   d.finding = ranking.finding;
   for (const std::size_t i : ranking.order) d.ranking.push_back(results[i]);
   d.renders = renderer.renders();

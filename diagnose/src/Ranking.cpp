@@ -9,6 +9,10 @@ bool clearlyBetter(const VariantScore& a, const VariantScore& b, const RankingRu
   return a.psnrDb >= b.psnrDb + rule.clearDb && a.matchedShare >= b.matchedShare + rule.clearShare;
 }
 
+bool tiesWith(const VariantScore& a, const VariantScore& top, const RankingRule& rule) {
+  return a.psnrDb >= top.psnrDb - rule.tieDb && a.matchedShare >= top.matchedShare - rule.tieShare;
+}
+
 Ranking rank(const std::vector<VariantScore>& scores, const RankingRule& rule) {
   if (scores.empty() || scores[0].complexity != 0)
     throw std::invalid_argument("diagnose::rank: the first score must be correct's");
@@ -24,10 +28,7 @@ Ranking rank(const std::vector<VariantScore>& scores, const RankingRule& rule) {
   const VariantScore& top = scores[r.order[0]];
   std::size_t best = r.order[0];
   for (const std::size_t i : r.order) {
-    const VariantScore& s = scores[i];
-    const bool tie =
-        s.psnrDb >= top.psnrDb - rule.tieDb && s.matchedShare >= top.matchedShare - rule.tieShare;
-    if (tie && s.complexity < scores[best].complexity) best = i;
+    if (tiesWith(scores[i], top, rule) && scores[i].complexity < scores[best].complexity) best = i;
   }
   if (best != 0 && !clearlyBetter(scores[best], scores[0], rule)) best = 0;
   r.order.erase(std::find(r.order.begin(), r.order.end(), best));

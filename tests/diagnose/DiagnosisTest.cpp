@@ -33,6 +33,9 @@ TEST(Diagnosis, OwnRenderIsCorrectAndTiesWithUnclampedPhong) {
   EXPECT_EQ(d.ranking[1].variant.name(), "unclamped");
   EXPECT_FALSE(d.ranking[1].metrics.all.psnr_db.has_value());
   EXPECT_EQ(d.residual.metrics.all.max_abs_error, 0.0);
+  const std::vector<std::string> tied = d.tiedWithBest();
+  ASSERT_FALSE(tied.empty());
+  EXPECT_EQ(tied.front(), "unclamped");
   EXPECT_EQ(d.toJson()["best"], "correct");
   EXPECT_EQ(d.toJson()["ranking"].size(), VariantSet::standard().variants().size());
 }

@@ -80,6 +80,16 @@ TEST(Ranking, EqualPsnrKeepsTheSimplerThenTheListOrder) {
   EXPECT_EQ(r.order, (std::vector<std::size_t>{2, 3, 1, 0}));
 }
 
+TEST(Ranking, TiesAreWithinBothTieMargins) {
+  const RankingRule rule;
+  const VariantScore top = score("mirror_x", 1, 40.0, 0.98);
+  EXPECT_TRUE(tiesWith(score("a", 2, 40.0 - 0.2, 0.98 - 0.001), top, rule));
+  EXPECT_FALSE(tiesWith(score("b", 2, 40.0 - 0.3, 0.98), top, rule));
+  EXPECT_FALSE(tiesWith(score("c", 2, 40.0, 0.98 - 0.003), top, rule));
+  EXPECT_TRUE(clearlyBetter(score("d", 1, 41.0, 0.982), score("correct", 0, 40.0, 0.98), rule));
+  EXPECT_FALSE(clearlyBetter(score("e", 1, 40.9, 0.99), score("correct", 0, 40.0, 0.98), rule));
+}
+
 TEST(Ranking, RefusesScoresThatDoNotStartWithCorrect) {
   EXPECT_THROW(rank({}), std::invalid_argument);
   EXPECT_THROW(rank({score("painter", 1, 1.0, 0.1)}), std::invalid_argument);

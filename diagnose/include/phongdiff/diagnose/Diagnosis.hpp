@@ -46,7 +46,11 @@ struct Diagnosis {
   scene::Image correctImage;     // correct's image
   compare::Comparison residual;  // the user's image against the best variant
   const VariantResult& best() const { return ranking.front(); }
+  RankingRule rule;  // the rule the ranking was made with
   const VariantResult& correct() const;
+  // The variants after the best that tie with it (tiesWith): more complex explanations of
+  // the same image (unclamped beside correct for Phong), the simpler one named.
+  std::vector<std::string> tiedWithBest() const;
   // The explanation in one line: "your image matches the scene mirrored horizontally
   // (mirror_x): 51.4 dB, against 10.0 dB as it should be".
   std::string headline() const;

@@ -45,6 +45,10 @@ struct Ranking {
 // that the best explanation is moved to the front.
 Ranking rank(const std::vector<VariantScore>& scores, const RankingRule& rule = {});
 
+// Whether `a` ties with `top` under the rule's tie margins (at most tieDb lower in PSNR and
+// tieShare lower in matched share).
+bool tiesWith(const VariantScore& a, const VariantScore& top, const RankingRule& rule);
+
 // Whether `a` is clearly better than `b` under the rule's clear margins.
 bool clearlyBetter(const VariantScore& a, const VariantScore& b, const RankingRule& rule);
 
