@@ -49,9 +49,10 @@ compare::Comparison compareWith(const scene::Image& user, const scene::Image& va
   return compare::compare(user, variant, {.over_threshold = kMatchedError, .ssim = false});
 }
 
-std::string format(const char* fmt, double a, double b = 0.0) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
+// One number in a printf format ("%.1f dB").
+std::string format(const char* fmt, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, value);
   return buf;
 }
 
@@ -102,7 +103,8 @@ std::string Diagnosis::headline() const {
       for (std::size_t i = 1; i < ranking.size(); ++i)
         if (!tiesWith(ranking[i].score, b.score, rule))
           return line + "; the closest mistake, " + ranking[i].variant.name() + ", " +
-                 psnrText(ranking[i].metrics);
+                 psnrText(ranking[i].metrics) +
+                 (ranking[i].score.psnrDb > b.score.psnrDb ? " (not clearly better)" : "");
       return line;
     }
     case Finding::Unexplained:
