@@ -29,7 +29,7 @@ constexpr std::array<MistakeWords, 16> kWords = {{
     {Mistake::Blinn, "blinn", "with Blinn's half-vector specular", false},
     {Mistake::NormalsFlipped, "normals_flipped", "with the normals flipped", false},
     {Mistake::SwapRb, "swap_rb", "written as BGR instead of RGB", true},
-    {Mistake::Gamma, "gamma", "sRGB-encoded (gamma)", true},
+    {Mistake::Gamma, "gamma", "sRGB-encoded", true},
 }};
 
 const MistakeWords& wordsOf(Mistake m) {
