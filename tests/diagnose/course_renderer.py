@@ -153,7 +153,7 @@ def camera(scene, width, height):
 
 def render(scene, base_dir, width, height, shader, mistakes):
     if "other_shading" in mistakes:
-        shader = "gouraud" if shader == "phong" else "phong"
+        shader = "phong" if shader == "gouraud" else "gouraud"
     if "per_face_lighting" in mistakes:
         shader = "flat"
     specs = scene["objects"] if "objects" in scene else [
