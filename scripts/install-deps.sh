@@ -12,6 +12,7 @@ packages=(
   libpng-dev libopenexr-dev
   libdeflate-dev  # EXR ZIP chunks (compare/src/ExrScanlineDecoder.cpp)
   clang libclang-rt-14-dev
+  python3-numpy  # the independent course renderer of tests/diagnose (course_renderer.py)
   chromium  # the HTML report's browser test (tests/report/HtmlReportBrowserTest.cpp)
 )
 
