@@ -3,6 +3,7 @@ add_library(phongdiff_software
   src/Clipper.cpp
   src/MemoryNeed.cpp
   src/Pipeline.cpp
+  src/PipelineTrace.cpp
   src/SoftwareRenderer.cpp
   src/ThreadPool.cpp
   src/TileRasterizer.cpp

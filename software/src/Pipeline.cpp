@@ -42,6 +42,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
   if (options.coordinates != scene::Coordinates::World)
     moved = scene::inFrame(world, options.coordinates);
   const scene::Scene& s = moved ? *moved : world;
+  frameOrigin_ = scene::frameOrigin(world, options.coordinates);
   const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
   mvpF_ = glm::mat4(mvp);
   if constexpr (std::is_same_v<T, float>)
@@ -71,6 +72,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     o.firstPrimitive = first;
     first += static_cast<std::int32_t>(mesh.triangles.size());
     objects_.push_back(std::move(o));
+    objectNames_.push_back(s.objects[oi].name);
     terms_.push_back(
         scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms, options.model));
   }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/software/Pipeline.hpp"
 #include "phongdiff/software/ThreadPool.hpp"
@@ -27,6 +28,9 @@ void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOpt
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, kMaxThreads);
   pipeline_.reset();
+  rendered_ = false;
+  width_ = scene.image.width;
+  height_ = scene.image.height;
   if (precision_ == Precision::Float)
     pipeline_ = std::make_unique<Pipeline<float>>(scene, options);
   else
@@ -40,7 +44,20 @@ void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOpt
 
 scene::Image SoftwareRenderer::render() {
   if (!pipeline_) throw std::logic_error("SoftwareRenderer::render() called before prepare()");
-  return pipeline_->render(*pool_);
+  scene::Image image = pipeline_->render(*pool_);
+  rendered_ = true;
+  return image;
+}
+
+scene::RendererExplanation SoftwareRenderer::explain(int x, int y) const {
+  if (!pipeline_ || !rendered_)
+    throw std::logic_error("SoftwareRenderer::explain() called before render()");
+  if (x < 0 || y < 0 || x >= width_ || y >= height_)
+    throw scene::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
+                            ": outside the " + scene::sizeText(width_, height_) + " image");
+  scene::RendererExplanation e = pipeline_->explain(x, y);
+  e.renderer = precision_ == Precision::Float ? "software" : "oracle";
+  return e;
 }
 
 std::string SoftwareRenderer::description() const {

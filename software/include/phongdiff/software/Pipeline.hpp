@@ -4,11 +4,13 @@
 // pixels and the same visible triangle; only the shading arithmetic differs.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "phongdiff/scene/Image.hpp"
 #include "phongdiff/scene/PainterOrder.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
+#include "phongdiff/scene/PixelExplanation.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 #include "phongdiff/software/Clipper.hpp"
@@ -22,6 +24,9 @@ class PipelineBase {
  public:
   virtual ~PipelineBase() = default;
   virtual scene::Image render(ThreadPool& pool) = 0;
+  // What the last render() did at image pixel (x, y), row 0 at the top (PipelineTrace.cpp,
+  // docs/explain.md). Call only after render(), with a pixel inside the image.
+  virtual scene::RendererExplanation explain(int x, int y) const = 0;
 };
 
 template <typename T>
@@ -29,6 +34,7 @@ class Pipeline final : public PipelineBase {
  public:
   Pipeline(const scene::Scene& scene, const scene::RenderOptions& options);
   scene::Image render(ThreadPool& pool) override;
+  scene::RendererExplanation explain(int x, int y) const override;
 
  private:
   using V3 = scene::Vec3<T>;
@@ -56,6 +62,9 @@ class Pipeline final : public PipelineBase {
   void emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const ClipVertex<T>& c,
             std::int32_t object, std::int32_t primitive, const V3& flat, Chunk& out);
   void bin();
+  // explain's pieces (PipelineTrace.cpp).
+  void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
+  glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;
 
   scene::RenderOptions options_;
   int width_, height_;
@@ -66,6 +75,8 @@ class Pipeline final : public PipelineBase {
   std::vector<ObjectData> objects_;
   std::vector<scene::PhongTerms<T>> terms_;
   std::vector<scene::TriangleRef> drawOrder_;
+  glm::dvec3 frameOrigin_{0.0};           // explain reports positions in world space
+  std::vector<std::string> objectNames_;  // for explain
 
   // Per frame, kept to reuse their storage.
   std::vector<Chunk> chunks_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "phongdiff/scene/PixelExplanation.hpp"
 #include "phongdiff/scene/Renderer.hpp"
 
 namespace phongdiff::software {
@@ -25,12 +26,18 @@ class SoftwareRenderer final : public scene::Renderer {
   void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
   scene::Image render() override;            // fills rgba and primitive
   std::string description() const override;  // "software float, 2 threads" / "oracle double, ..."
+  // What the last render() did at image pixel (x, y), row 0 at the top (docs/explain.md);
+  // renderer "software" or "oracle". Throws std::logic_error before a render and
+  // scene::InputError for a pixel outside the image.
+  scene::RendererExplanation explain(int x, int y) const;
 
  private:
   Precision precision_;
   int threads_ = 0;
   std::unique_ptr<ThreadPool> pool_;
   std::unique_ptr<PipelineBase> pipeline_;
+  bool rendered_ = false;  // explain() reads the last frame
+  int width_ = 0, height_ = 0;
 };
 
 }  // namespace phongdiff::software
