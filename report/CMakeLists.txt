@@ -1,5 +1,8 @@
 add_library(phongdiff_report
   src/CompareReport.cpp
+  src/ExplainJson.cpp
+  src/ExplainText.cpp
+  src/PixelMatch.cpp
   src/Goldens.cpp
   src/HtmlReport.cpp
   src/HtmlText.cpp

@@ -1,0 +1,35 @@
+#pragma once
+// `phongdiff explain`: one pixel as each renderer made it, with the user's pixel when
+// given, written as readable text or as JSON (docs/explain.md).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "phongdiff/report/PixelMatch.hpp"
+#include "phongdiff/scene/PixelExplanation.hpp"
+
+namespace phongdiff::report {
+
+struct ExplainReport {
+  int x = 0, y = 0;  // row 0 at the top
+  int width = 0, height = 0;
+  std::string scene;                                  // the scene's name
+  std::string options;                                // e.g. "phong shading, z-buffer, perspective"
+  std::vector<scene::RendererExplanation> renderers;  // software, gl, oracle (those run)
+  std::optional<PixelMatch> match;                    // --image
+};
+
+// The text explain prints: per renderer the history, the visible triangle, its
+// interpolants, the terms and the value; then how the values and the user's pixel agree.
+std::string explainText(const ExplainReport& report);
+
+// {"pixel": {x, y}, "size", "scene", "options", "renderers": {software, gl, oracle: {covered,
+// history, winner, why, triangle, object, object_index, vertices, barycentrics, depth,
+// position, normal, normal_unnormalized, color, ambient, lights: [{light, L, n_dot_l,
+// r_dot_v, attenuation, diffuse, specular}], unclamped, vertex_terms, notes, value}},
+// "image": {file, value, equal_to, distances, closest}}; absent values are null.
+nlohmann::json explainJson(const ExplainReport& report);
+
+}  // namespace phongdiff::report
