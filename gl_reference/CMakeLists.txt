@@ -33,7 +33,8 @@ set(PHONGDIFF_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/flat_geometry.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/flat_fragment.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe_vertex.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe_fragment.glsl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe_fragment.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/explain_uniforms.glsl)
 set(PHONGDIFF_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
 add_custom_command(
   OUTPUT ${PHONGDIFF_EMBEDDED_SHADERS}
@@ -45,6 +46,7 @@ add_custom_command(
 
 add_library(phongdiff_gl_reference
   src/GlRenderer.cpp
+  src/GlRendererExplain.cpp
   src/GlProbe.cpp
   src/GlMemoryNeed.cpp
   src/GlContext.cpp

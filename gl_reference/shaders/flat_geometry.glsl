@@ -10,6 +10,11 @@ uniform vec3 uEye;
 
 flat out vec3 gColor;
 
+#ifdef PHONGDIFF_EXPLAIN
+smooth out vec3 gBarycentric;
+flat out vec4 gExplain0, gExplain1, gExplain2;  // see flat_fragment.glsl
+#endif
+
 void main() {
   vec3 centre = (vPosition[0] + vPosition[1] + vPosition[2]) / 3.0;
   vec3 N = safeNormalize(cross(vPosition[1] - vPosition[0], vPosition[2] - vPosition[0]));
@@ -17,6 +22,14 @@ void main() {
   vec3 color = phongShade(centre, N, c, uEye);
   for (int k = 0; k < 3; ++k) {
     gColor = color;
+#ifdef PHONGDIFF_EXPLAIN
+    gBarycentric = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+    bool interpolants = uExplainLight == -2;
+    gExplain0 = interpolants ? vec4(centre, 0.0) : explainTerms[0];
+    gExplain1 = interpolants ? vec4(cross(vPosition[1] - vPosition[0], vPosition[2] - vPosition[0]), 0.0)
+                             : explainTerms[1];
+    gExplain2 = interpolants ? vec4(c, 0.0) : explainTerms[2];
+#endif
     gl_PrimitiveID = gl_PrimitiveIDIn;  // the fragment shader's id, as without a geometry shader
     gl_Position = gl_in[k].gl_Position;
     EmitVertex();

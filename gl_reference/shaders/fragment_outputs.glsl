@@ -18,8 +18,43 @@ bool allFinite(vec3 v) {
   return !any(isnan(v)) && !any(isinf(v));
 }
 
+#ifdef PHONGDIFF_EXPLAIN
+// explain's attachments 2-5 (explain_uniforms.glsl). The geometry stage gives each
+// vertex of the scene triangle its unit weight, so these are its perspective-correct
+// barycentrics, also on a clipped piece (GL clips after the geometry stage).
+layout(location = 2) out vec4 oExplain0;
+layout(location = 3) out vec4 oExplain1;
+layout(location = 4) out vec4 oExplain2;
+layout(location = 5) out vec4 oExplain3;
+smooth in vec3 gBarycentric;
+
+// uExplainLight -2: (position, depth), (normal before normalisation, 0), (colour, 0);
+// otherwise the three terms t0, t1, t2 of phong_model.glsl's explainTerms.
+void writeExplain(vec3 position, vec3 normal, vec3 color, vec4 t0, vec4 t1, vec4 t2) {
+  if (uExplainLight == -2) {
+    oExplain0 = vec4(position, gl_FragCoord.z);
+    oExplain1 = vec4(normal, 0.0);
+    oExplain2 = vec4(color, 0.0);
+  } else {
+    oExplain0 = t0;
+    oExplain1 = t1;
+    oExplain2 = t2;
+  }
+  oExplain3 = vec4(gBarycentric, 0.0);
+}
+#endif
+
 void writeOutputs(vec3 color) {
   oColor = vec4(color, 1.0);
   oTriangle = uUseIdMap ? texelFetch(uIdMap, uIdMapBase + gl_PrimitiveID).r
                         : uIdOffset + gl_PrimitiveID;
+#ifdef PHONGDIFF_PEEL
+  // Peeling the pixel history: of the fragments after uPeelAfter in the draw order the
+  // depth test keeps the first drawn (depth = draw position, exact below 2^24), and
+  // attachment 2 records its real depth and draw position.
+  int drawIndex = uUseIdMap ? uIdMapBase + gl_PrimitiveID : uIdOffset + gl_PrimitiveID;
+  if (drawIndex <= uPeelAfter) discard;
+  gl_FragDepth = float(drawIndex - uPeelAfter - 1) * (1.0 / 16777216.0);
+  oExplain0 = vec4(gl_FragCoord.z, float(drawIndex), 0.0, 0.0);
+#endif
 }

@@ -3,10 +3,17 @@ in Gouraud {
   smooth vec4 colorW;
 } fragmentIn;
 
+#ifdef PHONGDIFF_EXPLAIN
+flat in vec4 gVertexTerms0, gVertexTerms1, gVertexTerms2;  // vertex uExplainVertex's
+#endif
+
 void main() {
   vec3 color = fragmentIn.color;
 #ifdef PHONGDIFF_AFFINE
   if (!allFinite(color)) color = fragmentIn.colorW.xyz / fragmentIn.colorW.w;
+#endif
+#ifdef PHONGDIFF_EXPLAIN
+  writeExplain(vec3(0.0), vec3(0.0), color, gVertexTerms0, gVertexTerms1, gVertexTerms2);
 #endif
   writeOutputs(color);
 }

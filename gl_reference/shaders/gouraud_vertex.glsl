@@ -11,8 +11,17 @@ out Gouraud {
   smooth vec4 colorW;  // (color w, w): the affine fallback, see fragment_outputs.glsl
 } vertexOut;
 
+#ifdef PHONGDIFF_EXPLAIN
+out vec4 vExplainTerms0, vExplainTerms1, vExplainTerms2;  // this vertex's explainTerms
+#endif
+
 void main() {
   vertexOut.color = phongShade(aPosition, aNormal, aColor, uEye);
+#ifdef PHONGDIFF_EXPLAIN
+  vExplainTerms0 = explainTerms[0];
+  vExplainTerms1 = explainTerms[1];
+  vExplainTerms2 = explainTerms[2];
+#endif
   gl_Position = uMVP * vec4(aPosition, 1.0);
   vertexOut.colorW = vec4(vertexOut.color * gl_Position.w, gl_Position.w);
 }

@@ -21,5 +21,9 @@ void main() {
     color = fragmentIn.colorW / fragmentIn.w;
   }
 #endif
-  writeOutputs(phongShade(position, safeNormalize(normal), color, uEye));
+  vec3 shaded = phongShade(position, safeNormalize(normal), color, uEye);
+#ifdef PHONGDIFF_EXPLAIN
+  writeExplain(position, normal, color, explainTerms[0], explainTerms[1], explainTerms[2]);
+#endif
+  writeOutputs(shaded);
 }

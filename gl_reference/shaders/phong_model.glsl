@@ -18,6 +18,13 @@ layout(std140) uniform PhongLights {
   vec4 uLightAttenuation[PHONGDIFF_MAX_LIGHTS];  // (kc, kl, kq); (1, 0, 0) means none
 };
 
+#ifdef PHONGDIFF_EXPLAIN
+// What phongShade saw, for explain (explain_uniforms.glsl): for uExplainLight = -1
+// (ambient, 0), (I before the clamp, 0), (N, 0); for light i (L, N.L), (diffuse, R.V),
+// (specular, att), with att > 0 exactly when the light was evaluated.
+vec4 explainTerms[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
+#endif
+
 #ifdef PHONGDIFF_ACCURATE_POW
 // x^n for n != 0 with the accuracy of std::pow (RenderOptions::glslPow): llvmpipe's
 // pow is exp2(n log2 x) and the ~1e-7 error of its log2 near x = 1 is multiplied by n.
@@ -59,6 +66,12 @@ vec3 safeNormalize(vec3 v) {
 vec3 phongShade(vec3 p, vec3 N, vec3 c, vec3 e) {
   vec3 I = vec3(0.0);
   if (uUseAmbient) I += uAmbient * c;
+#ifdef PHONGDIFF_EXPLAIN
+  if (uExplainLight == -1) {
+    explainTerms[0] = vec4(I, 0.0);
+    explainTerms[2] = vec4(N, 0.0);
+  }
+#endif
   if (uLightCount > 0) {
     vec3 V = safeNormalize(e - p);  // eye on the surface: no highlight
     for (int i = 0; i < uLightCount; ++i) {
@@ -80,8 +93,18 @@ vec3 phongShade(vec3 p, vec3 N, vec3 c, vec3 e) {
         RdotV = dot(R, V);
         specular = uKs * phongPower(max(RdotV, 0.0), uN);
       }
+#ifdef PHONGDIFF_EXPLAIN
+      if (i == uExplainLight) {
+        explainTerms[0] = vec4(L, NdotL);
+        explainTerms[1] = vec4(diffuse, RdotV);
+        explainTerms[2] = vec4(specular, att);
+      }
+#endif
       I += att * uLightIntensity[i].xyz * (diffuse + specular);
     }
   }
+#ifdef PHONGDIFF_EXPLAIN
+  if (uExplainLight == -1) explainTerms[1] = vec4(I, 0.0);
+#endif
   return clamp(I, vec3(0.0), vec3(1.0));
 }

@@ -1,6 +1,8 @@
 // Pass-through stage for softpipe only. Measured on Mesa 22.3 softpipe: a fragment
 // shader that reads gl_PrimitiveID with no geometry shader draws nothing, while one
 // fed by a geometry shader works. The values pass unchanged; llvmpipe skips this stage.
+// The explain variants (PHONGDIFF_EXPLAIN) always have it: it adds the barycentrics
+// and, for gouraud, passes the terms of vertex uExplainVertex to the fragments.
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
@@ -49,9 +51,29 @@ void copyVaryings(int k) {
 }
 #endif
 
+#ifdef PHONGDIFF_EXPLAIN
+smooth out vec3 gBarycentric;
+#endif
+#if defined(PHONGDIFF_EXPLAIN) && defined(PHONGDIFF_GOURAUD)
+in vec4 vExplainTerms0[], vExplainTerms1[], vExplainTerms2[];
+flat out vec4 gVertexTerms0, gVertexTerms1, gVertexTerms2;
+#endif
+
 void main() {
   for (int k = 0; k < 3; ++k) {
     copyVaryings(k);
+#ifdef PHONGDIFF_EXPLAIN
+    gBarycentric = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+#endif
+#if defined(PHONGDIFF_EXPLAIN) && defined(PHONGDIFF_GOURAUD)
+    for (int j = 0; j < 3; ++j) {
+      if (j == uExplainVertex) {
+        gVertexTerms0 = vExplainTerms0[j];
+        gVertexTerms1 = vExplainTerms1[j];
+        gVertexTerms2 = vExplainTerms2[j];
+      }
+    }
+#endif
     gl_PrimitiveID = gl_PrimitiveIDIn;
     gl_Position = gl_in[k].gl_Position;
     EmitVertex();

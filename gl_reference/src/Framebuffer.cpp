@@ -19,7 +19,8 @@ GLuint makeRenderbuffer(GLenum format, int width, int height) {
 
 }  // namespace
 
-Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
+Framebuffer::Framebuffer(int width, int height, int explainAttachments)
+    : width_(width), height_(height) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
@@ -34,6 +35,11 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, ids_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  for (int i = 0; i < explainAttachments; ++i) {
+    explain_.push_back(makeRenderbuffer(GL_RGBA32F, width, height));
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT2 + i),
+                              GL_RENDERBUFFER, explain_.back());
+  }
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw GlError("framebuffer RGBA32F + R32I + DEPTH_COMPONENT32F is incomplete (status " +
@@ -46,12 +52,16 @@ Framebuffer::~Framebuffer() {
   glDeleteFramebuffers(1, &framebuffer_);
   const GLuint rbs[] = {color_, ids_, depth_};
   glDeleteRenderbuffers(3, rbs);
+  if (!explain_.empty())
+    glDeleteRenderbuffers(static_cast<GLsizei>(explain_.size()), explain_.data());
 }
 
 void Framebuffer::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  const GLenum drawBuffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, drawBuffers);
+  std::vector<GLenum> drawBuffers = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  for (std::size_t i = 0; i < explain_.size(); ++i)
+    drawBuffers.push_back(static_cast<GLenum>(GL_COLOR_ATTACHMENT2 + i));
+  glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
   glViewport(0, 0, width_, height_);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DITHER);
@@ -70,6 +80,26 @@ void Framebuffer::clear(glm::vec3 background) const {
   glClearBufferfv(GL_COLOR, 0, color);
   glClearBufferiv(GL_COLOR, 1, noTriangle);
   glClearBufferfv(GL_DEPTH, 0, &far);
+  const GLfloat zero[] = {0.0f, 0.0f, 0.0f, 0.0f};
+  for (std::size_t i = 0; i < explain_.size(); ++i)
+    glClearBufferfv(GL_COLOR, static_cast<GLint>(2 + i), zero);
+}
+
+Framebuffer::Pixel Framebuffer::readPixel(int x, int y) const {
+  Pixel p;
+  p.color.resize(4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, p.color.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(x, y, 1, 1, GL_RED_INTEGER, GL_INT, &p.triangle);
+  for (std::size_t i = 0; i < explain_.size(); ++i) {
+    std::vector<float>& v = p.explain.emplace_back(4);
+    glReadBuffer(static_cast<GLenum>(GL_COLOR_ATTACHMENT2 + i));
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, v.data());
+  }
+  checkGl("glReadPixels of one pixel");
+  return p;
 }
 
 std::vector<float> Framebuffer::readColor() const {

@@ -11,7 +11,9 @@ namespace phongdiff::gl_reference {
 
 class Framebuffer {
  public:
-  Framebuffer(int width, int height);  // needs the context current; throws GlError
+  // needs the context current; throws GlError. explainAttachments: that many more RGBA32F
+  // colour attachments from 2 on (`phongdiff explain`).
+  Framebuffer(int width, int height, int explainAttachments = 0);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -24,6 +26,13 @@ class Framebuffer {
   // Both in GL row order (row 0 at the bottom).
   std::vector<float> readColor() const;
   std::vector<std::int32_t> readTriangleIds() const;
+  // Pixel (x, y), GL row order: colour 0, the id, then each explain attachment's RGBA.
+  struct Pixel {
+    std::vector<float> color;
+    std::int32_t triangle = -1;
+    std::vector<std::vector<float>> explain;
+  };
+  Pixel readPixel(int x, int y) const;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -35,6 +44,7 @@ class Framebuffer {
   GLuint color_ = 0;
   GLuint ids_ = 0;
   GLuint depth_ = 0;
+  std::vector<GLuint> explain_;
 };
 
 }  // namespace phongdiff::gl_reference

@@ -5,24 +5,13 @@
 #include <algorithm>
 #include <optional>
 
-#include "Framebuffer.hpp"
 #include "GlContext.hpp"
-#include "GlMesh.hpp"
-#include "ShadingProgram.hpp"
+#include "GlRendererState.hpp"
 #include "phongdiff/scene/PainterOrder.hpp"
-#include "phongdiff/scene/PhongModel.hpp"
 
 namespace phongdiff::gl_reference {
 
 namespace {
-
-// A maximal run of consecutive painter-order triangles of one object: one draw call.
-struct PainterRun {
-  std::uint32_t object;
-  std::size_t firstInObject;  // into that object's painter index buffer
-  std::size_t count;
-  std::size_t firstInOrder;  // into the global painter order (and uIdMap)
-};
 
 void checkMesh(const scene::Object& object, std::size_t index) {
   const scene::Mesh& m = object.mesh;
@@ -38,58 +27,6 @@ void checkMesh(const scene::Object& object, std::size_t index) {
 }
 
 }  // namespace
-
-struct GlRenderer::State {
-  glm::mat4 mvp{1.0f};
-  glm::vec3 eye{0.0f};
-  glm::vec3 background{1.0f};
-  scene::Visibility visibility = scene::Visibility::ZBuffer;
-  std::optional<Framebuffer> framebuffer;
-  std::optional<ShadingProgram> program;
-  std::vector<std::unique_ptr<GlMesh>> meshes;
-  std::vector<scene::PhongTerms<float>> terms;  // per object
-  std::vector<int> idOffsets;                   // per object: id of its triangle 0
-  std::vector<PainterRun> runs;
-  GLuint idMapBuffer = 0;  // painter order -> global triangle id, as a buffer texture
-  GLuint idMapTexture = 0;
-
-  void releaseIdMap() {
-    if (idMapTexture != 0) glDeleteTextures(1, &idMapTexture);
-    if (idMapBuffer != 0) glDeleteBuffers(1, &idMapBuffer);
-    idMapTexture = idMapBuffer = 0;
-  }
-  ~State() { releaseIdMap(); }
-
-  void preparePainter(const scene::Scene& scene) {
-    const std::vector<scene::TriangleRef> order = scene::painterOrder(scene);
-    std::vector<std::vector<std::uint32_t>> perObject(scene.objects.size());
-    std::vector<std::int32_t> idMap;
-    idMap.reserve(order.size());
-    runs.clear();
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const scene::TriangleRef& ref = order[i];
-      std::vector<std::uint32_t>& own = perObject[ref.object];
-      if (runs.empty() || runs.back().object != ref.object) {
-        runs.push_back({ref.object, own.size(), 0, i});
-      }
-      ++runs.back().count;
-      own.push_back(ref.triangle);
-      idMap.push_back(idOffsets[ref.object] + static_cast<std::int32_t>(ref.triangle));
-    }
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-      meshes[o]->setPainterOrder(scene.objects[o].mesh, perObject[o]);
-    }
-    releaseIdMap();
-    glGenBuffers(1, &idMapBuffer);
-    glBindBuffer(GL_TEXTURE_BUFFER, idMapBuffer);
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(idMap.size() * sizeof(std::int32_t)),
-                 idMap.data(), GL_STATIC_DRAW);
-    glGenTextures(1, &idMapTexture);
-    glBindTexture(GL_TEXTURE_BUFFER, idMapTexture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32I, idMapBuffer);
-    checkGl("painter order upload");
-  }
-};
 
 GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {
   // GL 3.3 promises only 16 KiB per uniform block; llvmpipe and softpipe give 64 KiB.
@@ -144,12 +81,40 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
   state->eye = glm::vec3(scene.camera.eye);
   state->background = glm::vec3(scene.image.background);
   state->visibility = options.visibility;
+  state->options = options;
+  state->frameOrigin = scene::frameOrigin(world, options.coordinates);
   state->framebuffer.emplace(scene.image.width, scene.image.height);
   state->program.emplace(options.shading, options.interpolation, options.glslPow,
                          context_->needsPrimitiveIdStage());
   if (options.visibility == scene::Visibility::Painter) state->preparePainter(world);
   checkGl("GlRenderer::prepare");
   state_ = std::move(state);
+}
+
+void GlRenderer::State::draw(const ShadingProgram& p, bool depthTest) const {
+  p.use();
+  p.setFrame(mvp, eye);
+  if (depthTest)
+    glEnable(GL_DEPTH_TEST);
+  else
+    glDisable(GL_DEPTH_TEST);  // painter: last drawn wins
+  if (visibility == scene::Visibility::Painter) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, idMapTexture);
+    std::optional<std::uint32_t> current;
+    for (const PainterRun& run : runs) {
+      if (current != run.object) p.setObject(terms[run.object]);
+      current = run.object;
+      p.setIdMapBase(static_cast<int>(run.firstInOrder));
+      meshes[run.object]->drawPainter(run.firstInObject, run.count);
+    }
+  } else {
+    for (std::size_t o = 0; o < meshes.size(); ++o) {
+      p.setObject(terms[o]);
+      p.setIdOffset(idOffsets[o]);
+      meshes[o]->draw();
+    }
+  }
 }
 
 scene::Image GlRenderer::render() {
@@ -159,27 +124,7 @@ scene::Image GlRenderer::render() {
   const Framebuffer& fb = *s.framebuffer;
   fb.bind();
   fb.clear(s.background);
-  s.program->use();
-  s.program->setFrame(s.mvp, s.eye);
-  if (s.visibility == scene::Visibility::Painter) {
-    glDisable(GL_DEPTH_TEST);  // last drawn wins
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_BUFFER, s.idMapTexture);
-    std::optional<std::uint32_t> current;
-    for (const PainterRun& run : s.runs) {
-      if (current != run.object) s.program->setObject(s.terms[run.object]);
-      current = run.object;
-      s.program->setIdMapBase(static_cast<int>(run.firstInOrder));
-      s.meshes[run.object]->drawPainter(run.firstInObject, run.count);
-    }
-  } else {
-    glEnable(GL_DEPTH_TEST);
-    for (std::size_t o = 0; o < s.meshes.size(); ++o) {
-      s.program->setObject(s.terms[o]);
-      s.program->setIdOffset(s.idOffsets[o]);
-      s.meshes[o]->draw();
-    }
-  }
+  s.draw(*s.program, s.visibility == scene::Visibility::ZBuffer);
   glFinish();
   checkGl("GlRenderer::render");
 

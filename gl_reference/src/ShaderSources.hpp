@@ -16,5 +16,6 @@ extern const char* const flat_geometry;
 extern const char* const flat_fragment;
 extern const char* const probe_vertex;
 extern const char* const probe_fragment;
+extern const char* const explain_uniforms;
 
 }  // namespace phongdiff::gl_reference::shaders

@@ -14,7 +14,7 @@ namespace {
 
 constexpr GLuint kLightsBinding = 0;  // the uniform buffer binding of PhongLights
 
-std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage) {
+std::vector<ShaderStage> shadingStages(scene::Shading shading, bool primitiveIdStage) {
   using namespace shaders;
   std::vector<ShaderStage> stages;
   switch (shading) {
@@ -36,6 +36,29 @@ std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage
   return stages;
 }
 
+// The explain variants always have a geometry stage (it makes the barycentrics), and
+// every stage starts with the explain uniforms.
+std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage,
+                                   ExplainVariant explain) {
+  if (explain == ExplainVariant::None) return shadingStages(shading, primitiveIdStage);
+  std::vector<ShaderStage> stages = shadingStages(shading, true);
+  for (ShaderStage& stage : stages)
+    stage.parts.insert(stage.parts.begin(), shaders::explain_uniforms);
+  return stages;
+}
+
+std::string explainDefines(ExplainVariant explain) {
+  switch (explain) {
+    case ExplainVariant::Record:
+      return "#define PHONGDIFF_EXPLAIN 1\n";
+    case ExplainVariant::Peel:
+      return "#define PHONGDIFF_EXPLAIN 1\n#define PHONGDIFF_PEEL 1\n";
+    case ExplainVariant::None:
+    default:
+      return "";
+  }
+}
+
 }  // namespace
 
 std::string shaderDefines(scene::Interpolation interpolation, scene::GlslPow pow) {
@@ -48,10 +71,11 @@ std::string shaderDefines(scene::Interpolation interpolation, scene::GlslPow pow
 }
 
 ShadingProgram::ShadingProgram(scene::Shading shading, scene::Interpolation interpolation,
-                               scene::GlslPow pow, bool primitiveIdStage)
+                               scene::GlslPow pow, bool primitiveIdStage, ExplainVariant explain)
     : program_(shaderDefines(interpolation, pow) +
-                   (shading == scene::Shading::Gouraud ? "#define PHONGDIFF_GOURAUD 1\n" : ""),
-               stagesFor(shading, primitiveIdStage)) {
+                   (shading == scene::Shading::Gouraud ? "#define PHONGDIFF_GOURAUD 1\n" : "") +
+                   explainDefines(explain),
+               stagesFor(shading, primitiveIdStage, explain)) {
   program_.bindUniformBlock("PhongLights", kLightsBinding);
   glGenBuffers(1, &lightBuffer_);
   glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_);
@@ -112,6 +136,12 @@ void ShadingProgram::setObject(const scene::PhongTerms<float>& terms) const {
 void ShadingProgram::setIdOffset(int offset) const {
   glUniform1i(program_.uniform("uUseIdMap"), 0);
   glUniform1i(program_.uniform("uIdOffset"), offset);
+}
+
+void ShadingProgram::setExplain(int light, int vertex, int peelAfter) const {
+  glUniform1i(program_.uniform("uExplainLight"), light);
+  glUniform1i(program_.uniform("uExplainVertex"), vertex);
+  glUniform1i(program_.uniform("uPeelAfter"), peelAfter);
 }
 
 void ShadingProgram::setIdMapBase(int base) const {

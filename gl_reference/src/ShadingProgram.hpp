@@ -11,12 +11,17 @@
 
 namespace phongdiff::gl_reference {
 
+// The same sources compiled for `phongdiff explain` (shaders/explain_uniforms.glsl):
+// Record writes interpolants and terms into attachments 2-5, Peel also peels the pixel
+// history (it writes gl_FragDepth, so it never draws an image).
+enum class ExplainVariant { None, Record, Peel };
+
 class ShadingProgram {
  public:
   // primitiveIdStage: add the pass-through geometry stage that softpipe needs for
   // gl_PrimitiveID (shaders/primitive_id_geometry.glsl); flat has its own.
   ShadingProgram(scene::Shading shading, scene::Interpolation interpolation, scene::GlslPow pow,
-                 bool primitiveIdStage);
+                 bool primitiveIdStage, ExplainVariant explain = ExplainVariant::None);
   ~ShadingProgram();
   ShadingProgram(const ShadingProgram&) = delete;
   ShadingProgram& operator=(const ShadingProgram&) = delete;
@@ -32,6 +37,8 @@ class ShadingProgram {
   void setIdOffset(int offset) const;
   // ... or uIdMap[base + gl_PrimitiveID] (painter order).
   void setIdMapBase(int base) const;
+  // The explain variants' uniforms (shaders/explain_uniforms.glsl).
+  void setExplain(int light, int vertex, int peelAfter) const;
 
  private:
   GlProgram program_;

@@ -7,6 +7,7 @@
 #include "phongdiff/gl_reference/GlBackend.hpp"
 #include "phongdiff/gl_reference/GlError.hpp"
 #include "phongdiff/scene/Limits.hpp"
+#include "phongdiff/scene/PixelExplanation.hpp"
 #include "phongdiff/scene/Renderer.hpp"
 
 namespace phongdiff::gl_reference {
@@ -29,6 +30,11 @@ class GlRenderer final : public scene::Renderer {
   // Draws, glFinish, reads back RGBA32F and triangle ids, flips to row 0 at the top.
   scene::Image render() override;
   std::string description() const override;  // GL_RENDERER + " / " + GL_VERSION
+  // What GL does at image pixel (x, y), row 0 at the top (docs/explain.md): scissored
+  // passes of the same shaders compiled with more outputs (GlRendererExplain.cpp).
+  // `scene` is the one given to prepare(). Throws scene::InputError for a pixel outside
+  // the image.
+  scene::RendererExplanation explain(const scene::Scene& scene, int x, int y);
 
   std::string glRenderer() const;
   std::string glVersion() const;
