@@ -3,6 +3,7 @@ add_executable(phongdiff
   src/AccuracyCommand.cpp
   src/Commands.cpp
   src/ExitCode.cpp
+  src/ExplainCommand.cpp
   src/OptionParsing.cpp
   src/PictureOptionParsing.cpp
   src/ReferenceRender.cpp

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ExplainCommand.hpp"
 #include "FrameTimer.hpp"
 #include "OptionParsing.hpp"
 #include "ReferenceRender.hpp"
@@ -156,6 +157,14 @@ int runCompare(const CompareArgs& args) {
   std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), bName.c_str(), a.width,
               a.height);
   printSummary(c);
+  const auto worst = compare::worstShadingPixel(c);
+  if (args.reference && worst) {  // without a scene there is nothing to explain
+    RenderArgs at = *args.reference;
+    at.size = std::pair{a.width, a.height};
+    std::printf(
+        "  %s\n",
+        compare::explainLine(*worst, explainCommand(at, worst->x, worst->y, args.a)).c_str());
+  }
   const report::Verdict v = report::judge(c, a, b, args.tolerance);
   const int code = printVerdict(v);
   nlohmann::json j = c.toJson();
@@ -227,6 +236,10 @@ int runCheck(const CheckArgs& args) {
   std::printf("  gl        %-60s %s\n", ref.description.c_str(), ref.times.summary().c_str());
   std::printf("  oracle    %-60s %s\n", exact.description.c_str(), exact.times.summary().c_str());
   printSummary(c);
+  if (const auto worst = compare::worstShadingPixel(c))
+    std::printf(
+        "  %s\n",
+        compare::explainLine(*worst, explainCommand(args.render, worst->x, worst->y)).c_str());
   const auto vsExact = [](const compare::Metrics& e) {
     char buf[64];
     if (!e.all.psnr_db) return std::string("equal");

@@ -13,6 +13,7 @@
 #include "AccuracyCommand.hpp"
 #include "Commands.hpp"
 #include "ExitCode.hpp"
+#include "ExplainCommand.hpp"
 #include "OptionParsing.hpp"
 #include "PictureOptionParsing.hpp"
 #include "RegressCommand.hpp"
@@ -25,7 +26,8 @@ namespace {
 
 using namespace phongdiff;
 
-constexpr const char* kCommands[] = {"render", "compare", "check", "accuracy", "regress"};
+constexpr const char* kCommands[] = {"render",   "compare", "check",
+                                     "accuracy", "regress", "explain"};
 
 struct RenderWords {
   std::string terms = "ambient,diffuse,specular", size;
@@ -235,9 +237,10 @@ report::Tolerance toleranceFrom(const ToleranceWords& w, const report::Tolerance
 // CLI11 says "A subcommand is required" for a mistyped command; say what was wrong.
 bool knownCommand(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr,
-                 "phongdiff: expected a command: render, compare, check, accuracy or regress (see "
-                 "phongdiff --help)\n");
+    std::fprintf(
+        stderr,
+        "phongdiff: expected a command: render, compare, check, accuracy, regress or explain "
+        "(see phongdiff --help)\n");
     return false;
   }
   const std::string first = argv[1];
@@ -246,8 +249,8 @@ bool knownCommand(int argc, char** argv) {
     if (first == c) return true;
   std::fprintf(
       stderr,
-      "phongdiff: unknown command '%s' (expected render, compare, check, accuracy or regress; "
-      "see phongdiff --help)\n",
+      "phongdiff: unknown command '%s' (expected render, compare, check, accuracy, regress or "
+      "explain; see phongdiff --help)\n",
       app::oneLine(app::shortText(first)).c_str());
   return false;
 }
@@ -342,6 +345,21 @@ int run(int argc, char** argv) {
   regressCmd->add_option("--case", regress.caseName, "run only this case");
   addCommonOptions(*regressCmd, regressCommon);
 
+  app::ExplainArgs explain;
+  RenderWords explainWords;
+  CommonWords explainCommon;
+  auto* explainCmd = cli.add_subcommand(
+      "explain", "what software, GL and the oracle made of one pixel, term by term");
+  explainCmd->add_option("scene", explain.render.scene,
+                         "scene file (default: the built-in default scene)");
+  explainCmd->add_option("--pixel", explain.pixel, "the pixel X,Y (row 0 at the top)")->required();
+  addRenderOptions(*explainCmd, explain.render, explainWords);
+  explainCmd->add_option("--image", explain.image,
+                         "your render of the scene (.png or .exr): which renderer or term it "
+                         "matches");
+  explainCmd->add_option("--json", explain.json, "also write the explanation as JSON");
+  addCommonOptions(*explainCmd, explainCommon);
+
   if (!knownCommand(argc, argv)) return app::kExitBadInput;
   try {
     cli.parse(argc, argv);
@@ -370,6 +388,11 @@ int run(int argc, char** argv) {
     applyCommonWords(accuracyCommon);
     applyRenderWords(accuracy.render, accuracyWords);
     return app::runAccuracy(accuracy);
+  }
+  if (*explainCmd) {
+    applyCommonWords(explainCommon);
+    applyRenderWords(explain.render, explainWords);
+    return app::runExplain(explain);
   }
   if (*regressCmd) {
     applyCommonWords(regressCommon);

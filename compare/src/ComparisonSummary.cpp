@@ -121,4 +121,16 @@ std::vector<std::string> summaryLines(const Comparison& comparison) {
   return lines;
 }
 
+std::optional<WorstShadingPixel> worstShadingPixel(const Comparison& comparison) {
+  const DifferenceClasses& c = comparison.metrics.classes;
+  const bool shading = c.shading.pixels > 0 && c.shading.max_abs_error_channel >= 0;
+  const Figures& f = shading ? c.shading : c.covered_both;
+  if (f.max_abs_error_channel < 0 || !(f.max_abs_error > 0.0)) return std::nullopt;
+  return WorstShadingPixel{f.max_abs_error_x, f.max_abs_error_y, f.max_abs_error, shading && c.ids};
+}
+
+std::string explainLine(const WorstShadingPixel& p, const std::string& command) {
+  return format("worst shading pixel (%d, %d), error %.3g: %s", p.x, p.y, p.error, command.c_str());
+}
+
 }  // namespace phongdiff::compare
