@@ -11,8 +11,13 @@ uniform vec3 uEye;
 flat out vec3 gColor;
 
 #ifdef PHONGDIFF_EXPLAIN
-smooth out vec3 gBarycentric;
 flat out vec4 gExplain0, gExplain1, gExplain2;  // see flat_fragment.glsl
+#endif
+#ifdef PHONGDIFF_EXPLAIN_WEIGHTS
+PHONGDIFF_INTERP out vec3 gBarycentric;
+#ifdef PHONGDIFF_AFFINE
+smooth out vec4 gBarycentricW;
+#endif
 #endif
 
 void main() {
@@ -22,8 +27,13 @@ void main() {
   vec3 color = phongShade(centre, N, c, uEye);
   for (int k = 0; k < 3; ++k) {
     gColor = color;
-#ifdef PHONGDIFF_EXPLAIN
+#ifdef PHONGDIFF_EXPLAIN_WEIGHTS
     gBarycentric = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+#ifdef PHONGDIFF_AFFINE
+    gBarycentricW = vec4(gBarycentric * gl_in[k].gl_Position.w, gl_in[k].gl_Position.w);
+#endif
+#endif
+#ifdef PHONGDIFF_EXPLAIN
     bool interpolants = uExplainLight == -2;
     gExplain0 = interpolants ? vec4(centre, 0.0) : explainTerms[0];
     gExplain1 = interpolants ? vec4(cross(vPosition[1] - vPosition[0], vPosition[2] - vPosition[0]), 0.0)

@@ -19,14 +19,21 @@ bool allFinite(vec3 v) {
 }
 
 #ifdef PHONGDIFF_EXPLAIN
-// explain's attachments 2-5 (explain_uniforms.glsl). The geometry stage gives each
-// vertex of the scene triangle its unit weight, so these are its perspective-correct
-// barycentrics, also on a clipped piece (GL clips after the geometry stage).
+// explain's attachments 2-5 (explain_uniforms.glsl).
 layout(location = 2) out vec4 oExplain0;
 layout(location = 3) out vec4 oExplain1;
 layout(location = 4) out vec4 oExplain2;
 layout(location = 5) out vec4 oExplain3;
-smooth in vec3 gBarycentric;
+#ifdef PHONGDIFF_EXPLAIN_WEIGHTS
+// The weights variant's geometry stage gives each vertex of the scene triangle its unit
+// weight, so these are its barycentrics as the varyings use them (perspective-correct,
+// or screen-linear in affine mode), also on a clipped piece (GL clips after it). Only
+// this variant has the stage: on llvmpipe it moves the varyings by a few ulp.
+PHONGDIFF_INTERP in vec3 gBarycentric;
+#ifdef PHONGDIFF_AFFINE
+smooth in vec4 gBarycentricW;  // (weights w, w): the affine fallback, as for the varyings
+#endif
+#endif
 
 // uExplainLight -2: (position, depth), (normal before normalisation, 0), (colour, 0);
 // otherwise the three terms t0, t1, t2 of phong_model.glsl's explainTerms.
@@ -40,7 +47,14 @@ void writeExplain(vec3 position, vec3 normal, vec3 color, vec4 t0, vec4 t1, vec4
     oExplain1 = t1;
     oExplain2 = t2;
   }
-  oExplain3 = vec4(gBarycentric, 0.0);
+  vec3 weights = vec3(0.0);
+#ifdef PHONGDIFF_EXPLAIN_WEIGHTS
+  weights = gBarycentric;
+#ifdef PHONGDIFF_AFFINE
+  if (!allFinite(weights)) weights = gBarycentricW.xyz / gBarycentricW.w;
+#endif
+#endif
+  oExplain3 = vec4(weights, 0.0);
 }
 #endif
 

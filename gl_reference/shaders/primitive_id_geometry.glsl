@@ -1,8 +1,8 @@
 // Pass-through stage for softpipe only. Measured on Mesa 22.3 softpipe: a fragment
 // shader that reads gl_PrimitiveID with no geometry shader draws nothing, while one
 // fed by a geometry shader works. The values pass unchanged; llvmpipe skips this stage.
-// The explain variants (PHONGDIFF_EXPLAIN) always have it: it adds the barycentrics
-// and, for gouraud, passes the terms of vertex uExplainVertex to the fragments.
+// explain's weights variant (PHONGDIFF_EXPLAIN_WEIGHTS) always has it: it adds the
+// barycentrics and, for gouraud, passes the terms of vertex uExplainVertex on.
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
@@ -51,10 +51,13 @@ void copyVaryings(int k) {
 }
 #endif
 
-#ifdef PHONGDIFF_EXPLAIN
-smooth out vec3 gBarycentric;
+#ifdef PHONGDIFF_EXPLAIN_WEIGHTS
+PHONGDIFF_INTERP out vec3 gBarycentric;
+#ifdef PHONGDIFF_AFFINE
+smooth out vec4 gBarycentricW;
 #endif
-#if defined(PHONGDIFF_EXPLAIN) && defined(PHONGDIFF_GOURAUD)
+#endif
+#if defined(PHONGDIFF_EXPLAIN_WEIGHTS) && defined(PHONGDIFF_GOURAUD)
 in vec4 vExplainTerms0[], vExplainTerms1[], vExplainTerms2[];
 flat out vec4 gVertexTerms0, gVertexTerms1, gVertexTerms2;
 #endif
@@ -62,10 +65,13 @@ flat out vec4 gVertexTerms0, gVertexTerms1, gVertexTerms2;
 void main() {
   for (int k = 0; k < 3; ++k) {
     copyVaryings(k);
-#ifdef PHONGDIFF_EXPLAIN
+#ifdef PHONGDIFF_EXPLAIN_WEIGHTS
     gBarycentric = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+#ifdef PHONGDIFF_AFFINE
+    gBarycentricW = vec4(gBarycentric * gl_in[k].gl_Position.w, gl_in[k].gl_Position.w);
 #endif
-#if defined(PHONGDIFF_EXPLAIN) && defined(PHONGDIFF_GOURAUD)
+#endif
+#if defined(PHONGDIFF_EXPLAIN_WEIGHTS) && defined(PHONGDIFF_GOURAUD)
     for (int j = 0; j < 3; ++j) {
       if (j == uExplainVertex) {
         gVertexTerms0 = vExplainTerms0[j];

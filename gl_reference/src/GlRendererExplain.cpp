@@ -31,10 +31,12 @@ scene::RendererExplanation GlRenderer::explain(const scene::Scene& world, int x,
   context_->makeCurrent();
   if (!s.explainFramebuffer) {
     s.explainFramebuffer.emplace(w, h, kExplainAttachments);
-    s.recordProgram.emplace(s.options.shading, s.options.interpolation, s.options.glslPow, true,
-                            ExplainVariant::Record);
-    s.peelProgram.emplace(s.options.shading, s.options.interpolation, s.options.glslPow, true,
-                          ExplainVariant::Peel);
+    const bool idStage = context_->needsPrimitiveIdStage();
+    const scene::RenderOptions& o = s.options;
+    s.recordProgram.emplace(o.shading, o.interpolation, o.glslPow, idStage, ExplainVariant::Record);
+    s.weightsProgram.emplace(o.shading, o.interpolation, o.glslPow, idStage,
+                             ExplainVariant::Weights);
+    s.peelProgram.emplace(o.shading, o.interpolation, o.glslPow, idStage, ExplainVariant::Peel);
   }
   const Framebuffer& fb = *s.explainFramebuffer;
   const int gy = h - 1 - y;  // GL row 0 is the bottom
@@ -96,7 +98,11 @@ scene::RendererExplanation GlRenderer::explain(const scene::Scene& world, int x,
         "the explain variant of the shaders drew another value here than the "
         "image's program; its interpolants and terms may not be the image's");
   e.depth = r.explain[0][3];
-  e.barycentrics = glm::dvec3(xyz(r.explain[3]));
+  const ShadingProgram& weights = *s.weightsProgram;
+  const Framebuffer::Pixel wp = pass(fb, weights, zbuffer, kInterpolants, 0, -1);
+  if (wp.triangle != image.triangle)
+    e.notes.push_back("the weights variant of the shaders sees another triangle here");
+  e.barycentrics = glm::dvec3(xyz(wp.explain[3]));
   e.color = glm::dvec3(xyz(r.explain[2]));
   if (s.options.shading == scene::Shading::Gouraud) {
     glm::dvec3 p(0.0), n(0.0);
@@ -122,14 +128,18 @@ scene::RendererExplanation GlRenderer::explain(const scene::Scene& world, int x,
 
   // The terms: one pass for ambient, the sum and N, one per light (gouraud: per vertex).
   const scene::PhongTerms<float>& terms = s.terms[object];
+  // Gouraud's vertex terms pass through the weights variant's geometry stage; they are
+  // computed in the vertex shader, before it, so the stage does not touch them.
+  const ShadingProgram& termsProgram =
+      s.options.shading == scene::Shading::Gouraud ? weights : record;
   const auto termsAt = [&](int vertex) {
     scene::ShadingTerms t;
     scene::TermRecorder rec{&t};
-    const Framebuffer::Pixel sums = pass(fb, record, zbuffer, kSums, vertex, -1);
+    const Framebuffer::Pixel sums = pass(fb, termsProgram, zbuffer, kSums, vertex, -1);
     rec.ambient(xyz(sums.explain[0]));
     if (s.options.shading != scene::Shading::Gouraud) e.normal = glm::dvec3(xyz(sums.explain[2]));
     for (std::size_t i = 0; i < terms.lights.size(); ++i) {
-      const Framebuffer::Pixel l = pass(fb, record, zbuffer, static_cast<int>(i), vertex, -1);
+      const Framebuffer::Pixel l = pass(fb, termsProgram, zbuffer, static_cast<int>(i), vertex, -1);
       const std::vector<float>&a = l.explain[0], &b = l.explain[1], &c = l.explain[2];
       if (!(c[3] > 0.0f)) continue;  // not evaluated: the light is on the surface
       rec.light(terms.lights[i], xyz(a), a[3], b[3], c[3], xyz(b), xyz(c));

@@ -48,10 +48,11 @@ struct GlRenderer::State {
   }
   // explain's target and programs, made on its first call (GlRendererExplain.cpp).
   std::optional<Framebuffer> explainFramebuffer;
-  std::optional<ShadingProgram> recordProgram, peelProgram;
+  std::optional<ShadingProgram> recordProgram, weightsProgram, peelProgram;
 
   ~State() {
     recordProgram.reset();
+    weightsProgram.reset();
     peelProgram.reset();
     explainFramebuffer.reset();
     releaseIdMap();

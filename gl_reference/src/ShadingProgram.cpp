@@ -36,12 +36,13 @@ std::vector<ShaderStage> shadingStages(scene::Shading shading, bool primitiveIdS
   return stages;
 }
 
-// The explain variants always have a geometry stage (it makes the barycentrics), and
-// every stage starts with the explain uniforms.
+// Every stage of an explain variant starts with the explain uniforms; the weights
+// variant always has a geometry stage (it makes the barycentrics).
 std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage,
                                    ExplainVariant explain) {
   if (explain == ExplainVariant::None) return shadingStages(shading, primitiveIdStage);
-  std::vector<ShaderStage> stages = shadingStages(shading, true);
+  std::vector<ShaderStage> stages =
+      shadingStages(shading, primitiveIdStage || explain == ExplainVariant::Weights);
   for (ShaderStage& stage : stages)
     stage.parts.insert(stage.parts.begin(), shaders::explain_uniforms);
   return stages;
@@ -51,6 +52,8 @@ std::string explainDefines(ExplainVariant explain) {
   switch (explain) {
     case ExplainVariant::Record:
       return "#define PHONGDIFF_EXPLAIN 1\n";
+    case ExplainVariant::Weights:
+      return "#define PHONGDIFF_EXPLAIN 1\n#define PHONGDIFF_EXPLAIN_WEIGHTS 1\n";
     case ExplainVariant::Peel:
       return "#define PHONGDIFF_EXPLAIN 1\n#define PHONGDIFF_PEEL 1\n";
     case ExplainVariant::None:

@@ -12,9 +12,11 @@
 namespace phongdiff::gl_reference {
 
 // The same sources compiled for `phongdiff explain` (shaders/explain_uniforms.glsl):
-// Record writes interpolants and terms into attachments 2-5, Peel also peels the pixel
+// Record writes interpolants and terms into attachments 2-4; Weights adds a geometry
+// stage for the barycentrics (attachment 5) and gouraud's vertex terms, which on llvmpipe
+// moves the varyings by a few ulp, so only those are read from it; Peel peels the pixel
 // history (it writes gl_FragDepth, so it never draws an image).
-enum class ExplainVariant { None, Record, Peel };
+enum class ExplainVariant { None, Record, Weights, Peel };
 
 class ShadingProgram {
  public:
