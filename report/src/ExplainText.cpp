@@ -65,15 +65,16 @@ void rendererText(const scene::RendererExplanation& e, std::string& out) {
     for (std::size_t i = 0; i < e.history.size(); ++i) {
       const bool won = static_cast<int>(i) == e.winner;
       out += format("  %s triangle %-8d depth %.9g%s\n", won ? "->" : "  ", e.history[i].triangle,
-                    e.history[i].depth, won ? ("   visible: " + e.why).c_str() : "");
+                    e.history[i].depth, won ? "   visible" : "");
     }
   }
   if (e.covered) {
+    out += "  why         " + e.why + "\n";
     out += format("  visible     triangle %d of object %d \"%s\", vertices a %u, b %u, c %u\n",
                   e.triangle, e.object, e.objectName.c_str(), e.vertices[0], e.vertices[1],
                   e.vertices[2]);
     const glm::dvec3& b = e.barycentrics;
-    out += format("  weights     a %.9g  b %.9g  c %.9g  (sum %.9g)\n", b.x, b.y, b.z,
+    out += format("  barycentric a %.9g  b %.9g  c %.9g  (sum %.9g)\n", b.x, b.y, b.z,
                   b.x + b.y + b.z);
     out += format("  depth       %.9g\n", e.depth);
     out += "  position    " + vec(e.position) + "\n";

@@ -1,6 +1,6 @@
 phongdiff_test(cli_tests CliCompareSceneTest.cpp CliExitCodes.cpp CliPicturesTest.cpp
   CliRegressTest.cpp CliReliabilityTest.cpp CliReportTest.cpp CliResourceTest.cpp CliRun.cpp
-  CliVerdictTest.cpp ExrTriangleIdsTest.cpp)
+  CliVerdictTest.cpp ExrTriangleIdsTest.cpp CliExplainTest.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare)
 target_compile_definitions(cli_tests PRIVATE PHONGDIFF_EXE="$<TARGET_FILE:phongdiff>")
