@@ -1,5 +1,6 @@
 phongdiff_test(report_tests
   AccuracyTableTest.cpp
+  PixelMatchTest.cpp
   CompareReportTest.cpp
   HtmlReportBrowserTest.cpp
   HtmlReportTest.cpp
