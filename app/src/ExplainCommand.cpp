@@ -1,16 +1,19 @@
 #include "ExplainCommand.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
 
 #include "OptionParsing.hpp"
+#include "RendererFactory.hpp"
 #include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/report/ExplainReport.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
 
@@ -126,6 +129,14 @@ int runExplain(const ExplainArgs& args) {
                             scene::sizeText(s.image.width, s.image.height) + " image (x in 0.." +
                             std::to_string(s.image.width - 1) + ", y in 0.." +
                             std::to_string(s.image.height - 1) + ", row 0 at the top)");
+
+  // One renderer at a time; GL's explain target adds four RGBA32F attachments.
+  const std::uint64_t pixels = static_cast<std::uint64_t>(s.image.width) * s.image.height;
+  scene::MemoryBudget::require(
+      std::max({rendererMemoryNeed("software", s), rendererMemoryNeed("oracle", s),
+                rendererMemoryNeed("gl", s) + 4 * 16 * pixels}),
+      "explaining a pixel of a " + scene::sizeText(s.image.width, s.image.height) + " render of " +
+          std::to_string(s.triangleCount()) + " triangles");
 
   report::ExplainReport r;
   r.x = x;
