@@ -91,6 +91,36 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
   state_ = std::move(state);
 }
 
+void GlRenderer::State::preparePainter(const scene::Scene& scene) {
+  const std::vector<scene::TriangleRef> order = scene::painterOrder(scene);
+  std::vector<std::vector<std::uint32_t>> perObject(scene.objects.size());
+  std::vector<std::int32_t> idMap;
+  idMap.reserve(order.size());
+  runs.clear();
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const scene::TriangleRef& ref = order[i];
+    std::vector<std::uint32_t>& own = perObject[ref.object];
+    if (runs.empty() || runs.back().object != ref.object) {
+      runs.push_back({ref.object, own.size(), 0, i});
+    }
+    ++runs.back().count;
+    own.push_back(ref.triangle);
+    idMap.push_back(idOffsets[ref.object] + static_cast<std::int32_t>(ref.triangle));
+  }
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    meshes[o]->setPainterOrder(scene.objects[o].mesh, perObject[o]);
+  }
+  releaseIdMap();
+  glGenBuffers(1, &idMapBuffer);
+  glBindBuffer(GL_TEXTURE_BUFFER, idMapBuffer);
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(idMap.size() * sizeof(std::int32_t)),
+               idMap.data(), GL_STATIC_DRAW);
+  glGenTextures(1, &idMapTexture);
+  glBindTexture(GL_TEXTURE_BUFFER, idMapTexture);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_R32I, idMapBuffer);
+  checkGl("painter order upload");
+}
+
 void GlRenderer::State::draw(const ShadingProgram& p, bool depthTest) const {
   p.use();
   p.setFrame(mvp, eye);

@@ -2,6 +2,7 @@
 // the one pixel. The image's own program gives the value; the same shaders compiled with
 // PHONGDIFF_EXPLAIN write interpolants and terms into four more attachments, and with
 // PHONGDIFF_PEEL peel the pixel history one fragment per pass in draw order.
+#include "GlContext.hpp"
 #include "GlRendererState.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"

@@ -7,11 +7,9 @@
 #include <glm/glm.hpp>
 
 #include "Framebuffer.hpp"
-#include "GlContext.hpp"
 #include "GlMesh.hpp"
 #include "ShadingProgram.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
-#include "phongdiff/scene/PainterOrder.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 
@@ -50,46 +48,13 @@ struct GlRenderer::State {
   std::optional<Framebuffer> explainFramebuffer;
   std::optional<ShadingProgram> recordProgram, weightsProgram, peelProgram;
 
-  ~State() {
-    recordProgram.reset();
-    weightsProgram.reset();
-    peelProgram.reset();
-    explainFramebuffer.reset();
-    releaseIdMap();
-  }
+  ~State() { releaseIdMap(); }
 
   // Every object with program p: in scene order, or in painter order through the id map.
   void draw(const ShadingProgram& p, bool depthTest) const;
 
-  void preparePainter(const scene::Scene& scene) {
-    const std::vector<scene::TriangleRef> order = scene::painterOrder(scene);
-    std::vector<std::vector<std::uint32_t>> perObject(scene.objects.size());
-    std::vector<std::int32_t> idMap;
-    idMap.reserve(order.size());
-    runs.clear();
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const scene::TriangleRef& ref = order[i];
-      std::vector<std::uint32_t>& own = perObject[ref.object];
-      if (runs.empty() || runs.back().object != ref.object) {
-        runs.push_back({ref.object, own.size(), 0, i});
-      }
-      ++runs.back().count;
-      own.push_back(ref.triangle);
-      idMap.push_back(idOffsets[ref.object] + static_cast<std::int32_t>(ref.triangle));
-    }
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-      meshes[o]->setPainterOrder(scene.objects[o].mesh, perObject[o]);
-    }
-    releaseIdMap();
-    glGenBuffers(1, &idMapBuffer);
-    glBindBuffer(GL_TEXTURE_BUFFER, idMapBuffer);
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(idMap.size() * sizeof(std::int32_t)),
-                 idMap.data(), GL_STATIC_DRAW);
-    glGenTextures(1, &idMapTexture);
-    glBindTexture(GL_TEXTURE_BUFFER, idMapTexture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32I, idMapBuffer);
-    checkGl("painter order upload");
-  }
+  // The painter order: per-object index buffers, the runs and the id map.
+  void preparePainter(const scene::Scene& scene);
 };
 
 }  // namespace phongdiff::gl_reference

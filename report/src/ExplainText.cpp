@@ -38,6 +38,26 @@ std::string valueText(const std::array<float, 4>& v) {
                 eightBit(v[0]), eightBit(v[1]), eightBit(v[2]));
 }
 
+// `text` after `first`, wrapped at 90 columns with continuation lines indented to match.
+std::string wrapped(const std::string& first, const std::string& text) {
+  constexpr std::size_t kWidth = 90;
+  const std::string indent(first.size(), ' ');
+  std::string out = first, line;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && first.size() + line.size() + 1 + word.size() > kWidth) {
+      out += line + "\n" + indent;
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  return out + line + "\n";
+}
+
 const char* title(const std::string& renderer) {
   if (renderer == "software") return "software (float)";
   if (renderer == "oracle") return "oracle (double)";
@@ -82,7 +102,7 @@ void rendererText(const scene::RendererExplanation& e, std::string& out) {
                   glm::length(e.normalRaw));
     out += "              " + vec(e.normal) + " normalised\n";
     out += "  colour      " + vec(e.color) + "\n";
-    for (const std::string& note : e.notes) out += "  note: " + note + "\n";
+    for (const std::string& note : e.notes) out += wrapped("  note        ", note);
     if (e.terms || !e.vertexTerms.empty())
       out += format("  %-28s%11s %11s %11s\n", "", "R", "G", "B");
     if (e.terms) termsText(*e.terms, "  ", out);
