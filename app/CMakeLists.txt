@@ -4,6 +4,7 @@ add_executable(phongdiff
   src/Commands.cpp
   src/DiagnoseCommand.cpp
   src/ExitCode.cpp
+  src/ExplainCommand.cpp
   src/OptionParsing.cpp
   src/PictureOptionParsing.cpp
   src/ReferenceRender.cpp

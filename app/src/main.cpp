@@ -14,6 +14,7 @@
 #include "Commands.hpp"
 #include "DiagnoseCommand.hpp"
 #include "ExitCode.hpp"
+#include "ExplainCommand.hpp"
 #include "OptionParsing.hpp"
 #include "PictureOptionParsing.hpp"
 #include "RegressCommand.hpp"
@@ -26,8 +27,8 @@ namespace {
 
 using namespace phongdiff;
 
-constexpr const char* kCommands[] = {"render",   "compare", "check",
-                                     "accuracy", "regress", "diagnose"};
+const std::vector<std::string> kCommands = {"render",  "compare", "check",   "accuracy",
+                                            "regress", "explain", "diagnose"};
 
 struct RenderWords {
   std::string terms = "ambient,diffuse,specular", size;
@@ -242,21 +243,16 @@ report::Tolerance toleranceFrom(const ToleranceWords& w, const report::Tolerance
 // CLI11 says "A subcommand is required" for a mistyped command; say what was wrong.
 bool knownCommand(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(
-        stderr,
-        "phongdiff: expected a command: render, compare, check, accuracy, regress or diagnose (see "
-        "phongdiff --help)\n");
+    std::fprintf(stderr, "phongdiff: expected a command: %s (see phongdiff --help)\n",
+                 app::wordList(kCommands).c_str());
     return false;
   }
   const std::string first = argv[1];
   if (!first.empty() && first[0] == '-') return true;  // --help, or CLI11's own error
-  for (const char* c : kCommands)
+  for (const std::string& c : kCommands)
     if (first == c) return true;
-  std::fprintf(stderr,
-               "phongdiff: unknown command '%s' (expected render, compare, check, accuracy, "
-               "regress or diagnose; "
-               "see phongdiff --help)\n",
-               app::oneLine(app::shortText(first)).c_str());
+  std::fprintf(stderr, "phongdiff: unknown command '%s' (expected %s; see phongdiff --help)\n",
+               app::oneLine(app::shortText(first)).c_str(), app::wordList(kCommands).c_str());
   return false;
 }
 
@@ -366,6 +362,20 @@ int run(int argc, char** argv) {
                           "write the residual's pictures and diagnosis.json into DIR (replaced "
                           "as a whole)");
   addCommonOptions(*diagnoseCmd, diagnoseCommon);
+  app::ExplainArgs explain;
+  RenderWords explainWords;
+  CommonWords explainCommon;
+  auto* explainCmd = cli.add_subcommand(
+      "explain", "what software, GL and the oracle made of one pixel, term by term");
+  explainCmd->add_option("scene", explain.render.scene,
+                         "scene file (default: the built-in default scene)");
+  explainCmd->add_option("--pixel", explain.pixel, "the pixel X,Y (row 0 at the top)")->required();
+  addRenderOptions(*explainCmd, explain.render, explainWords);
+  explainCmd->add_option("--image", explain.image,
+                         "your render of the scene (.png or .exr): which renderer or term it "
+                         "matches");
+  explainCmd->add_option("--json", explain.json, "also write the explanation as JSON");
+  addCommonOptions(*explainCmd, explainCommon);
 
   if (!knownCommand(argc, argv)) return app::kExitBadInput;
   try {
@@ -401,6 +411,11 @@ int run(int argc, char** argv) {
     applyRenderWords(diagnose.render, diagnoseWords);
     diagnose.render.scene = diagnoseScene == "default" ? "" : diagnoseScene;
     return app::runDiagnose(diagnose);
+  }
+  if (*explainCmd) {
+    applyCommonWords(explainCommon);
+    applyRenderWords(explain.render, explainWords);
+    return app::runExplain(explain);
   }
   if (*regressCmd) {
     applyCommonWords(regressCommon);
