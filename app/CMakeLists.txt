@@ -1,6 +1,7 @@
 add_executable(phongdiff
   src/main.cpp
   src/AccuracyCommand.cpp
+  src/BenchCommand.cpp
   src/Commands.cpp
   src/ExitCode.cpp
   src/OptionParsing.cpp
@@ -12,9 +13,12 @@ add_executable(phongdiff
 )
 target_link_libraries(phongdiff PRIVATE
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare phongdiff::report
-  CLI11::CLI11)
+  phongdiff::perf CLI11::CLI11)
 # Recorded with every golden a run writes (docs/regress.md).
 target_compile_definitions(phongdiff PRIVATE PHONGDIFF_VERSION="${PROJECT_VERSION}")
+# bench draws its plots with the source tree's script (docs/performance.md).
+target_compile_definitions(phongdiff PRIVATE
+  PHONGDIFF_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/plot-bench.py")
 phongdiff_warnings(phongdiff)
 # The name find_package(phongdiff) gives it, so that phongdiff_add_image_test works in-tree too.
 add_executable(phongdiff::phongdiff ALIAS phongdiff)

@@ -5,3 +5,19 @@ target_link_libraries(render_bench PRIVATE
   phongdiff::scene phongdiff::software phongdiff::gl_reference benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE PHONGDIFF_SHARED_DATA="${PHONGDIFF_SHARED_DATA}")
 phongdiff_warnings(render_bench)
+
+# The independent GL timing program of `phongdiff bench` (docs/performance.md): its own
+# OSMesa context and shaders around the model's GLSL, read from the source tree.
+add_executable(gl_frame_timer gl_frame_timer.cpp)
+target_link_libraries(gl_frame_timer PRIVATE phongdiff::scene phongdiff_glad PkgConfig::OSMESA
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(gl_frame_timer PRIVATE
+  PHONGDIFF_SHADER_DIR="${CMAKE_SOURCE_DIR}/gl_reference/shaders")
+phongdiff_warnings(gl_frame_timer)
+
+# Per-stage benchmarks of the software pipeline: setup, binning, rasterization, shading.
+add_executable(stage_bench StageBench.cpp)
+target_link_libraries(stage_bench PRIVATE phongdiff::scene phongdiff::software benchmark::benchmark)
+target_compile_definitions(stage_bench PRIVATE PHONGDIFF_SHARED_DATA="${PHONGDIFF_SHARED_DATA}"
+  PHONGDIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+phongdiff_warnings(stage_bench)

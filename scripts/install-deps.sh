@@ -8,6 +8,7 @@ packages=(
   libosmesa6-dev python3-glad
   libglm-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib  # phongdiff bench's plots (scripts/plot-bench.py)
   nlohmann-json3-dev libcli11-dev libassimp-dev
   libpng-dev libopenexr-dev
   clang libclang-rt-14-dev

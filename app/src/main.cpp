@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "AccuracyCommand.hpp"
+#include "BenchCommand.hpp"
 #include "Commands.hpp"
 #include "ExitCode.hpp"
 #include "OptionParsing.hpp"
@@ -25,7 +26,7 @@ namespace {
 
 using namespace phongdiff;
 
-constexpr const char* kCommands[] = {"render", "compare", "check", "accuracy", "regress"};
+constexpr const char* kCommands[] = {"render", "compare", "check", "accuracy", "regress", "bench"};
 
 struct RenderWords {
   std::string terms = "ambient,diffuse,specular", size;
@@ -235,9 +236,10 @@ report::Tolerance toleranceFrom(const ToleranceWords& w, const report::Tolerance
 // CLI11 says "A subcommand is required" for a mistyped command; say what was wrong.
 bool knownCommand(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr,
-                 "phongdiff: expected a command: render, compare, check, accuracy or regress (see "
-                 "phongdiff --help)\n");
+    std::fprintf(
+        stderr,
+        "phongdiff: expected a command: render, compare, check, accuracy, regress or bench (see "
+        "phongdiff --help)\n");
     return false;
   }
   const std::string first = argv[1];
@@ -246,7 +248,8 @@ bool knownCommand(int argc, char** argv) {
     if (first == c) return true;
   std::fprintf(
       stderr,
-      "phongdiff: unknown command '%s' (expected render, compare, check, accuracy or regress; "
+      "phongdiff: unknown command '%s' (expected render, compare, check, accuracy, regress or "
+      "bench; "
       "see phongdiff --help)\n",
       app::oneLine(app::shortText(first)).c_str());
   return false;
@@ -342,6 +345,43 @@ int run(int argc, char** argv) {
   regressCmd->add_option("--case", regress.caseName, "run only this case");
   addCommonOptions(*regressCmd, regressCommon);
 
+  app::BenchArgs bench;
+  std::string benchTerms = "ambient,diffuse,specular", benchSize;
+  CommonWords benchCommon;
+  auto* benchCmd = cli.add_subcommand(
+      "bench", "frame time against error of every renderer, in one run (docs/performance.md)");
+  benchCmd->add_option("scenes", bench.options.scenes, "scene files ('default': the built-in one)");
+  benchCmd->add_option("--out", bench.out, "output directory, replaced as a whole")
+      ->capture_default_str();
+  benchCmd->add_option("--shaders", bench.shaders, "comma-separated shadings to measure")
+      ->capture_default_str();
+  benchCmd->add_option("--terms", benchTerms, "comma-separated subset of ambient,diffuse,specular")
+      ->capture_default_str();
+  auto* benchSizeOption = benchCmd->add_option("--size", benchSize, "override the image size, WxH");
+  benchCmd->add_option("--frames", bench.options.frames, "timed frames per row")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  benchCmd->add_option("--warmup", bench.options.warmup, "untimed frames before them")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  benchCmd
+      ->add_option("--threads", bench.options.threads,
+                   "N of the N-thread rows and LP_NUM_THREADS (0: all cores)")
+      ->check(CLI::Range(0, 256));
+  benchCmd
+      ->add_option("--row-seconds", bench.options.rowSeconds,
+                   "a row stops timing after this many seconds once it has 3 frames")
+      ->check(finiteIn(0.0, 1e6, ">= 0"))
+      ->capture_default_str();
+  benchCmd->add_flag("--quick", bench.options.quick, "the small matrix (CI and tests)");
+  benchCmd->add_flag("--scaling", bench.options.scaling,
+                     "add the sweeps: triangles 1k..1M and pixels 256^2..4096^2");
+  benchCmd->add_option("--gl-timer", bench.glTimer,
+                       "the independent GL timing program (default: bench/gl_frame_timer of the "
+                       "build; 'none': no such row)");
+  benchCmd->add_option("--plot-script", bench.plotScript, "scripts/plot-bench.py to draw with");
+  addCommonOptions(*benchCmd, benchCommon);
+
   if (!knownCommand(argc, argv)) return app::kExitBadInput;
   try {
     cli.parse(argc, argv);
@@ -370,6 +410,12 @@ int run(int argc, char** argv) {
     applyCommonWords(accuracyCommon);
     applyRenderWords(accuracy.render, accuracyWords);
     return app::runAccuracy(accuracy);
+  }
+  if (*benchCmd) {
+    applyCommonWords(benchCommon);
+    bench.options.terms = app::parseTerms(benchTerms);
+    if (benchSizeOption->count() > 0) bench.options.size = app::parseSize(benchSize);
+    return app::runBench(bench);
   }
   if (*regressCmd) {
     applyCommonWords(regressCommon);

@@ -1,5 +1,5 @@
 phongdiff_test(cli_tests CliCompareSceneTest.cpp CliExitCodes.cpp CliPicturesTest.cpp
-  CliRegressTest.cpp CliReliabilityTest.cpp CliReportTest.cpp CliResourceTest.cpp CliRun.cpp
+  CliBenchTest.cpp CliRegressTest.cpp CliReliabilityTest.cpp CliReportTest.cpp CliResourceTest.cpp CliRun.cpp
   CliVerdictTest.cpp ExrTriangleIdsTest.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare)

@@ -1,0 +1,126 @@
+#include "BenchCommand.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "ExitCode.hpp"
+#include "OptionParsing.hpp"
+#include "RendererFactory.hpp"
+#include "phongdiff/compare/AtomicFile.hpp"
+#include "phongdiff/compare/OutputDirectory.hpp"
+#include "phongdiff/perf/BenchReport.hpp"
+#include "phongdiff/perf/BenchRun.hpp"
+#include "phongdiff/report/ShellCommand.hpp"
+#include "phongdiff/scene/InputError.hpp"
+
+namespace phongdiff::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kJson = "bench.json";
+const std::vector<std::string> kPlots = {"speed_vs_error.png", "scaling_triangles.png",
+                                         "scaling_pixels.png"};
+
+std::vector<scene::Shading> parseShaders(const std::string& text) {
+  std::vector<scene::Shading> out;
+  std::stringstream words(text);
+  std::string w;
+  while (std::getline(words, w, ',')) {
+    bool known = false;
+    for (const auto& entry : kShadingWords)
+      if (entry.first == w) {
+        out.push_back(entry.second);
+        known = true;
+      }
+    if (!known)
+      throw scene::InputError(
+          "--shaders: expected a comma-separated list of gouraud, phong, "
+          "flat, got '" +
+          shortText(text) + "'");
+  }
+  if (out.empty()) throw scene::InputError("--shaders: expected at least one shading, got ''");
+  return out;
+}
+
+fs::path executableDir() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path(".") : self.parent_path();
+}
+
+// The Debian python first: python3-matplotlib installs there, a user's python3 on PATH
+// (pyenv, a venv) may not have it. PHONGDIFF_PYTHON overrides.
+std::string pythonProgram() {
+  if (const char* p = std::getenv("PHONGDIFF_PYTHON"); p && *p) return p;
+  if (fs::exists("/usr/bin/python3")) return "/usr/bin/python3";
+  return "python3";
+}
+
+// The plots, drawn into the staging directory; their names, or none when matplotlib is
+// missing (exit 3 of the script) or the script fails: the tables are the measurement and
+// are written all the same, with the reason on stderr.
+std::vector<std::string> drawPlots(const std::string& script, const std::string& dir) {
+  const std::string command =
+      report::shellQuote(pythonProgram()) + " " + report::shellQuote(script) + " " +
+      report::shellQuote((fs::path(dir) / kJson).string()) + " " + report::shellQuote(dir);
+  const report::CommandOutcome o = report::runShellCommand(command, dir, 600.0);
+  if (!o.ok()) {
+    std::fprintf(stderr, "phongdiff bench: plots skipped: %s\n", oneLine(o.describe()).c_str());
+    return {};
+  }
+  std::vector<std::string> made;
+  for (const std::string& p : kPlots)
+    if (fs::exists(fs::path(dir) / p)) made.push_back(p);
+  return made;
+}
+
+}  // namespace
+
+int runBench(BenchArgs args) {
+  perf::BenchOptions& o = args.options;
+  if (o.scenes.empty() && !o.scaling)
+    throw scene::InputError("bench: expected at least one scene file (or 'default'), or --scaling");
+  o.shadings = parseShaders(args.shaders);
+  if (args.glTimer.empty()) {
+    const fs::path built = executableDir() / ".." / "bench" / "gl_frame_timer";
+    if (fs::exists(built)) o.glFrameTimer = built.lexically_normal().string();
+  } else if (args.glTimer != "none") {
+    if (!fs::exists(args.glTimer))
+      throw scene::InputError(args.glTimer, "", "cannot find the GL frame timer program");
+    o.glFrameTimer = args.glTimer;
+  }
+  const std::string script = args.plotScript.empty() ? PHONGDIFF_PLOT_SCRIPT : args.plotScript;
+  if (!fs::exists(script)) throw scene::InputError(script, "", "cannot find the plot script");
+  std::vector<std::string> names = {kJson, "bench.csv", "bench.md"};
+  names.insert(names.end(), kPlots.begin(), kPlots.end());
+  for (const std::string& name : names)
+    checkNotAnInput((fs::path(args.out) / name).string(), o.scenes);
+  compare::OutputDirectory out(args.out, names);  // refused now, not after the run
+
+  perf::BenchResult result = perf::runBench(
+      o, [](const std::string& r, const std::string& b) { return makeRenderer(r, b); },
+      [](const std::string& line) { std::fprintf(stderr, "bench %s\n", line.c_str()); });
+  const auto writeJson = [&] {
+    out.write(kJson, [&](const std::string& path) {
+      compare::writeTextFileAtomic(path, perf::benchJson(result).dump(2) + "\n");
+    });
+  };
+  writeJson();
+  result.plots = drawPlots(script, fs::path(out.file(kJson)).parent_path().string());
+  writeJson();  // now with the plots' names
+  out.write("bench.csv", [&](const std::string& path) {
+    compare::writeTextFileAtomic(path, perf::benchCsv(result));
+  });
+  const std::string table = perf::benchMarkdown(result);
+  out.write("bench.md",
+            [&](const std::string& path) { compare::writeTextFileAtomic(path, table); });
+  out.commit();
+  std::printf("%s\nphongdiff bench -> %s\n", table.c_str(), args.out.c_str());
+  return result.anyRowFailed() ? kExitRendererUnavailable : kExitOk;
+}
+
+}  // namespace phongdiff::app

@@ -1,0 +1,22 @@
+#pragma once
+// `phongdiff bench SCENE... --out DIR`: speed against error (docs/performance.md). Parses
+// into perf::BenchOptions, runs perf::runBench, writes bench.json / .csv / .md and has
+// scripts/plot-bench.py draw the plots.
+#include <string>
+#include <vector>
+
+#include "phongdiff/perf/BenchOptions.hpp"
+
+namespace phongdiff::app {
+
+struct BenchArgs {
+  perf::BenchOptions options;
+  std::string shaders = "phong,gouraud";
+  std::string out = "phongdiff-bench";
+  std::string glTimer;     // "": next to phongdiff (build tree), "none": no such row
+  std::string plotScript;  // "": the one of the source tree
+};
+
+int runBench(BenchArgs args);
+
+}  // namespace phongdiff::app

@@ -1,0 +1,200 @@
+// Per-stage benchmarks of the software pipeline (docs/performance.md): triangle setup,
+// binning, rasterization (visibility) and shading, each timed alone on data prepared
+// once from a scene through the stages' public headers. The uv sphere of 1M triangles at
+// 1920x1080 and, when present, the course scene h3. Not run by ctest:
+//   build/bench/stage_bench [--benchmark_filter=Shade]
+// The binning here is a copy of Pipeline::bin (private there): 4 lines, kept in step.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "phongdiff/scene/PhongModel.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+#include "phongdiff/software/BandShader.hpp"
+#include "phongdiff/software/FillConvention.hpp"
+#include "phongdiff/software/Pipeline.hpp"
+#include "phongdiff/software/PlaneSetup.hpp"
+#include "phongdiff/software/TileRasterizer.hpp"
+#include "phongdiff/software/TriangleSetup.hpp"
+
+namespace {
+
+using namespace phongdiff;
+using software::RasterTriangle;
+using software::ShadeTriangle;
+
+// One scene's stage inputs: window vertices per triangle, then each stage's output.
+struct StageData {
+  scene::Scene scene;
+  std::vector<std::array<software::WindowVertex, 3>> windows;
+  std::vector<std::array<glm::vec4, 3>> clips;                          // for the planes' 1/w
+  std::vector<std::array<std::array<scene::Vec3<float>, 3>, 3>> attrs;  // [vertex][slot]
+  std::vector<RasterTriangle> raster;
+  std::vector<ShadeTriangle<float>> shade;
+  std::vector<std::vector<std::uint32_t>> bins;
+  std::vector<float> depth;
+  std::vector<std::int32_t> winner;
+  std::vector<scene::PhongTerms<float>> terms;
+  int width = 0, height = 0;
+};
+
+void bin(StageData& d) {
+  for (auto& b : d.bins) b.clear();
+  for (std::uint32_t i = 0; i < d.raster.size(); ++i)
+    for (int band = d.raster[i].minY / software::kBandRows;
+         band <= d.raster[i].maxY / software::kBandRows; ++band)
+      d.bins[static_cast<std::size_t>(band)].push_back(i);
+}
+
+// Setup of every triangle: snapped edges (setupTriangle) and the perspective planes of
+// position, normal and colour, as the pipeline's emit() builds them.
+void setup(StageData& d) {
+  d.raster.clear();
+  d.shade.clear();
+  const float hw = 0.5f * float(d.width), hh = 0.5f * float(d.height);
+  for (std::size_t t = 0; t < d.windows.size(); ++t) {
+    RasterTriangle r;
+    std::array<int, 3> order;
+    if (!software::setupTriangle(d.windows[t], d.width, d.height, r, order)) continue;
+    std::array<float, 3> x, y, oow;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec4& p = d.clips[t][static_cast<std::size_t>(order[k])];
+      const float iw = 1.0f / p.w;
+      x[k] = p.x * iw * hw + hw;
+      y[k] = p.y * iw * (software::kFramebufferYZeroTop ? -hh : hh) + hh;
+      oow[k] = iw;
+    }
+    const software::PlaneSetup<float> planes(x, y);
+    ShadeTriangle<float> s{};
+    s.oow = planes(oow[0], oow[1], oow[2]);
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) {
+        std::array<float, 3> v;
+        for (int k = 0; k < 3; ++k)
+          v[k] = d.attrs[t][static_cast<std::size_t>(order[k])][a][c] * oow[k];
+        s.attr[a][c] = planes(v[0], v[1], v[2]);
+      }
+    s.object = 0;
+    s.primitive = static_cast<std::int32_t>(t);
+    d.raster.push_back(r);
+    d.shade.push_back(s);
+  }
+}
+
+void rasterize(StageData& d) {
+  for (std::size_t band = 0; band < d.bins.size(); ++band) {
+    const int y0 = static_cast<int>(band) * software::kBandRows;
+    const int y1 = std::min(y0 + software::kBandRows, d.height);
+    const std::size_t offset = static_cast<std::size_t>(y0) * d.width;
+    software::TileRasterizer::rasterize(
+        d.raster, d.bins[band], true,
+        {d.width, y0, y1, d.depth.data() + offset, d.winner.data() + offset});
+  }
+}
+
+void shade(StageData& d, scene::Image& image) {
+  const software::ShadeInputs<float> in{d.shade, &d.terms, scene::Vec3<float>(d.scene.camera.eye),
+                                        glm::vec3(d.scene.image.background)};
+  for (std::size_t band = 0; band < d.bins.size(); ++band) {
+    const int y0 = static_cast<int>(band) * software::kBandRows;
+    const int y1 = std::min(y0 + software::kBandRows, d.height);
+    software::BandShader<float>::shade(
+        in, scene::Shading::Phong, scene::Interpolation::Perspective, y0, y1,
+        d.winner.data() + static_cast<std::size_t>(y0) * d.width, image);
+  }
+}
+
+// The first object only (both scenes have one), world coordinates, triangles wholly in
+// front of the camera (no clipping: that is not a stage measured here).
+std::unique_ptr<StageData> prepare(scene::Scene s) {
+  auto d = std::make_unique<StageData>();
+  d->width = s.image.width;
+  d->height = s.image.height;
+  const glm::mat4 mvp(s.camera.projection() * s.camera.view());
+  const scene::Mesh& m = s.objects.at(0).mesh;
+  const float hw = 0.5f * float(d->width), hh = 0.5f * float(d->height);
+  const float sy = software::kFramebufferYZeroTop ? -hh : hh;
+  for (const glm::uvec3& tri : m.triangles) {
+    std::array<software::WindowVertex, 3> win;
+    std::array<glm::vec4, 3> clip;
+    std::array<std::array<scene::Vec3<float>, 3>, 3> attr;
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) {
+      const unsigned v = tri[k];
+      clip[k] = mvp * glm::vec4(glm::vec3(m.positions[v]), 1.0f);
+      inside = inside && clip[k].w > 0.0f && software::outcode(clip[k]) == 0;
+      const float iw = 1.0f / clip[k].w;
+      win[k] = {clip[k].x * iw * hw + hw, clip[k].y * iw * sy + hh, clip[k].z * iw * 0.5f + 0.5f};
+      attr[k] = {scene::Vec3<float>(m.positions[v]), scene::Vec3<float>(m.normals[v]),
+                 scene::Vec3<float>(1.0f)};
+    }
+    if (!inside) continue;
+    d->windows.push_back(win);
+    d->clips.push_back(clip);
+    d->attrs.push_back(attr);
+  }
+  d->terms.push_back(scene::makePhongTerms<float>(s.objects[0].material, s, scene::Terms{}));
+  d->bins.resize(
+      static_cast<std::size_t>((d->height + software::kBandRows - 1) / software::kBandRows));
+  d->depth.resize(static_cast<std::size_t>(d->width) * d->height);
+  d->winner.resize(d->depth.size());
+  d->scene = std::move(s);
+  setup(*d);
+  bin(*d);
+  rasterize(*d);
+  return d;
+}
+
+StageData* stageData(int index) {
+  static const std::unique_ptr<StageData> sphere =
+      prepare(scene::loadScene(std::string(PHONGDIFF_SOURCE_DIR) + "/bench/scenes/sphere_1m.json"));
+  static const std::unique_ptr<StageData> h3 = [] {
+    const std::string path = std::string(PHONGDIFF_SHARED_DATA) + "/h3/scene.json";
+    return std::filesystem::exists(path) ? prepare(scene::loadScene(path)) : nullptr;
+  }();
+  return index == 0 ? sphere.get() : h3.get();
+}
+
+StageData* dataOrSkip(benchmark::State& state) {
+  StageData* d = stageData(static_cast<int>(state.range(0)));
+  if (!d)
+    state.SkipWithError("the course scene h3 is absent");
+  else
+    state.SetLabel(d->scene.name + ", " + std::to_string(d->windows.size()) + " triangles");
+  return d;
+}
+
+void BM_Setup(benchmark::State& state) {
+  if (StageData* d = dataOrSkip(state))
+    for (auto _ : state) setup(*d);
+}
+
+void BM_Bin(benchmark::State& state) {
+  if (StageData* d = dataOrSkip(state))
+    for (auto _ : state) bin(*d);
+}
+
+void BM_Rasterize(benchmark::State& state) {
+  if (StageData* d = dataOrSkip(state))
+    for (auto _ : state) rasterize(*d);
+}
+
+void BM_Shade(benchmark::State& state) {
+  if (StageData* d = dataOrSkip(state)) {
+    scene::Image image(d->width, d->height);
+    for (auto _ : state) shade(*d, image);
+  }
+}
+
+// Argument: 0 the 1M sphere at 1920x1080, 1 h3. One thread each (the pipeline runs the
+// rasterization and shading bands on its pool; here they run in a row).
+BENCHMARK(BM_Setup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Bin)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Shade)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,23 @@
+#pragma once
+// The error columns of a bench row against one reference image (the oracle or llvmpipe).
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "phongdiff/compare/Metrics.hpp"
+
+namespace phongdiff::perf {
+
+// psnr_db empty: identical colours.
+struct ErrorFigures {
+  std::optional<double> psnr_db;
+  double max_abs_error = 0.0;
+  std::optional<double> same_triangle_psnr_db;  // empty: identical, or no triangle ids
+  long coverage_mismatch = 0;
+  long visibility_mismatch = 0;  // covered in both, another triangle won
+  nlohmann::json toJson() const;
+  static ErrorFigures fromJson(const nlohmann::json& j);
+};
+ErrorFigures errorFigures(const compare::Metrics& m);
+
+}  // namespace phongdiff::perf

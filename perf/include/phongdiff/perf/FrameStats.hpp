@@ -1,0 +1,26 @@
+#pragma once
+// The frame times of one row: median and spread of the timed frames (after warm-up).
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace phongdiff::perf {
+
+struct FrameStats {
+  int frames = 0;  // timed frames
+  double median_ms = 0.0;
+  double min_ms = 0.0;
+  double max_ms = 0.0;
+  double p25_ms = 0.0;  // the spread: interquartile range p75 - p25
+  double p75_ms = 0.0;
+  double iqr_ms() const { return p75_ms - p25_ms; }
+  // {frames, median_ms, min_ms, max_ms, p25_ms, p75_ms, iqr_ms}
+  nlohmann::json toJson() const;
+  static FrameStats fromJson(const nlohmann::json& j);
+};
+
+// Quantiles by linear interpolation between order statistics (numpy's default); an empty
+// list gives all zeros.
+FrameStats frameStats(std::vector<double> ms);
+
+}  // namespace phongdiff::perf

@@ -1,0 +1,32 @@
+#pragma once
+// One bench row in a process of its own, forked after its scene is loaded: the row's
+// peak resident memory is then that of a process that loaded the scene and rendered it
+// (with this program's libraries), not a mix of every row before it; GL gets its own
+// OSMesa screen (the gallium driver and LP_NUM_THREADS are read once per process).
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "phongdiff/perf/BenchMatrix.hpp"
+#include "phongdiff/perf/RowResult.hpp"
+#include "phongdiff/scene/Renderer.hpp"
+
+namespace phongdiff::perf {
+
+// makeRenderer(renderer, backend) of the app: software, oracle, or gl on llvmpipe/softpipe.
+using RendererFactory = std::function<std::unique_ptr<scene::Renderer>(const std::string& renderer,
+                                                                       const std::string& backend)>;
+
+struct RowContext {
+  RendererFactory factory;
+  int frames = 10;
+  int warmup = 1;
+  double rowSeconds = 20.0;
+  // Raw image files (RawImageFile.hpp) of the case's references: the oracle row and the
+  // llvmpipe row write theirs; every row compares with those that exist.
+  std::string oracleImage, llvmpipeImage;
+};
+
+RowResult runRowProcess(const scene::Scene& scene, const RowSpec& row, const RowContext& ctx);
+
+}  // namespace phongdiff::perf
