@@ -122,9 +122,10 @@ std::vector<BenchCase> benchCases(const BenchOptions& o) {
   }
   if (!o.scaling) return cases;
   const int n = benchThreads(o);
-  const auto sweepRows = [&o, n] {
-    return std::vector<RowSpec>{row("software", "llvmpipe", n, o, scene::Shading::Phong),
-                                row("gl", "llvmpipe", n, o, scene::Shading::Phong)};
+  const auto sweepRows = [&o, n] {  // --quick: software only (one process a point)
+    std::vector<RowSpec> rows = {row("software", "llvmpipe", n, o, scene::Shading::Phong)};
+    if (!o.quick) rows.push_back(row("gl", "llvmpipe", n, o, scene::Shading::Phong));
+    return rows;
   };
   // Triangles 1024 * 4^k at a fixed size: 2 segments (rings - 1) with segments = 32 * 2^k,
   // rings = 16 * 2^k + 1.

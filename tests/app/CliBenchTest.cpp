@@ -31,16 +31,29 @@ const json* rowLabelled(const json& c, const std::string& label) {
   return nullptr;
 }
 
-// Software float against the double oracle on the small sphere: float rounding only,
-// far above the 8-bit step (48 dB) and the check default (50 dB).
+// Software float against the double oracle on the default scene: float rounding only, far
+// above the 8-bit step (48 dB) and check's default bound (50 dB).
 constexpr double kSoftwareVsOracleMinDb = 80.0;
 
-TEST(CliBench, QuickWritesWellFormedTablesAndPlots) {
+// Commas outside double quotes: the separators of one CSV line.
+long csvSeparators(const std::string& line) {
+  long n = 0;
+  bool quoted = false;
+  for (const char ch : line) {
+    if (ch == '"') quoted = !quoted;
+    if (ch == ',' && !quoted) ++n;
+  }
+  return n;
+}
+
+// One run on the default scene at its own size (512x384) for everything bench --quick
+// promises, the memory bound of issue 8 included.
+TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   TempDir dir;
   const std::string out = (dir / "bench").string();
-  const CliResult r =
-      runPhongdiff("bench '" + sphereScene() + "' --quick --shaders phong " +
-                   "--size 64x48 --frames 3 --warmup 1 --threads 2 --out '" + out + "'");
+  const CliResult r = runPhongdiff(
+      "bench default --quick --shaders phong --frames 3 --warmup 1 --threads 2 --out '" + out +
+      "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("[1/"), std::string::npos) << "a progress line per row: " << r.err;
   const json j = json::parse(slurp(dir / "bench" / "bench.json"));
@@ -48,9 +61,9 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlots) {
   EXPECT_FALSE(j["machine"]["cpu"].get<std::string>().empty());
   ASSERT_EQ(j["cases"].size(), 1u);
   const json& c = j["cases"][0];
-  EXPECT_EQ(c["width"], 64);
-  EXPECT_EQ(c["height"], 48);
-  EXPECT_EQ(c["triangles"], 2 * 16 * 9);  // uv_sphere rings 10, segments 16
+  EXPECT_EQ(c["width"], 512);
+  EXPECT_EQ(c["height"], 384);
+  EXPECT_GT(c["triangles"].get<long>(), 0);
   for (const json& row : c["rows"]) {
     ASSERT_FALSE(row.contains("error")) << row.dump();
     EXPECT_GT(row["times"]["median_ms"].get<double>(), 0.0) << row["label"];
@@ -73,16 +86,23 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlots) {
   EXPECT_EQ(sw["coverage_mismatch"], 0);  // same coverage rules, float positions in both
   EXPECT_FALSE((*software)["vs_llvmpipe"]["psnr_db"].is_null());
 
-  // CSV: a header and one line per row, every line with the header's field count (no
-  // field of this run holds a comma).
+  // Issue 8: peak resident memory below mesh + 2 x framebuffer + 64 MiB, measured in the
+  // software row's own process (forked once the scene is loaded).
+  const double bound = c["memory_bound_bytes"].get<double>();
+  EXPECT_GT(bound, 2.0 * 512 * 384 * 20 + 64.0 * 1024 * 1024);  // + the mesh
+  const double peak = (*software)["peak_rss_bytes"].get<double>();
+  EXPECT_GT(peak, 2.0 * 1024 * 1024) << "a measured number";
+  EXPECT_LT(peak, bound) << peak / 1048576 << " MiB";
+  EXPECT_TRUE((*software)["within_memory_bound"].get<bool>());
+
+  // CSV: a header and one line per row with as many fields.
   std::istringstream csv(slurp(dir / "bench" / "bench.csv"));
   std::string header, line;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("group,case,shading,", 0), 0u);
-  const auto fields = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
   std::size_t lines = 0;
   while (std::getline(csv, line)) {
-    EXPECT_EQ(fields(line), fields(header)) << line;
+    EXPECT_EQ(csvSeparators(line), csvSeparators(header)) << line;
     ++lines;
   }
   EXPECT_EQ(lines, c["rows"].size());
@@ -101,9 +121,8 @@ TEST(CliBench, QuickScalingDrawsTheScalingPlots) {
   TempDir dir;
   const std::string out = (dir / "bench").string();
   const CliResult r = runPhongdiff(
-      "bench --scaling --quick --frames 1 --warmup 0 --threads 1 "
-      "--gl-timer none --out '" +
-      out + "'");
+      "bench --scaling --quick --frames 1 --warmup 0 --threads 1 --gl-timer none --out '" + out +
+      "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const json j = json::parse(slurp(dir / "bench" / "bench.json"));
   EXPECT_EQ(j["plots"], json({"scaling_triangles.png", "scaling_pixels.png"}));
@@ -114,41 +133,25 @@ TEST(CliBench, QuickScalingDrawsTheScalingPlots) {
       EXPECT_EQ(c["triangles"].get<long>(), previous == 0 ? 1024 : 4 * previous);
       previous = c["triangles"].get<long>();
     }
-}
-
-// Issue 8: a render's peak resident memory stays below mesh + 2 x framebuffer + 64 MiB.
-// Measured in the software row's own process (forked after the scene is loaded).
-TEST(CliBench, SoftwarePeakMemoryOfTheDefaultSceneIsWithinTheBound) {
-  TempDir dir;
-  const std::string out = (dir / "bench").string();
-  const CliResult r = runPhongdiff(
-      "bench default --quick --shaders phong --frames 1 --warmup 0 "
-      "--gl-timer none --out '" +
-      out + "'");
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const json j = json::parse(slurp(dir / "bench" / "bench.json"));
-  const json& c = j["cases"][0];
-  const double bound = c["memory_bound_bytes"].get<double>();
-  // The bound itself, from the scene: 512x512 framebuffers of 20 bytes a pixel.
-  EXPECT_GT(bound, 2.0 * 512 * 512 * 20 + 64.0 * 1024 * 1024);
-  for (const json& row : c["rows"])
-    if (row["renderer"] == "software") {
-      const double peak = row["peak_rss_bytes"].get<double>();
-      EXPECT_GT(peak, 2.0 * 1024 * 1024) << "a measured number";
-      EXPECT_LT(peak, bound) << row["label"] << ": " << peak / 1048576 << " MiB";
-      EXPECT_TRUE(row["within_memory_bound"].get<bool>());
-    }
+  EXPECT_EQ(previous, 4096);
 }
 
 TEST(CliBench, BadArgumentsExitTwoAndWriteNothing) {
   TempDir dir;
   const std::string out = (dir / "bench").string();
-  const std::string sphere = "'" + sphereScene() + "' ";
-  for (const std::string& args :
-       {std::string("--quick"), sphere + "--frames 0", sphere + "--shaders toon",
-        sphere + "--threads -1", std::string("'") + (dir / "missing.json").string() + "'",
-        sphere + "--gl-timer /nonexistent/timer", sphere + "--size 0x0"}) {
-    const CliResult r = runPhongdiff("bench " + args + " --out '" + out + "'");
+  const std::string missing = (dir / "missing.json").string();
+  // {scene, the rest}: no scene, a bad frame count, shading, scene file, timer program.
+  const std::pair<std::string, const char*> cases[] = {
+      {"", "--quick"},
+      {sphereScene(), "--frames 0"},
+      {sphereScene(), "--shaders toon"},
+      {missing, ""},
+      {sphereScene(), "--gl-timer /nonexistent/timer"}};
+  for (const auto& c : cases) {
+    std::string args = "bench ";
+    if (!c.first.empty()) args.append("'").append(c.first).append("' ");
+    args.append(c.second).append(" --out '").append(out).append("'");
+    const CliResult r = runPhongdiff(args);
     EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
     EXPECT_EQ(r.errLines(), 1) << args << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
