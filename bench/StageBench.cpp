@@ -184,6 +184,7 @@ void BM_Rasterize(benchmark::State& state) {
 void BM_Shade(benchmark::State& state) {
   if (StageData* d = dataOrSkip(state)) {
     scene::Image image(d->width, d->height);
+    image.primitive.assign(image.rgba.size() / 4, -1);  // as the pipeline hands it over
     for (auto _ : state) shade(*d, image);
   }
 }

@@ -6,7 +6,7 @@
 speed_vs_error.png: per matrix case, median frame time (log) against PSNR vs the oracle,
 the Pareto front (no other row both faster and more accurate) joined and marked.
 scaling_triangles.png / scaling_pixels.png: frame time against triangles / pixels (log-log)
-per renderer, with the line of linear growth through the first point. A plot without
+per renderer, with the line of linear growth through the largest point. A plot without
 data (no --scaling, no compared row) is not written.
 Exit 3 when matplotlib is missing, 2 on a bad argument.
 """
@@ -40,6 +40,16 @@ def pareto(points):
     return front
 
 
+def style_of(labels):
+    """One colour and marker per row label, the same in every panel (one legend)."""
+    colours = plt.get_cmap("tab10").colors
+    styles = {}
+    for i, label in enumerate(labels):
+        marker = "s" if label.startswith("gl") else ("X" if "seed" in label else "o")
+        styles[label] = (colours[i % len(colours)], marker)
+    return styles
+
+
 def speed_vs_error(cases, path):
     matrix = [c for c in cases if c["group"] == "matrix"]
     panels = []
@@ -51,30 +61,40 @@ def speed_vs_error(cases, path):
             panels.append((c, pts))
     if not panels:
         return False
+    labels = []
+    for _, pts in panels:
+        labels += [p[2] for p in pts if p[2] not in labels]
+    styles = style_of(labels)
     cols = min(2, len(panels))
     rows = (len(panels) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(7.5 * cols, 5.2 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(7 * cols, 4.6 * rows + 1.2), squeeze=False)
     for ax, (c, pts) in zip(axes.flat, panels):
         for t, q, label in pts:
-            marker = "s" if "gl" in label else ("x" if "seed" in label else "o")
-            ax.scatter(t, q, marker=marker, s=40, zorder=3)
-            ax.annotate(label, (t, q), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            colour, marker = styles[label]
+            ax.scatter(t, q, color=colour, marker=marker, s=55, zorder=3, label=label)
         front = pareto(pts)
         ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1, zorder=2,
                 label="Pareto front")
-        ax.scatter([p[0] for p in front], [p[1] for p in front], s=140, facecolors="none",
+        ax.scatter([p[0] for p in front], [p[1] for p in front], s=170, facecolors="none",
                    edgecolors="k", zorder=4)
         ax.set_xscale("log")
+        ax.margins(x=0.15, y=0.12)
         ax.set_xlabel("median frame time (ms, log)")
         ax.set_ylabel("PSNR vs the double oracle (dB)")
-        ax.set_title(f'{c["name"]}, {c["shading"]} ({c["triangles"]} tris, '
+        ax.set_title(f'{c["name"]}, {c["shading"]} ({c["triangles"]} triangles, '
                      f'{c["width"]}x{c["height"]})', fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8, loc="lower right")
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
-    fig.suptitle("phongdiff bench: speed against error (up and left is better)")
-    fig.tight_layout()
+    handles = {}
+    for ax in axes.flat:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=4, fontsize=8,
+               frameon=False)
+    fig.suptitle("phongdiff bench: speed against error (up and left is better; "
+                 "circled: the Pareto front)")
+    fig.tight_layout(rect=(0, 0.09 if rows > 1 else 0.16, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return True
@@ -93,7 +113,7 @@ def scaling(cases, group, key, xlabel, path):
         pts.sort()
         xs, ys = [p[0] for p in pts], [p[1] for p in pts]
         line, = ax.plot(xs, ys, "o-", label=label)
-        ax.plot(xs, [ys[0] * x / xs[0] for x in xs], ":", color=line.get_color(),
+        ax.plot(xs, [ys[-1] * x / xs[-1] for x in xs], ":", color=line.get_color(),
                 label=f"{label}: linear growth")
     ax.set_xscale("log")
     ax.set_yscale("log")

@@ -110,7 +110,9 @@ int runBench(BenchArgs args) {
     });
   };
   writeJson();
-  result.plots = drawPlots(script, fs::path(out.file(kJson)).parent_path().string());
+  // Absolute: the script runs in the staging directory, a relative --out would not resolve.
+  result.plots = drawPlots(fs::absolute(script).string(),
+                           fs::absolute(out.file(kJson)).parent_path().string());
   writeJson();  // now with the plots' names
   out.write("bench.csv", [&](const std::string& path) {
     compare::writeTextFileAtomic(path, perf::benchCsv(result));
