@@ -9,8 +9,8 @@ phongdiff_warnings(render_bench)
 # The independent GL timing program of `phongdiff bench` (docs/performance.md): its own
 # OSMesa context and shaders around the model's GLSL, read from the source tree.
 add_executable(gl_frame_timer gl_frame_timer.cpp)
-target_link_libraries(gl_frame_timer PRIVATE phongdiff::scene phongdiff_glad PkgConfig::OSMESA
-  nlohmann_json::nlohmann_json)
+target_link_libraries(gl_frame_timer PRIVATE phongdiff::scene phongdiff::perf phongdiff_glad
+  PkgConfig::OSMESA nlohmann_json::nlohmann_json)
 target_compile_definitions(gl_frame_timer PRIVATE
   PHONGDIFF_SHADER_DIR="${CMAKE_SOURCE_DIR}/gl_reference/shaders")
 phongdiff_warnings(gl_frame_timer)

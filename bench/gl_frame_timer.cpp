@@ -3,14 +3,17 @@
 // renderer but the scene loader and the model's GLSL (gl_reference/shaders/phong_model.glsl,
 // the one GLSL statement of the formula): its own OSMesa context, buffers and minimal
 // vertex/fragment shaders. One frame = clear + draw + glFinish + float glReadPixels.
-// Prints {"renderer", "prepare_ms", "frames_ms": [...]} on stdout.
+// Prints {"renderer", "prepare_ms", "frames_ms": [...]} on stdout; --image writes the last
+// frame (perf/RawImageFile.hpp, no triangle ids) for bench to compare with the oracle.
 //   gl_frame_timer SCENE|default [--shader phong|gouraud] [--terms a,d,s] [--size WxH]
 //                  [--backend llvmpipe|softpipe] [--frames N] [--warmup N] [--max-seconds S]
+//                  [--image OUT.raw]
 // LP_NUM_THREADS is the caller's to set.
 #include <glad/gl.h>
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "phongdiff/perf/RawImageFile.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
@@ -34,6 +38,7 @@ using Clock = std::chrono::steady_clock;
 struct Args {
   std::string scene, shader = "phong", terms = "ambient,diffuse,specular", size;
   std::string backend = "llvmpipe";
+  std::string image;
   int frames = 10, warmup = 1;
   double maxSeconds = 20.0;
 };
@@ -54,6 +59,8 @@ Args parse(int argc, char** argv) {
       a.size = value();
     else if (w == "--backend")
       a.backend = value();
+    else if (w == "--image")
+      a.image = value();
     else if (w == "--frames")
       a.frames = std::stoi(value());
     else if (w == "--warmup")
@@ -286,6 +293,14 @@ int run(const Args& a) {
     if (i >= 2 && std::chrono::duration<double>(Clock::now() - start).count() > a.maxSeconds) break;
   }
   if (glGetError() != GL_NO_ERROR) throw std::runtime_error("a GL call failed");
+  if (!a.image.empty()) {  // GL's rows run bottom-up, an Image's top-down
+    scene::Image out(width, height);
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y)
+      std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(row * (height - 1 - y)), row,
+                  out.rgba.begin() + static_cast<std::ptrdiff_t>(row * y));
+    perf::writeRawImage(a.image, out);
+  }
   std::printf("%s\n",
               nlohmann::json{{"renderer", renderer}, {"prepare_ms", prepareMs}, {"frames_ms", ms}}
                   .dump()

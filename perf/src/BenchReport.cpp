@@ -118,7 +118,7 @@ std::string benchCsv(const BenchResult& result) {
       const auto errors = [](const std::optional<ErrorFigures>& e) {
         if (!e) return std::string(",,");
         return optionalNumber("%.3f", e->psnr_db, "inf") + ',' + number("%.6g", e->max_abs_error) +
-               ',' + optionalNumber("%.3f", e->same_triangle_psnr_db, "inf");
+               ',' + (e->ids ? optionalNumber("%.3f", e->same_triangle_psnr_db, "inf") : "");
       };
       out << r.times.frames << ',' << number("%.4f", r.times.median_ms) << ','
           << number("%.4f", r.times.p25_ms) << ',' << number("%.4f", r.times.p75_ms) << ','
@@ -160,6 +160,7 @@ std::string benchMarkdown(const BenchResult& result) {
       }
       const auto psnr = [](const std::optional<ErrorFigures>& e, bool sameTriangle) {
         if (!e) return std::string("—");
+        if (sameTriangle && !e->ids) return std::string("no ids");
         return optionalNumber("%.2f", sameTriangle ? e->same_triangle_psnr_db : e->psnr_db, "inf");
       };
       const auto maxError = [](const std::optional<ErrorFigures>& e) {

@@ -30,15 +30,17 @@ class CaseImages {
                                  .string();
     oracle = base + "oracle.raw";
     llvmpipe = base + "llvmpipe.raw";
+    timer = base + "timer.raw";
   }
   ~CaseImages() {
     std::error_code ignored;
     std::filesystem::remove(oracle, ignored);
     std::filesystem::remove(llvmpipe, ignored);
+    std::filesystem::remove(timer, ignored);
   }
   CaseImages(const CaseImages&) = delete;
   CaseImages& operator=(const CaseImages&) = delete;
-  std::string oracle, llvmpipe;
+  std::string oracle, llvmpipe, timer;
 };
 
 // The oracle row ran before llvmpipe had an image: its vs_llvmpipe is filled in here, by
@@ -82,8 +84,14 @@ BenchResult runBench(const BenchOptions& options, const RendererFactory& factory
     out.shading = c.shading;
     out.specs = c.rows;
     const CaseImages images;
-    RowContext ctx{factory,       options.frames, options.warmup, options.rowSeconds,
-                   images.oracle, images.llvmpipe};
+    RowContext ctx;
+    ctx.factory = factory;
+    ctx.frames = options.frames;
+    ctx.warmup = options.warmup;
+    ctx.rowSeconds = options.rowSeconds;
+    ctx.oracleImage = images.oracle;
+    ctx.llvmpipeImage = images.llvmpipe;
+    ctx.timerImage = images.timer;
     {
       const scene::Scene s = c.load();  // freed before the next case forks its rows
       out.triangles = s.triangleCount();

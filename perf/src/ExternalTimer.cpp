@@ -1,5 +1,8 @@
 #include "phongdiff/perf/ExternalTimer.hpp"
 
+#include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/perf/RawImageFile.hpp"
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -7,6 +10,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -44,7 +48,8 @@ RowResult runExternalTimer(const std::string& program, const std::string& sceneF
       "--backend",     row.backend,
       "--frames",      std::to_string(ctx.frames),
       "--warmup",      std::to_string(ctx.warmup),
-      "--max-seconds", std::to_string(ctx.rowSeconds)};
+      "--max-seconds", std::to_string(ctx.rowSeconds),
+      "--image",       ctx.timerImage};
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t pid = fork();
@@ -93,6 +98,19 @@ RowResult runExternalTimer(const std::string& program, const std::string& sceneF
   r.times = frameStats(j.at("frames_ms").get<std::vector<double>>());
   r.prepare_ms = j.value("prepare_ms", 0.0);
   r.peak_rss_bytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
+  // Its last frame against the references, here in the parent (the timer's memory is
+  // already measured): no triangle ids, so no same-triangle figure.
+  const auto against = [&ctx](const std::string& path) -> std::optional<ErrorFigures> {
+    if (!std::filesystem::exists(path) || !std::filesystem::exists(ctx.timerImage))
+      return std::nullopt;
+    return errorFigures(
+        compare::compare(readRawImage(ctx.timerImage), readRawImage(path), {.ssim = false})
+            .metrics);
+  };
+  r.vsOracle = against(ctx.oracleImage);
+  r.vsLlvmpipe = against(ctx.llvmpipeImage);
+  std::error_code ignored;
+  std::filesystem::remove(ctx.timerImage, ignored);
   return r;
 }
 

@@ -46,21 +46,30 @@ long csvSeparators(const std::string& line) {
   return n;
 }
 
-// One run on the default scene at its own size (512x384) for everything bench --quick
-// promises, the memory bound of issue 8 included.
+// One run on the default scene at its own size (512x384) and the quick sweeps, for
+// everything bench --quick promises, the memory bound of issue 8 included (one run: each
+// row is a process of its own, and CI's time is short).
 TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   TempDir dir;
   const std::string out = (dir / "bench").string();
   const CliResult r = runPhongdiff(
-      "bench default --quick --shaders phong --frames 3 --warmup 1 --threads 2 --out '" + out +
-      "'");
+      "bench default --quick --scaling --shaders phong --frames 3 --warmup 1 --threads 2 --out '" +
+      out + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("[1/"), std::string::npos) << "a progress line per row: " << r.err;
   const json j = json::parse(slurp(dir / "bench" / "bench.json"));
   EXPECT_EQ(j["threads"], 2);
   EXPECT_FALSE(j["machine"]["cpu"].get<std::string>().empty());
-  ASSERT_EQ(j["cases"].size(), 1u);
+  ASSERT_EQ(j["cases"].size(), 5u);  // the scene; triangles 1024, 4096; pixels 64^2, 128^2
   const json& c = j["cases"][0];
+  EXPECT_EQ(c["group"], "matrix");
+  long previous = 0;
+  for (const json& sweep : j["cases"])
+    if (sweep["group"] == "triangles") {
+      EXPECT_EQ(sweep["triangles"].get<long>(), previous == 0 ? 1024 : 4 * previous);
+      previous = sweep["triangles"].get<long>();
+    }
+  EXPECT_EQ(previous, 4096);
   EXPECT_EQ(c["width"], 512);
   EXPECT_EQ(c["height"], 384);
   EXPECT_GT(c["triangles"].get<long>(), 0);
@@ -85,6 +94,15 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   EXPECT_GT(sw["psnr_db"].get<double>(), kSoftwareVsOracleMinDb);
   EXPECT_EQ(sw["coverage_mismatch"], 0);  // same coverage rules, float positions in both
   EXPECT_FALSE((*software)["vs_llvmpipe"]["psnr_db"].is_null());
+  // The independent GL timer (when built) draws the same picture as phongdiff's GL: its
+  // frame is as close to the oracle as llvmpipe's, with no triangle ids.
+  if (const json* timer = rowLabelled(c, "gl_frame_timer llvmpipe 2t")) {
+    const json& t = (*timer)["vs_oracle"];
+    ASSERT_FALSE(t.is_null()) << timer->dump();
+    EXPECT_FALSE(t["triangle_ids"].get<bool>());
+    EXPECT_EQ(t["coverage_mismatch"], 0);
+    EXPECT_GT(t["psnr_db"].get<double>(), kSoftwareVsOracleMinDb);
+  }
 
   // Issue 8: peak resident memory below mesh + 2 x framebuffer + 64 MiB, measured in the
   // software row's own process (forked once the scene is loaded).
@@ -105,35 +123,24 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
     EXPECT_EQ(csvSeparators(line), csvSeparators(header)) << line;
     ++lines;
   }
-  EXPECT_EQ(lines, c["rows"].size());
+  std::size_t rows = 0;
+  for (const json& each : j["cases"]) rows += each["rows"].size();
+  EXPECT_EQ(lines, rows);
   const std::string md = slurp(dir / "bench" / "bench.md");
   EXPECT_NE(md.find("| software 2t |"), std::string::npos) << md;
   EXPECT_NE(md.find("| oracle 2t | "), std::string::npos) << md;
 
-  const bool plots = matplotlibPresent();
-  EXPECT_EQ(std::filesystem::exists(dir / "bench" / "speed_vs_error.png"), plots);
-  EXPECT_EQ(j["plots"].size(), plots ? 1u : 0u) << "no --scaling: only speed_vs_error";
-  EXPECT_EQ(md.find("speed_vs_error.png") != std::string::npos, plots);
-}
-
-TEST(CliBench, QuickScalingDrawsTheScalingPlots) {
-  if (!matplotlibPresent()) GTEST_SKIP() << "python3-matplotlib is not installed";
-  TempDir dir;
-  const std::string out = (dir / "bench").string();
-  const CliResult r = runPhongdiff(
-      "bench --scaling --quick --frames 1 --warmup 0 --threads 1 --gl-timer none --out '" + out +
-      "'");
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const json j = json::parse(slurp(dir / "bench" / "bench.json"));
-  EXPECT_EQ(j["plots"], json({"scaling_triangles.png", "scaling_pixels.png"}));
-  EXPECT_TRUE(std::filesystem::exists(dir / "bench" / "scaling_pixels.png"));
-  long previous = 0;
-  for (const json& c : j["cases"])
-    if (c["group"] == "triangles") {
-      EXPECT_EQ(c["triangles"].get<long>(), previous == 0 ? 1024 : 4 * previous);
-      previous = c["triangles"].get<long>();
-    }
-  EXPECT_EQ(previous, 4096);
+  if (matplotlibPresent()) {
+    EXPECT_EQ(j["plots"],
+              json({"speed_vs_error.png", "scaling_triangles.png", "scaling_pixels.png"}));
+    for (const char* png : {"speed_vs_error.png", "scaling_triangles.png", "scaling_pixels.png"})
+      EXPECT_GT(std::filesystem::file_size(dir / "bench" / png), 10000u) << png;
+    EXPECT_NE(md.find("![speed_vs_error.png](speed_vs_error.png)"), std::string::npos);
+  } else {  // the tables all the same, no plot and no link to one
+    EXPECT_TRUE(j["plots"].empty());
+    EXPECT_FALSE(std::filesystem::exists(dir / "bench" / "speed_vs_error.png"));
+    EXPECT_EQ(md.find(".png"), std::string::npos);
+  }
 }
 
 TEST(CliBench, BadArgumentsExitTwoAndWriteNothing) {

@@ -25,6 +25,7 @@ struct RowContext {
   // Raw image files (RawImageFile.hpp) of the case's references: the oracle row and the
   // llvmpipe row write theirs; every row compares with those that exist.
   std::string oracleImage, llvmpipeImage;
+  std::string timerImage;  // where the GL frame timer writes its last frame
 };
 
 RowResult runRowProcess(const scene::Scene& scene, const RowSpec& row, const RowContext& ctx);
