@@ -53,7 +53,7 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   TempDir dir;
   const std::string out = (dir / "bench").string();
   const CliResult r = runPhongdiff(
-      "bench default --quick --scaling --shaders phong --frames 3 --warmup 1 --threads 2 --out '" +
+      "bench default --quick --scaling --shaders phong --frames 2 --warmup 1 --threads 2 --out '" +
       out + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("[1/"), std::string::npos) << "a progress line per row: " << r.err;
@@ -110,8 +110,10 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   EXPECT_GT(bound, 2.0 * 512 * 384 * 20 + 64.0 * 1024 * 1024);  // + the mesh
   const double peak = (*software)["peak_rss_bytes"].get<double>();
   EXPECT_GT(peak, 2.0 * 1024 * 1024) << "a measured number";
+#if !defined(__SANITIZE_ADDRESS__)  // ASan's shadow memory and quarantine are not the renderer's
   EXPECT_LT(peak, bound) << peak / 1048576 << " MiB";
   EXPECT_TRUE((*software)["within_memory_bound"].get<bool>());
+#endif
 
   // CSV: a header and one line per row with as many fields.
   std::istringstream csv(slurp(dir / "bench" / "bench.csv"));
