@@ -86,6 +86,12 @@ bool RowSpec::isLlvmpipe() const {
          options.interpolation == Interpolation::Perspective;
 }
 
+const char* shadingWord(scene::Shading s) {
+  if (s == scene::Shading::Gouraud) return "gouraud";
+  if (s == scene::Shading::Flat) return "flat";
+  return "phong";
+}
+
 int benchThreads(const BenchOptions& options) {
   if (options.threads > 0) return options.threads;
   return std::max(1u, std::thread::hardware_concurrency());

@@ -9,12 +9,6 @@ namespace {
 
 using nlohmann::json;
 
-const char* shadingWord(scene::Shading s) {
-  if (s == scene::Shading::Gouraud) return "gouraud";
-  if (s == scene::Shading::Flat) return "flat";
-  return "phong";
-}
-
 // The llvmpipe row's median in a case, 0 without one.
 double llvmpipeMs(const CaseResult& c) {
   for (std::size_t i = 0; i < c.specs.size(); ++i)

@@ -15,12 +15,6 @@ namespace phongdiff::perf {
 
 namespace {
 
-const char* shadingWord(scene::Shading s) {
-  if (s == scene::Shading::Gouraud) return "gouraud";
-  if (s == scene::Shading::Flat) return "flat";
-  return "phong";
-}
-
 // The reference images of one case, removed when the case is done.
 class CaseImages {
  public:

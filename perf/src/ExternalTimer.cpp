@@ -18,12 +18,6 @@ namespace phongdiff::perf {
 
 namespace {
 
-const char* shadingWord(scene::Shading s) {
-  if (s == scene::Shading::Gouraud) return "gouraud";
-  if (s == scene::Shading::Flat) return "flat";
-  return "phong";
-}
-
 std::string termsWord(const scene::Terms& t) {
   const std::pair<bool, const char*> terms[] = {
       {t.ambient, "ambient"}, {t.diffuse, "diffuse"}, {t.specular, "specular"}};

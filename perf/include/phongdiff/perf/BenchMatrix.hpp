@@ -35,6 +35,9 @@ struct BenchCase {
   std::vector<RowSpec> rows;
 };
 
+// "phong", "gouraud" or "flat": as --shader spells them (the JSON, tables, the timer's args).
+const char* shadingWord(scene::Shading s);
+
 // Throws scene::InputError for a scene file that does not load (checked up front, so that
 // a typo fails before an hour of measuring).
 std::vector<BenchCase> benchCases(const BenchOptions& options);
