@@ -8,6 +8,7 @@ packages=(
   libosmesa6-dev python3-glad
   libglm-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib  # phongdiff bench's plots (scripts/plot-bench.py)
   nlohmann-json3-dev libcli11-dev libassimp-dev
   libpng-dev libopenexr-dev
   libdeflate-dev  # EXR ZIP chunks (compare/src/ExrScanlineDecoder.cpp)
