@@ -26,6 +26,7 @@ add_library(phongdiff_scene
   src/PlyReader.cpp
   src/PainterOrder.cpp
   src/Primitives.cpp
+  src/ScalarLaneRules.cpp
   src/SceneLoader.cpp
   src/Transform.cpp
   src/SceneFrame.cpp
@@ -35,4 +36,7 @@ add_library(phongdiff_scene
 add_library(phongdiff::scene ALIAS phongdiff_scene)
 target_include_directories(phongdiff_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(phongdiff_scene PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE PkgConfig::ASSIMP)
+# The illumination model is header code: every float operation rounded as written (no
+# FMA contraction) wherever it is compiled, so the result does not depend on -march.
+target_compile_options(phongdiff_scene PUBLIC -ffp-contract=off)
 phongdiff_warnings(phongdiff_scene)

@@ -1,8 +1,10 @@
 add_library(phongdiff_software
   src/BandShader.cpp
+  src/BandShaderAvx2.cpp
   src/Clipper.cpp
   src/MemoryNeed.cpp
   src/Pipeline.cpp
+  src/ShadingKernel.cpp
   src/SoftwareRenderer.cpp
   src/ThreadPool.cpp
   src/TileRasterizer.cpp
@@ -15,4 +17,7 @@ target_link_libraries(phongdiff_software PUBLIC phongdiff::scene PRIVATE Threads
 # rules assume, so the result does not depend on -march. -fno-math-errno only lets
 # sqrt compile to one instruction; it changes no value.
 target_compile_options(phongdiff_software PRIVATE -ffp-contract=off -fno-math-errno)
+# The eight-lane shading pass; it runs only after a runtime check of the CPU. No -mfma:
+# the lanes must round as the scalar code does.
+set_source_files_properties(src/BandShaderAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 phongdiff_warnings(phongdiff_software)

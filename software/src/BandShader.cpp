@@ -1,6 +1,10 @@
 #include "phongdiff/software/BandShader.hpp"
 
+#include <type_traits>
+
+#include "BandShaderAvx2.hpp"
 #include "phongdiff/software/FillConvention.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
 
@@ -70,6 +74,10 @@ template <typename T>
 void BandShader<T>::shade(const ShadeInputs<T>& in, Shading shading,
                           scene::Interpolation interpolation, int y0, int y1,
                           const std::int32_t* winner, scene::Image& image) {
+  if constexpr (std::is_same_v<T, float>) {
+    if (shading != Shading::Flat && shadingKernel() == ShadingKernel::Avx2 && avx2CanShade(in))
+      return shadeRowsAvx2(in, shading, interpolation, y0, y1, winner, image);
+  }
   const bool persp = interpolation == scene::Interpolation::Perspective;
   switch (shading) {
     case Shading::Flat:

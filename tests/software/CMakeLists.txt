@@ -9,5 +9,6 @@ phongdiff_test(software_tests
   HardScenesTest.cpp
   AttenuationCapTest.cpp
   SafeNormalizeTest.cpp
+  ShadingKernelTest.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)

@@ -1,13 +1,16 @@
 #pragma once
-// The Phong reflection model (docs/gl_reference.md): the one C++ definition, instantiated
-// in float (software renderer) and double (oracle). The GLSL twin is
-// gl_reference/shaders/phong_model.glsl and reads line for line the same.
+// The Phong reflection model (docs/gl_reference.md): the one C++ definition, written for
+// a lane type (Lanes.hpp) and instantiated in float (software renderer), double (oracle)
+// and eight floats (Float8.hpp, the software renderer's vector shading pass). The GLSL
+// twin is gl_reference/shaders/phong_model.glsl and reads line for line the same.
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "phongdiff/scene/Lanes.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
@@ -47,8 +50,9 @@ struct NoPhongObserver {
   // One call per light that is evaluated: L, N.L, R.V (N.H under the half-vector rule),
   // the attenuation factor, and lit = kd c max(N.L, 0) (diffuse) and ks (R.V)^n
   // (specular) before the factor att * intensity is applied.
-  template <typename V, typename S>
-  void light(const PhongLight<S>&, const V&, S, S, S, const V&, const V&) {}
+  // (S is the lane type: for Float8 lanes the calls compile away all the same.)
+  template <typename Light, typename V, typename S>
+  void light(const Light&, const V&, const S&, const S&, const S&, const V&, const V&) {}
   template <typename V>
   void unclamped(const V&) {}
 };
@@ -81,10 +85,25 @@ PhongTerms<T> makePhongTerms(const Material& m, const Scene& s, const Terms& ter
   return t;
 }
 
-// x^n with x^0 = 1, also for x = 0 (std::pow already does this; GLSL does not).
-template <typename T>
-T phongPower(T x, T n) {
-  return n == T(0) ? T(1) : std::pow(x, n);
+// Exponents whose x^n is a product of at most this many factors: for them x^n is
+// multiplied out (see phongPower).
+inline constexpr int kMaxIntegerPower = 1 << 16;
+
+// x^n with x^0 = 1, also for x = 0 (std::pow already does this; GLSL does not). n is
+// uniform (one material). Evaluated so that no lane type is less accurate than std::pow
+// (docs/simd-shading.md): n = 1 is x and n = 2 is x * x, both correctly rounded; other
+// integer n up to kMaxIntegerPower are multiplied out in a wider type where the lane type
+// has one (float: double, error below 0.5 ulp + 2^-37 relative, powf's is 0.82 ulp);
+// every other n, and every n > 2 in double, is std::pow lane by lane.
+template <typename L>
+L phongPower(L x, LaneScalar<L> n) {
+  using S = LaneScalar<L>;
+  if (n == S(0)) return L(S(1));
+  if (n == S(1)) return x;
+  if (n == S(2)) return x * x;
+  if (n > S(2) && n <= S(kMaxIntegerPower) && n == std::floor(n))
+    return Lane<L>::integerPower(x, static_cast<unsigned>(n));
+  return Lane<L>::pow(x, n);
 }
 
 // Per-pixel normal renormalisation with the documented rule for a zero vector:
@@ -94,57 +113,98 @@ T phongPower(T x, T n) {
 // its largest component; a vector whose components are not normal floats (0, denormal,
 // NaN: GL flushes denormals) stays zero.
 template <typename T>
-Vec3<T> safeNormalize(Vec3<T> v) {
+Vec3<T> safeNormalizeRescaled(Vec3<T> v) {
   constexpr T lo = std::numeric_limits<T>::min(), hi = std::numeric_limits<T>::max();
   const T len2 = glm::dot(v, v);
-  if (len2 >= lo && len2 <= hi) return v / std::sqrt(len2);
   if (!(len2 >= T(0))) return Vec3<T>(T(0));  // NaN
   const T m = glm::max(glm::max(std::abs(v.x), std::abs(v.y)), std::abs(v.z));
   if (!(m >= lo && m <= hi)) return Vec3<T>(T(0));
   const Vec3<T> u = v / m;
   return u / std::sqrt(glm::dot(u, u));
 }
+template <typename T>
+Vec3<T> ScalarLane<T>::rescaled(const Vec3& v, Mask, T) {
+  return safeNormalizeRescaled(v);
+}
 
-// I at point p with unit normal N (or the zero vector: then only ambient),
-// surface colour c, eye e. Returns clamp(I, 0, 1) (unless t.rules.clamp is off).
-template <typename T, typename Observer = NoPhongObserver>
-Vec3<T> phongShade(const PhongTerms<T>& t, Vec3<T> p, Vec3<T> N, Vec3<T> c, Vec3<T> e,
-                   Observer&& observe = {}) {
-  Vec3<T> I(T(0));
-  if (t.useAmbient) I += t.ambient * c;
+// The same for every lane of L: the rare lanes outside the normal range take the
+// one-lane rule above (Lane::rescaled), the others v / sqrt(dot(v, v)).
+template <typename L>
+LaneVec3<L> safeNormalizeLanes(const LaneVec3<L>& v) {
+  using S = LaneScalar<L>;
+  using lanes = Lane<L>;
+  constexpr S lo = std::numeric_limits<S>::min(), hi = std::numeric_limits<S>::max();
+  const L len2 = lanes::dot(v, v);
+  const LaneMask<L> normal = len2 >= lo && len2 <= hi;
+  if (lanes::all(normal)) return v / lanes::sqrt(len2);
+  return lanes::rescaled(v, normal, len2);
+}
+
+template <typename T>
+Vec3<T> safeNormalize(Vec3<T> v) {
+  return safeNormalizeLanes<T>(v);
+}
+
+// I at point p with unit normal N (or the zero vector: then only ambient), surface
+// colour c, eye e, in every lane of L (one float, one double or Float8). Returns
+// clamp(I, 0, 1) (unless t.rules.clamp is off). What differs per lane is decided by
+// select(), so all lanes run one instruction stream; what the object decides (its terms,
+// lights, exponent, rules) is a branch taken once for all lanes.
+template <typename L, typename Observer = NoPhongObserver>
+LaneVec3<L> phongShadeLanes(const PhongTerms<LaneScalar<L>>& t, const LaneVec3<L>& p,
+                            const LaneVec3<L>& N, const LaneVec3<L>& c, const LaneVec3<L>& e,
+                            Observer&& observe = {}) {
+  using S = LaneScalar<L>;
+  using V = LaneVec3<L>;
+  using lanes = Lane<L>;
+  const V zero(L(S(0)));
+  V I = zero;
+  if (t.useAmbient) I = I + V(t.ambient) * c;
   observe.ambient(I);
   if (!t.lights.empty()) {
-    const Vec3<T> V = safeNormalize(e - p);  // eye on the surface: no highlight
-    for (const PhongLight<T>& light : t.lights) {
-      const Vec3<T> toLight = light.position - p;
-      const T d = glm::length(toLight);
-      if (d == T(0)) continue;  // light on the surface: direction undefined, no contribution
-      const Vec3<T> L = toLight / d;
+    const V toEye = safeNormalizeLanes<L>(e - p);  // eye on the surface: no highlight
+    for (const PhongLight<S>& light : t.lights) {
+      const V toLight = V(light.position) - p;
+      const L d = lanes::sqrt(lanes::dot(toLight, toLight));
+      // Light on the surface: direction undefined, no contribution.
+      const LaneMask<L> lit = d != S(0);
+      if (!lanes::any(lit)) continue;
+      const V Ldir = toLight / d;
       // The denominator is floored at 1e-20 (the factor capped at 1e20): it underflows to 0
       // in float when kc = 0 and d is tiny, and 1 / 0 would make the pixel inf or NaN.
-      const T att = T(1) / glm::max(light.attenuation.x + light.attenuation.y * d +
-                                        light.attenuation.z * d * d,
-                                    T(1e-20));
-      const T NdotL = glm::dot(N, L);
-      Vec3<T> diffuse(T(0)), specular(T(0));
-      T RdotV(0);
-      if (t.useDiffuse) diffuse = t.kd * c * glm::max(NdotL, T(0));
-      if (t.useSpecular && (NdotL > T(0) || !t.rules.specularGate)) {
+      const L att = S(1) / lanes::max(light.attenuation.x + light.attenuation.y * d +
+                                          light.attenuation.z * d * d,
+                                      L(S(1e-20)));
+      const L NdotL = lanes::dot(N, Ldir);
+      V diffuse = zero, specular = zero;
+      L RdotV(S(0));
+      if (t.useDiffuse) diffuse = V(t.kd) * c * lanes::max(NdotL, L(S(0)));
+      const LaneMask<L> gate = NdotL > S(0) || !t.rules.specularGate;
+      if (t.useSpecular && lanes::any(gate)) {
         if (t.rules.specular == Specular::Reflection) {
-          const Vec3<T> R = T(2) * NdotL * N - L;
-          RdotV = glm::dot(R, V);
+          const V R = S(2) * NdotL * N - Ldir;
+          RdotV = lanes::dot(R, toEye);
         } else {
-          RdotV = glm::dot(N, safeNormalize(L + V));  // Blinn: N.H
+          RdotV = lanes::dot(N, safeNormalizeLanes<L>(Ldir + toEye));  // Blinn: N.H
         }
-        specular = t.ks * phongPower(glm::max(RdotV, T(0)), t.n);
+        RdotV = lanes::select(gate, RdotV, L(S(0)));
+        specular =
+            lanes::select(gate, V(t.ks) * phongPower<L>(lanes::max(RdotV, L(S(0))), t.n), zero);
       }
-      observe.light(light, L, NdotL, RdotV, att, diffuse, specular);
-      I += att * light.intensity * (diffuse + specular);
+      observe.light(light, Ldir, NdotL, RdotV, att, diffuse, specular);
+      I = lanes::select(lit, I + att * V(light.intensity) * (diffuse + specular), I);
     }
   }
   observe.unclamped(I);
   if (!t.rules.clamp) return I;
-  return glm::clamp(I, Vec3<T>(T(0)), Vec3<T>(T(1)));
+  return lanes::clamp01(I);
+}
+
+// The model in T, one point: the software renderer's float, the oracle's double.
+template <typename T, typename Observer = NoPhongObserver>
+Vec3<T> phongShade(const PhongTerms<T>& t, Vec3<T> p, Vec3<T> N, Vec3<T> c, Vec3<T> e,
+                   Observer&& observe = {}) {
+  return phongShadeLanes<T>(t, p, N, c, e, std::forward<Observer>(observe));
 }
 
 }  // namespace phongdiff::scene

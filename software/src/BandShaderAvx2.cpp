@@ -1,0 +1,157 @@
+#include "BandShaderAvx2.hpp"
+
+#include <cstddef>
+#include <limits>
+
+#include "phongdiff/scene/Float8.hpp"
+#include "phongdiff/software/FillConvention.hpp"
+
+namespace phongdiff::software {
+
+namespace {
+
+using scene::Float8;
+using scene::Shading;
+using scene::Vec3x8;
+
+// ShadeTriangle<float> as rows of floats: lane i of a gather reads row tri[i].
+constexpr int kRowFloats = static_cast<int>(sizeof(ShadeTriangle<float>) / sizeof(float));
+static_assert(sizeof(ShadeTriangle<float>) % sizeof(float) == 0);
+constexpr int floatIndex(std::size_t byteOffset) {
+  return static_cast<int>(byteOffset / sizeof(float));
+}
+constexpr int kOow = floatIndex(offsetof(ShadeTriangle<float>, oow));
+constexpr int kOriginX = floatIndex(offsetof(ShadeTriangle<float>, originX));
+constexpr int kOriginY = floatIndex(offsetof(ShadeTriangle<float>, originY));
+constexpr int kAttr = floatIndex(offsetof(ShadeTriangle<float>, attr));
+constexpr int kPlaneFloats = static_cast<int>(sizeof(Plane<float>) / sizeof(float));
+static_assert(sizeof(Plane<float>) == 3 * sizeof(float));
+static_assert(sizeof(ShadeTriangle<float>::attr) == 9 * sizeof(Plane<float>));
+
+// Up to eight covered pixels of one row and one object; unused lanes repeat the last.
+struct Batch {
+  int count = 0;
+  std::int32_t object = -1;
+  alignas(32) std::int32_t px[8];
+  alignas(32) std::int32_t tri[8];
+};
+
+// The triangles' data, gathered lane by lane: field `at` of row tri[i] in lane i.
+class Rows {
+ public:
+  Rows(const ShadeInputs<float>& in, const Batch& b)
+      : base_(reinterpret_cast<const float*>(in.shade.data())),
+        row_(_mm256_mullo_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(b.tri)),
+                                _mm256_set1_epi32(kRowFloats))) {}
+  Float8 at(int field) const { return Float8(_mm256_i32gather_ps(base_ + field, row_, 4)); }
+
+ private:
+  const float* base_;
+  __m256i row_;
+};
+
+// Plane::at and varyingAt of ShadeTriangle.hpp, in eight lanes with the same operations.
+Float8 planeAt(const Rows& rows, int first, Float8 u, Float8 v) {
+  return (rows.at(first) + rows.at(first + 1) * u) + rows.at(first + 2) * v;
+}
+
+template <bool Perspective>
+Vec3x8 varyingAt(const Rows& rows, int slot, Float8 u, Float8 v, Float8 w) {
+  const int first = kAttr + slot * 3 * kPlaneFloats;
+  const Vec3x8 a(planeAt(rows, first, u, v), planeAt(rows, first + kPlaneFloats, u, v),
+                 planeAt(rows, first + 2 * kPlaneFloats, u, v));
+  if constexpr (Perspective) return a * w;
+  return a;
+}
+
+template <Shading S, bool Perspective>
+void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
+                std::int32_t* rowPrim) {
+  for (int i = b.count; i < 8; ++i) {
+    b.px[i] = b.px[b.count - 1];
+    b.tri[i] = b.tri[b.count - 1];
+  }
+  const Rows rows(in, b);
+  // planePoint: u = px - originX, v = py - originY, w = 1 / (1/w interpolated).
+  const Float8 px(_mm256_cvtepi32_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(b.px))));
+  const Float8 u = px - rows.at(kOriginX);
+  const Float8 v = static_cast<float>(py) - rows.at(kOriginY);
+  Float8 w(1.0f);
+  if constexpr (Perspective) w = 1.0f / planeAt(rows, kOow, u, v);
+  Vec3x8 c;
+  if constexpr (S == Shading::Gouraud) {
+    c = varyingAt<Perspective>(rows, kColour, u, v, w);
+  } else {
+    const Vec3x8 p = varyingAt<Perspective>(rows, kPosition, u, v, w);
+    const Vec3x8 n =
+        scene::safeNormalizeLanes<Float8>(varyingAt<Perspective>(rows, kNormal, u, v, w));
+    const Vec3x8 colour = varyingAt<Perspective>(rows, kColour, u, v, w);
+    c = scene::phongShadeLanes<Float8>((*in.terms)[static_cast<std::size_t>(b.object)], p, n,
+                                       colour, Vec3x8(in.eye));
+  }
+  alignas(32) float r[8], g[8], bl[8];
+  c.x.store(r);
+  c.y.store(g);
+  c.z.store(bl);
+  for (int i = 0; i < b.count; ++i) {
+    float* out = rowOut + 4 * static_cast<std::ptrdiff_t>(b.px[i]);
+    out[0] = r[i];
+    out[1] = g[i];
+    out[2] = bl[i];
+    out[3] = 1.0f;
+    rowPrim[b.px[i]] = in.shade[static_cast<std::size_t>(b.tri[i])].primitive;
+  }
+  b.count = 0;
+}
+
+template <Shading S, bool Perspective>
+void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t* winner,
+               scene::Image& image) {
+  const int w = image.width;
+  Batch b;
+  for (int py = y0; py < y1; ++py) {
+    const int row = kFramebufferYZeroTop ? py : image.height - 1 - py;
+    float* out = image.pixel(0, row);
+    std::int32_t* prim = image.primitive.data() + static_cast<std::size_t>(row) * w;
+    const std::int32_t* win = winner + static_cast<std::size_t>(py - y0) * w;
+    for (int px = 0; px < w; ++px) {
+      const std::int32_t i = win[px];
+      if (i < 0) {  // background: no shading work
+        float* o = out + 4 * static_cast<std::ptrdiff_t>(px);
+        o[0] = in.background.r;
+        o[1] = in.background.g;
+        o[2] = in.background.b;
+        o[3] = 0.0f;
+        prim[px] = -1;
+        continue;
+      }
+      const std::int32_t object = in.shade[static_cast<std::size_t>(i)].object;
+      if (b.count > 0 && object != b.object) shadeBatch<S, Perspective>(in, b, py, out, prim);
+      b.object = object;
+      b.px[b.count] = px;
+      b.tri[b.count] = i;
+      if (++b.count == 8) shadeBatch<S, Perspective>(in, b, py, out, prim);
+    }
+    if (b.count > 0) shadeBatch<S, Perspective>(in, b, py, out, prim);
+  }
+}
+
+}  // namespace
+
+bool avx2CanShade(const ShadeInputs<float>& in) {
+  return in.shade.size() <=
+         static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / kRowFloats);
+}
+
+void shadeRowsAvx2(const ShadeInputs<float>& in, Shading shading,
+                   scene::Interpolation interpolation, int y0, int y1, const std::int32_t* winner,
+                   scene::Image& image) {
+  const bool persp = interpolation == scene::Interpolation::Perspective;
+  if (shading == Shading::Gouraud)
+    return persp ? shadeRows<Shading::Gouraud, true>(in, y0, y1, winner, image)
+                 : shadeRows<Shading::Gouraud, false>(in, y0, y1, winner, image);
+  return persp ? shadeRows<Shading::Phong, true>(in, y0, y1, winner, image)
+               : shadeRows<Shading::Phong, false>(in, y0, y1, winner, image);
+}
+
+}  // namespace phongdiff::software

@@ -1,0 +1,20 @@
+#pragma once
+// The float shading pass in eight AVX2 lanes (BandShaderAvx2.cpp, compiled with -mavx2):
+// what BandShader<float>::shade does for gouraud and phong, with the same bits. Call
+// only where avx2Supported().
+#include <cstdint>
+
+#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/scene/RenderOptions.hpp"
+#include "phongdiff/software/BandShader.hpp"
+
+namespace phongdiff::software {
+
+// Whether the gathers of the AVX2 pass can address every triangle of `in` (32-bit indices).
+bool avx2CanShade(const ShadeInputs<float>& in);
+
+void shadeRowsAvx2(const ShadeInputs<float>& in, scene::Shading shading,
+                   scene::Interpolation interpolation, int y0, int y1, const std::int32_t* winner,
+                   scene::Image& image);
+
+}  // namespace phongdiff::software

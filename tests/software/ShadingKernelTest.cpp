@@ -1,0 +1,122 @@
+// The AVX2 shading pass against the scalar reference: every scene in data/scenes and
+// data/hard (and the course scene when present), gouraud and phong, perspective and
+// affine (phong), and the model's mistake rules, must give identical bits (colour and triangle
+// id) through both kernels. pow needs no ulp bound: both kernels take the same
+// phongPower (docs/simd-shading.md).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "TestScenes.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
+
+namespace phongdiff::software {
+namespace {
+
+// Restores the kernel chosen at start-up when a test ends.
+class KernelGuard {
+ public:
+  KernelGuard() : saved_(shadingKernel()) {}
+  ~KernelGuard() { setShadingKernel(saved_); }
+  KernelGuard(const KernelGuard&) = delete;
+  KernelGuard& operator=(const KernelGuard&) = delete;
+
+ private:
+  ShadingKernel saved_;
+};
+
+scene::Image renderWith(ShadingKernel k, const scene::Scene& s, const scene::RenderOptions& o) {
+  setShadingKernel(k);
+  return test::renderScene(s, o);
+}
+
+// Number of pixels whose colour bits or triangle id differ.
+long differingPixels(const scene::Image& a, const scene::Image& b) {
+  long n = 0;
+  for (std::size_t i = 0; i < a.primitive.size(); ++i)
+    n += std::memcmp(&a.rgba[4 * i], &b.rgba[4 * i], 4 * sizeof(float)) != 0 ||
+                 a.primitive[i] != b.primitive[i]
+             ? 1
+             : 0;
+  return n;
+}
+
+void expectSameBits(const scene::Scene& s, const std::string& name) {
+  struct Variant {
+    scene::Shading shading;
+    scene::Interpolation interpolation;
+    scene::ModelRules rules;
+  };
+  const scene::ModelRules model, noGate{false}, blinn{true, scene::Specular::HalfVector};
+  const scene::ModelRules noClamp{true, scene::Specular::Reflection, false};
+  const std::vector<Variant> variants{
+      {scene::Shading::Phong, scene::Interpolation::Perspective, model},
+      {scene::Shading::Phong, scene::Interpolation::Affine, model},
+      {scene::Shading::Gouraud, scene::Interpolation::Perspective, model},
+      {scene::Shading::Phong, scene::Interpolation::Perspective, noGate},
+      {scene::Shading::Phong, scene::Interpolation::Perspective, blinn},
+      {scene::Shading::Phong, scene::Interpolation::Perspective, noClamp},
+  };
+  for (const Variant& v : variants) {
+    scene::RenderOptions o;
+    o.shading = v.shading;
+    o.interpolation = v.interpolation;
+    o.model = v.rules;
+    o.threads = 2;
+    const scene::Image scalar = renderWith(ShadingKernel::Scalar, s, o);
+    const scene::Image vector = renderWith(ShadingKernel::Avx2, s, o);
+    ASSERT_EQ(scalar.primitive.size(), vector.primitive.size());
+    EXPECT_EQ(differingPixels(scalar, vector), 0)
+        << name << " shading " << int(v.shading) << " interpolation " << int(v.interpolation)
+        << " gate " << v.rules.specularGate << " specular " << int(v.rules.specular) << " clamp "
+        << v.rules.clamp;
+  }
+}
+
+bool isScene(const std::filesystem::path& path) {
+  if (path.extension() != ".json") return false;
+  std::ifstream in(path);
+  return nlohmann::json::parse(in).contains("camera");
+}
+
+TEST(ShadingKernel, Avx2GivesTheScalarBitsOnEveryBundledScene) {
+  if (!avx2Supported()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const KernelGuard guard;
+  int scenes = 0;
+  for (const char* dir : {"/data/scenes", "/data/hard"}) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(PHONGDIFF_SOURCE_DIR + std::string(dir))) {
+      // subpixel.json: 2 million triangles, 14 renders of it would take most of the time
+      // budget; its pixels are sub-pixel triangles that the other scenes cover too.
+      if (!isScene(entry.path()) || entry.path().filename() == "subpixel.json") continue;
+      expectSameBits(scene::loadScene(entry.path().string()), entry.path().filename().string());
+      ++scenes;
+    }
+  }
+  EXPECT_GT(scenes, 15);
+}
+
+TEST(ShadingKernel, Avx2GivesTheScalarBitsOnTheCourseScene) {
+  if (!avx2Supported()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const std::filesystem::path h3 = PHONGDIFF_SHARED_DATA "/h3/scene.json";
+  if (!std::filesystem::exists(h3)) GTEST_SKIP() << "no course scene";
+  const KernelGuard guard;
+  expectSameBits(scene::loadScene(h3.string()), "h3");
+}
+
+TEST(ShadingKernel, ScalarStaysScalarWhenChosen) {
+  const KernelGuard guard;
+  setShadingKernel(ShadingKernel::Scalar);
+  EXPECT_EQ(shadingKernel(), ShadingKernel::Scalar);
+  setShadingKernel(ShadingKernel::Avx2);
+  EXPECT_EQ(shadingKernel(), avx2Supported() ? ShadingKernel::Avx2 : ShadingKernel::Scalar);
+}
+
+}  // namespace
+}  // namespace phongdiff::software
