@@ -36,26 +36,34 @@ struct Batch {
   alignas(32) std::int32_t tri[8];
 };
 
-// The triangles' data, gathered lane by lane: field `at` of row tri[i] in lane i.
+// The triangles' data: field `at` of row tri[i] in lane i, gathered; or, when all eight
+// lanes are of one triangle (Uniform), that triangle's field in every lane.
+template <bool Uniform>
 class Rows {
  public:
   Rows(const ShadeInputs<float>& in, const Batch& b)
       : base_(reinterpret_cast<const float*>(in.shade.data())),
         row_(_mm256_mullo_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(b.tri)),
-                                _mm256_set1_epi32(kRowFloats))) {}
-  Float8 at(int field) const { return Float8(_mm256_i32gather_ps(base_ + field, row_, 4)); }
+                                _mm256_set1_epi32(kRowFloats))),
+        first_(base_ + static_cast<std::ptrdiff_t>(b.tri[0]) * kRowFloats) {}
+  Float8 at(int field) const {
+    if constexpr (Uniform) return Float8(first_[field]);
+    return Float8(_mm256_i32gather_ps(base_ + field, row_, 4));
+  }
 
  private:
   const float* base_;
   __m256i row_;
+  const float* first_;
 };
 
 // Plane::at and varyingAt of ShadeTriangle.hpp, in eight lanes with the same operations.
+template <class Rows>
 Float8 planeAt(const Rows& rows, int first, Float8 u, Float8 v) {
   return (rows.at(first) + rows.at(first + 1) * u) + rows.at(first + 2) * v;
 }
 
-template <bool Perspective>
+template <bool Perspective, class Rows>
 Vec3x8 varyingAt(const Rows& rows, int slot, Float8 u, Float8 v, Float8 w) {
   const int first = kAttr + slot * 3 * kPlaneFloats;
   const Vec3x8 a(planeAt(rows, first, u, v), planeAt(rows, first + kPlaneFloats, u, v),
@@ -64,14 +72,10 @@ Vec3x8 varyingAt(const Rows& rows, int slot, Float8 u, Float8 v, Float8 w) {
   return a;
 }
 
-template <Shading S, bool Perspective>
-void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
+template <Shading S, bool Perspective, bool Uniform>
+void shadeLanes(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
                 std::int32_t* rowPrim) {
-  for (int i = b.count; i < 8; ++i) {
-    b.px[i] = b.px[b.count - 1];
-    b.tri[i] = b.tri[b.count - 1];
-  }
-  const Rows rows(in, b);
+  const Rows<Uniform> rows(in, b);
   // planePoint: u = px - originX, v = py - originY, w = 1 / (1/w interpolated).
   const Float8 px(_mm256_cvtepi32_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(b.px))));
   const Float8 u = px - rows.at(kOriginX);
@@ -101,6 +105,21 @@ void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
     out[3] = 1.0f;
     rowPrim[b.px[i]] = in.shade[static_cast<std::size_t>(b.tri[i])].primitive;
   }
+}
+
+template <Shading S, bool Perspective>
+void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
+                std::int32_t* rowPrim) {
+  bool uniform = true;
+  for (int i = 1; i < b.count; ++i) uniform = uniform && b.tri[i] == b.tri[0];
+  for (int i = b.count; i < 8; ++i) {
+    b.px[i] = b.px[b.count - 1];
+    b.tri[i] = b.tri[b.count - 1];
+  }
+  if (uniform)
+    shadeLanes<S, Perspective, true>(in, b, py, rowOut, rowPrim);
+  else
+    shadeLanes<S, Perspective, false>(in, b, py, rowOut, rowPrim);
   b.count = 0;
 }
 
@@ -109,6 +128,7 @@ void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t*
                scene::Image& image) {
   const int w = image.width;
   Batch b;
+  std::int32_t lastTriangle = -1, lastObject = -1;
   for (int py = y0; py < y1; ++py) {
     const int row = kFramebufferYZeroTop ? py : image.height - 1 - py;
     float* out = image.pixel(0, row);
@@ -125,7 +145,11 @@ void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t*
         prim[px] = -1;
         continue;
       }
-      const std::int32_t object = in.shade[static_cast<std::size_t>(i)].object;
+      if (i != lastTriangle) {  // neighbours mostly share a triangle: read it once
+        lastTriangle = i;
+        lastObject = in.shade[static_cast<std::size_t>(i)].object;
+      }
+      const std::int32_t object = lastObject;
       if (b.count > 0 && object != b.object) shadeBatch<S, Perspective>(in, b, py, out, prim);
       b.object = object;
       b.px[b.count] = px;

@@ -5,6 +5,7 @@ phongdiff_test(scene_tests
   MeshTopology.cpp
   ObjReaderTest.cpp
   OffReaderTest.cpp
+  PhongModelLanesTest.cpp
   PhongModelTest.cpp
   PlyReaderTest.cpp
   PrimitivesTest.cpp
@@ -15,3 +16,5 @@ phongdiff_test(scene_tests
   VertexNormalsTest.cpp
 )
 target_link_libraries(scene_tests PRIVATE phongdiff::scene GTest::gmock)
+# The eight-lane model's tests run AVX2 code (they skip where the CPU has none).
+set_source_files_properties(PhongModelLanesTest.cpp PROPERTIES COMPILE_OPTIONS -mavx2)

@@ -3,6 +3,10 @@
 // normal, attenuation, clamping, a light on the surface), independently of the code.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "phongdiff/scene/PhongModel.hpp"
 
 namespace phongdiff::scene {
@@ -101,6 +105,40 @@ TYPED_TEST(PhongModelTest, SurfaceSeenFromBehindKeepsItsNormal) {
   // ambient only.
   const auto t = this->terms(V(0.1), V(1), V(1), 1, {this->white(V(0, 0, -5))});
   this->expectNear(phongShade(t, V(0), V(0, 0, 1), V(1), V(0, 0, -5)), 0.1, 0.1, 0.1);
+}
+
+// The exponents that phongPower evaluates by multiplication (n = 1, 2, integers up to
+// kMaxIntegerPower) and one that it leaves to std::pow, on values whose powers are
+// exact in binary, or simple decimals.
+TYPED_TEST(PhongModelTest, SpecialisedExponentsGiveTheirPowers) {
+  using T = TypeParam;
+  EXPECT_EQ(phongPower<T>(T(0), T(0)), T(1));  // 0^0 = 1 by the model's rule
+  EXPECT_EQ(phongPower<T>(T(0.375), T(1)), T(0.375));
+  EXPECT_EQ(phongPower<T>(T(0.75), T(2)), T(0.5625));
+  EXPECT_EQ(phongPower<T>(T(0.5), T(3)), T(0.125));
+  EXPECT_EQ(phongPower<T>(T(0.5), T(20)), T(1.0 / 1048576.0));
+  EXPECT_EQ(phongPower<T>(T(0.75), T(5)), T(243.0 / 1024.0));
+  EXPECT_EQ(phongPower<T>(T(1), T(100000)), T(1));  // beyond kMaxIntegerPower: std::pow
+  EXPECT_EQ(phongPower<T>(T(0), T(65536)), T(0));
+  EXPECT_NEAR(phongPower<T>(T(0.64), T(2.5)), 0.32768, this->kTol);  // 0.8^5
+  EXPECT_NEAR(phongPower<T>(T(0.9), T(10)), 0.3486784401, this->kTol * 10);
+}
+
+// Float: integer powers multiplied out in double are within half an ulp of x^n (plus
+// the double product's n 2^-53, far below), so never worse than powf's 0.82 ulp.
+TEST(PhongPower, FloatIntegerPowersAreWithinHalfAnUlp) {
+  for (int n : {3, 4, 5, 7, 10, 20, 64, 100, 1000, 65536}) {
+    double worst = 0;
+    for (int k = 1; k < 2000; ++k) {
+      const float x = 1.0f - static_cast<float>(k) / 4000.0f * (1.0f - 1.0f / 1024.0f);
+      const float got = phongPower<float>(x, static_cast<float>(n));
+      const double exact = std::pow(static_cast<double>(x), n);
+      if (exact < std::numeric_limits<float>::min()) continue;  // subnormal results
+      const double ulp = std::nextafter(got, 2.0f) - got;
+      worst = std::max(worst, std::abs(got - exact) / ulp);
+    }
+    EXPECT_LE(worst, 0.5 + 1e-6) << "n = " << n;
+  }
 }
 
 }  // namespace
