@@ -11,7 +11,6 @@ namespace phongdiff::software {
 namespace {
 
 using scene::Float8;
-using scene::Shading;
 using scene::Vec3x8;
 
 // ShadeTriangle<float> as rows of floats: lane i of a gather reads row tri[i].
@@ -32,8 +31,8 @@ static_assert(sizeof(ShadeTriangle<float>::attr) == 9 * sizeof(Plane<float>));
 struct Batch {
   int count = 0;
   std::int32_t object = -1;
-  alignas(32) std::int32_t px[8];
-  alignas(32) std::int32_t tri[8];
+  alignas(32) std::int32_t px[8] = {};
+  alignas(32) std::int32_t tri[8] = {};
 };
 
 // The triangles' data: field `at` of row tri[i] in lane i, gathered; or, when all eight
@@ -72,7 +71,7 @@ Vec3x8 varyingAt(const Rows& rows, int slot, Float8 u, Float8 v, Float8 w) {
   return a;
 }
 
-template <Shading S, bool Perspective, bool Uniform>
+template <bool Perspective, bool Uniform>
 void shadeLanes(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
                 std::int32_t* rowPrim) {
   const Rows<Uniform> rows(in, b);
@@ -82,17 +81,12 @@ void shadeLanes(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
   const Float8 v = static_cast<float>(py) - rows.at(kOriginY);
   Float8 w(1.0f);
   if constexpr (Perspective) w = 1.0f / planeAt(rows, kOow, u, v);
-  Vec3x8 c;
-  if constexpr (S == Shading::Gouraud) {
-    c = varyingAt<Perspective>(rows, kColour, u, v, w);
-  } else {
-    const Vec3x8 p = varyingAt<Perspective>(rows, kPosition, u, v, w);
-    const Vec3x8 n =
-        scene::safeNormalizeLanes<Float8>(varyingAt<Perspective>(rows, kNormal, u, v, w));
-    const Vec3x8 colour = varyingAt<Perspective>(rows, kColour, u, v, w);
-    c = scene::phongShadeLanes<Float8>((*in.terms)[static_cast<std::size_t>(b.object)], p, n,
-                                       colour, Vec3x8(in.eye));
-  }
+  const Vec3x8 p = varyingAt<Perspective>(rows, kPosition, u, v, w);
+  const Vec3x8 n =
+      scene::safeNormalizeLanes<Float8>(varyingAt<Perspective>(rows, kNormal, u, v, w));
+  const Vec3x8 colour = varyingAt<Perspective>(rows, kColour, u, v, w);
+  const Vec3x8 c = scene::phongShadeLanes<Float8>((*in.terms)[static_cast<std::size_t>(b.object)],
+                                                  p, n, colour, Vec3x8(in.eye));
   alignas(32) float r[8], g[8], bl[8];
   c.x.store(r);
   c.y.store(g);
@@ -107,7 +101,7 @@ void shadeLanes(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
   }
 }
 
-template <Shading S, bool Perspective>
+template <bool Perspective>
 void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
                 std::int32_t* rowPrim) {
   bool uniform = true;
@@ -117,16 +111,18 @@ void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
     b.tri[i] = b.tri[b.count - 1];
   }
   if (uniform)
-    shadeLanes<S, Perspective, true>(in, b, py, rowOut, rowPrim);
+    shadeLanes<Perspective, true>(in, b, py, rowOut, rowPrim);
   else
-    shadeLanes<S, Perspective, false>(in, b, py, rowOut, rowPrim);
+    shadeLanes<Perspective, false>(in, b, py, rowOut, rowPrim);
   b.count = 0;
 }
 
-template <Shading S, bool Perspective>
+template <bool Perspective>
 void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t* winner,
                scene::Image& image) {
   const int w = image.width;
+  const __m128 background = _mm_setr_ps(in.background.r, in.background.g, in.background.b, 0.0f);
+  constexpr int kAhead = 8;
   Batch b;
   std::int32_t lastTriangle = -1, lastObject = -1;
   for (int py = y0; py < y1; ++py) {
@@ -137,26 +133,25 @@ void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t*
     for (int px = 0; px < w; ++px) {
       const std::int32_t i = win[px];
       if (i < 0) {  // background: no shading work
-        float* o = out + 4 * static_cast<std::ptrdiff_t>(px);
-        o[0] = in.background.r;
-        o[1] = in.background.g;
-        o[2] = in.background.b;
-        o[3] = 0.0f;
+        _mm_storeu_ps(out + 4 * static_cast<std::ptrdiff_t>(px), background);
         prim[px] = -1;
         continue;
       }
       if (i != lastTriangle) {  // neighbours mostly share a triangle: read it once
+        // The triangles are met in no order: fetch the one a few pixels ahead meanwhile.
+        if (px + kAhead < w && win[px + kAhead] >= 0)
+          _mm_prefetch(reinterpret_cast<const char*>(&in.shade[win[px + kAhead]]), _MM_HINT_T0);
         lastTriangle = i;
         lastObject = in.shade[static_cast<std::size_t>(i)].object;
       }
       const std::int32_t object = lastObject;
-      if (b.count > 0 && object != b.object) shadeBatch<S, Perspective>(in, b, py, out, prim);
+      if (b.count > 0 && object != b.object) shadeBatch<Perspective>(in, b, py, out, prim);
       b.object = object;
       b.px[b.count] = px;
       b.tri[b.count] = i;
-      if (++b.count == 8) shadeBatch<S, Perspective>(in, b, py, out, prim);
+      if (++b.count == 8) shadeBatch<Perspective>(in, b, py, out, prim);
     }
-    if (b.count > 0) shadeBatch<S, Perspective>(in, b, py, out, prim);
+    if (b.count > 0) shadeBatch<Perspective>(in, b, py, out, prim);
   }
 }
 
@@ -167,15 +162,11 @@ bool avx2CanShade(const ShadeInputs<float>& in) {
          static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / kRowFloats);
 }
 
-void shadeRowsAvx2(const ShadeInputs<float>& in, Shading shading,
-                   scene::Interpolation interpolation, int y0, int y1, const std::int32_t* winner,
-                   scene::Image& image) {
-  const bool persp = interpolation == scene::Interpolation::Perspective;
-  if (shading == Shading::Gouraud)
-    return persp ? shadeRows<Shading::Gouraud, true>(in, y0, y1, winner, image)
-                 : shadeRows<Shading::Gouraud, false>(in, y0, y1, winner, image);
-  return persp ? shadeRows<Shading::Phong, true>(in, y0, y1, winner, image)
-               : shadeRows<Shading::Phong, false>(in, y0, y1, winner, image);
+void shadePhongRowsAvx2(const ShadeInputs<float>& in, scene::Interpolation interpolation, int y0,
+                        int y1, const std::int32_t* winner, scene::Image& image) {
+  return interpolation == scene::Interpolation::Perspective
+             ? shadeRows<true>(in, y0, y1, winner, image)
+             : shadeRows<false>(in, y0, y1, winner, image);
 }
 
 }  // namespace phongdiff::software

@@ -1,7 +1,7 @@
 // The AVX2 shading pass against the scalar reference: every scene in data/scenes and
-// data/hard (and the course scene when present), gouraud and phong, perspective and
-// affine (phong), and the model's mistake rules, must give identical bits (colour and triangle
-// id) through both kernels. pow needs no ulp bound: both kernels take the same
+// data/hard (and the course scene when present), phong (the shading the AVX2 pass
+// serves) perspective and affine, and the model's mistake rules, must give identical bits (colour
+// and triangle id) through both kernels. pow needs no ulp bound: both kernels take the same
 // phongPower (docs/simd-shading.md).
 #include <gtest/gtest.h>
 
@@ -58,7 +58,6 @@ void expectSameBits(const scene::Scene& s, const std::string& name) {
   const std::vector<Variant> variants{
       {scene::Shading::Phong, scene::Interpolation::Perspective, model},
       {scene::Shading::Phong, scene::Interpolation::Affine, model},
-      {scene::Shading::Gouraud, scene::Interpolation::Perspective, model},
       {scene::Shading::Phong, scene::Interpolation::Perspective, noGate},
       {scene::Shading::Phong, scene::Interpolation::Perspective, blinn},
       {scene::Shading::Phong, scene::Interpolation::Perspective, noClamp},
