@@ -1,5 +1,6 @@
 #include "BandShaderAvx2.hpp"
 
+#include <array>
 #include <cstddef>
 #include <limits>
 
@@ -35,25 +36,63 @@ struct Batch {
   alignas(32) std::int32_t tri[8] = {};
 };
 
-// The triangles' data: field `at` of row tri[i] in lane i, gathered; or, when all eight
-// lanes are of one triangle (Uniform), that triangle's field in every lane.
+// The fields the pass reads (1/w, origin, the nine varying planes) are the first 32
+// floats of a row: four 8-float loads per lane reach them all.
+constexpr int kFields = 32;
+static_assert(kOow == 0 && kOriginX == 3 && kOriginY == 4 && kAttr == 5);
+static_assert(kAttr + 9 * kPlaneFloats == kFields && kRowFloats >= kFields);
+
+// Columns j of the 8x8 block whose row i is rows[i]: out[j] holds rows[i][j] in lane i.
+void transpose8(const __m256 (&r)[8], Float8* out) {
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+  const __m256 s0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 s1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 s2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 s3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 s4 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 s5 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 s6 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 s7 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(3, 2, 3, 2));
+  out[0] = Float8(_mm256_permute2f128_ps(s0, s4, 0x20));
+  out[1] = Float8(_mm256_permute2f128_ps(s1, s5, 0x20));
+  out[2] = Float8(_mm256_permute2f128_ps(s2, s6, 0x20));
+  out[3] = Float8(_mm256_permute2f128_ps(s3, s7, 0x20));
+  out[4] = Float8(_mm256_permute2f128_ps(s0, s4, 0x31));
+  out[5] = Float8(_mm256_permute2f128_ps(s1, s5, 0x31));
+  out[6] = Float8(_mm256_permute2f128_ps(s2, s6, 0x31));
+  out[7] = Float8(_mm256_permute2f128_ps(s3, s7, 0x31));
+}
+
+// The triangles' data: field `at` of row tri[i] in lane i. Loaded row by row and
+// transposed (measured faster than 32 vpgatherdps); when all eight lanes are of one
+// triangle (Uniform), that triangle's field broadcast.
 template <bool Uniform>
 class Rows {
  public:
-  Rows(const ShadeInputs<float>& in, const Batch& b)
-      : base_(reinterpret_cast<const float*>(in.shade.data())),
-        row_(_mm256_mullo_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(b.tri)),
-                                _mm256_set1_epi32(kRowFloats))),
-        first_(base_ + static_cast<std::ptrdiff_t>(b.tri[0]) * kRowFloats) {}
+  Rows(const ShadeInputs<float>& in, const Batch& b) {
+    const float* base = reinterpret_cast<const float*>(in.shade.data());
+    if constexpr (Uniform) {
+      first_ = base + static_cast<std::ptrdiff_t>(b.tri[0]) * kRowFloats;
+    } else {
+      for (int k = 0; k < kFields; k += 8) {
+        __m256 r[8];
+        for (int i = 0; i < 8; ++i)
+          r[i] = _mm256_loadu_ps(base + static_cast<std::ptrdiff_t>(b.tri[i]) * kRowFloats + k);
+        transpose8(r, &fields_[k]);
+      }
+    }
+  }
   Float8 at(int field) const {
     if constexpr (Uniform) return Float8(first_[field]);
-    return Float8(_mm256_i32gather_ps(base_ + field, row_, 4));
+    return fields_[field];
   }
 
  private:
-  const float* base_;
-  __m256i row_;
-  const float* first_;
+  const float* first_ = nullptr;
+  std::array<Float8, Uniform ? 1 : kFields> fields_;
 };
 
 // Plane::at and varyingAt of ShadeTriangle.hpp, in eight lanes with the same operations.
