@@ -1,8 +1,9 @@
 #pragma once
-// The Phong reflection model (docs/gl_reference.md): the one C++ definition, written for
-// a lane type (Lanes.hpp) and instantiated in float (software renderer), double (oracle)
-// and eight floats (Float8.hpp, the software renderer's vector shading pass). The GLSL
-// twin is gl_reference/shaders/phong_model.glsl and reads line for line the same.
+// The Phong reflection model (docs/gl_reference.md): the one C++ definition, for a lane
+// type (Lanes.hpp): float (software renderer), double (oracle), eight floats (Float8.hpp,
+// the vector shading pass). The GLSL twin gl_reference/shaders/phong_model.glsl reads
+// line for line the same, with a select() here where GLSL branches on a per-pixel value
+// (d == 0, the N.L gate).
 #include <cmath>
 #include <limits>
 #include <utility>
