@@ -10,5 +10,6 @@ phongdiff_test(software_tests
   AttenuationCapTest.cpp
   SafeNormalizeTest.cpp
   ExplainTest.cpp
+  ShadingKernelTest.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)
