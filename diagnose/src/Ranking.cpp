@@ -6,7 +6,12 @@
 namespace phongdiff::diagnose {
 
 bool clearlyBetter(const VariantScore& a, const VariantScore& b, const RankingRule& rule) {
-  return a.psnrDb >= b.psnrDb + rule.clearDb && a.matchedShare >= b.matchedShare + rule.clearShare;
+  // A mistake that touches few pixels (painter's order on h3: 20 of 262,144) cannot gain
+  // the share margin; leaving at most clearUnmatched of b's unmatched pixels counts too.
+  const double unmatchedA = 1.0 - a.matchedShare, unmatchedB = 1.0 - b.matchedShare;
+  const bool moreMatched = a.matchedShare >= b.matchedShare + rule.clearShare ||
+                           (unmatchedB > 0.0 && unmatchedA <= rule.clearUnmatched * unmatchedB);
+  return a.psnrDb >= b.psnrDb + rule.clearDb && moreMatched;
 }
 
 bool tiesWith(const VariantScore& a, const VariantScore& top, const RankingRule& rule) {

@@ -62,6 +62,25 @@ TEST(Ranking, AMistakeNotClearlyBetterThanCorrectIsNotNamed) {
   EXPECT_EQ(bestName(t, rank(t)), "correct");
 }
 
+TEST(Ranking, AMistakeOnFewPixelsIsNamedWhenItLeavesHalfOfThemOrFewer) {
+  // Painter's order in a course renderer's h3 at 512x512: 20 pixels unmatched against
+  // correct, 3 against painter, 3 dB apart (the share margin of 0.2 points is out of reach).
+  const double n = 512.0 * 512.0;
+  const std::vector<VariantScore> s = {score("correct", 0, 48.3, 1.0 - 20 / n),
+                                       score("painter", 1, 51.35, 1.0 - 3 / n)};
+  const Ranking r = rank(s);
+  EXPECT_EQ(bestName(s, r), "painter");
+  EXPECT_EQ(r.finding, Finding::Mistake);
+  // Fewer unmatched pixels, but more than half of correct's left: not clearly better.
+  const std::vector<VariantScore> t = {score("correct", 0, 48.3, 1.0 - 20 / n),
+                                       score("painter", 1, 51.35, 1.0 - 11 / n)};
+  EXPECT_EQ(bestName(t, rank(t)), "correct");
+  // Correct matching every pixel cannot be beaten this way.
+  const std::vector<VariantScore> u = {score("correct", 0, 60.0, 1.0),
+                                       score("affine", 1, 62.0, 1.0)};
+  EXPECT_EQ(bestName(u, rank(u)), "correct");
+}
+
 TEST(Ranking, NoiseIsExplainedByNoVariant) {
   // Scores as uniform noise gives them: a few dB apart, about 2/255 of pixels matched.
   std::mt19937 gen(7);

@@ -22,9 +22,12 @@ struct RankingRule {
   // simpler explanation: an identical render of a mistake never beats correct).
   double tieDb = 0.25;
   double tieShare = 0.002;
-  // A mistake must beat correct by both margins to be named instead of correct.
+  // A mistake must beat correct by clearDb and match more pixels to be named instead of
+  // correct: clearShare more of all pixels, or at most clearUnmatched of correct's
+  // unmatched pixels left unmatched.
   double clearDb = 1.0;
   double clearShare = 0.002;
+  double clearUnmatched = 0.5;
   // The best explains the image only if at least this share of pixels matches it.
   double explainsShare = 0.5;
 };
