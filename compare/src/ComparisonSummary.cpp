@@ -1,78 +1,71 @@
 #include "phongdiff/compare/ComparisonSummary.hpp"
 
 #include <algorithm>
-#include <cstdarg>
 #include <cstdio>
+
+#include "phongdiff/scene/TextFormat.hpp"
 
 namespace phongdiff::compare {
 
 namespace {
 
-std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-
-std::string format(const char* fmt, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
+using scene::formatText;
 
 std::string percent(long part, long whole) {
-  return format("%.4g%%", whole > 0 ? 100.0 * static_cast<double>(part) / whole : 0.0);
+  return formatText("%.4g%%", whole > 0 ? 100.0 * static_cast<double>(part) / whole : 0.0);
 }
 
 // "max 3.4e-05 at (12, 40) G, PSNR 122.90 dB, mean 1.2e-07" of a set with an error.
 std::string errorFigures(const Figures& f) {
-  std::string text = format("max %.3g at (%d, %d) %c", f.max_abs_error, f.max_abs_error_x,
-                            f.max_abs_error_y, "RGB"[std::max(f.max_abs_error_channel, 0)]);
-  if (f.psnr_db) text += format(", PSNR %.2f dB", *f.psnr_db);
-  return text + format(", mean %.3g", f.mean_abs_error);
+  std::string text = formatText("max %.3g at (%d, %d) %c", f.max_abs_error, f.max_abs_error_x,
+                                f.max_abs_error_y, "RGB"[std::max(f.max_abs_error_channel, 0)]);
+  if (f.psnr_db) text += formatText(", PSNR %.2f dB", *f.psnr_db);
+  return text + formatText(", mean %.3g", f.mean_abs_error);
 }
 
 std::string headline(const Metrics& m) {
-  if (m.identical) return format("identical images (%ld px compared)", m.all.pixels);
+  if (m.identical) return formatText("identical images (%ld px compared)", m.all.pixels);
   const Figures& both = m.classes.covered_both;
   if (both.pixels == 0) return "shading error: no pixel is covered in both images";
   if (both.max_abs_error == 0.0)
-    return format("shading error: none (the %ld px covered in both are equal)", both.pixels);
-  return format("shading error (%ld px covered in both): %s", both.pixels,
-                errorFigures(both).c_str());
+    return formatText("shading error: none (the %ld px covered in both are equal)", both.pixels);
+  return formatText("shading error (%ld px covered in both): %s", both.pixels,
+                    errorFigures(both).c_str());
 }
 
 std::string coverageLine(const Metrics& m) {
   const long covered = std::max(m.covered_a, m.covered_b);
-  return format("coverage: %ld px covered in one image only (%s of %ld covered; A %ld, B %ld)",
-                m.all.coverage_mismatch, percent(m.all.coverage_mismatch, covered).c_str(), covered,
-                m.covered_a, m.covered_b);
+  return formatText("coverage: %ld px covered in one image only (%s of %ld covered; A %ld, B %ld)",
+                    m.all.coverage_mismatch, percent(m.all.coverage_mismatch, covered).c_str(),
+                    covered, m.covered_a, m.covered_b);
 }
 
 std::string classesLine(const DifferenceClasses& c) {
   const std::string visibility =
       c.ids ? std::to_string(c.visibility.pixels) : std::string("n/a (no triangle ids)");
-  std::string text = format("by cause: coverage %ld, visibility %s, shading %ld", c.coverage.pixels,
-                            visibility.c_str(), c.shading.pixels);
-  if (c.shading.pixels > 0) text += format(" (max %.3g)", c.shading.max_abs_error);
-  return text + format(", quantization %ld, background %ld, equal %ld px", c.quantization.pixels,
-                       c.background.pixels, c.equal.pixels);
+  std::string text = formatText("by cause: coverage %ld, visibility %s, shading %ld",
+                                c.coverage.pixels, visibility.c_str(), c.shading.pixels);
+  if (c.shading.pixels > 0) text += formatText(" (max %.3g)", c.shading.max_abs_error);
+  return text + formatText(", quantization %ld, background %ld, equal %ld px",
+                           c.quantization.pixels, c.background.pixels, c.equal.pixels);
 }
 
 std::string sameTriangleLine(const Figures& s) {
-  const std::string psnr = s.psnr_db ? format("%.2f dB", *s.psnr_db) : std::string("equal");
-  return format("same triangle: PSNR %s, max error %.3g over %ld px", psnr.c_str(), s.max_abs_error,
-                s.pixels);
+  const std::string psnr = s.psnr_db ? formatText("%.2f dB", *s.psnr_db) : std::string("equal");
+  return formatText("same triangle: PSNR %s, max error %.3g over %ld px", psnr.c_str(),
+                    s.max_abs_error, s.pixels);
 }
 
 std::string allLine(const Figures& f) {
-  if (f.max_abs_error == 0.0) return format("all pixels (%ld px): colours equal (MSE 0)", f.pixels);
-  return format("all pixels (%ld px): %s", f.pixels, errorFigures(f).c_str());
+  if (f.max_abs_error == 0.0)
+    return formatText("all pixels (%ld px): colours equal (MSE 0)", f.pixels);
+  return formatText("all pixels (%ld px): %s", f.pixels, errorFigures(f).c_str());
 }
 
 std::string signedLine(const Figures& f) {
   const auto share = f.aBrighterShare();
   if (!share) return "signed: no differing pixel";
-  return format(
+  return formatText(
       "A brighter in %.3g%% of differing pixels: mean signed error %+.3g (R %+.3g, G "
       "%+.3g, B %+.3g)",
       100.0 * *share, f.mean_signed_error, f.per_channel[0].mean_signed_error,
@@ -82,9 +75,9 @@ std::string signedLine(const Figures& f) {
 std::string thresholdLine(const Metrics& m) {
   const std::string name =
       m.over_threshold == kHalfStep ? std::string(" (half an 8-bit step)") : std::string();
-  return format("error above %.3g%s: %ld px (%s)", m.over_threshold, name.c_str(),
-                m.all.over_threshold_pixels,
-                percent(m.all.over_threshold_pixels, m.all.pixels).c_str());
+  return formatText("error above %.3g%s: %ld px (%s)", m.over_threshold, name.c_str(),
+                    m.all.over_threshold_pixels,
+                    percent(m.all.over_threshold_pixels, m.all.pixels).c_str());
 }
 
 }  // namespace
@@ -98,26 +91,26 @@ std::vector<std::string> summaryLines(const Comparison& comparison) {
   if (m.classes.ids) lines.push_back(sameTriangleLine(m.classes.same_triangle));
   lines.push_back(allLine(m.all));
   if (m.percentiles)
-    lines.push_back(format("per-pixel error percentiles: p50 %.3g, p90 %.3g, p99 %.3g, p99.9 %.3g",
-                           m.percentiles->p50, m.percentiles->p90, m.percentiles->p99,
-                           m.percentiles->p99_9));
+    lines.push_back(formatText(
+        "per-pixel error percentiles: p50 %.3g, p90 %.3g, p99 %.3g, p99.9 %.3g", m.percentiles->p50,
+        m.percentiles->p90, m.percentiles->p99, m.percentiles->p99_9));
   lines.push_back(thresholdLine(m));
   lines.push_back(signedLine(m.all));
   if (m.edge_tolerance_px > 0) {
     const Figures& t = m.tolerant;
-    std::string text =
-        format("edge tolerance %d px: %ld px excluded; ", m.edge_tolerance_px, m.excluded_pixels);
+    std::string text = formatText("edge tolerance %d px: %ld px excluded; ", m.edge_tolerance_px,
+                                  m.excluded_pixels);
     text += t.max_abs_error == 0.0
-                ? format("the other %ld px have no error", t.pixels)
-                : format("over the other %ld px: %s", t.pixels, errorFigures(t).c_str());
+                ? formatText("the other %ld px have no error", t.pixels)
+                : formatText("over the other %ld px: %s", t.pixels, errorFigures(t).c_str());
     lines.push_back(text);
   }
-  if (m.ssim) lines.push_back(format("SSIM %.6f (1 - SSIM %.3g)", *m.ssim, 1.0 - *m.ssim));
+  if (m.ssim) lines.push_back(formatText("SSIM %.6f (1 - SSIM %.3g)", *m.ssim, 1.0 - *m.ssim));
   if (m.all.non_finite > 0)
-    lines.push_back(
-        format("non-finite pixels: %ld (each NaN/Inf value counted as error 1)", m.all.non_finite));
+    lines.push_back(formatText("non-finite pixels: %ld (each NaN/Inf value counted as error 1)",
+                               m.all.non_finite));
   if (m.masked_pixels > 0)
-    lines.push_back(format("masked: %ld px left out of every figure", m.masked_pixels));
+    lines.push_back(formatText("masked: %ld px left out of every figure", m.masked_pixels));
   return lines;
 }
 
@@ -130,7 +123,8 @@ std::optional<WorstShadingPixel> worstShadingPixel(const Comparison& comparison)
 }
 
 std::string explainLine(const WorstShadingPixel& p, const std::string& command) {
-  return format("worst shading pixel (%d, %d), error %.3g: %s", p.x, p.y, p.error, command.c_str());
+  return formatText("worst shading pixel (%d, %d), error %.3g: %s", p.x, p.y, p.error,
+                    command.c_str());
 }
 
 }  // namespace phongdiff::compare

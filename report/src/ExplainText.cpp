@@ -1,32 +1,23 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include "phongdiff/report/ExplainReport.hpp"
+#include "phongdiff/scene/TextFormat.hpp"
 
 namespace phongdiff::report {
 
 namespace {
 
-std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-
-std::string format(const char* fmt, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
+using scene::formatText;
 
 // One RGB row of the terms table: three aligned columns.
 std::string rgb(const glm::dvec3& v) {
-  return format("%11.7f %11.7f %11.7f", v.r, v.g, v.b);
+  return formatText("%11.7f %11.7f %11.7f", v.r, v.g, v.b);
 }
 
 std::string vec(const glm::dvec3& v) {
-  return format("(%.7g, %.7g, %.7g)", v.x, v.y, v.z);
+  return formatText("(%.7g, %.7g, %.7g)", v.x, v.y, v.z);
 }
 
 int eightBit(double v) {
@@ -34,8 +25,8 @@ int eightBit(double v) {
 }
 
 std::string valueText(const std::array<float, 4>& v) {
-  return format("%.9g %.9g %.9g  alpha %g  (8-bit %d %d %d)", v[0], v[1], v[2], v[3],
-                eightBit(v[0]), eightBit(v[1]), eightBit(v[2]));
+  return formatText("%.9g %.9g %.9g  alpha %g  (8-bit %d %d %d)", v[0], v[1], v[2], v[3],
+                    eightBit(v[0]), eightBit(v[1]), eightBit(v[2]));
 }
 
 // `text` after `first`, wrapped at 90 columns with continuation lines indented to match.
@@ -65,14 +56,14 @@ const char* title(const std::string& renderer) {
 }
 
 void termsText(const scene::ShadingTerms& t, const std::string& indent, std::string& out) {
-  out += indent + format("%-26s%s\n", "ambient", rgb(t.ambient).c_str());
+  out += indent + formatText("%-26s%s\n", "ambient", rgb(t.ambient).c_str());
   for (const scene::LightTerms& l : t.lights) {
-    out += indent + format("light %d  L %s  N.L %.7g  R.V %.7g  attenuation %.7g\n", l.light,
-                           vec(l.L).c_str(), l.nDotL, l.rDotV, l.attenuation);
-    out += indent + format("  %-24s%s\n", "diffuse", rgb(l.diffuse).c_str());
-    out += indent + format("  %-24s%s\n", "specular", rgb(l.specular).c_str());
+    out += indent + formatText("light %d  L %s  N.L %.7g  R.V %.7g  attenuation %.7g\n", l.light,
+                               vec(l.L).c_str(), l.nDotL, l.rDotV, l.attenuation);
+    out += indent + formatText("  %-24s%s\n", "diffuse", rgb(l.diffuse).c_str());
+    out += indent + formatText("  %-24s%s\n", "specular", rgb(l.specular).c_str());
   }
-  out += indent + format("%-26s%s\n", "sum (before the clamp)", rgb(t.unclamped).c_str());
+  out += indent + formatText("%-26s%s\n", "sum (before the clamp)", rgb(t.unclamped).c_str());
 }
 
 void rendererText(const scene::RendererExplanation& e, std::string& out) {
@@ -80,34 +71,35 @@ void rendererText(const scene::RendererExplanation& e, std::string& out) {
   if (e.history.empty()) {
     out += "  no triangle covers the pixel centre: background\n";
   } else {
-    out += format("  %zu fragment%s cover%s the pixel centre, in draw order:\n", e.history.size(),
-                  e.history.size() == 1 ? "" : "s", e.history.size() == 1 ? "s" : "");
+    out +=
+        formatText("  %zu fragment%s cover%s the pixel centre, in draw order:\n", e.history.size(),
+                   e.history.size() == 1 ? "" : "s", e.history.size() == 1 ? "s" : "");
     for (std::size_t i = 0; i < e.history.size(); ++i) {
       const bool won = static_cast<int>(i) == e.winner;
-      out += format("  %s triangle %-8d depth %.9g%s\n", won ? "->" : "  ", e.history[i].triangle,
-                    e.history[i].depth, won ? "   visible" : "");
+      out += formatText("  %s triangle %-8d depth %.9g%s\n", won ? "->" : "  ",
+                        e.history[i].triangle, e.history[i].depth, won ? "   visible" : "");
     }
   }
   if (e.covered) {
     out += "  why         " + e.why + "\n";
-    out += format("  visible     triangle %d of object %d \"%s\", vertices a %u, b %u, c %u\n",
-                  e.triangle, e.object, e.objectName.c_str(), e.vertices[0], e.vertices[1],
-                  e.vertices[2]);
+    out += formatText("  visible     triangle %d of object %d \"%s\", vertices a %u, b %u, c %u\n",
+                      e.triangle, e.object, e.objectName.c_str(), e.vertices[0], e.vertices[1],
+                      e.vertices[2]);
     const glm::dvec3& b = e.barycentrics;
-    out += format("  barycentric a %.9g  b %.9g  c %.9g  (sum %.9g)\n", b.x, b.y, b.z,
-                  b.x + b.y + b.z);
-    out += format("  depth       %.9g\n", e.depth);
+    out += formatText("  barycentric a %.9g  b %.9g  c %.9g  (sum %.9g)\n", b.x, b.y, b.z,
+                      b.x + b.y + b.z);
+    out += formatText("  depth       %.9g\n", e.depth);
     out += "  position    " + vec(e.position) + "\n";
-    out += format("  normal      %s, length %.7g\n", vec(e.normalRaw).c_str(),
-                  glm::length(e.normalRaw));
+    out += formatText("  normal      %s, length %.7g\n", vec(e.normalRaw).c_str(),
+                      glm::length(e.normalRaw));
     out += "              " + vec(e.normal) + " normalised\n";
     out += "  colour      " + vec(e.color) + "\n";
     for (const std::string& note : e.notes) out += wrapped("  note        ", note);
     if (e.terms || !e.vertexTerms.empty())
-      out += format("  %-28s%11s %11s %11s\n", "", "R", "G", "B");
+      out += formatText("  %-28s%11s %11s %11s\n", "", "R", "G", "B");
     if (e.terms) termsText(*e.terms, "  ", out);
     for (std::size_t k = 0; k < e.vertexTerms.size(); ++k) {
-      out += format("  at vertex %c (%u):\n", "abc"[k % 3], e.vertices[k % 3]);
+      out += formatText("  at vertex %c (%u):\n", "abc"[k % 3], e.vertices[k % 3]);
       termsText(e.vertexTerms[k], "    ", out);
     }
   }
@@ -117,23 +109,24 @@ void rendererText(const scene::RendererExplanation& e, std::string& out) {
 std::string agreementText(const ExplainReport& r) {
   std::string out = "\nvalues\n";
   for (const scene::RendererExplanation& e : r.renderers) {
-    out += format("  %-9s %.9g %.9g %.9g", e.renderer.c_str(), e.value[0], e.value[1], e.value[2]);
+    out +=
+        formatText("  %-9s %.9g %.9g %.9g", e.renderer.c_str(), e.value[0], e.value[1], e.value[2]);
     if (&e != &r.renderers.front()) {
       const scene::RendererExplanation& first = r.renderers.front();
       double d = 0.0;
       for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(double(e.value[c]) - first.value[c]));
-      out += d == 0.0
-                 ? format("   = %s", first.renderer.c_str())
-                 : format("   %s - %s: max %.3g", first.renderer.c_str(), e.renderer.c_str(), d);
+      out += d == 0.0 ? formatText("   = %s", first.renderer.c_str())
+                      : formatText("   %s - %s: max %.3g", first.renderer.c_str(),
+                                   e.renderer.c_str(), d);
     }
     out += "\n";
   }
   if (!r.match) return out;
   const PixelMatch& m = *r.match;
   const std::array<float, 4>& u = m.user.value;
-  out += format("\nyour pixel (%s): %.9g %.9g %.9g", m.user.file.c_str(), u[0], u[1], u[2]);
+  out += formatText("\nyour pixel (%s): %.9g %.9g %.9g", m.user.file.c_str(), u[0], u[1], u[2]);
   if (m.user.eightBit)
-    out += format("  (8-bit %d %d %d)", eightBit(u[0]), eightBit(u[1]), eightBit(u[2]));
+    out += formatText("  (8-bit %d %d %d)", eightBit(u[0]), eightBit(u[1]), eightBit(u[2]));
   out += "\n";
   const std::string within = m.user.eightBit ? "within 1/255" : "bit for bit";
   if (!m.equalTo.empty()) {
@@ -143,14 +136,14 @@ std::string agreementText(const ExplainReport& r) {
   }
   out += "  equals no renderer (" + within + "):";
   for (std::size_t i = 0; i < m.distances.size() && i < r.renderers.size(); ++i)
-    out += format(" %s off by %.3g%s", r.renderers[i].renderer.c_str(), m.distances[i],
-                  i + 1 < m.distances.size() ? "," : "");
+    out += formatText(" %s off by %.3g%s", r.renderers[i].renderer.c_str(), m.distances[i],
+                      i + 1 < m.distances.size() ? "," : "");
   out += "\n";
   if (m.closest) {
     const TermRemoval& c = *m.closest;
-    out += format("  closest with one term left out: %s without %s, %s, off by %.3g%s\n",
-                  c.renderer.c_str(), c.without.c_str(), vec(c.value).c_str(), c.distance,
-                  c.distance <= m.tolerance ? " (a match: your render lacks it)" : "");
+    out += formatText("  closest with one term left out: %s without %s, %s, off by %.3g%s\n",
+                      c.renderer.c_str(), c.without.c_str(), vec(c.value).c_str(), c.distance,
+                      c.distance <= m.tolerance ? " (a match: your render lacks it)" : "");
   }
   return out;
 }
@@ -158,8 +151,8 @@ std::string agreementText(const ExplainReport& r) {
 }  // namespace
 
 std::string explainText(const ExplainReport& r) {
-  std::string out = format("phongdiff explain: pixel (%d, %d) of %s, %dx%d, row 0 at the top\n",
-                           r.x, r.y, r.scene.c_str(), r.width, r.height);
+  std::string out = formatText("phongdiff explain: pixel (%d, %d) of %s, %dx%d, row 0 at the top\n",
+                               r.x, r.y, r.scene.c_str(), r.width, r.height);
   out += "  " + r.options + "\n";
   for (const scene::RendererExplanation& e : r.renderers) rendererText(e, out);
   return out + agreementText(r);

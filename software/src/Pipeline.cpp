@@ -161,13 +161,7 @@ void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const Cli
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
   const float sy = kFramebufferYZeroTop ? -hh : hh;
   std::array<WindowVertex, 3> win;
-  for (int k = 0; k < 3; ++k) {
-    // The viewport transform of llvmpipe's draw module: multiply by 1/w, then scale
-    // and translate (glViewport(0, 0, W, H), glDepthRange(0, 1)).
-    const glm::vec4& p = v[k]->clip;
-    const float iw = 1.0f / p.w;
-    win[k] = {p.x * iw * hw + hw, p.y * iw * sy + hh, p.z * iw * 0.5f + 0.5f};
-  }
+  for (int k = 0; k < 3; ++k) win[k] = windowVertex(v[k]->clip, width_, height_);
   RasterTriangle r;
   std::array<int, 3> order;
   if (!setupTriangle(win, width_, height_, r, order)) return;

@@ -174,11 +174,7 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
         codes == 0 ? std::array<const ClipVertex<T>*, 3>{&poly[0], &poly[1], &poly[2]}
                    : std::array<const ClipVertex<T>*, 3>{&poly[i - 1], &poly[i], &poly[0]};
     std::array<WindowVertex, 3> win;
-    for (int k = 0; k < 3; ++k) {
-      const glm::vec4& p = v[k]->clip;
-      const float iw = 1.0f / p.w;
-      win[k] = {p.x * iw * hw + hw, p.y * iw * sy + hh, p.z * iw * 0.5f + 0.5f};
-    }
+    for (int k = 0; k < 3; ++k) win[k] = windowVertex(v[k]->clip, width_, height_);
     RasterTriangle r;
     std::array<int, 3> order;
     if (!setupTriangle(win, width_, height_, r, order)) continue;  // emit() drops it too

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 
+#include <glm/vec4.hpp>
+
 #include "phongdiff/software/FillConvention.hpp"
 
 namespace phongdiff::software {
@@ -15,6 +17,15 @@ struct WindowVertex {
   float y;
   float z;
 };
+
+// The viewport transform of llvmpipe's draw module: multiply by 1/w, then scale and
+// translate (glViewport(0, 0, width, height), glDepthRange(0, 1)).
+inline WindowVertex windowVertex(const glm::vec4& clip, int width, int height) {
+  const float hw = 0.5f * static_cast<float>(width), hh = 0.5f * static_cast<float>(height);
+  const float sy = kFramebufferYZeroTop ? -hh : hh;
+  const float iw = 1.0f / clip.w;
+  return {clip.x * iw * hw + hw, clip.y * iw * sy + hh, clip.z * iw * 0.5f + 0.5f};
+}
 
 // Edge i runs from setup vertex i to i+1. At the sample of pixel (px, py), i.e. fixed
 // X = px * 256, Y = py * 256, its value is c + dcdy * Y - dcdx * X (units: 1/256^2 px^2).
