@@ -4,10 +4,10 @@
 // check and compare --scene print explains that very pixel.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "CliRun.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -103,16 +103,21 @@ TEST(CliExplain, ABackgroundPixel) {
 
 // The command a summary prints, run as printed, explains the pixel it names.
 json checkExplainLine(const std::string& out, const TempDir& dir) {
-  const std::regex line(
-      R"(worst shading pixel \((\d+), (\d+)\), error [^:]+: phongdiff (explain .*))");
-  std::smatch m;
-  if (!std::regex_search(out, m, line)) {
+  // "worst shading pixel (X, Y), error E: phongdiff explain ...", read without std::regex
+  // (whose GCC 12 headers do not build under the sanitizers with -Werror).
+  const std::string head = "worst shading pixel (", tool = ": phongdiff explain ";
+  const std::size_t at = out.find(head);
+  int x = -1, y = -1;
+  const std::size_t cmd = at == std::string::npos ? at : out.find(tool, at);
+  if (cmd == std::string::npos ||
+      std::sscanf(out.c_str() + at + head.size(), "%d, %d)", &x, &y) != 2) {
     ADD_FAILURE() << "no explain line in\n" << out;
     return json();
   }
-  const json j = explainJson(dir, m[3].str().substr(std::strlen("explain ")));
-  EXPECT_EQ(j["pixel"]["x"], std::stoi(m[1].str()));
-  EXPECT_EQ(j["pixel"]["y"], std::stoi(m[2].str()));
+  const std::size_t from = cmd + tool.size();
+  const json j = explainJson(dir, out.substr(from, out.find('\n', from) - from));
+  EXPECT_EQ(j["pixel"]["x"], x);
+  EXPECT_EQ(j["pixel"]["y"], y);
   EXPECT_TRUE(j["renderers"]["software"]["covered"].get<bool>());
   return j;
 }
