@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <tuple>
 
+#include "../ExplainChecks.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
@@ -90,14 +91,7 @@ void checkScene(const scene::Scene& s, const scene::RenderOptions& o, int pixels
     EXPECT_NEAR(b.x + b.y + b.z, 1.0, kWeightSumBound);
     const scene::Mesh& mesh = s.objects[static_cast<std::size_t>(e.object)].mesh;
     if (o.shading == scene::Shading::Phong) {
-      glm::dvec3 mix(0.0);
-      double size = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        const glm::dvec3& p = mesh.positions[e.vertices[static_cast<std::size_t>(k)]];
-        mix += b[k] * p;
-        size = std::max(size, glm::length(p - mesh.positions[e.vertices[0]]));
-      }
-      EXPECT_LE(glm::length(mix - e.position), kPositionBound * size);
+      EXPECT_LE(phongdiff::test::barycentricPositionError(e, mesh), kPositionBound);
     }
     if (e.terms) checkTerms(*e.terms);
     for (const scene::ShadingTerms& t : e.vertexTerms) checkTerms(t);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "../ExplainChecks.hpp"
 #include "TestScenes.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
@@ -81,16 +82,8 @@ void checkPixelsInto(const scene::Scene& s, const scene::RenderOptions& o, Preci
       EXPECT_NEAR(b.x + b.y + b.z, 1.0, kWeightSumBound);
       const scene::Mesh& mesh = s.objects[static_cast<std::size_t>(e.object)].mesh;
       if (o.shading == scene::Shading::Phong) {
-        glm::dvec3 mix(0.0);
-        double size = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          mix += b[k] * mesh.positions[e.vertices[static_cast<std::size_t>(k)]];
-          size =
-              std::max(size, glm::length(mesh.positions[e.vertices[static_cast<std::size_t>(k)]] -
-                                         mesh.positions[e.vertices[0]]));
-        }
         const double bound = p == Precision::Float ? kPositionBound : 1e-9;
-        EXPECT_LE(glm::length(mix - e.position), bound * size)
+        EXPECT_LE(phongdiff::test::barycentricPositionError(e, mesh), bound)
             << "weights " << b.x << " " << b.y << " " << b.z;
         ASSERT_TRUE(e.terms.has_value());
       }
