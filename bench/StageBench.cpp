@@ -88,9 +88,10 @@ void rasterize(StageData& d) {
     const int y0 = static_cast<int>(band) * software::kBandRows;
     const int y1 = std::min(y0 + software::kBandRows, d.height);
     const std::size_t offset = static_cast<std::size_t>(y0) * d.width;
-    software::TileRasterizer::rasterize(
-        d.raster, d.bins[band], true,
-        {d.width, y0, y1, d.depth.data() + offset, d.winner.data() + offset});
+    const software::BandTarget target{d.width, y0, y1, d.depth.data() + offset,
+                                      d.winner.data() + offset};
+    software::TileRasterizer::clear(target);
+    software::TileRasterizer::rasterize(d.raster, d.bins[band], 0, true, target);
   }
 }
 

@@ -253,7 +253,8 @@ scene::Image Pipeline<T>::render(ThreadPool& pool) {
     const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
     const std::size_t offset = static_cast<std::size_t>(y0) * width_;
     const BandTarget target{width_, y0, y1, depth_.data() + offset, winner_.data() + offset};
-    TileRasterizer::rasterize(raster_, bins_[static_cast<std::size_t>(band)], depthTest, target);
+    TileRasterizer::clear(target);
+    TileRasterizer::rasterize(raster_, bins_[static_cast<std::size_t>(band)], 0, depthTest, target);
     BandShader<T>::shade(inputs, options_.shading, options_.interpolation, y0, y1, target.winner,
                          image);
   });

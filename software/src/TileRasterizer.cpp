@@ -48,17 +48,21 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
 
 }  // namespace
 
-void TileRasterizer::rasterize(std::span<const RasterTriangle> tris,
-                               std::span<const std::uint32_t> list, bool depthTest,
-                               const BandTarget& target) {
+void TileRasterizer::clear(const BandTarget& target) {
   const std::size_t n = static_cast<std::size_t>(target.y1 - target.y0) * target.width;
   std::fill(target.depth, target.depth + n, 1.0f);
   std::fill(target.winner, target.winner + n, -1);
+}
+
+void TileRasterizer::rasterize(std::span<const RasterTriangle> tris,
+                               std::span<const std::uint32_t> list, std::int32_t firstId,
+                               bool depthTest, const BandTarget& target) {
   for (const std::uint32_t i : list) {
+    const std::int32_t id = firstId + static_cast<std::int32_t>(i);
     if (depthTest)
-      drawTriangle<true>(tris[i], static_cast<std::int32_t>(i), target);
+      drawTriangle<true>(tris[i], id, target);
     else
-      drawTriangle<false>(tris[i], static_cast<std::int32_t>(i), target);
+      drawTriangle<false>(tris[i], id, target);
   }
 }
 

@@ -19,9 +19,12 @@ struct BandTarget {
 
 class TileRasterizer {
  public:
-  // Clears the band (depth 1, no winner), then draws tris[list[i]] in list order.
+  // Depth 1 and no winner over the whole band.
+  static void clear(const BandTarget& target);
+  // Draws tris[list[i]] in list order into a band cleared before; a pixel it wins gets
+  // firstId + list[i] (so that triangles kept in several arrays still get one id each).
   static void rasterize(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
-                        bool depthTest, const BandTarget& target);
+                        std::int32_t firstId, bool depthTest, const BandTarget& target);
 };
 
 }  // namespace phongdiff::software
