@@ -34,8 +34,9 @@ add_library(phongdiff::compare ALIAS phongdiff_compare)
 target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Images are read by libpng, our scan-line EXR decoder on libdeflate, and OpenEXR for the
 # other EXRs (their faults become our one-line errors; OpenCV's decoders print their own
-# lines); OpenCV draws and encodes PNG. All private:
-# no public header names their types.
+# lines); libpng also encodes the PNG pictures that OpenCV draws. All private: no public
+# header names their types. Not OpenCV's imgcodecs: it loads about 130 shared libraries
+# (GDAL, codecs) into every phongdiff process for the one PNG encoder it would provide.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # libdeflate inflates the ZIP chunks of scan-line EXRs (ExrScanlineDecoder.cpp): several
@@ -43,7 +44,7 @@ pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(phongdiff_compare
   PUBLIC phongdiff::scene nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::LIBPNG PkgConfig::OPENEXR
+  PRIVATE opencv_core opencv_imgproc PkgConfig::LIBPNG PkgConfig::OPENEXR
           PkgConfig::LIBDEFLATE
           Threads::Threads)
 phongdiff_warnings(phongdiff_compare)

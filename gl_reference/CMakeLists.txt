@@ -50,6 +50,7 @@ add_library(phongdiff_gl_reference
   src/GlProbe.cpp
   src/GlMemoryNeed.cpp
   src/GlContext.cpp
+  src/OsmesaLibrary.cpp
   src/GlProgram.cpp
   src/Framebuffer.cpp
   src/GlMesh.cpp
@@ -59,7 +60,18 @@ add_library(phongdiff::gl_reference ALIAS phongdiff_gl_reference)
 target_include_directories(phongdiff_gl_reference
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# libOSMesa is opened on first use (src/OsmesaLibrary.cpp), not linked: only its header
+# is needed here, and its soname, read from the library found now.
+find_library(PHONGDIFF_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+execute_process(COMMAND objdump -p ${PHONGDIFF_OSMESA_LIBRARY} OUTPUT_VARIABLE osmesa_headers)
+string(REGEX MATCH "SONAME +([^\n ]+)" osmesa_soname "${osmesa_headers}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "cannot read the soname of ${PHONGDIFF_OSMESA_LIBRARY} (objdump -p)")
+endif()
+target_compile_definitions(phongdiff_gl_reference PRIVATE
+  PHONGDIFF_OSMESA_SONAME="${CMAKE_MATCH_1}")
+target_include_directories(phongdiff_gl_reference PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(phongdiff_gl_reference
   PUBLIC phongdiff::scene
-  PRIVATE phongdiff_glad PkgConfig::OSMESA)
+  PRIVATE phongdiff_glad ${CMAKE_DL_LIBS})
 phongdiff_warnings(phongdiff_gl_reference)

@@ -1,5 +1,5 @@
 #pragma once
-// The OpenCV side of compare (drawing heatmaps and triptychs, encoding PNG): our RGBA
+// The OpenCV side of compare (drawing heatmaps and triptychs; libpng encodes them): our RGBA
 // <-> OpenCV BGR.
 // Both have row 0 at the top, so only the channel order changes.
 #include <opencv2/core.hpp>

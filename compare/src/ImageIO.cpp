@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "AtomicWrite.hpp"
@@ -54,13 +53,14 @@ void writePng(const std::string& path, const scene::Image& image) {
 }  // namespace
 
 void writeBgr8Png(const std::string& path, const cv::Mat& bgr) {
+  if (bgr.type() != CV_8UC3 || bgr.empty())
+    throw std::invalid_argument("writeBgr8Png: not a non-empty CV_8UC3 picture");
   std::vector<unsigned char> bytes;
   try {
-    cv::imencode(".png", bgr, bytes);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot encode PNG (" + e.msg + ")");
+    bytes = encodeBgr8Png(bgr.data, bgr.cols, bgr.rows, bgr.step[0]);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": cannot encode PNG (" + e.what() + ")");
   }
-  if (bytes.empty()) throw std::runtime_error(path + ": cannot encode PNG");
   writeFileAtomic(path, bytes);
 }
 

@@ -1,11 +1,13 @@
 #include "PngCodec.hpp"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "Printable.hpp"
@@ -104,6 +106,46 @@ void checkChunkLengths(const std::string& bytes, const std::string& path) {
   }
 }
 
+// The encoder's output, grown by libpng's write callback. Plain data as above.
+struct PngSink {
+  std::vector<unsigned char>* out = nullptr;
+  char message[256] = {};
+};
+
+void onWriteError(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+  std::snprintf(sink->message, sizeof sink->message, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void writeBytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  sink->out->insert(sink->out->end(), data, data + n);
+}
+
+void flushNothing(png_structp) {}
+
+bool writeRows(png_structp png, png_infop info, png_bytepp rows, int width, int height) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+               PNG_FILTER_TYPE_BASE);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, Z_BEST_SPEED);
+  png_set_compression_strategy(png, Z_RLE);
+  png_write_info(png, info);
+  png_set_bgr(png);
+  png_write_image(png, rows);
+  png_write_end(png, info);
+  return true;
+}
+
+struct PngWriter {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngWriter() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
+};
+
 struct PngReader {
   png_structp png = nullptr;
   png_infop info = nullptr;
@@ -159,6 +201,25 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
       image.rgba[i] = static_cast<float>((pixels[2 * i] << 8 | pixels[2 * i + 1]) / 65535.0);
   }
   return image;
+}
+
+std::vector<unsigned char> encodeBgr8Png(const unsigned char* rows, int width, int height,
+                                         std::size_t stride) {
+  std::vector<unsigned char> out;
+  PngSink sink;
+  sink.out = &out;
+  PngWriter writer;
+  writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, &onWriteError, &onWarning);
+  if (writer.png == nullptr) throw std::bad_alloc();
+  writer.info = png_create_info_struct(writer.png);
+  if (writer.info == nullptr) throw std::bad_alloc();
+  png_set_write_fn(writer.png, &sink, &writeBytes, &flushNothing);
+  std::vector<png_bytep> rowPointers(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y)
+    rowPointers[static_cast<std::size_t>(y)] = const_cast<png_bytep>(rows + y * stride);
+  if (!writeRows(writer.png, writer.info, rowPointers.data(), width, height))
+    throw std::runtime_error(std::string("libpng: ") + sink.message);
+  return out;
 }
 
 }  // namespace phongdiff::compare

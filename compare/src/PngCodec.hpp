@@ -2,7 +2,9 @@
 // PNG through libpng itself, with its error handler turned into our InputError and its
 // warnings silenced, so that the user sees only phongdiff's one line; the header is read
 // first so that the memory decoding needs is within the budget before it is allocated.
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "phongdiff/scene/Image.hpp"
 
@@ -12,5 +14,12 @@ namespace phongdiff::compare {
 // a palette its colours, tRNS an alpha channel; values are divided by 255 or 65535 (no
 // gamma applied); alpha is 1 when the file has none. Throws scene::InputError.
 scene::Image decodePng(const std::string& bytes, const std::string& path);
+
+// An 8-bit RGB PNG of `height` rows of `width` BGR pixels, row y at rows + y * stride:
+// filter "sub", zlib level 1 with the RLE strategy (what OpenCV's encoder does for 8-bit
+// pictures: flat colour areas compress well at the speed of level 1). Throws
+// std::runtime_error with libpng's message.
+std::vector<unsigned char> encodeBgr8Png(const unsigned char* rows, int width, int height,
+                                         std::size_t stride);
 
 }  // namespace phongdiff::compare

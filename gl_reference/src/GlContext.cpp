@@ -3,7 +3,7 @@
 // glad first: it stands in for <GL/gl.h>, which <GL/osmesa.h> would include.
 #include <glad/gl.h>
 
-#include <GL/osmesa.h>
+#include "OsmesaLibrary.hpp"
 
 #include <cstdlib>
 #include <mutex>
@@ -56,16 +56,17 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
                          OSMESA_CONTEXT_MINOR_VERSION,
                          3,
                          0};
-  context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+  const OsmesaLibrary& mesa = osmesa();
+  context_ = mesa.createContextAttribs(attribs, nullptr);
   if (!context_) throw GlError("OSMesaCreateContextAttribs failed (core profile 3.3, RGBA)");
   screenBackend = backend;  // the screen exists now, whatever happens below
 
-  if (!OSMesaMakeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-    OSMesaDestroyContext(context_);
+  if (!mesa.makeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    mesa.destroyContext(context_);
     throw GlError("OSMesaMakeCurrent failed");
   }
-  if (gladLoadGL(OSMesaGetProcAddress) == 0) {
-    OSMesaDestroyContext(context_);
+  if (gladLoadGL(mesa.getProcAddress) == 0) {
+    mesa.destroyContext(context_);
     throw GlError("gladLoadGL could not load OpenGL 3.3 core through OSMesaGetProcAddress");
   }
   renderer_ = glString(GL_RENDERER);
@@ -74,18 +75,18 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &blockBytes);
   maxUniformBlockBytes_ = blockBytes;
   if (renderer_.rfind(backendName(backend), 0) != 0) {
-    OSMesaDestroyContext(context_);
+    mesa.destroyContext(context_);
     throw GlError("GL backend " + backendName(backend) + " requested, but GL_RENDERER is '" +
                   renderer_ + "'");
   }
 }
 
 GlContext::~GlContext() {
-  OSMesaDestroyContext(context_);
+  osmesa().destroyContext(context_);
 }
 
 void GlContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+  if (!osmesa().makeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     throw GlError("OSMesaMakeCurrent failed");
   }
 }

@@ -1,0 +1,47 @@
+#include "OsmesaLibrary.hpp"
+
+#include <dlfcn.h>
+
+#include <string>
+
+#include "phongdiff/gl_reference/GlError.hpp"
+
+namespace phongdiff::gl_reference {
+
+namespace {
+
+std::string reason() {
+  const char* e = dlerror();
+  return e ? e : "unknown reason";
+}
+
+template <typename F>
+F symbol(void* handle, const char* name) {
+  void* p = dlsym(handle, name);
+  if (!p) throw GlError(std::string("libOSMesa has no ") + name + ": " + reason());
+  return reinterpret_cast<F>(p);
+}
+
+OsmesaLibrary open() {
+  // PHONGDIFF_OSMESA_SONAME: the soname of the library found at configure time.
+  void* handle = dlopen(PHONGDIFF_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
+  if (!handle)
+    throw GlError(std::string("cannot load ") + PHONGDIFF_OSMESA_SONAME +
+                  " (Debian package libosmesa6): " + reason());
+  OsmesaLibrary l{};
+  l.createContextAttribs =
+      symbol<decltype(l.createContextAttribs)>(handle, "OSMesaCreateContextAttribs");
+  l.makeCurrent = symbol<decltype(l.makeCurrent)>(handle, "OSMesaMakeCurrent");
+  l.destroyContext = symbol<decltype(l.destroyContext)>(handle, "OSMesaDestroyContext");
+  l.getProcAddress = symbol<decltype(l.getProcAddress)>(handle, "OSMesaGetProcAddress");
+  return l;
+}
+
+}  // namespace
+
+const OsmesaLibrary& osmesa() {
+  static const OsmesaLibrary library = open();  // thread-safe; retried after a throw
+  return library;
+}
+
+}  // namespace phongdiff::gl_reference
