@@ -12,11 +12,11 @@ endif()
 option(PHONGDIFF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(PHONGDIFF_BUILD_TESTS "Build the tests" ON)
 option(PHONGDIFF_BUILD_BENCH "Build the benchmarks" ON)
-# libFuzzer targets in fuzz/ (clang only): the libraries get coverage instrumentation
-# and ASan/UBSan; gl_reference and the app are not fuzzed and not built then.
-option(PHONGDIFF_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# The libFuzzer targets in fuzz/ as well (clang only; implies PHONGDIFF_SANITIZE): one
+# sanitizer build serves the tests and the fuzzers (scripts/test.sh, scripts/fuzz.sh).
+option(PHONGDIFF_FUZZ "Also build the libFuzzer targets (clang)" OFF)
 
-if(PHONGDIFF_SANITIZE)
+if(PHONGDIFF_SANITIZE OR PHONGDIFF_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -25,9 +25,11 @@ if(PHONGDIFF_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PHONGDIFF_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all -g)
-  add_link_options(-fsanitize=address,undefined)
+  # Coverage feedback only in the code that handles input (fuzz/coverage.allowlist): the
+  # per-pixel loops stay uninstrumented, so the tests in this build run at ASan speed.
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-allowlist=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/coverage.allowlist
+                      -gline-tables-only)
 endif()
 
 # Our own code builds with warnings on and none allowed; generated code (glad) does not use this.
@@ -40,7 +42,7 @@ set(PHONGDIFF_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Cours
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+include(cmake/OpenCVModules.cmake)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -56,16 +58,12 @@ endmacro()
 
 phongdiff_subdir(scene)
 phongdiff_subdir(software)
-if(NOT PHONGDIFF_FUZZ)
-  phongdiff_subdir(gl_reference)
-endif()
+phongdiff_subdir(gl_reference)
 phongdiff_subdir(compare)
 phongdiff_subdir(report)
 phongdiff_subdir(diagnose)
-if(NOT PHONGDIFF_FUZZ)
-  phongdiff_subdir(perf)
-  phongdiff_subdir(app)
-endif()
+phongdiff_subdir(perf)
+phongdiff_subdir(app)
 if(TARGET phongdiff)
   include(cmake/phongdiffPackage.cmake)
 endif()

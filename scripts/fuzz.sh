@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets in fuzz/ (docs/reliability.md, "Fuzzing").
 #   scripts/fuzz.sh TARGET SECONDS   one target for SECONDS
-#   scripts/fuzz.sh all SECONDS      every target, one after the other, SECONDS each
-# Builds build-fuzz/ first if needed (clang, ASan, UBSan). Each run starts from the
+#   scripts/fuzz.sh all SECONDS      every target, SECONDS each, as many at once as there
+#                                    are cores (FUZZ_JOBS)
+# Builds the fuzz targets in build-sanitize/ first if needed (clang, ASan, UBSan: the
+# tree scripts/test.sh runs the sanitizer tests in). Each run starts from the
 # committed seeds (fuzz/corpus/TARGET/, read only) and writes what it finds into a
 # scratch corpus, out/fuzz/TARGET/corpus/, made afresh each run. Crash, leak, timeout and
 # out-of-memory inputs go to out/fuzz/TARGET/; after one the target is started again
@@ -23,15 +25,15 @@ else
   exit 2
 fi
 seconds=$2
-build_dir=${FUZZ_BUILD_DIR:-$root/build-fuzz}
+build_dir=${FUZZ_BUILD_DIR:-$root/build-sanitize}
 out_root=${FUZZ_OUT:-$root/out/fuzz}
 max_findings=${FUZZ_MAX_FINDINGS:-25}
 
 "$root/scripts/install-deps.sh"
 mkdir -p "$out_root"
-if ! BUILD_DIR="$build_dir" "$root/scripts/build.sh" -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DPHONGDIFF_FUZZ=ON -DPHONGDIFF_BUILD_TESTS=OFF \
-  -DPHONGDIFF_BUILD_BENCH=OFF >"$out_root/build.log" 2>&1; then
+if ! BUILD_DIR="$build_dir" BUILD_TARGETS="${run[*]/#/fuzz_}" "$root/scripts/build.sh" \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPHONGDIFF_SANITIZE=ON \
+  -DPHONGDIFF_FUZZ=ON -DPHONGDIFF_BUILD_BENCH=OFF >"$out_root/build.log" 2>&1; then
   tail -40 "$out_root/build.log" >&2
   echo "fuzz: the fuzz build failed (log: $out_root/build.log)" >&2
   exit 1
@@ -51,8 +53,9 @@ export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0
 export LSAN_OPTIONS=suppressions=$root/scripts/lsan.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-status=0
-for target in "${run[@]}"; do
+# One target for $seconds; prints its summary line (and any finding's first lines).
+fuzz_target() {
+  local target=$1 status=0
   out="$out_root/$target"
   rm -rf "$out"
   mkdir -p "$out/corpus"
@@ -77,8 +80,7 @@ for target in "${run[@]}"; do
     if ! grep -q '^stat::number_of_executed_units' "$log"; then
       echo "fuzz: $target: the fuzzer did not run; its log:" >&2
       tail -20 "$log" >&2
-      status=1
-      break
+      return 1
     fi
     findings=$(find "$out" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o \
       -name 'timeout-*' -o -name 'oom-*' -o -name 'slow-unit-*' \) | wc -l)
@@ -114,5 +116,21 @@ for target in "${run[@]}"; do
     grep -h -m3 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|terminate called|what\(\)' \
       "$out"/run*.log | sed "s|^|fuzz: $target:   |" >&2 || true
   fi
+  return $status
+}
+
+# Each target in the background, at most FUZZ_JOBS at once; the summaries in target order.
+# A target whose status file is missing ended abnormally, which counts as failing.
+jobs_max=${FUZZ_JOBS:-$(nproc)}
+for target in "${run[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || true; done
+  rm -f "$out_root/$target.status"
+  { fuzz_target "$target"; echo $? >"$out_root/$target.status"; } >"$out_root/$target.summary" 2>&1 &
+done
+wait
+status=0
+for target in "${run[@]}"; do
+  cat "$out_root/$target.summary"
+  [ "$(cat "$out_root/$target.status" 2>/dev/null)" = 0 ] || status=1
 done
 exit $status

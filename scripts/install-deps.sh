@@ -4,9 +4,11 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format
   libosmesa6-dev python3-glad
-  libglm-dev libopencv-dev
+  libglm-dev
+  # Three OpenCV modules, not libopencv-dev, which pulls in all of them (cmake/OpenCVModules.cmake)
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib  # phongdiff bench's plots (scripts/plot-bench.py)
   nlohmann-json3-dev libcli11-dev libassimp-dev

@@ -1,23 +1,38 @@
 #!/usr/bin/env bash
-# Quick start 2: install what is missing, build, run every test; then the same
-# tests again built with -fsanitize=address,undefined; then a brief run of the fuzzers.
+# Quick start 2: install what is missing, build, run every test; then the same tests
+# again in the sanitizer build (clang, -fsanitize=address,undefined), which also holds
+# the fuzz targets; then a brief run of the fuzzers. Each phase prints its time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/install-deps.sh"
 jobs=$(nproc)
+began=$(date +%s)
+phase() { echo "test.sh: $1 done at $(($(date +%s) - began)) s" >&2; }
+
+"$root/scripts/install-deps.sh"
+phase "install-deps"
 
 BUILD_DIR="$root/build" "$root/scripts/build.sh"
+phase "release build"
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
+phase "release tests"
 
-# libOSMesa (and the LLVM it JITs with) keep a few allocations for the process
-# lifetime: suppressed by library name in lsan.supp, leak checking stays on.
-BUILD_DIR="$root/build-asan" "$root/scripts/build.sh" -DPHONGDIFF_SANITIZE=ON -DPHONGDIFF_BUILD_BENCH=OFF
+# clang, not GCC: GCC 12 compiles with -fsanitize=address,undefined at four to eight
+# times its usual cost, clang at about one and a half (measured per file). libOSMesa
+# (and the LLVM it JITs with) keeps a few allocations for the process lifetime:
+# suppressed by library name in lsan.supp, leak checking stays on.
+BUILD_DIR="$root/build-sanitize" "$root/scripts/build.sh" -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DPHONGDIFF_SANITIZE=ON -DPHONGDIFF_FUZZ=ON \
+  -DPHONGDIFF_BUILD_BENCH=OFF
+phase "sanitizer build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0 \
-  ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs"
+  ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs"
+phase "sanitizer tests"
 
 # A brief fuzz of every input surface (fuzz/, docs/reliability.md): each target for
-# PHONGDIFF_CI_FUZZ_SECONDS (15) from its seeds; any crash, leak, timeout or runaway
-# allocation fails the run. The inputs it found are in out/fuzz/TARGET/.
+# PHONGDIFF_CI_FUZZ_SECONDS (15) from its seeds, as many at once as there are cores; any
+# crash, leak, timeout or runaway allocation fails the run. The inputs it found are in
+# out/fuzz/TARGET/.
 "$root/scripts/fuzz.sh" all "${PHONGDIFF_CI_FUZZ_SECONDS:-15}"
+phase "fuzzing"

@@ -10,6 +10,10 @@ function(phongdiff_test name)
     PHONGDIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PHONGDIFF_SHARED_DATA="${PHONGDIFF_SHARED_DATA}")
   phongdiff_warnings(${name})
+  # The test code itself at -O1 (the libraries it tests keep the build's -O3): GCC
+  # compiles a test file about a quarter faster so, and the tests spend their time in
+  # the libraries.
+  target_compile_options(${name} PRIVATE -O1)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
