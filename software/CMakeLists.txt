@@ -9,6 +9,7 @@ add_library(phongdiff_software
   src/SoftwareRenderer.cpp
   src/ThreadPool.cpp
   src/TileRasterizer.cpp
+  src/TileRasterizerAvx2.cpp
   src/TriangleSetup.cpp
 )
 add_library(phongdiff::software ALIAS phongdiff_software)
@@ -21,4 +22,6 @@ target_compile_options(phongdiff_software PRIVATE -ffp-contract=off -fno-math-er
 # The eight-lane shading pass; it runs only after a runtime check of the CPU. No -mfma:
 # the lanes must round as the scalar code does.
 set_source_files_properties(src/BandShaderAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+# The eight-lane visibility pass, likewise behind the runtime check.
+set_source_files_properties(src/TileRasterizerAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 phongdiff_warnings(phongdiff_software)

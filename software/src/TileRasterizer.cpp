@@ -1,34 +1,40 @@
 #include "phongdiff/software/TileRasterizer.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <limits>
+
+#include "TileRasterizerAvx2.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
 
 namespace {
 
-template <bool DepthTest>
+// The scalar reference. Edge values in Edge: int32 where edgeValuesFitInt32 (every value
+// stepped through, one past the last row and column included, is in range), else int64.
+// Integer steps are exact, so stepping from the box corner gives the values of edgeValue.
+template <bool DepthTest, typename Edge>
 void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b) {
   const int ys = std::max(t.minY, b.y0), ye = std::min(t.maxY, b.y1 - 1);
   const int x0 = t.minX, x1 = t.maxX;
   // Locals, so that the compiler need not reload them after every depth store.
   const float z0 = t.z0, dzdx = t.dzdx, dzdy = t.dzdy;
-  const std::int64_t sx0 = -(static_cast<std::int64_t>(t.edge[0].dcdx) << kFixedOrder);
-  const std::int64_t sx1 = -(static_cast<std::int64_t>(t.edge[1].dcdx) << kFixedOrder);
-  const std::int64_t sx2 = -(static_cast<std::int64_t>(t.edge[2].dcdx) << kFixedOrder);
-  const std::int64_t sy0 = static_cast<std::int64_t>(t.edge[0].dcdy) << kFixedOrder;
-  const std::int64_t sy1 = static_cast<std::int64_t>(t.edge[1].dcdy) << kFixedOrder;
-  const std::int64_t sy2 = static_cast<std::int64_t>(t.edge[2].dcdy) << kFixedOrder;
+  auto step = [](std::int64_t v) { return static_cast<Edge>(v << kFixedOrder); };
+  const Edge sx0 = step(-static_cast<std::int64_t>(t.edge[0].dcdx));
+  const Edge sx1 = step(-static_cast<std::int64_t>(t.edge[1].dcdx));
+  const Edge sx2 = step(-static_cast<std::int64_t>(t.edge[2].dcdx));
+  const Edge sy0 = step(t.edge[0].dcdy), sy1 = step(t.edge[1].dcdy), sy2 = step(t.edge[2].dcdy);
   // Biased values minus one at (x0, ys): the pixel is covered when all three are >= 0.
-  // Integer steps are exact, so stepping gives the same values as evaluating directly.
-  std::int64_t r0 = edgeValue(t.edge[0], x0, ys) + t.edge[0].bias - 1;
-  std::int64_t r1 = edgeValue(t.edge[1], x0, ys) + t.edge[1].bias - 1;
-  std::int64_t r2 = edgeValue(t.edge[2], x0, ys) + t.edge[2].bias - 1;
+  Edge r0 = static_cast<Edge>(edgeValue(t.edge[0], x0, ys) + t.edge[0].bias - 1);
+  Edge r1 = static_cast<Edge>(edgeValue(t.edge[1], x0, ys) + t.edge[1].bias - 1);
+  Edge r2 = static_cast<Edge>(edgeValue(t.edge[2], x0, ys) + t.edge[2].bias - 1);
   for (int py = ys; py <= ye; ++py, r0 += sy0, r1 += sy1, r2 += sy2) {
     const std::size_t row = static_cast<std::size_t>(py - b.y0) * b.width;
     float* depth = b.depth + row;
     std::int32_t* winner = b.winner + row;
     const float zRow = static_cast<float>(py) * dzdy;
-    std::int64_t e0 = r0, e1 = r1, e2 = r2;
+    Edge e0 = r0, e1 = r1, e2 = r2;
     bool entered = false;
     for (int px = x0; px <= x1; ++px, e0 += sx0, e1 += sx1, e2 += sx2) {
       if ((e0 | e1 | e2) < 0) {
@@ -46,7 +52,28 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
   }
 }
 
+template <bool DepthTest>
+void drawScalar(const RasterTriangle& t, std::int32_t id, const BandTarget& b) {
+  if (edgeValuesFitInt32(t))
+    drawTriangle<DepthTest, std::int32_t>(t, id, b);
+  else
+    drawTriangle<DepthTest, std::int64_t>(t, id, b);
+}
+
 }  // namespace
+
+bool edgeValuesFitInt32(const RasterTriangle& t) {
+  std::int64_t x = 0, y = 0;
+  for (const EdgePlane& e : t.edge) {
+    x = std::max(x, std::abs(static_cast<std::int64_t>(e.dcdy)));
+    y = std::max(y, std::abs(static_cast<std::int64_t>(e.dcdx)));
+  }
+  // Each is < 2^32, so 2xy could overflow int64; beyond 2^24 the term 256 x alone exceeds
+  // the bound.
+  constexpr std::int64_t kLimit = std::numeric_limits<std::int32_t>::max();
+  if (x > kLimit / kFixedOne || y > kLimit / kFixedOne) return false;
+  return 2 * x * y + kFixedOne * (x + y) <= kLimit;
+}
 
 void TileRasterizer::clear(const BandTarget& target) {
   const std::size_t n = static_cast<std::size_t>(target.y1 - target.y0) * target.width;
@@ -57,12 +84,20 @@ void TileRasterizer::clear(const BandTarget& target) {
 void TileRasterizer::rasterize(std::span<const RasterTriangle> tris,
                                std::span<const std::uint32_t> list, std::int32_t firstId,
                                bool depthTest, const BandTarget& target) {
+  if (shadingKernel() == ShadingKernel::Avx2)
+    return rasterizeAvx2(tris, list, firstId, depthTest, target);
+  rasterizeScalar(tris, list, firstId, depthTest, target);
+}
+
+void TileRasterizer::rasterizeScalar(std::span<const RasterTriangle> tris,
+                                     std::span<const std::uint32_t> list, std::int32_t firstId,
+                                     bool depthTest, const BandTarget& target) {
   for (const std::uint32_t i : list) {
     const std::int32_t id = firstId + static_cast<std::int32_t>(i);
     if (depthTest)
-      drawTriangle<true>(tris[i], id, target);
+      drawScalar<true>(tris[i], id, target);
     else
-      drawTriangle<false>(tris[i], id, target);
+      drawScalar<false>(tris[i], id, target);
   }
 }
 

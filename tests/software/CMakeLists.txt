@@ -11,5 +11,6 @@ phongdiff_test(software_tests
   SafeNormalizeTest.cpp
   ExplainTest.cpp
   ShadingKernelTest.cpp
+  RasterKernelTest.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)

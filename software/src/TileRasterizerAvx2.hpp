@@ -1,0 +1,15 @@
+#pragma once
+// The visibility pass in eight AVX2 lanes (TileRasterizerAvx2.cpp, compiled with -mavx2):
+// what TileRasterizer::rasterizeScalar does, with the same depth and winner bits. Call only
+// where avx2Supported().
+#include <cstdint>
+#include <span>
+
+#include "phongdiff/software/TileRasterizer.hpp"
+
+namespace phongdiff::software {
+
+void rasterizeAvx2(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
+                   std::int32_t firstId, bool depthTest, const BandTarget& target);
+
+}  // namespace phongdiff::software
