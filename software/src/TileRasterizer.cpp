@@ -1,8 +1,6 @@
 #include "phongdiff/software/TileRasterizer.hpp"
 
 #include <algorithm>
-#include <cstdlib>
-#include <limits>
 
 #include "TileRasterizerAvx2.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
@@ -11,7 +9,7 @@ namespace phongdiff::software {
 
 namespace {
 
-// The scalar reference. Edge values in Edge: int32 where edgeValuesFitInt32 (every value
+// The scalar reference. Edge values in Edge: int32 where t.int32Edges (every value
 // stepped through, one past the last row and column included, is in range), else int64.
 // Integer steps are exact, so stepping from the box corner gives the values of edgeValue.
 template <bool DepthTest, typename Edge>
@@ -54,26 +52,13 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
 
 template <bool DepthTest>
 void drawScalar(const RasterTriangle& t, std::int32_t id, const BandTarget& b) {
-  if (edgeValuesFitInt32(t))
+  if (t.int32Edges)
     drawTriangle<DepthTest, std::int32_t>(t, id, b);
   else
     drawTriangle<DepthTest, std::int64_t>(t, id, b);
 }
 
 }  // namespace
-
-bool edgeValuesFitInt32(const RasterTriangle& t) {
-  std::int64_t x = 0, y = 0;
-  for (const EdgePlane& e : t.edge) {
-    x = std::max(x, std::abs(static_cast<std::int64_t>(e.dcdy)));
-    y = std::max(y, std::abs(static_cast<std::int64_t>(e.dcdx)));
-  }
-  // Each is < 2^32, so 2xy could overflow int64; beyond 2^24 the term 256 x alone exceeds
-  // the bound.
-  constexpr std::int64_t kLimit = std::numeric_limits<std::int32_t>::max();
-  if (x > kLimit / kFixedOne || y > kLimit / kFixedOne) return false;
-  return 2 * x * y + kFixedOne * (x + y) <= kLimit;
-}
 
 void TileRasterizer::clear(const BandTarget& target) {
   const std::size_t n = static_cast<std::size_t>(target.y1 - target.y0) * target.width;

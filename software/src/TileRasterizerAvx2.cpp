@@ -65,7 +65,6 @@ inline void drawLanes(const Lanes& l, __m256i draw, __m256 zColumn, int x, int p
   if (DepthTest) {
     const __m256 old = _mm256_maskload_ps(depthRow + x, draw);
     draw = _mm256_and_si256(draw, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
-    if (_mm256_testz_si256(draw, draw)) return;
   }
   _mm256_maskstore_ps(depthRow + x, draw, z);
   _mm256_maskstore_epi32(winnerRow + x, draw, l.id);
@@ -108,27 +107,32 @@ Edges edgesAt(const RasterTriangle& t, int x0, int ys) {
   return e;
 }
 
-// The small-triangle path: a box at most eight pixels wide whose values fit in int32
-// (most of h3's): one vector per row, no block tests.
-template <bool DepthTest>
+// The small-triangle path: a box at most 8 * Chunks pixels wide whose values fit in
+// int32 (all but a few of h3's): Chunks vectors per row, no block tests and no branch per
+// row (a vector with no lane to draw loads and stores nothing).
+template <bool DepthTest, int Chunks>
 void drawNarrow(const RasterTriangle& t, const Lanes& l, int ys, int ye, const BandTarget& b) {
   const int x0 = t.minX;
   const Edges e = edgesAt(t, x0, ys);
-  const __m256i columns = firstLanes(l, t.maxX - x0 + 1);
-  const __m256 zColumn = columnDepth(l, x0);
-  __m256i e0 = _mm256_add_epi32(broadcast(e.at[0]), laneSteps(l, e.sx[0]));
-  __m256i e1 = _mm256_add_epi32(broadcast(e.at[1]), laneSteps(l, e.sx[1]));
-  __m256i e2 = _mm256_add_epi32(broadcast(e.at[2]), laneSteps(l, e.sx[2]));
+  __m256i columns[Chunks], v[Chunks][3];
+  __m256 zColumn[Chunks];
   const __m256i sy0 = broadcast(e.sy[0]), sy1 = broadcast(e.sy[1]), sy2 = broadcast(e.sy[2]);
-  std::size_t row = static_cast<std::size_t>(ys - b.y0) * b.width;
-  for (int py = ys; py <= ye; ++py, row += b.width) {
-    const __m256i draw = coverage(e0, e1, e2, columns);
-    if (!_mm256_testz_si256(draw, draw))
-      drawLanes<DepthTest>(l, draw, zColumn, x0, py, b.depth + row, b.winner + row);
-    e0 = _mm256_add_epi32(e0, sy0);
-    e1 = _mm256_add_epi32(e1, sy1);
-    e2 = _mm256_add_epi32(e2, sy2);
+  for (int c = 0; c < Chunks; ++c) {
+    columns[c] = firstLanes(l, t.maxX - x0 + 1 - 8 * c);
+    zColumn[c] = columnDepth(l, x0 + 8 * c);
+    for (int k = 0; k < 3; ++k)
+      v[c][k] = _mm256_add_epi32(broadcast(e.at[k] + 8 * c * e.sx[k]), laneSteps(l, e.sx[k]));
   }
+  float* depth = b.depth + static_cast<std::size_t>(ys - b.y0) * b.width;
+  std::int32_t* winner = b.winner + static_cast<std::size_t>(ys - b.y0) * b.width;
+  for (int py = ys; py <= ye; ++py, depth += b.width, winner += b.width)
+    for (int c = 0; c < Chunks; ++c) {
+      const __m256i draw = coverage(v[c][0], v[c][1], v[c][2], columns[c]);
+      drawLanes<DepthTest>(l, draw, zColumn[c], x0 + 8 * c, py, depth, winner);
+      v[c][0] = _mm256_add_epi32(v[c][0], sy0);
+      v[c][1] = _mm256_add_epi32(v[c][1], sy1);
+      v[c][2] = _mm256_add_epi32(v[c][2], sy2);
+    }
 }
 
 // One block whose values do not fit in int32 even where an edge crosses it: int64, pixel
@@ -158,7 +162,7 @@ void drawBlockInt64(const RasterTriangle& t, std::int32_t id, int bx, int by, in
 // skipped; an edge whose minimum is >= 0 covers the whole block and is not evaluated in
 // it; with none left the block is drawn without coverage tests. The edges that cross a
 // block have values between their minimum and maximum there; for a triangle that is not
-// edgeValuesFitInt32 a block whose crossing edges exceed int32 goes to drawBlockInt64.
+// int32Edges a block whose crossing edges exceed int32 goes to drawBlockInt64.
 template <bool DepthTest>
 void drawBlocks(const RasterTriangle& t, const Lanes& l, std::int32_t id, int ys, int ye,
                 bool fitsInt32, const BandTarget& b) {
@@ -223,9 +227,15 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
   if (ys > ye) return;
   const Lanes l{_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(id),
                 _mm256_set1_ps(t.z0), _mm256_set1_ps(t.dzdx), t.dzdy};
-  const bool fitsInt32 = edgeValuesFitInt32(t);
-  if (t.maxX - t.minX < 8 && fitsInt32)
-    drawNarrow<DepthTest>(t, l, ys, ye, b);
+  const bool fitsInt32 = t.int32Edges;
+  if (fitsInt32 && t.maxX - t.minX < 8)
+    drawNarrow<DepthTest, 1>(t, l, ys, ye, b);
+  else if (fitsInt32 && t.maxX - t.minX < 16)
+    drawNarrow<DepthTest, 2>(t, l, ys, ye, b);
+  else if (fitsInt32 && t.maxX - t.minX < 24)
+    drawNarrow<DepthTest, 3>(t, l, ys, ye, b);
+  else if (fitsInt32 && t.maxX - t.minX < 32)
+    drawNarrow<DepthTest, 4>(t, l, ys, ye, b);
   else
     drawBlocks<DepthTest>(t, l, id, ys, ye, fitsInt32, b);
 }

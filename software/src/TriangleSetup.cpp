@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 namespace phongdiff::software {
 
@@ -24,6 +26,19 @@ std::int64_t fillBias(std::int32_t dcdx, std::int32_t dcdy) {
 }
 
 }  // namespace
+
+bool edgeValuesFitInt32(const RasterTriangle& t) {
+  std::int64_t x = 0, y = 0;
+  for (const EdgePlane& e : t.edge) {
+    x = std::max(x, std::abs(static_cast<std::int64_t>(e.dcdy)));
+    y = std::max(y, std::abs(static_cast<std::int64_t>(e.dcdx)));
+  }
+  // Each is < 2^32, so 2xy could overflow int64; beyond 2^23 the term 256 x alone exceeds
+  // the bound.
+  constexpr std::int64_t kLimit = std::numeric_limits<std::int32_t>::max();
+  if (x > kLimit / kFixedOne || y > kLimit / kFixedOne) return false;
+  return 2 * x * y + kFixedOne * (x + y) <= kLimit;
+}
 
 bool setupTriangle(const std::array<WindowVertex, 3>& v, int width, int height, RasterTriangle& out,
                    std::array<int, 3>& order) {
@@ -66,6 +81,7 @@ bool setupTriangle(const std::array<WindowVertex, 3>& v, int width, int height, 
     e.c = static_cast<std::int64_t>(e.dcdx) * x[i] - static_cast<std::int64_t>(e.dcdy) * y[i];
     e.bias = fillBias(e.dcdx, e.dcdy);
   }
+  out.int32Edges = edgeValuesFitInt32(out);
 
   // Depth plane from the unsnapped float positions, in the order and float arithmetic
   // of lp_state_setup.c (a0 refers to pixel (0, 0), whose sample is at (0.5, 0.5)).

@@ -255,6 +255,8 @@ TEST(RasterKernel, SameDepthAndWinnersOnRandomTriangles) {
       t.dzdx = tris[j].dzdx;
       t.dzdy = tris[j].dzdy;
     }
+    EXPECT_EQ(t.int32Edges, edgeValuesFitInt32(t));
+    if (tris.size() % 13 == 12) t.int32Edges = false;  // int64 is always allowed
     if (tris.size() % 37 == 36) {  // z0 + dzdx px overflows; with dzdy of the other sign, NaN
       t.dzdx = 3.0e38f;
       t.dzdy = tris.size() % 74 == 73 ? -3.0e38f : 0.0f;
@@ -262,7 +264,7 @@ TEST(RasterKernel, SameDepthAndWinnersOnRandomTriangles) {
     tris.push_back(t);
   }
   int fits = 0;
-  for (const RasterTriangle& t : tris) fits += edgeValuesFitInt32(t) ? 1 : 0;
+  for (const RasterTriangle& t : tris) fits += t.int32Edges ? 1 : 0;
   EXPECT_GT(fits, 1000);  // both sides of the bound are exercised
   EXPECT_GT(static_cast<int>(tris.size()) - fits, 500);
   expectSameEverywhere(tris, kWidth, kHeight, "random");

@@ -32,16 +32,4 @@ class TileRasterizer {
                               bool depthTest, const BandTarget& target);
 };
 
-// Whether every biased edge value (value + bias - 1) that a kernel steps through for t
-// fits in int32, so that coverage can be evaluated in 32-bit integers from the box corner.
-//
-// Bound: with X, Y the extents of the snapped vertices' box (1/256 px; X is the largest
-// |dcdy|, Y the largest |dcdx|), edge i's value at sample (PX, PY) is
-// dcdy * (PY - y_i) - dcdx * (PX - x_i). Every sample a kernel visits, including the one
-// step past the last row and column, lies in the vertex box grown by one pixel (256) on
-// each side, so |PX - x_i| <= X + 256, |PY - y_i| <= Y + 256 and
-//   |value| <= X (Y + 256) + Y (X + 256) = 2XY + 256 (X + Y) =: B.
-// With the bias, values lie in [-B - 1, B]: int32 holds them when B <= INT32_MAX.
-bool edgeValuesFitInt32(const RasterTriangle& t);
-
 }  // namespace phongdiff::software

@@ -41,6 +41,8 @@ struct RasterTriangle {
   std::int64_t area;           // sum of the three unbiased edge values, > 0
   int minX, maxX, minY, maxY;  // inclusive pixel box, clipped to the framebuffer
   float z0, dzdx, dzdy;        // depth at pixel (px, py): z0 + dzdx * px + dzdy * py
+  // edgeValuesFitInt32(*this), once per triangle; false (the int64 path) unless set.
+  bool int32Edges = false;
 };
 
 // Unbiased edge value of edge k at pixel (px, py); proportional to the barycentric
@@ -56,6 +58,19 @@ inline bool covers(const RasterTriangle& t, int px, int py) {
     if (edgeValue(e, px, py) + e.bias <= 0) return false;
   return true;
 }
+
+// Whether every biased edge value (value + bias - 1) that the rasterizer (TileRasterizer) steps
+// through for t fits in int32, so that coverage can be evaluated in 32-bit integers from the box
+// corner.
+//
+// Bound: with X, Y the extents of the snapped vertices' box (1/256 px; X is the largest
+// |dcdy|, Y the largest |dcdx|), edge i's value at sample (PX, PY) is
+// dcdy * (PY - y_i) - dcdx * (PX - x_i). Every sample a kernel visits, including the one
+// step past the last row and column, lies in the vertex box grown by one pixel (256) on
+// each side, so |PX - x_i| <= X + 256, |PY - y_i| <= Y + 256 and
+//   |value| <= X (Y + 256) + Y (X + 256) = 2XY + 256 (X + Y) =: B.
+// With the bias, values lie in [-B - 1, B]: int32 holds them when B <= INT32_MAX.
+bool edgeValuesFitInt32(const RasterTriangle& t);
 
 // round((v - 0.5) * 256) in float, ties to even (cvtps2dq under the default rounding).
 std::int32_t snapToFixed(float v);
