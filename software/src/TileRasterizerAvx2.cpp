@@ -53,8 +53,9 @@ inline __m256 columnDepth(const Lanes& l, int x) {
 
 // Eight pixels (x .. x + 7, py): `draw` is -1 on the lanes that are covered and in the
 // box. Depth in the scalar order of operations, (z0 + dzdx * px) + py * dzdy, clamped
-// as std::clamp does (NaN stays NaN, -0 stays -0), then the LESS test; only lanes that
-// pass are loaded or stored (masked), so lanes past the box touch no memory.
+// as std::clamp does (NaN stays NaN, -0 stays -0), then the LESS test. Masked loads and
+// stores: only lanes in `draw` are read and only those that pass are written, so lanes
+// past the box touch no memory, and a vector with no lane to draw touches none.
 template <bool DepthTest>
 inline void drawLanes(const Lanes& l, __m256i draw, __m256 zColumn, int x, int py, float* depthRow,
                       std::int32_t* winnerRow) {

@@ -2,6 +2,7 @@
 // Which kernel the float shading pass runs: eight lanes with AVX2 where the CPU has it
 // (BandShaderAvx2.cpp), else the scalar reference. Both give the same bits
 // (docs/simd-shading.md); the choice exists so that tests and benchmarks can run both.
+// The visibility pass (TileRasterizer) follows the same switch (docs/simd-visibility.md).
 namespace phongdiff::software {
 
 enum class ShadingKernel { Scalar, Avx2 };

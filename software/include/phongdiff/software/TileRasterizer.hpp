@@ -1,7 +1,7 @@
 #pragma once
 // The visibility pass over one band of framebuffer rows: coverage by the edge
 // functions, depth from the plane, LESS test (or none: painter), and the index of the
-// winning triangle per pixel. Two kernels give the same bits (docs/rasterizer.md): the
+// winning triangle per pixel. Two kernels give the same bits (docs/simd-visibility.md): the
 // scalar reference here and eight AVX2 lanes (TileRasterizerAvx2.cpp), chosen by
 // shadingKernel() as the shading pass is.
 #include <cstdint>
