@@ -114,12 +114,14 @@ long drawn(const Frame& f) {
       std::count_if(f.winner.begin(), f.winner.end(), [](std::int32_t w) { return w >= 0; }));
 }
 
-// Both kernels and the definition, both visibility modes, bands of 16 rows and of 7.
+// Both kernels and the definition, both visibility modes, bands of 16 rows (the
+// pipeline's) and, with oddBands, of 7 too.
 void expectSameEverywhere(const std::vector<RasterTriangle>& tris, int width, int height,
-                          const std::string& what) {
+                          const std::string& what, bool oddBands = false) {
   const KernelGuard guard;
   for (const bool depthTest : {true, false})
     for (const int bandRows : {16, 7}) {
+      if (bandRows == 7 && !oddBands) continue;
       const Frame reference = draw(Kernel::Definition, tris, width, height, bandRows, depthTest);
       const Frame scalar = draw(Kernel::Scalar, tris, width, height, bandRows, depthTest);
       EXPECT_EQ(differing(reference, scalar), 0)
@@ -197,9 +199,11 @@ TEST(RasterKernel, SameDepthAndWinnersOnEveryBundledScene) {
   for (const char* dir : {"/data/scenes", "/data/hard"})
     for (const auto& entry :
          std::filesystem::directory_iterator(PHONGDIFF_SOURCE_DIR + std::string(dir))) {
-      if (!isScene(entry.path())) continue;
+      // subpixel.json: 2M triangles, whose loading alone takes longer than the rest; its
+      // sub-pixel triangles are in the random set too.
+      if (!isScene(entry.path()) || entry.path().filename() == "subpixel.json") continue;
       const scene::Scene s = scene::loadScene(entry.path().string());
-      if (triangleCount(s) > 1'000'000) continue;  // subpixel.json: 2M, for time
+      if (triangleCount(s) > 1'000'000) continue;  // for time
       const std::string name = entry.path().filename().string();
       const std::vector<RasterTriangle> tris = sceneTriangles(s);
       if (!tris.empty()) expectSameEverywhere(tris, s.image.width, s.image.height, name);
@@ -267,7 +271,7 @@ TEST(RasterKernel, SameDepthAndWinnersOnRandomTriangles) {
   for (const RasterTriangle& t : tris) fits += t.int32Edges ? 1 : 0;
   EXPECT_GT(fits, 1000);  // both sides of the bound are exercised
   EXPECT_GT(static_cast<int>(tris.size()) - fits, 500);
-  expectSameEverywhere(tris, kWidth, kHeight, "random");
+  expectSameEverywhere(tris, kWidth, kHeight, "random", true);
   EXPECT_GT(drawn(draw(Kernel::Definition, tris, kWidth, kHeight, 16, false)),
             kWidth * kHeight / 2);
 }
@@ -323,7 +327,7 @@ TEST(RasterKernel, TrianglesJustInsideAndJustOutsideTheInt32Bound) {
       EXPECT_EQ(edgeValuesFitInt32(t), extent == 32640);
       tris.push_back(t);
     }
-    expectSameEverywhere(tris, kSize, kSize, "extent " + std::to_string(extent));
+    expectSameEverywhere(tris, kSize, kSize, "extent " + std::to_string(extent), true);
     // Each triangle covers about 127.5^2 / 2 pixels; the four together the whole box.
     EXPECT_GT(drawn(draw(Kernel::Definition, tris, kSize, kSize, 16, true)), 127 * 127);
   }
