@@ -235,11 +235,12 @@ TEST(RasterKernel, SameDepthAndWinnersOnRandomTriangles) {
   };
   std::vector<RasterTriangle> tris;
   while (tris.size() < 2500) {
-    const int kind = static_cast<int>(tris.size() % 7);
+    const int kind = static_cast<int>(tris.size() % 8);
     const float cx = uniform(-20.0f, kWidth + 20.0f), cy = uniform(-20.0f, kHeight + 20.0f);
     // Extent of the vertices around (cx, cy) per kind: small as in h3, medium, straddling
-    // the int32 bound (about 128 px), huge (int64 everywhere), sub-pixel, sliver, far.
-    const float extent[7] = {4.0f, 30.0f, 128.0f, 3000.0f, 0.7f, 90.0f, 1.0e6f};
+    // the int32 bound (about 128 px), huge (int64 everywhere), sub-pixel, sliver, far,
+    // and a needle: at most 6 px wide but 10^5 px tall, a narrow box beyond int32.
+    const float extent[8] = {4.0f, 30.0f, 128.0f, 3000.0f, 0.7f, 90.0f, 1.0e6f, 1.0e5f};
     const float r = extent[kind];
     float v[6];
     for (float& c : v) c = uniform(-r, r);
@@ -248,6 +249,8 @@ TEST(RasterKernel, SameDepthAndWinnersOnRandomTriangles) {
       v[4] = v[0] + s * (v[2] - v[0]) + uniform(-0.3f, 0.3f);
       v[5] = v[1] + s * (v[3] - v[1]) + uniform(-0.3f, 0.3f);
     }
+    if (kind == 7)
+      for (int k = 0; k < 6; k += 2) v[k] = uniform(-3.0f, 3.0f);
     const std::array<float, 3> z{uniform(-0.2f, 1.2f), uniform(-0.2f, 1.2f), uniform(-0.2f, 1.2f)};
     RasterTriangle t;
     if (!setup(cx + v[0], cy + v[1], cx + v[2], cy + v[3], cx + v[4], cy + v[5], z, kWidth, kHeight,
