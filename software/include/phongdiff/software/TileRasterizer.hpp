@@ -1,8 +1,9 @@
 #pragma once
 // The visibility pass over one band of framebuffer rows: coverage by the edge
 // functions, depth from the plane, LESS test (or none: painter), and the index of the
-// winning triangle per pixel. Kept behind this small interface so that a SIMD version
-// over pixel blocks can replace the scalar loop without touching the pipeline.
+// winning triangle per pixel. Two kernels give the same bits (docs/simd-visibility.md): the
+// scalar reference here and eight AVX2 lanes (TileRasterizerAvx2.cpp), chosen by
+// shadingKernel() as the shading pass is.
 #include <cstdint>
 #include <span>
 
@@ -25,6 +26,10 @@ class TileRasterizer {
   // firstId + list[i] (so that triangles kept in several arrays still get one id each).
   static void rasterize(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
                         std::int32_t firstId, bool depthTest, const BandTarget& target);
+  // The scalar reference alone, whatever the kernel switch says (tests, benchmarks).
+  static void rasterizeScalar(std::span<const RasterTriangle> tris,
+                              std::span<const std::uint32_t> list, std::int32_t firstId,
+                              bool depthTest, const BandTarget& target);
 };
 
 }  // namespace phongdiff::software
