@@ -34,7 +34,8 @@ add_library(phongdiff::compare ALIAS phongdiff_compare)
 target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Images are read by libpng, our scan-line EXR decoder on libdeflate, and OpenEXR for the
 # other EXRs (their faults become our one-line errors; OpenCV's decoders print their own
-# lines); OpenCV draws and encodes PNG. All private:
+# lines); OpenCV draws the pictures and libpng encodes them (not OpenCV's imgcodecs, whose
+# dependencies cost a quarter of a second at every start). All private:
 # no public header names their types.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
@@ -43,7 +44,7 @@ pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(phongdiff_compare
   PUBLIC phongdiff::scene nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::LIBPNG PkgConfig::OPENEXR
+  PRIVATE opencv_core opencv_imgproc PkgConfig::LIBPNG PkgConfig::OPENEXR
           PkgConfig::LIBDEFLATE
           Threads::Threads)
 phongdiff_warnings(phongdiff_compare)

@@ -11,6 +11,7 @@
 #include "ErrorScale.hpp"
 #include "ParallelBands.hpp"
 #include "PictureDrawing.hpp"
+#include "ScaleIndex.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/ScaleBar.hpp"
 
@@ -48,15 +49,31 @@ constexpr int kRows = 6;
 constexpr int kRowHeight = 19;
 constexpr int kLegendHeight = 26 + kRowHeight * (kRows + 1);  // the rows and the ring
 
-Scale makeScale(const ErrorMap& map, const HeatmapOptions& o) {
-  double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < map.error.size(); ++i) {
-    if (marked(flagsAt(map, i))) continue;
-    const double e = map.error[i];
-    largest = std::max(largest, e);
-    if (e > 0.0) smallest = std::min(smallest, e);
+// The automatic range in row bands on every core: the largest error and the smallest non-zero
+// one of the pixels not marked (a max and a min: the same whatever the split).
+Scale makeScale(const ErrorMap& map, const HeatmapOptions& o, int bandRows) {
+  const int bands = (map.height + bandRows - 1) / bandRows;
+  struct Range {
+    double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
+  };
+  std::vector<Range> ranges(static_cast<std::size_t>(bands));
+  forEachBand(bands, [&](int band) {
+    Range& r = ranges[static_cast<std::size_t>(band)];
+    const std::size_t end =
+        static_cast<std::size_t>(std::min(map.height, (band + 1) * bandRows)) * map.width;
+    for (std::size_t i = static_cast<std::size_t>(band) * bandRows * map.width; i < end; ++i) {
+      if (marked(flagsAt(map, i))) continue;
+      const double e = map.error[i];
+      r.largest = std::max(r.largest, e);
+      if (e > 0.0) r.smallest = std::min(r.smallest, e);
+    }
+  });
+  Range all;
+  for (const Range& r : ranges) {
+    all.largest = std::max(all.largest, r.largest);
+    all.smallest = std::min(all.smallest, r.smallest);
   }
-  Scale s{errorScaleFor(largest, smallest, o)};
+  Scale s{errorScaleFor(all.largest, all.smallest, o)};
   s.fixed_full = o.max.has_value();
   return s;
 }
@@ -179,12 +196,19 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
     throw std::invalid_argument("renderHeatmap: error size does not match width x height");
   const HeatmapLayout l = heatmapLayout(map.width, map.height, options);
   const PictureRegion& r = l.region;
-  const Scale s = makeScale(map, options);
-  const auto& colours = colormapTable(options.colormap);
-  cv::Mat out(l.height, l.width, CV_8UC3, kPanelColour);
-  cv::Mat small(r.height, r.width, CV_8UC3);
   // Rows in bands on every core; each band counts its own rows, summed afterwards.
   constexpr int kBandRows = 64;
+  const Scale s = makeScale(map, options, kBandRows);
+  const ScaleIndex index(s);
+  const auto& colours = colormapTable(options.colormap);
+  // Not filled: the map is drawn over and the panel fills itself (drawPanel); only what lies
+  // below a short map is filled here. At zoom 1 the map is coloured straight into the picture
+  // (no second image to enlarge and copy: 100 MB less fresh memory at 4096x4096).
+  cv::Mat out(l.height, l.width, CV_8UC3);
+  if (l.height > l.map_height)
+    out(cv::Rect(0, l.map_height, l.map_width, l.height - l.map_height)).setTo(kPanelColour);
+  cv::Mat small = r.zoom == 1 ? out(cv::Rect(0, 0, l.map_width, l.map_height))
+                              : cv::Mat(r.height, r.width, CV_8UC3);
   const int bands = (map.height + kBandRows - 1) / kBandRows;
   std::vector<std::array<long, kRows>> bandCounts(static_cast<std::size_t>(bands));
   forEachBand(bands, [&](int band) {
@@ -192,12 +216,14 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
     counts.fill(0);
     const int y1 = std::min(map.height, (band + 1) * kBandRows);
     for (int y = band * kBandRows; y < y1; ++y) {
+      const bool inRows = y >= r.y && y < r.y + r.height;
+      cv::Vec3b* row = inRows ? small.ptr<cv::Vec3b>(y - r.y) : nullptr;
       for (int x = 0; x < map.width; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
         const std::uint8_t f = flagsAt(map, i);
         const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
         const float e = map.error[i];
-        cv::Vec3b c = bgr(colours[std::lround(s.t(e) * 255)]);
+        cv::Vec3b c;
         if (f & ErrorMap::kNonFinite) {
           c = bgr(kNonFiniteColour);
           ++counts[kRowNonFinite];
@@ -215,11 +241,11 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
           // Background in both that agrees: dark, so the object stands out.
           c = bgr(kUncoveredColour);
           ++counts[kRowUncovered];
-        } else if (a && e > 0.0f) {
-          ++counts[kRowShading];
+        } else {
+          c = bgr(colours[static_cast<std::size_t>(index(e))]);
+          if (a && e > 0.0f) ++counts[kRowShading];
         }
-        if (x >= r.x && y >= r.y && x < r.x + r.width && y < r.y + r.height)
-          small.at<cv::Vec3b>(y - r.y, x - r.x) = c;
+        if (row && x >= r.x && x < r.x + r.width) row[x - r.x] = c;
       }
     }
   });
@@ -229,7 +255,7 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
   const std::vector<MarkedPixel> marks = worstPixels(map, options.marks);
   if (r.width > 0 && r.height > 0) {
     cv::Mat picture = out(cv::Rect(0, 0, l.map_width, l.map_height));
-    enlarge(small, r.zoom).copyTo(picture);
+    if (r.zoom != 1) enlarge(small, r.zoom).copyTo(picture);
     drawMarks(picture, r, marks);
   }
   const bool cropped = r.x != 0 || r.y != 0 || r.width != map.width || r.height != map.height;

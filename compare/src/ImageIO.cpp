@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "AtomicWrite.hpp"
@@ -54,14 +53,8 @@ void writePng(const std::string& path, const scene::Image& image) {
 }  // namespace
 
 void writeBgr8Png(const std::string& path, const cv::Mat& bgr) {
-  std::vector<unsigned char> bytes;
-  try {
-    cv::imencode(".png", bgr, bytes);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot encode PNG (" + e.msg + ")");
-  }
-  if (bytes.empty()) throw std::runtime_error(path + ": cannot encode PNG");
-  writeFileAtomic(path, bytes);
+  if (bgr.type() != CV_8UC3) throw std::invalid_argument(path + ": expected a CV_8UC3 picture");
+  writeFileAtomic(path, encodeBgr8Png(bgr.data, bgr.cols, bgr.rows, bgr.step[0], path));
 }
 
 scene::Image readImage(const std::string& path) {

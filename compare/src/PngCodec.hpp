@@ -2,7 +2,9 @@
 // PNG through libpng itself, with its error handler turned into our InputError and its
 // warnings silenced, so that the user sees only phongdiff's one line; the header is read
 // first so that the memory decoding needs is within the budget before it is allocated.
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "phongdiff/scene/Image.hpp"
 
@@ -12,5 +14,13 @@ namespace phongdiff::compare {
 // a palette its colours, tRNS an alpha channel; values are divided by 255 or 65535 (no
 // gamma applied); alpha is 1 when the file has none. Throws scene::InputError.
 scene::Image decodePng(const std::string& bytes, const std::string& path);
+
+// An 8-bit RGB PNG of `height` rows of `width` BGR pixels, row y at bgr + y * stride, with
+// the settings of OpenCV's encoder (filter Sub, zlib level 1, the RLE strategy): the same
+// bytes as cv::imencode(".png") gave, without linking OpenCV's codecs, whose dependencies
+// (GDAL and some 120 more libraries) took a quarter of a second to load at every start.
+// Throws std::runtime_error("PATH: cannot encode PNG (libpng: ...)").
+std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, int height,
+                                         std::size_t stride, const std::string& path);
 
 }  // namespace phongdiff::compare

@@ -17,7 +17,10 @@ phongdiff_test(compare_tests
   ComparisonSummaryTest.cpp
   ExrScanlineDecoderTest.cpp
   SsimLocalityTest.cpp
+  ScaleIndexTest.cpp
 )
+# ScaleIndexTest checks a private helper of the heatmap against its definition.
+target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/compare/src)
 # OpenCV, libpng and OpenEXR directly, to write test files and check ours independently.
 pkg_check_modules(TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(TEST_OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 
@@ -123,6 +125,31 @@ TEST(ImageIO, PngChannelsAreRgbNotBgr) {
   const cv::Mat m = cv::imread(dir.file("red.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(m.type(), CV_8UC3);
   EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));  // OpenCV's BGR: red last
+}
+
+// PNG is encoded by libpng with OpenCV's settings (PngCodec.hpp): the same bytes as
+// cv::imencode, on a picture large enough for many IDAT chunks and every kind of run.
+TEST(ImageIO, PngBytesAreOpenCvsBytes) {
+  phongdiff::test::TempDir dir;
+  const int w = 301, h = 97;
+  scene::Image image = varied(w, h);
+  for (int y = 40; y < 60; ++y)  // a flat patch: long runs for the RLE strategy
+    for (int x = 0; x < w; ++x) std::fill(image.pixel(x, y), image.pixel(x, y) + 3, 0.25f);
+  writeImage(dir.file("x.png"), image);
+  std::ifstream in(dir.file("x.png"), std::ios::binary);
+  const std::vector<unsigned char> ours((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  cv::Mat bgr(h, w, CV_8UC3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const float v = std::clamp(image.pixel(x, y)[2 - c], 0.0f, 1.0f);
+        bgr.at<cv::Vec3b>(y, x)[c] = static_cast<unsigned char>(std::lround(v * 255.0f));
+      }
+  std::vector<unsigned char> theirs;
+  ASSERT_TRUE(cv::imencode(".png", bgr, theirs));
+  EXPECT_GT(ours.size(), 8u);
+  EXPECT_EQ(ours, theirs);
 }
 
 TEST(ImageIO, ReadsPngAlphaAndTopRowFirst) {
