@@ -73,8 +73,8 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
 
       const float e = static_cast<float>(s.max);
       w.map.error[i] = e;
-      w.map.signed_error[i] = static_cast<float>(s.signed_[worst]);
-      std::uint8_t f = 0;
+      // |signed_[worst]| is s.max (both in double, rounded alike): the sign is all it adds.
+      std::uint8_t f = s.signed_[worst] < 0.0 ? ErrorMap::kNegative : 0;
       if (ca) f |= ErrorMap::kCoveredA;
       if (cb) f |= ErrorMap::kCoveredB;
       if (s.non_finite) f |= ErrorMap::kNonFinite;
@@ -136,9 +136,9 @@ Comparison compare(const scene::Image& a, const scene::Image& b, const CompareOp
   map.width = a.width;
   map.height = a.height;
   map.ids = hasTriangleIds(a, b);
+  map.signs = true;
   const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
   resizeWithHugePages(map.error, n);
-  resizeWithHugePages(map.signed_error, n);
   resizeWithHugePages(map.flags, n);
 
   const int bands = (a.height + kBandRows - 1) / kBandRows;

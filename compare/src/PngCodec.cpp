@@ -171,6 +171,10 @@ std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, in
                                          std::size_t stride, const std::string& path) {
   if (width <= 0 || height <= 0) throw std::runtime_error(path + ": cannot encode an empty PNG");
   std::vector<unsigned char> bytes;
+  // Room for the rows as they are: reserved pages that are never written cost nothing, and
+  // the encoded bytes are not copied over and over as the vector grows.
+  bytes.reserve(static_cast<std::size_t>(height) * (3 * static_cast<std::size_t>(width) + 1) +
+                (std::size_t{1} << 16));
   PngState state;
   PngSink sink{&bytes};
   PngWriter writer;

@@ -33,10 +33,10 @@ bool inBoth(std::uint8_t f) {
 
 ErrorScale makeScale(const ErrorMap& map, const HeatmapOptions& o, bool& any) {
   double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < map.signed_error.size(); ++i) {
+  for (std::size_t i = 0; i < map.error.size(); ++i) {
     const std::uint8_t f = flagsAt(map, i);
     if (!inBoth(f) || (f & ErrorMap::kNonFinite)) continue;
-    const double e = std::fabs(map.signed_error[i]);
+    const double e = std::fabs(map.signedError(i));
     if (!std::isfinite(e)) continue;  // a hand-made map; errorMap() flags these
     largest = std::max(largest, e);
     if (e > 0.0) smallest = std::min(smallest, e);
@@ -138,9 +138,9 @@ namespace {
 cv::Mat signedHeatmapPicture(const ErrorMap& map, const HeatmapOptions& options,
                              const std::array<std::string, 2>& labels) {
   const std::size_t n = static_cast<std::size_t>(std::max(map.width, 0)) * std::max(map.height, 0);
-  if (map.width < 0 || map.height < 0 || map.error.size() != n || map.signed_error.size() != n)
+  if (map.width < 0 || map.height < 0 || map.error.size() != n || !map.hasSignedErrors())
     throw std::invalid_argument(
-        "renderSignedHeatmap: error or signed_error size does not match width x height");
+        "renderSignedHeatmap: error size does not match width x height, or no signed errors");
   const HeatmapLayout l = heatmapLayout(map.width, map.height, options);
   const PictureRegion& r = l.region;
   bool any = false;
@@ -152,7 +152,7 @@ cv::Mat signedHeatmapPicture(const ErrorMap& map, const HeatmapOptions& options,
       const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
       const std::uint8_t f = flagsAt(map, i);
       const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
-      const double e = map.signed_error[i];
+      const double e = map.signedError(i);
       cv::Vec3b c;
       if (f & ErrorMap::kNonFinite) {
         c = bgr(kSignedNonFiniteColour);

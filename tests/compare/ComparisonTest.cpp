@@ -59,7 +59,7 @@ TEST(Comparison, FiguresAndErrorMapAreBitIdenticalForEveryThreadCount) {
     const Comparison c = compare(a, b, options);
     EXPECT_EQ(c.toJson().dump(), one.toJson().dump()) << threads << " threads";
     EXPECT_EQ(c.errors.error, one.errors.error);
-    EXPECT_EQ(c.errors.signed_error, one.errors.signed_error);
+    EXPECT_EQ(c.errors.signed_error, one.errors.signed_error);  // empty: the signs are flags
     EXPECT_EQ(c.errors.flags, one.errors.flags);
   }
 }
@@ -154,11 +154,31 @@ TEST(Comparison, SignedFiguresSayWhichImageIsBrighter) {
   EXPECT_EQ(f.per_channel[2].mean_signed_error, 0.125 / 4);
   EXPECT_EQ(f.mean_signed_error, (3 * 0.125 - 0.25 + 0.375) / 12);
   // The error map keeps the sign of the largest channel difference.
-  EXPECT_EQ(c.errors.signed_error[0], 0.125f);
-  EXPECT_EQ(c.errors.signed_error[1], -0.25f);
-  EXPECT_EQ(c.errors.signed_error[2], 0.0f);
-  EXPECT_EQ(c.errors.signed_error[3], 0.375f);
+  ASSERT_TRUE(c.errors.hasSignedErrors());
+  EXPECT_EQ(c.errors.signedError(0), 0.125f);
+  EXPECT_EQ(c.errors.signedError(1), -0.25f);
+  EXPECT_EQ(c.errors.signedError(2), 0.0f);
+  EXPECT_FALSE(std::signbit(c.errors.signedError(2)));
+  EXPECT_EQ(c.errors.signedError(3), 0.375f);
   EXPECT_TRUE(compare(a, a).metrics.toJson()["a_brighter_share"].is_null());
+}
+
+// The signed error is kept as a sign bit beside |a - b|: +1 where A is non-finite, -1 where
+// only B is, and the sign of the first channel with the largest difference on ties.
+TEST(Comparison, SignedErrorOfNonFiniteAndTiedPixels) {
+  scene::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
+  a.pixel(0, 0)[1] = std::numeric_limits<float>::quiet_NaN();
+  b.pixel(1, 0)[2] = std::numeric_limits<float>::infinity();
+  a.pixel(2, 0)[0] = 0.25f;  // -0.25 in R, +0.25 in G: R comes first
+  a.pixel(2, 0)[1] = 0.75f;
+  b.pixel(3, 0)[2] = 0.5f + 0x1p-20f;  // a tiny negative error, exactly representable
+  const ErrorMap m = compare(a, b, {.ssim = false}).errors;
+  ASSERT_TRUE(m.hasSignedErrors());
+  EXPECT_EQ(m.signedError(0), 1.0f);
+  EXPECT_EQ(m.signedError(1), -1.0f);
+  EXPECT_EQ(m.signedError(2), -0.25f);
+  EXPECT_EQ(m.signedError(3), -0x1p-20f);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(std::fabs(m.signedError(i)), m.error[i]) << i;
 }
 
 TEST(Comparison, PerClassFiguresSayWhereTheirLargestErrorIs) {

@@ -127,6 +127,7 @@ TEST(SignedHeatmap, NeedsTheSignedErrors) {
   const auto [a, b] = signedPair();
   ErrorMap map = errorMap(a, b);
   map.signed_error.clear();
+  map.signs = false;  // neither the errors nor the sign bits
   EXPECT_THROW(renderSignedHeatmap(map), std::invalid_argument);
 }
 

@@ -18,6 +18,8 @@ struct ErrorMap {
   static constexpr std::uint8_t kQuantization = 16;  // same triangle, 0 < error < kHalfStep
   // Left out of every figure by CompareOptions::mask (its error is still in `error`).
   static constexpr std::uint8_t kMasked = 32;
+  // The signed error is negative (b brighter in the channel of the error); set when `signs`.
+  static constexpr std::uint8_t kNegative = 64;
 
   int width = 0;
   int height = 0;
@@ -25,11 +27,23 @@ struct ErrorMap {
   std::vector<float>
       error;  // per pixel max over R, G, B of |a - b| (non-finite -> 1), row 0 at top
   // per pixel, a - b of the channel with the largest |a - b| (0 where equal, +-1 where
-  // non-finite, + when a is brighter); may be empty (a hand-made map)
+  // non-finite, + when a is brighter); may be empty: compare() leaves it so and gives the
+  // sign in `flags` instead (kNegative; |a - b| is `error`), 64 MB less at 4096x4096
   std::vector<float> signed_error;
   std::vector<std::uint8_t> flags;  // per pixel; may be empty (a hand-made map: nothing marked)
+  bool signs = false;               // flags carry kNegative (compare() sets it)
 
   float maxError() const;  // 0 for an empty map
+  // The signed errors are known: signed_error is filled, or flags with `signs`.
+  bool hasSignedErrors() const {
+    const std::size_t n = error.size();
+    return signed_error.size() == n || (signs && flags.size() == n);
+  }
+  // a - b of pixel i as signed_error holds it; hasSignedErrors() must hold.
+  float signedError(std::size_t i) const {
+    if (!signed_error.empty()) return signed_error[i];
+    return (flags[i] & kNegative) ? -error[i] : error[i];
+  }
 };
 
 // compare(a, b, {.ssim = false}).errors (Comparison.hpp), for callers that want the map only.

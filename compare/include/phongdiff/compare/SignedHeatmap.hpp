@@ -21,7 +21,7 @@ constexpr unsigned char kSignedNonFiniteColour[3] = {255, 0, 255};
 // t is clamped to [-1, 1]; NaN gives +1.
 Rgb8 divergingColour(double t);
 
-// From ErrorMap::signed_error (which must be filled). The range R (top of the bar,
+// From ErrorMap::signedError (hasSignedErrors() must hold). The range R (top of the bar,
 // +R red, -R blue) is options.max or else the largest |signed error| of the finite
 // pixels covered in both images; a pixel's colour is divergingColour(sign x t(|e|)),
 // t as on the heatmap's scale: linear |e| / R, or log with the floor options.min or
