@@ -1,14 +1,13 @@
 #include "phongdiff/compare/Comparison.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "ErrorHistogram.hpp"
 #include "FigureAccumulator.hpp"
 #include "HugePages.hpp"
+#include "ParallelBands.hpp"
 #include "PixelError.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
 #include "phongdiff/compare/StructuralSimilarity.hpp"
@@ -142,24 +141,17 @@ Comparison compare(const scene::Image& a, const scene::Image& b, const CompareOp
   resizeWithHugePages(map.flags, n);
 
   const int bands = (a.height + kBandRows - 1) / kBandRows;
-  const int requested =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  const int threads = std::clamp(requested, 1, std::max(1, bands));
+  const int threads = bandThreads(bands, options.threads);
   std::vector<BandSums> sums(static_cast<std::size_t>(bands));
   std::vector<ErrorHistogram> histograms(static_cast<std::size_t>(threads));
   const Walk walk{a, b, options, map.ids, excluded, map};
-  std::atomic<int> next{0};
-  const auto work = [&](int t) {
-    for (int band; (band = next.fetch_add(1)) < bands;)
-      walkBand(walk, band, sums[static_cast<std::size_t>(band)],
-               histograms[static_cast<std::size_t>(t)]);
-  };
-  {
-    std::vector<std::jthread> pool;
-    pool.reserve(static_cast<std::size_t>(threads - 1));
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-  }
+  forEachBand(
+      bands,
+      [&](int band, int worker) {
+        walkBand(walk, band, sums[static_cast<std::size_t>(band)],
+                 histograms[static_cast<std::size_t>(worker)]);
+      },
+      threads);
 
   // Bands in order, then classes in order: a fixed order of every floating-point sum.
   BandSums total;

@@ -14,9 +14,9 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
+#include "ParallelBands.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/scene/InputError.hpp"
 
@@ -88,14 +88,11 @@ class ExrScanlineDecoder {
 
   void run() {
     readOffsetTable();
-    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-    const auto threads = static_cast<unsigned>(std::min<std::size_t>(hardware, chunks_.size()));
-    {
-      std::vector<std::jthread> pool;
-      pool.reserve(threads - 1);
-      for (unsigned t = 1; t < threads; ++t) pool.emplace_back([this] { work(); });
-      work();
-    }
+    const int chunks = static_cast<int>(chunks_.size());  // at most the height's lines
+    std::vector<Buffers> buffers(static_cast<std::size_t>(bandThreads(chunks)));
+    forEachBand(chunks, [&](int chunk, int worker) {
+      decode(static_cast<std::size_t>(chunk), buffers[static_cast<std::size_t>(worker)]);
+    });
     if (failure_) std::rethrow_exception(failure_);
   }
 
@@ -144,36 +141,37 @@ class ExrScanlineDecoder {
     }
   }
 
+  // One thread's inflater and buffers, made when its first ZIP chunk comes.
+  struct Buffers {
+    std::unique_ptr<libdeflate_decompressor, decltype(&libdeflate_free_decompressor)> inflater{
+        nullptr, libdeflate_free_decompressor};
+    std::vector<unsigned char> inflated, reordered;
+  };
+
   // Chunks are taken in order, so every chunk below a failed one is decoded too and the
   // error reported is the first chunk's, whatever the thread count.
-  void work() {
-    std::unique_ptr<libdeflate_decompressor, decltype(&libdeflate_free_decompressor)> inflater(
-        nullptr, libdeflate_free_decompressor);
-    std::vector<unsigned char> inflated, reordered;
-    while (true) {
-      const std::size_t i = next_.fetch_add(1);
-      if (i >= chunks_.size() || i >= failedChunk_.load()) break;
-      try {
-        const unsigned char* pixels = bytes_ + chunks_[i].data;
-        const std::size_t expected = chunks_[i].lines * lineBytes_;
-        if (chunks_[i].size < expected) {
-          if (!inflater) {
-            inflater.reset(libdeflate_alloc_decompressor());
-            if (!inflater) throw std::bad_alloc();
-          }
-          inflated.resize(expected);
-          reordered.resize(expected);
-          inflate(*inflater, i, inflated.data(), expected);
-          unpredict(inflated.data(), reordered.data(), expected);
-          pixels = reordered.data();
+  void decode(std::size_t i, Buffers& b) {
+    if (i >= failedChunk_.load()) return;
+    try {
+      const unsigned char* pixels = bytes_ + chunks_[i].data;
+      const std::size_t expected = chunks_[i].lines * lineBytes_;
+      if (chunks_[i].size < expected) {
+        if (!b.inflater) {
+          b.inflater.reset(libdeflate_alloc_decompressor());
+          if (!b.inflater) throw std::bad_alloc();
         }
-        scatter(i, pixels);
-      } catch (...) {
-        const std::lock_guard lock(failureMutex_);
-        if (i < failedChunk_.load()) {
-          failedChunk_.store(i);
-          failure_ = std::current_exception();
-        }
+        b.inflated.resize(expected);
+        b.reordered.resize(expected);
+        inflate(*b.inflater, i, b.inflated.data(), expected);
+        unpredict(b.inflated.data(), b.reordered.data(), expected);
+        pixels = b.reordered.data();
+      }
+      scatter(i, pixels);
+    } catch (...) {
+      const std::lock_guard lock(failureMutex_);
+      if (i < failedChunk_.load()) {
+        failedChunk_.store(i);
+        failure_ = std::current_exception();
       }
     }
   }
@@ -296,7 +294,6 @@ class ExrScanlineDecoder {
   bool hasAlpha_ = false;
   std::vector<ChannelTarget> targets_;
   std::vector<Chunk> chunks_;
-  std::atomic<std::size_t> next_{0};
   std::atomic<std::size_t> failedChunk_{std::numeric_limits<std::size_t>::max()};
   std::mutex failureMutex_;
   std::exception_ptr failure_;

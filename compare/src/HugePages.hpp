@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "ParallelBands.hpp"
+
 namespace phongdiff::compare {
 
 // A hint only: where it is refused, the pages are the usual ones and nothing else changes.
@@ -41,9 +43,7 @@ inline void populateInParallel(void* data, std::size_t bytes) {
     const std::uintptr_t to = begin + pages * (t + 1) / threads * kHuge;
     if (to > from) ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE);
   };
-  std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(piece, t);
-  piece(0);
+  forEachBand(static_cast<int>(threads), [&](int t) { piece(static_cast<unsigned>(t)); });
 #else
   (void)data, (void)bytes, (void)kHuge, (void)kWorthIt;
 #endif

@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include "ParallelBands.hpp"
 #include "PixelError.hpp"
 
 namespace phongdiff::compare {
@@ -85,6 +86,23 @@ PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* out,
   }
 }
 
+// S of each pixel of one strip row from its filtered moments (kFields rows of n: a, b, a*a,
+// b*b, a*b). No branch, so the compiler vectorises it; the divisions are most of its cost.
+PHONGDIFF_SSIM_CLONES void structureRow(const double* moments, int n, double* ssim) {
+  const double* ma = moments;
+  const double* mb = ma + n;
+  const double* maa = mb + n;
+  const double* mbb = maa + n;
+  const double* mab = mbb + n;
+  for (int i = 0; i < n; ++i) {
+    const double va = maa[i] - ma[i] * ma[i];
+    const double vb = mbb[i] - mb[i] * mb[i];
+    const double cov = mab[i] - ma[i] * mb[i];
+    ssim[i] = ((2.0 * ma[i] * mb[i] + kC1) * (2.0 * cov + kC2)) /
+              ((ma[i] * ma[i] + mb[i] * mb[i] + kC1) * (va + vb + kC2));
+  }
+}
+
 // Columns are filtered in strips of this width, so that the ring of one strip (kTaps slots x
 // kFields rows, 230 KB) stays in the core's cache: over the whole width (1.8 MB at 4096
 // pixels) the column filter waited on memory. Every output is the same sum in the same order.
@@ -95,6 +113,7 @@ struct Workspace {
   std::vector<double> padded;   // kFields rows of strip width + 2 kRadius
   std::vector<double> ring;     // kTaps slots x kFields rows of strip width: row-filtered rows
   std::vector<double> moments;  // kFields rows of strip width: fully filtered, one output row
+  std::vector<double> ssim;     // strip width: S of one output row
 };
 
 struct Job {
@@ -122,15 +141,30 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
   double* paa = pb + padded_w;
   double* pbb = paa + padded_w;
   double* pab = pbb + padded_w;
-  for (int i = 0; i < padded_w; ++i) {
-    const int x = reflect(s.x0 + i - kRadius, w);
-    const double va = job.a->pixel(x, y)[c];
-    const double vb = job.b->pixel(x, y)[c];
-    pa[i] = va;
-    pb[i] = vb;
-    paa[i] = va * va;
-    pbb[i] = vb * vb;
-    pab[i] = va * vb;
+  const int first = s.x0 - kRadius;
+  if (first >= 0 && first + padded_w <= w) {  // inside the image: no reflection
+    const float* ra = job.a->pixel(first, y) + c;
+    const float* rb = job.b->pixel(first, y) + c;
+    for (int i = 0; i < padded_w; ++i) {
+      const double va = ra[4 * i];
+      const double vb = rb[4 * i];
+      pa[i] = va;
+      pb[i] = vb;
+      paa[i] = va * va;
+      pbb[i] = vb * vb;
+      pab[i] = va * vb;
+    }
+  } else {
+    for (int i = 0; i < padded_w; ++i) {
+      const int x = reflect(first + i, w);
+      const double va = job.a->pixel(x, y)[c];
+      const double vb = job.b->pixel(x, y)[c];
+      pa[i] = va;
+      pb[i] = vb;
+      paa[i] = va * va;
+      pbb[i] = vb * vb;
+      pab[i] = va * vb;
+    }
   }
   double* out = ws.ring.data() + static_cast<std::size_t>(slot) * kFields * s.n;
   for (int f = 0; f < kFields; ++f)
@@ -158,30 +192,26 @@ void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
         rows[k] = ws.ring.data() + static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields * n;
       filterColumns(rows, ws.moments.data(), kFields * n, job.g);
       const double* ma = ws.moments.data();
-      const double* mb = ma + n;
-      const double* maa = mb + n;
-      const double* mbb = maa + n;
-      const double* mab = mbb + n;
       const bool cropped_row = y >= kRadius && y < h - kRadius;
       double row_sum = job.row_sums[c][static_cast<std::size_t>(y)];
       long row_count = (*job.row_counts)[static_cast<std::size_t>(y)];
       float* map_row = job.map ? job.map + static_cast<std::size_t>(y) * w + s.x0 : nullptr;
       const float* mask_row =
           job.mask ? job.mask->rgba.data() + (static_cast<std::size_t>(y) * w + s.x0) * 4 : nullptr;
-      for (int i = 0; i < n; ++i) {
-        const int x = s.x0 + i;
-        const double va = maa[i] - ma[i] * ma[i];
-        const double vb = mbb[i] - mb[i] * mb[i];
-        const double cov = mab[i] - ma[i] * mb[i];
-        const double ssim = ((2.0 * ma[i] * mb[i] + kC1) * (2.0 * cov + kC2)) /
-                            ((ma[i] * ma[i] + mb[i] * mb[i] + kC1) * (va + vb + kC2));
-        if (cropped_row && x >= kRadius && x < w - kRadius &&
-            !(mask_row && mask_row[4 * i] > 0.5f)) {
-          row_sum += ssim;
+      double* ssim = ws.ssim.data();
+      structureRow(ma, n, ssim);
+      // Summed in column order, as one pixel at a time would: the same result.
+      if (cropped_row) {
+        const int i0 = std::max(0, kRadius - s.x0);
+        const int i1 = std::min(n, w - kRadius - s.x0);
+        for (int i = i0; i < i1; ++i) {
+          if (mask_row && mask_row[4 * i] > 0.5f) continue;
+          row_sum += ssim[i];
           if (c == 0) ++row_count;
         }
-        if (map_row) map_row[i] += static_cast<float>(ssim / 3.0);
       }
+      if (map_row)
+        for (int i = 0; i < n; ++i) map_row[i] += static_cast<float>(ssim[i] / 3.0);
       job.row_sums[c][static_cast<std::size_t>(y)] = row_sum;
       if (c == 0) (*job.row_counts)[static_cast<std::size_t>(y)] = row_count;
     }
@@ -232,17 +262,15 @@ SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Imag
     ws.padded.resize(static_cast<std::size_t>(kFields) * (strip + 2 * kRadius));
     ws.ring.resize(static_cast<std::size_t>(kTaps) * kFields * strip);
     ws.moments.resize(static_cast<std::size_t>(kFields) * strip);
+    ws.ssim.resize(static_cast<std::size_t>(strip));
   }
   const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / n); };
-  {
-    std::vector<std::jthread> threads;
-    threads.reserve(static_cast<std::size_t>(n - 1));
-    for (int i = 1; i < n; ++i)
-      threads.emplace_back([&, i] {
+  forEachBand(
+      n,
+      [&](int i) {
         runBand(job, workspaces[static_cast<std::size_t>(i)], bandStart(i), bandStart(i + 1));
-      });
-    runBand(job, workspaces[0], bandStart(0), bandStart(1));
-  }
+      },
+      n);
 
   // Rows summed in order: the result is the same for every thread count.
   long counted = 0;
