@@ -9,6 +9,7 @@
 
 #include "CvImage.hpp"
 #include "ErrorScale.hpp"
+#include "HugePages.hpp"
 #include "ParallelBands.hpp"
 #include "PictureDrawing.hpp"
 #include "ScaleIndex.hpp"
@@ -205,6 +206,9 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
   // below a short map is filled here. At zoom 1 the map is coloured straight into the picture
   // (no second image to enlarge and copy: 100 MB less fresh memory at 4096x4096).
   cv::Mat out(l.height, l.width, CV_8UC3);
+  // Its pages in 2 MiB, faulted in by all cores, as for the images (HugePages.hpp).
+  adviseHugePages(out.data, out.total() * out.elemSize());
+  populateInParallel(out.data, out.total() * out.elemSize());
   if (l.height > l.map_height)
     out(cv::Rect(0, l.map_height, l.map_width, l.height - l.map_height)).setTo(kPanelColour);
   cv::Mat small = r.zoom == 1 ? out(cv::Rect(0, 0, l.map_width, l.map_height))

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "HugePages.hpp"
 #include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
@@ -175,6 +176,7 @@ std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, in
   // the encoded bytes are not copied over and over as the vector grows.
   bytes.reserve(static_cast<std::size_t>(height) * (3 * static_cast<std::size_t>(width) + 1) +
                 (std::size_t{1} << 16));
+  adviseHugePages(bytes.data(), bytes.capacity());
   PngState state;
   PngSink sink{&bytes};
   PngWriter writer;
