@@ -34,9 +34,9 @@ add_library(phongdiff::compare ALIAS phongdiff_compare)
 target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Images are read by libpng, our scan-line EXR decoder on libdeflate, and OpenEXR for the
 # other EXRs (their faults become our one-line errors; OpenCV's decoders print their own
-# lines); libpng also encodes the PNG pictures that OpenCV draws. All private: no public
-# header names their types. Not OpenCV's imgcodecs: it loads about 130 shared libraries
-# (GDAL, codecs) into every phongdiff process for the one PNG encoder it would provide.
+# lines); OpenCV draws the pictures and libpng encodes them (not OpenCV's imgcodecs, whose
+# dependencies cost a quarter of a second at every start). All private:
+# no public header names their types.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # libdeflate inflates the ZIP chunks of scan-line EXRs (ExrScanlineDecoder.cpp): several

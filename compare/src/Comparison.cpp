@@ -1,14 +1,13 @@
 #include "phongdiff/compare/Comparison.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "ErrorHistogram.hpp"
 #include "FigureAccumulator.hpp"
 #include "HugePages.hpp"
+#include "ParallelBands.hpp"
 #include "PixelError.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
 #include "phongdiff/compare/StructuralSimilarity.hpp"
@@ -73,8 +72,8 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
 
       const float e = static_cast<float>(s.max);
       w.map.error[i] = e;
-      w.map.signed_error[i] = static_cast<float>(s.signed_[worst]);
-      std::uint8_t f = 0;
+      // |signed_[worst]| is s.max (both in double, rounded alike): the sign is all it adds.
+      std::uint8_t f = s.signed_[worst] < 0.0 ? ErrorMap::kNegative : 0;
       if (ca) f |= ErrorMap::kCoveredA;
       if (cb) f |= ErrorMap::kCoveredB;
       if (s.non_finite) f |= ErrorMap::kNonFinite;
@@ -136,30 +135,23 @@ Comparison compare(const scene::Image& a, const scene::Image& b, const CompareOp
   map.width = a.width;
   map.height = a.height;
   map.ids = hasTriangleIds(a, b);
+  map.signs = true;
   const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
   resizeWithHugePages(map.error, n);
-  resizeWithHugePages(map.signed_error, n);
   resizeWithHugePages(map.flags, n);
 
   const int bands = (a.height + kBandRows - 1) / kBandRows;
-  const int requested =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  const int threads = std::clamp(requested, 1, std::max(1, bands));
+  const int threads = bandThreads(bands, options.threads);
   std::vector<BandSums> sums(static_cast<std::size_t>(bands));
   std::vector<ErrorHistogram> histograms(static_cast<std::size_t>(threads));
   const Walk walk{a, b, options, map.ids, excluded, map};
-  std::atomic<int> next{0};
-  const auto work = [&](int t) {
-    for (int band; (band = next.fetch_add(1)) < bands;)
-      walkBand(walk, band, sums[static_cast<std::size_t>(band)],
-               histograms[static_cast<std::size_t>(t)]);
-  };
-  {
-    std::vector<std::jthread> pool;
-    pool.reserve(static_cast<std::size_t>(threads - 1));
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-  }
+  forEachBand(
+      bands,
+      [&](int band, int worker) {
+        walkBand(walk, band, sums[static_cast<std::size_t>(band)],
+                 histograms[static_cast<std::size_t>(worker)]);
+      },
+      threads);
 
   // Bands in order, then classes in order: a fixed order of every floating-point sum.
   BandSums total;

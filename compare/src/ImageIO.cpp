@@ -53,15 +53,8 @@ void writePng(const std::string& path, const scene::Image& image) {
 }  // namespace
 
 void writeBgr8Png(const std::string& path, const cv::Mat& bgr) {
-  if (bgr.type() != CV_8UC3 || bgr.empty())
-    throw std::invalid_argument("writeBgr8Png: not a non-empty CV_8UC3 picture");
-  std::vector<unsigned char> bytes;
-  try {
-    bytes = encodeBgr8Png(bgr.data, bgr.cols, bgr.rows, bgr.step[0]);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": cannot encode PNG (" + e.what() + ")");
-  }
-  writeFileAtomic(path, bytes);
+  if (bgr.type() != CV_8UC3) throw std::invalid_argument(path + ": expected a CV_8UC3 picture");
+  writeFileAtomic(path, encodeBgr8Png(bgr.data, bgr.cols, bgr.rows, bgr.step[0], path));
 }
 
 scene::Image readImage(const std::string& path) {

@@ -7,9 +7,11 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
+#include "HugePages.hpp"
 #include "Printable.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/MemoryBudget.hpp"
@@ -106,39 +108,11 @@ void checkChunkLengths(const std::string& bytes, const std::string& path) {
   }
 }
 
-// The encoder's output, grown by libpng's write callback. Plain data as above.
-struct PngSink {
-  std::vector<unsigned char>* out = nullptr;
-  char message[256] = {};
+struct PngReader {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngReader() { png_destroy_read_struct(&png, info != nullptr ? &info : nullptr, nullptr); }
 };
-
-void onWriteError(png_structp png, png_const_charp message) {
-  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->message, sizeof sink->message, "%s", message);
-  png_longjmp(png, 1);
-}
-
-void writeBytes(png_structp png, png_bytep data, png_size_t n) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  sink->out->insert(sink->out->end(), data, data + n);
-}
-
-void flushNothing(png_structp) {}
-
-bool writeRows(png_structp png, png_infop info, png_bytepp rows, int width, int height) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
-               PNG_FILTER_TYPE_BASE);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_level(png, Z_BEST_SPEED);
-  png_set_compression_strategy(png, Z_RLE);
-  png_write_info(png, info);
-  png_set_bgr(png);
-  png_write_image(png, rows);
-  png_write_end(png, info);
-  return true;
-}
 
 struct PngWriter {
   png_structp png = nullptr;
@@ -146,13 +120,76 @@ struct PngWriter {
   ~PngWriter() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
 };
 
-struct PngReader {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~PngReader() { png_destroy_read_struct(&png, info != nullptr ? &info : nullptr, nullptr); }
+// Where the encoded bytes go. A failed append becomes libpng's error (no exception through
+// libpng's C frames); the callback holds no object with a destructor when png_error jumps.
+struct PngSink {
+  std::vector<unsigned char>* bytes = nullptr;
 };
 
+void appendBytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  bool appended = true;
+  try {
+    sink->bytes->insert(sink->bytes->end(), data, data + n);
+  } catch (const std::bad_alloc&) {
+    appended = false;
+  }
+  if (!appended) png_error(png, "out of memory");
+}
+
+void flushNothing(png_structp) {}
+
+struct Bgr8Rows {
+  const unsigned char* data;
+  int width;
+  int height;
+  std::size_t stride;
+};
+
+// OpenCV 4's PNG encoder without parameters: filter Sub, zlib level 1 (Z_BEST_SPEED),
+// the RLE strategy, BGR swapped by libpng. False when libpng failed.
+bool writeRows(png_structp png, png_infop info, const Bgr8Rows& rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, Z_BEST_SPEED);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(rows.width),
+               static_cast<png_uint_32>(rows.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_set_bgr(png);
+  // libpng filters a copy of each row: the picture is not written to.
+  for (int y = 0; y < rows.height; ++y)
+    png_write_row(png,
+                  const_cast<png_bytep>(rows.data + static_cast<std::size_t>(y) * rows.stride));
+  png_write_end(png, info);
+  return true;
+}
+
 }  // namespace
+
+std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, int height,
+                                         std::size_t stride, const std::string& path) {
+  if (width <= 0 || height <= 0) throw std::runtime_error(path + ": cannot encode an empty PNG");
+  std::vector<unsigned char> bytes;
+  // Room for the rows as they are: reserved pages that are never written cost nothing, and
+  // the encoded bytes are not copied over and over as the vector grows.
+  bytes.reserve(static_cast<std::size_t>(height) * (3 * static_cast<std::size_t>(width) + 1) +
+                (std::size_t{1} << 16));
+  adviseHugePages(bytes.data(), bytes.capacity());
+  PngState state;
+  PngSink sink{&bytes};
+  PngWriter writer;
+  writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, &onError, &onWarning);
+  if (writer.png == nullptr) throw std::bad_alloc();
+  writer.info = png_create_info_struct(writer.png);
+  if (writer.info == nullptr) throw std::bad_alloc();
+  png_set_write_fn(writer.png, &sink, &appendBytes, &flushNothing);
+  if (!writeRows(writer.png, writer.info, {bgr, width, height, stride}))
+    throw std::runtime_error(path +
+                             ": cannot encode PNG (libpng: " + printable(state.message, 200) + ")");
+  return bytes;
+}
 
 scene::Image decodePng(const std::string& bytes, const std::string& path) {
   checkChunkLengths(bytes, path);
@@ -201,25 +238,6 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
       image.rgba[i] = static_cast<float>((pixels[2 * i] << 8 | pixels[2 * i + 1]) / 65535.0);
   }
   return image;
-}
-
-std::vector<unsigned char> encodeBgr8Png(const unsigned char* rows, int width, int height,
-                                         std::size_t stride) {
-  std::vector<unsigned char> out;
-  PngSink sink;
-  sink.out = &out;
-  PngWriter writer;
-  writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, &onWriteError, &onWarning);
-  if (writer.png == nullptr) throw std::bad_alloc();
-  writer.info = png_create_info_struct(writer.png);
-  if (writer.info == nullptr) throw std::bad_alloc();
-  png_set_write_fn(writer.png, &sink, &writeBytes, &flushNothing);
-  std::vector<png_bytep> rowPointers(static_cast<std::size_t>(height));
-  for (int y = 0; y < height; ++y)
-    rowPointers[static_cast<std::size_t>(y)] = const_cast<png_bytep>(rows + y * stride);
-  if (!writeRows(writer.png, writer.info, rowPointers.data(), width, height))
-    throw std::runtime_error(std::string("libpng: ") + sink.message);
-  return out;
 }
 
 }  // namespace phongdiff::compare

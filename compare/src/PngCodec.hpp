@@ -15,11 +15,12 @@ namespace phongdiff::compare {
 // gamma applied); alpha is 1 when the file has none. Throws scene::InputError.
 scene::Image decodePng(const std::string& bytes, const std::string& path);
 
-// An 8-bit RGB PNG of `height` rows of `width` BGR pixels, row y at rows + y * stride:
-// filter "sub", zlib level 1 with the RLE strategy (what OpenCV's encoder does for 8-bit
-// pictures: flat colour areas compress well at the speed of level 1). Throws
-// std::runtime_error with libpng's message.
-std::vector<unsigned char> encodeBgr8Png(const unsigned char* rows, int width, int height,
-                                         std::size_t stride);
+// An 8-bit RGB PNG of `height` rows of `width` BGR pixels, row y at bgr + y * stride, with
+// the settings of OpenCV's encoder (filter Sub, zlib level 1, the RLE strategy): the same
+// bytes as cv::imencode(".png") gave, without linking OpenCV's codecs, whose dependencies
+// (GDAL and some 120 more libraries) took a quarter of a second to load at every start.
+// Throws std::runtime_error("PATH: cannot encode PNG (libpng: ...)").
+std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, int height,
+                                         std::size_t stride, const std::string& path);
 
 }  // namespace phongdiff::compare
