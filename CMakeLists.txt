@@ -19,6 +19,9 @@ option(PHONGDIFF_FUZZ "Also build the libFuzzer targets (clang)" OFF)
 if(PHONGDIFF_SANITIZE OR PHONGDIFF_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # For the tests whose figures the sanitizers change (peak memory): GCC says
+  # __SANITIZE_ADDRESS__, clang 14 does not, so the build says it for both.
+  add_compile_definitions(PHONGDIFF_SANITIZED=1)
 endif()
 
 if(PHONGDIFF_FUZZ)

@@ -110,7 +110,7 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   EXPECT_GT(bound, 2.0 * 512 * 384 * 20 + 64.0 * 1024 * 1024);  // + the mesh
   const double peak = (*software)["peak_rss_bytes"].get<double>();
   EXPECT_GT(peak, 2.0 * 1024 * 1024) << "a measured number";
-#if !defined(__SANITIZE_ADDRESS__)  // ASan's shadow memory and quarantine are not the renderer's
+#if !defined(PHONGDIFF_SANITIZED)  // ASan's shadow memory and quarantine are not the renderer's
   EXPECT_LT(peak, bound) << peak / 1048576 << " MiB";
   EXPECT_TRUE((*software)["within_memory_bound"].get<bool>());
 #endif

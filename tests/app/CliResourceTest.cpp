@@ -23,7 +23,7 @@
 namespace phongdiff::test {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGDIFF_SANITIZED)
 constexpr bool kSanitized = true;  // ASan's shadow memory and quarantine change every peak
 #else
 constexpr bool kSanitized = false;
