@@ -96,7 +96,13 @@ void rasterize(StageData& d) {
 }
 
 void shade(StageData& d, scene::Image& image) {
-  const software::ShadeInputs<float> in{d.shade, &d.terms, scene::Vec3<float>(d.scene.camera.eye),
+  // One array read as the pipeline's chunks: chunk c's first triangle is id c << kChunkIdBits.
+  std::vector<const ShadeTriangle<float>*> chunks;
+  for (std::size_t i = 0; i < d.shade.size(); i += std::size_t{1} << software::kChunkIdBits)
+    chunks.push_back(d.shade.data() + i);
+  const software::ShadeInputs<float> in{{chunks},
+                                        &d.terms,
+                                        scene::Vec3<float>(d.scene.camera.eye),
                                         glm::vec3(d.scene.image.background)};
   for (std::size_t band = 0; band < d.bins.size(); ++band) {
     const int y0 = static_cast<int>(band) * software::kBandRows;

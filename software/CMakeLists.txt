@@ -10,6 +10,7 @@ add_library(phongdiff_software
   src/ThreadPool.cpp
   src/TileRasterizer.cpp
   src/TriangleSetup.cpp
+  src/VertexLightingAvx2.cpp
 )
 add_library(phongdiff::software ALIAS phongdiff_software)
 target_include_directories(phongdiff_software PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -18,7 +19,8 @@ target_link_libraries(phongdiff_software PUBLIC phongdiff::scene PRIVATE Threads
 # rules assume, so the result does not depend on -march. -fno-math-errno only lets
 # sqrt compile to one instruction; it changes no value.
 target_compile_options(phongdiff_software PRIVATE -ffp-contract=off -fno-math-errno)
-# The eight-lane shading pass; it runs only after a runtime check of the CPU. No -mfma:
+# The eight-lane shading pass and vertex lighting; they run only after a runtime check of the CPU. No -mfma:
 # the lanes must round as the scalar code does.
-set_source_files_properties(src/BandShaderAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+set_source_files_properties(src/BandShaderAvx2.cpp src/VertexLightingAvx2.cpp PROPERTIES
+                            COMPILE_OPTIONS -mavx2)
 phongdiff_warnings(phongdiff_software)

@@ -53,7 +53,7 @@ struct TimedRender {
 TimedRender renderTimed(scene::Renderer& r, const scene::Scene& s, const RenderArgs& args) {
   r.prepare(s, args.options);
   TimedRender out;
-  out.times = timeFrames(args.repeat, [&] { out.image = r.render(); });
+  out.times = timeFrames(args.repeat, [&] { r.renderInto(out.image); });
   out.description = r.description();
   return out;
 }

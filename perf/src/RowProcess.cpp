@@ -46,12 +46,12 @@ json measure(const scene::Scene& s, const RowSpec& row, const RowContext& ctx) {
   renderer->prepare(s, row.options);
   const double prepareMs = msSince(prepareStart);
   scene::Image image;
-  for (int i = 0; i < ctx.warmup; ++i) image = renderer->render();
+  for (int i = 0; i < ctx.warmup; ++i) renderer->renderInto(image);
   std::vector<double> ms;
   const auto rowStart = Clock::now();
   while (static_cast<int>(ms.size()) < ctx.frames) {
     const auto start = Clock::now();
-    image = renderer->render();
+    renderer->renderInto(image);
     ms.push_back(msSince(start));
     if (ms.size() >= 3 && msSince(rowStart) > 1000.0 * ctx.rowSeconds) break;
   }

@@ -75,8 +75,12 @@ void BandShader<T>::shade(const ShadeInputs<T>& in, Shading shading,
                           scene::Interpolation interpolation, int y0, int y1,
                           const std::int32_t* winner, scene::Image& image) {
   if constexpr (std::is_same_v<T, float>) {
-    if (shading == Shading::Phong && shadingKernel() == ShadingKernel::Avx2 && avx2CanShade(in))
-      return shadePhongRowsAvx2(in, interpolation, y0, y1, winner, image);
+    if (shadingKernel() == ShadingKernel::Avx2) {
+      if (shading == Shading::Phong)
+        return shadePhongRowsAvx2(in, interpolation, y0, y1, winner, image);
+      if (shading == Shading::Gouraud)
+        return shadeGouraudRowsAvx2(in, interpolation, y0, y1, winner, image);
+    }
   }
   const bool persp = interpolation == scene::Interpolation::Perspective;
   switch (shading) {

@@ -6,14 +6,19 @@
 #include <string>
 #include <type_traits>
 
+#include "VertexLightingAvx2.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneFrame.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 #include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 #include "phongdiff/software/TileRasterizer.hpp"
 
 namespace phongdiff::software {
+
+// A chunk's pieces (up to kMaxClipVertices - 2 per clipped triangle) fit its id range.
+static_assert(kChunkSize * (kMaxClipVertices - 2) <= (std::size_t{1} << kChunkIdBits));
 
 namespace {
 
@@ -63,7 +68,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     ObjectData o;
     const bool hasColours = mesh.colors.size() == mesh.positions.size();
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      o.positionsF.push_back(glm::vec3(mesh.positions[v]));
+      if constexpr (!std::is_same_v<T, float>) o.positionsF.push_back(glm::vec3(mesh.positions[v]));
       o.positions.push_back(V3(mesh.positions[v]));
       o.normals.push_back(V3(mesh.normals[v]));
       o.colours.push_back(hasColours ? V3(mesh.colors[v]) : V3(T(1)));
@@ -83,27 +88,36 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
       for (std::uint32_t t = 0; t < objects_[oi].triangles.size(); ++t)
         drawOrder_.push_back({oi, t});
   }
-  const int bands = (height_ + kBandRows - 1) / kBandRows;
-  bins_.resize(static_cast<std::size_t>(bands));
+  bands_ = (height_ + kBandRows - 1) / kBandRows;
   depth_.resize(static_cast<std::size_t>(width_) * height_);
   winner_.resize(static_cast<std::size_t>(width_) * height_);
-  // Room for every triangle unclipped, so that frames neither regrow nor copy these
-  // (on 2M triangles the regrowth cost more than the rasterization).
-  raster_.reserve(drawOrder_.size());
-  shade_.reserve(drawOrder_.size());
+  for (std::size_t oi = 0; oi < objects_.size(); ++oi) {
+    const std::size_t n = objects_[oi].positions.size();
+    for (std::size_t b = 0; b < n; b += kChunkSize)
+      vertexRanges_.push_back({oi, b, std::min(n, b + kChunkSize)});
+  }
+  const std::size_t chunks = (drawOrder_.size() + kChunkSize - 1) / kChunkSize;
+  if (chunks > (std::size_t{1} << (31 - kChunkIdBits)))
+    throw scene::InputError(
+        world.sourcePath, "/objects",
+        "at most " + std::to_string(kChunkSize << (31 - kChunkIdBits)) + " triangles in all");
+  chunks_.resize(chunks);
+  chunkShade_.resize(chunks);
 }
 
 template <typename T>
 void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                               std::size_t end) {
   for (std::size_t v = begin; v < end; ++v) {
-    o.clip[v] = transform(mvpF_, o.positionsF[v]);
-    if constexpr (std::is_same_v<T, float>)
-      o.clipT[v] = o.clip[v];
-    else
-      o.clipT[v] = transform(mvpT_, o.positions[v]);
+    o.clip[v] = transform(mvpF_, o.coveragePosition(v));
+    if constexpr (!std::is_same_v<T, float>) o.clipT[v] = transform(mvpT_, o.positions[v]);
   }
   if (options_.shading == scene::Shading::Gouraud) {
+    if constexpr (std::is_same_v<T, float>) {
+      if (shadingKernel() == ShadingKernel::Avx2)
+        return lightVerticesAvx2(terms, &o.positions[begin], &o.normals[begin], &o.colours[begin],
+                                 eye_, end - begin, &o.lit[begin]);
+    }
     for (std::size_t v = begin; v < end; ++v)
       o.lit[v] = scene::phongShade(terms, o.positions[v], o.normals[v], o.colours[v], eye_);
   }
@@ -118,7 +132,7 @@ void Pipeline<T>::assemble(std::uint32_t object, std::uint32_t triangle, Chunk& 
     const unsigned v = idx[k];
     ClipVertex<T>& cv = poly[k];
     cv.clip = o.clip[v];
-    cv.clipT = o.clipT[v];
+    cv.clipT = o.clipPositionT(v);
     if (!finite(cv.clip) || !finite(cv.clipT)) return;  // no defined position: draw nothing
     if (options_.shading == scene::Shading::Gouraud) {
       cv.attr[kColour] = o.lit[v];
@@ -199,66 +213,78 @@ void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const Cli
 }
 
 template <typename T>
-void Pipeline<T>::bin() {
-  for (auto& b : bins_) b.clear();
-  for (std::uint32_t i = 0; i < raster_.size(); ++i)
-    for (int band = raster_[i].minY / kBandRows; band <= raster_[i].maxY / kBandRows; ++band)
-      bins_[static_cast<std::size_t>(band)].push_back(i);
+void Pipeline<T>::bin(Chunk& chunk) const {
+  // A counting sort by band: the lists keep draw order, and their storage is reused.
+  chunk.bandStart.assign(static_cast<std::size_t>(bands_) + 1, 0);
+  for (const RasterTriangle& r : chunk.raster)
+    for (int band = r.minY / kBandRows; band <= r.maxY / kBandRows; ++band)
+      ++chunk.bandStart[static_cast<std::size_t>(band) + 1];
+  for (std::size_t b = 1; b < chunk.bandStart.size(); ++b)
+    chunk.bandStart[b] += chunk.bandStart[b - 1];
+  chunk.binned.resize(chunk.bandStart.back());
+  for (std::uint32_t i = 0; i < chunk.raster.size(); ++i) {
+    const RasterTriangle& r = chunk.raster[i];
+    for (int band = r.minY / kBandRows; band <= r.maxY / kBandRows; ++band)
+      chunk.binned[chunk.bandStart[static_cast<std::size_t>(band)]++] = i;
+  }
+  // Each start moved to the next band's: shift back.
+  for (std::size_t b = chunk.bandStart.size() - 1; b > 0; --b)
+    chunk.bandStart[b] = chunk.bandStart[b - 1];
+  chunk.bandStart[0] = 0;
 }
 
 template <typename T>
-scene::Image Pipeline<T>::render(ThreadPool& pool) {
-  // Vertex stage and triangle setup in parallel over fixed ranges; the set-up triangles
-  // are concatenated in draw order, so the result does not depend on the threads.
-  struct VertexRange {
-    std::size_t object, begin, end;
-  };
-  std::vector<VertexRange> ranges;
-  for (std::size_t oi = 0; oi < objects_.size(); ++oi) {
-    ObjectData& o = objects_[oi];
-    const std::size_t n = o.positionsF.size();
+void Pipeline<T>::setupChunk(std::size_t c) {
+  Chunk& chunk = chunks_[c];
+  chunk.raster.clear();
+  chunk.shade.clear();
+  const std::size_t b = c * kChunkSize;
+  const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
+  for (std::size_t i = b; i < e; ++i) assemble(drawOrder_[i].object, drawOrder_[i].triangle, chunk);
+  bin(chunk);
+  chunkShade_[c] = chunk.shade.data();
+}
+
+template <typename T>
+void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
+  // Vertex stage, then setup and binning, in parallel over fixed ranges; each chunk's
+  // triangles keep their place and id, so the result does not depend on the threads.
+  for (ObjectData& o : objects_) {
+    const std::size_t n = o.positions.size();
     o.clip.resize(n);
-    o.clipT.resize(n);
+    if constexpr (!std::is_same_v<T, float>) o.clipT.resize(n);
     if (options_.shading == scene::Shading::Gouraud) o.lit.resize(n);
-    for (std::size_t b = 0; b < n; b += kChunkSize)
-      ranges.push_back({oi, b, std::min(n, b + kChunkSize)});
   }
-  pool.run(static_cast<int>(ranges.size()), [&](int i) {
-    const VertexRange& r = ranges[static_cast<std::size_t>(i)];
+  pool.run(static_cast<int>(vertexRanges_.size()), [&](int i) {
+    const VertexRange& r = vertexRanges_[static_cast<std::size_t>(i)];
     vertexStage(objects_[r.object], terms_[r.object], r.begin, r.end);
   });
-  chunks_.resize((drawOrder_.size() + kChunkSize - 1) / kChunkSize);
-  pool.run(static_cast<int>(chunks_.size()), [&](int c) {
-    Chunk& chunk = chunks_[static_cast<std::size_t>(c)];
-    chunk.raster.clear();
-    chunk.shade.clear();
-    const std::size_t b = static_cast<std::size_t>(c) * kChunkSize;
-    const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
-    for (std::size_t i = b; i < e; ++i)
-      assemble(drawOrder_[i].object, drawOrder_[i].triangle, chunk);
-  });
-  raster_.clear();
-  shade_.clear();
-  for (const Chunk& chunk : chunks_) {
-    raster_.insert(raster_.end(), chunk.raster.begin(), chunk.raster.end());
-    shade_.insert(shade_.end(), chunk.shade.begin(), chunk.shade.end());
-  }
-  bin();
+  pool.run(static_cast<int>(chunks_.size()),
+           [&](int c) { setupChunk(static_cast<std::size_t>(c)); });
 
-  scene::Image image(width_, height_);
-  image.primitive.assign(static_cast<std::size_t>(width_) * height_, -1);
-  const ShadeInputs<T> inputs{shade_, &terms_, eye_, background_};
+  // Every pixel is written by the shading pass: the storage is reused as it is.
+  const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
+  if (image.width != width_ || image.height != height_ || image.rgba.size() != 4 * pixels)
+    image = scene::Image(width_, height_);
+  if (image.primitive.size() != pixels) image.primitive.resize(pixels);
+  const ShadeInputs<T> inputs{{chunkShade_}, &terms_, eye_, background_};
   const bool depthTest = options_.visibility == scene::Visibility::ZBuffer;
-  pool.run(static_cast<int>(bins_.size()), [&](int band) {
+  pool.run(bands_, [&](int band) {
     const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
     const std::size_t offset = static_cast<std::size_t>(y0) * width_;
     const BandTarget target{width_, y0, y1, depth_.data() + offset, winner_.data() + offset};
     TileRasterizer::clear(target);
-    TileRasterizer::rasterize(raster_, bins_[static_cast<std::size_t>(band)], 0, depthTest, target);
+    for (std::size_t c = 0; c < chunks_.size(); ++c) {
+      const Chunk& chunk = chunks_[c];
+      const std::uint32_t* list = chunk.binned.data() + chunk.bandStart[band];
+      const std::size_t count = chunk.bandStart[band + 1] - chunk.bandStart[band];
+      if (count == 0) continue;
+      TileRasterizer::rasterize(chunk.raster, {list, count},
+                                static_cast<std::int32_t>(c << kChunkIdBits), depthTest, target);
+    }
     BandShader<T>::shade(inputs, options_.shading, options_.interpolation, y0, y1, target.winner,
                          image);
   });
-  return image;
 }
 
 template class Pipeline<float>;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "phongdiff/scene/TermRecorder.hpp"
+#include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 #include "phongdiff/software/Pipeline.hpp"
 
@@ -48,11 +49,16 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
   const int px = x, py = kFramebufferYZeroTop ? y : height_ - 1 - y;
   const std::size_t at = static_cast<std::size_t>(py) * width_ + px;
   const std::int32_t winner = winner_[at];
-  // raster_ is in draw order: every piece whose coverage holds the pixel centre.
-  for (std::size_t i = 0; i < raster_.size(); ++i) {
-    if (!coversPixel(raster_[i], px, py)) continue;
-    if (static_cast<std::int32_t>(i) == winner) e.winner = static_cast<int>(e.history.size());
-    e.history.push_back({shade_[i].primitive, depthAt(raster_[i], px, py)});
+  // The chunks in order hold the pieces in draw order: every piece whose coverage holds
+  // the pixel centre.
+  for (std::size_t c = 0; c < chunks_.size(); ++c) {
+    const Chunk& chunk = chunks_[c];
+    for (std::size_t i = 0; i < chunk.raster.size(); ++i) {
+      if (!coversPixel(chunk.raster[i], px, py)) continue;
+      const auto id = static_cast<std::int32_t>((c << kChunkIdBits) + i);
+      if (id == winner) e.winner = static_cast<int>(e.history.size());
+      e.history.push_back({chunk.shade[i].primitive, depthAt(chunk.raster[i], px, py)});
+    }
   }
   e.value = {background_.r, background_.g, background_.b, 0.0f};
   if (winner < 0) return e;
@@ -68,7 +74,7 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
 template <typename T>
 void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
                                  scene::RendererExplanation& e) const {
-  const ShadeTriangle<T>& s = shade_[static_cast<std::size_t>(winner)];
+  const ShadeTriangle<T>& s = ShadeTriangles<T>{chunkShade_}[winner];
   const ObjectData& o = objects_[static_cast<std::size_t>(s.object)];
   const glm::uvec3 idx = o.triangles[static_cast<std::size_t>(s.primitive - o.firstPrimitive)];
   const scene::PhongTerms<T>& terms = terms_[static_cast<std::size_t>(s.object)];
@@ -146,19 +152,19 @@ void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
 // arithmetic but with planes referred to the piece's first vertex.
 template <typename T>
 glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const {
-  const ShadeTriangle<T>& s = shade_[static_cast<std::size_t>(winner)];
+  const ShadeTriangle<T>* chunk = chunkShade_[static_cast<std::size_t>(winner >> kChunkIdBits)];
+  const std::int32_t index = winner & kChunkIdMask;
+  const ShadeTriangle<T>& s = chunk[index];
   const ObjectData& o = objects_[static_cast<std::size_t>(s.object)];
   const glm::uvec3 idx = o.triangles[static_cast<std::size_t>(s.primitive - o.firstPrimitive)];
-  // Which of the triangle's emitted pieces won: its pieces are consecutive in shade_.
+  // Which of the triangle's emitted pieces won: its pieces are consecutive in its chunk.
   int piece = 0;
-  for (std::int32_t i = winner - 1;
-       i >= 0 && shade_[static_cast<std::size_t>(i)].primitive == s.primitive; --i)
-    ++piece;
+  for (std::int32_t i = index - 1; i >= 0 && chunk[i].primitive == s.primitive; --i) ++piece;
 
   std::array<ClipVertex<T>, kMaxClipVertices> poly;
   for (int k = 0; k < 3; ++k) {
     poly[k].clip = o.clip[idx[k]];
-    poly[k].clipT = o.clipT[idx[k]];
+    poly[k].clipT = o.clipPositionT(idx[k]);
     for (int j = 0; j < 3; ++j) poly[k].attr[j] = scene::Vec3<T>(T(0));
     poly[k].attr[0][k] = T(1);
   }

@@ -43,10 +43,15 @@ void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOpt
 }
 
 scene::Image SoftwareRenderer::render() {
-  if (!pipeline_) throw std::logic_error("SoftwareRenderer::render() called before prepare()");
-  scene::Image image = pipeline_->render(*pool_);
-  rendered_ = true;
+  scene::Image image;
+  renderInto(image);
   return image;
+}
+
+void SoftwareRenderer::renderInto(scene::Image& out) {
+  if (!pipeline_) throw std::logic_error("SoftwareRenderer::render() called before prepare()");
+  pipeline_->render(*pool_, out);
+  rendered_ = true;
 }
 
 scene::RendererExplanation SoftwareRenderer::explain(int x, int y) const {

@@ -1,6 +1,23 @@
 #include "phongdiff/software/ThreadPool.hpp"
 
+#include <immintrin.h>
+
 namespace phongdiff::software {
+
+namespace {
+
+// Waits a little for `ready` before the caller sleeps: a frame calls run() three times
+// within a millisecond, and a futex wake-up costs tens of microseconds each.
+template <typename Ready>
+bool spinFor(const Ready& ready) {
+  for (int i = 0; i < ThreadPool::kSpinIterations; ++i) {
+    if (ready()) return true;
+    _mm_pause();
+  }
+  return ready();
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
@@ -9,7 +26,8 @@ ThreadPool::ThreadPool(int threads) {
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    stop_.store(true);
+    generation_.fetch_add(1);
   }
   wake_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -24,34 +42,43 @@ void ThreadPool::run(int tasks, const std::function<void(int)>& task) {
     for (int i = 0; i < tasks; ++i) task(i);
     return;
   }
+  // Published by the release of generation_; a worker reads them after acquiring it.
+  task_ = &task;
+  tasks_ = tasks;
+  next_.store(0, std::memory_order_relaxed);
+  busy_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+  bool sleeping = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    task_ = &task;
-    tasks_ = tasks;
-    next_.store(0);
-    busy_ = static_cast<int>(workers_.size());
-    ++generation_;
+    generation_.fetch_add(1, std::memory_order_release);
+    sleeping = sleepers_ > 0;
   }
-  wake_.notify_all();
+  if (sleeping) wake_.notify_all();
   drain();
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return busy_ == 0; });
-  task_ = nullptr;
+  const auto done = [this] { return busy_.load(std::memory_order_acquire) == 0; };
+  if (!spinFor(done)) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, done);
+  }
 }
 
 void ThreadPool::workerLoop() {
   unsigned long seen = 0;
   for (;;) {
-    {
+    const auto started = [&] { return generation_.load(std::memory_order_acquire) != seen; };
+    if (!spinFor(started)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      ++sleepers_;
+      wake_.wait(lock, started);
+      --sleepers_;
     }
+    if (stop_.load()) return;
+    seen = generation_.load(std::memory_order_acquire);
     drain();
-    {
+    if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      // Under the lock, so that the caller cannot miss it between its test and its wait.
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--busy_ == 0) done_.notify_one();
+      done_.notify_one();
     }
   }
 }

@@ -1,8 +1,12 @@
 // The Renderer interface: descriptions, option errors, degenerate input.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
+
 #include "TestScenes.hpp"
 #include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::software {
 namespace {
@@ -31,6 +35,35 @@ TEST(SoftwareRenderer, IndexOutOfRangeIsAnInputError) {
   s.objects[0].mesh.triangles.push_back({0, 1, 7});
   SoftwareRenderer r;
   EXPECT_THROW(r.prepare(s, {}), scene::InputError);
+}
+
+bool sameBytes(const scene::Image& a, const scene::Image& b) {
+  return a.width == b.width && a.height == b.height && a.rgba.size() == b.rgba.size() &&
+         a.primitive == b.primitive &&
+         std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
+}
+
+// renderInto writes every pixel of an image it reuses (no stale value survives) and
+// resizes one of another size: both give render()'s bytes.
+TEST(SoftwareRenderer, RenderIntoOverwritesAReusedImage) {
+  const scene::Scene s = scene::defaultScene();
+  for (const scene::Shading shading :
+       {scene::Shading::Phong, scene::Shading::Gouraud, scene::Shading::Flat}) {
+    scene::RenderOptions o;
+    o.shading = shading;
+    o.threads = 2;
+    SoftwareRenderer r;
+    r.prepare(s, o);
+    const scene::Image expected = r.render();
+    scene::Image reused(s.image.width, s.image.height);
+    reused.rgba.assign(reused.rgba.size(), std::numeric_limits<float>::quiet_NaN());
+    reused.primitive.assign(reused.rgba.size() / 4, 7);
+    r.renderInto(reused);
+    EXPECT_TRUE(sameBytes(reused, expected)) << "shading " << int(shading);
+    scene::Image other(3, 5);
+    r.renderInto(other);
+    EXPECT_TRUE(sameBytes(other, expected)) << "shading " << int(shading);
+  }
 }
 
 TEST(SoftwareRenderer, EmptySceneIsBackground) {

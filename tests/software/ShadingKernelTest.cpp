@@ -1,8 +1,8 @@
-// The AVX2 shading pass against the scalar reference: every scene in data/scenes and
-// data/hard (and the course scene when present), phong (the shading the AVX2 pass
-// serves) perspective and affine, and the model's mistake rules, must give identical bits (colour
-// and triangle id) through both kernels. pow needs no ulp bound: both kernels take the same
-// phongPower (docs/simd-shading.md).
+// The AVX2 shading passes against the scalar reference: every scene in data/scenes and
+// data/hard (and the course scene when present), phong and gouraud (whose vertex
+// lighting is in eight lanes too) perspective and affine, and the model's mistake rules,
+// must give identical bits (colour and triangle id) through both kernels. pow needs no ulp bound:
+// both kernels take the same phongPower (docs/simd-shading.md).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -61,6 +61,9 @@ void expectSameBits(const scene::Scene& s, const std::string& name) {
       {scene::Shading::Phong, scene::Interpolation::Perspective, noGate},
       {scene::Shading::Phong, scene::Interpolation::Perspective, blinn},
       {scene::Shading::Phong, scene::Interpolation::Perspective, noClamp},
+      {scene::Shading::Gouraud, scene::Interpolation::Perspective, model},
+      {scene::Shading::Gouraud, scene::Interpolation::Affine, model},
+      {scene::Shading::Gouraud, scene::Interpolation::Perspective, blinn},
   };
   for (const Variant& v : variants) {
     scene::RenderOptions o;

@@ -12,9 +12,22 @@
 
 namespace phongdiff::software {
 
+// Set-up triangles stay in the arrays their setup chunk wrote: the winner id of a
+// triangle is (chunk << kChunkIdBits) + its index in the chunk.
+inline constexpr int kChunkIdBits = 13;
+inline constexpr std::int32_t kChunkIdMask = (1 << kChunkIdBits) - 1;
+
+template <typename T>
+struct ShadeTriangles {
+  std::span<const ShadeTriangle<T>* const> chunks;  // each chunk's first triangle
+  const ShadeTriangle<T>& operator[](std::int32_t id) const {
+    return chunks[static_cast<std::size_t>(id >> kChunkIdBits)][id & kChunkIdMask];
+  }
+};
+
 template <typename T>
 struct ShadeInputs {
-  std::span<const ShadeTriangle<T>> shade;
+  ShadeTriangles<T> shade;
   const std::vector<scene::PhongTerms<T>>* terms;  // per object
   scene::Vec3<T> eye;
   glm::vec3 background;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "phongdiff/scene/Image.hpp"
@@ -23,7 +24,8 @@ namespace phongdiff::software {
 class PipelineBase {
  public:
   virtual ~PipelineBase() = default;
-  virtual scene::Image render(ThreadPool& pool) = 0;
+  // One frame into `out`, reusing its storage when it has the frame's size.
+  virtual void render(ThreadPool& pool, scene::Image& out) = 0;
   // What the last render() did at image pixel (x, y), row 0 at the top (PipelineTrace.cpp,
   // docs/explain.md). Call only after render(), with a pixel inside the image.
   virtual scene::RendererExplanation explain(int x, int y) const = 0;
@@ -33,7 +35,7 @@ template <typename T>
 class Pipeline final : public PipelineBase {
  public:
   Pipeline(const scene::Scene& scene, const scene::RenderOptions& options);
-  scene::Image render(ThreadPool& pool) override;
+  void render(ThreadPool& pool, scene::Image& out) override;
   scene::RendererExplanation explain(int x, int y) const override;
 
  private:
@@ -41,19 +43,32 @@ class Pipeline final : public PipelineBase {
   using V4 = glm::vec<4, T, glm::defaultp>;
 
   struct ObjectData {
-    std::vector<glm::vec3> positionsF;  // cast to float once: coverage
+    std::vector<glm::vec3> positionsF;  // the oracle's positions cast to float: coverage
     std::vector<V3> positions, normals, colours;
     std::vector<glm::uvec3> triangles;
     std::int32_t firstPrimitive = 0;
     // Per frame:
     std::vector<glm::vec4> clip;
-    std::vector<V4> clipT;
-    std::vector<V3> lit;  // gouraud vertex colours
+    std::vector<V4> clipT;  // the oracle's clip positions in double (float: clip itself)
+    std::vector<V3> lit;    // gouraud vertex colours
+    const glm::vec3& coveragePosition(std::size_t v) const {
+      if constexpr (std::is_same_v<T, float>) return positions[v];
+      return positionsF[v];
+    }
+    const V4& clipPositionT(std::size_t v) const {
+      if constexpr (std::is_same_v<T, float>) return clip[v];
+      return clipT[v];
+    }
   };
 
-  struct Chunk {  // set-up triangles of one range of the draw order
+  // The set-up triangles of one range of the draw order, where setup wrote them (ids
+  // (chunk << kChunkIdBits) + index: no concatenation), binned per band: band b's
+  // triangles, in draw order, are binned[bandStart[b] .. bandStart[b + 1]).
+  struct Chunk {
     std::vector<RasterTriangle> raster;
     std::vector<ShadeTriangle<T>> shade;
+    std::vector<std::uint32_t> bandStart;
+    std::vector<std::uint32_t> binned;
   };
 
   void vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
@@ -61,7 +76,8 @@ class Pipeline final : public PipelineBase {
   void assemble(std::uint32_t object, std::uint32_t triangle, Chunk& out);
   void emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const ClipVertex<T>& c,
             std::int32_t object, std::int32_t primitive, const V3& flat, Chunk& out);
-  void bin();
+  void bin(Chunk& chunk) const;
+  void setupChunk(std::size_t c);
   // explain's pieces (PipelineTrace.cpp).
   void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
   glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;
@@ -78,11 +94,15 @@ class Pipeline final : public PipelineBase {
   glm::dvec3 frameOrigin_{0.0};           // explain reports positions in world space
   std::vector<std::string> objectNames_;  // for explain
 
+  struct VertexRange {
+    std::size_t object, begin, end;
+  };
+  std::vector<VertexRange> vertexRanges_;
+  int bands_ = 0;
+
   // Per frame, kept to reuse their storage.
   std::vector<Chunk> chunks_;
-  std::vector<RasterTriangle> raster_;
-  std::vector<ShadeTriangle<T>> shade_;
-  std::vector<std::vector<std::uint32_t>> bins_;
+  std::vector<const ShadeTriangle<T>*> chunkShade_;  // chunks_[c].shade.data()
   std::vector<float> depth_;
   std::vector<std::int32_t> winner_;
 };

@@ -24,7 +24,8 @@ class SoftwareRenderer final : public scene::Renderer {
   // hardware thread; at most 256). Throws scene::InputError for a negative thread
   // count or a scene it cannot render.
   void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
-  scene::Image render() override;            // fills rgba and primitive
+  scene::Image render() override;               // fills rgba and primitive
+  void renderInto(scene::Image& out) override;  // the same, reusing out's storage
   std::string description() const override;  // "software float, 2 threads" / "oracle double, ..."
   // What the last render() did at image pixel (x, y), row 0 at the top (docs/explain.md);
   // renderer "software" or "oracle". Throws std::logic_error before a render and

@@ -25,6 +25,11 @@ class ThreadPool {
   void workerLoop();
   void drain();
 
+ public:
+  // Pauses a thread spins for work (or the caller for the workers) before it sleeps.
+  static constexpr int kSpinIterations = 4000;
+
+ private:
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -32,9 +37,10 @@ class ThreadPool {
   const std::function<void(int)>* task_ = nullptr;
   int tasks_ = 0;
   std::atomic<int> next_{0};
-  int busy_ = 0;                  // workers still inside the current job
-  unsigned long generation_ = 0;  // bumped per job so that workers start exactly once
-  bool stop_ = false;
+  std::atomic<int> busy_{0};                  // workers still inside the current job
+  std::atomic<unsigned long> generation_{0};  // bumped per job so that workers start exactly once
+  std::atomic<bool> stop_{false};
+  int sleepers_ = 0;  // workers waiting on wake_ (under mutex_)
 };
 
 }  // namespace phongdiff::software
