@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 #include "phongdiff/scene/Float8.hpp"
@@ -206,6 +207,10 @@ void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t*
   }
 }
 
+bool aligned16(const void* p) {
+  return (reinterpret_cast<std::uintptr_t>(p) & 15u) == 0;
+}
+
 // Eight pixels (r, g, b, a in lane i: pixel i) into RGBA order at out, the first count.
 void storePixels(float* out, Float8 r, Float8 g, Float8 b, Float8 a, int count) {
   const __m256 rg0 = _mm256_unpacklo_ps(r.v, g.v), rg1 = _mm256_unpackhi_ps(r.v, g.v);
@@ -217,14 +222,18 @@ void storePixels(float* out, Float8 r, Float8 g, Float8 b, Float8 a, int count) 
   const __m256 o[4] = {
       _mm256_permute2f128_ps(p04, p15, 0x20), _mm256_permute2f128_ps(p26, p37, 0x20),
       _mm256_permute2f128_ps(p04, p15, 0x31), _mm256_permute2f128_ps(p26, p37, 0x31)};
-  if (count == 8) {
+  if (count == 8 && aligned16(out)) {
     // Streamed: the frame never reads the image back, and a cached store would first
-    // read each line in (measured: a quarter of the gouraud pass). Pixels are 16-byte
-    // aligned (the allocator's alignment); the pass ends with _mm_sfence.
+    // read each line in (measured: a quarter of the gouraud pass). The pass ends with
+    // _mm_sfence.
     for (int k = 0; k < 4; ++k) {
       _mm_stream_ps(out + 8 * k, _mm256_castps256_ps128(o[k]));
       _mm_stream_ps(out + 8 * k + 4, _mm256_extractf128_ps(o[k], 1));
     }
+    return;
+  }
+  if (count == 8) {
+    for (int k = 0; k < 4; ++k) _mm256_storeu_ps(out + 8 * k, o[k]);
     return;
   }
   alignas(32) float pixels[32];
@@ -301,10 +310,12 @@ void shadeGouraudRows(const ShadeInputs<float>& in, int y0, int y1, const std::i
         }
       }
       storePixels(out + 4 * static_cast<std::ptrdiff_t>(x), c.x, c.y, c.z, alpha, count);
-      if (count == 8) {
+      if (count == 8 && aligned16(prim + x)) {
         _mm_stream_si128(reinterpret_cast<__m128i*>(prim + x), _mm256_castsi256_si128(prims));
         _mm_stream_si128(reinterpret_cast<__m128i*>(prim + x + 4),
                          _mm256_extracti128_si256(prims, 1));
+      } else if (count == 8) {
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(prim + x), prims);
       } else {
         _mm256_store_si256(reinterpret_cast<__m256i*>(ids), prims);
         std::memcpy(prim + x, ids, static_cast<std::size_t>(count) * sizeof(std::int32_t));
