@@ -111,6 +111,10 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
   for (std::size_t v = begin; v < end; ++v) {
     o.clip[v] = transform(mvpF_, o.coveragePosition(v));
     if constexpr (!std::is_same_v<T, float>) o.clipT[v] = transform(mvpT_, o.positions[v]);
+    // Once per vertex what setup would otherwise compute for every triangle using it.
+    const V4& clipT = o.clipPositionT(v);
+    o.screen[v] = screenVertex(o.clip[v], clipT);
+    o.code[v] = finite(o.clip[v]) && finite(clipT) ? outcode(o.clip[v]) : kNotFinite;
   }
   if (options_.shading == scene::Shading::Gouraud) {
     if constexpr (std::is_same_v<T, float>) {
@@ -124,27 +128,29 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
 }
 
 template <typename T>
+typename Pipeline<T>::ScreenVertex Pipeline<T>::screenVertex(const glm::vec4& clip,
+                                                             const V4& clipT) const {
+  // The window position in float, as llvmpipe's draw module; the planes' position and 1/w
+  // in T from the clip position in T (the oracle's double), with the same operations.
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
+  const float sy = kFramebufferYZeroTop ? -hh : hh;
+  const T iw = T(1) / clipT.w;
+  return {windowVertex(clip, width_, height_), clipT.x * iw * T(hw) + T(hw),
+          clipT.y * iw * T(sy) + T(hh), iw};
+}
+
+template <typename T>
+typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& v) const {
+  return {screenVertex(v.clip, v.clipT), {&v.attr[0], &v.attr[1], &v.attr[2]}};
+}
+
+template <typename T>
 void Pipeline<T>::assemble(std::uint32_t object, std::uint32_t triangle, Chunk& out) {
   const ObjectData& o = objects_[object];
   const glm::uvec3 idx = o.triangles[triangle];
-  std::array<ClipVertex<T>, kMaxClipVertices> poly;
-  for (int k = 0; k < 3; ++k) {
-    const unsigned v = idx[k];
-    ClipVertex<T>& cv = poly[k];
-    cv.clip = o.clip[v];
-    cv.clipT = o.clipPositionT(v);
-    if (!finite(cv.clip) || !finite(cv.clipT)) return;  // no defined position: draw nothing
-    if (options_.shading == scene::Shading::Gouraud) {
-      cv.attr[kColour] = o.lit[v];
-    } else {
-      cv.attr[kPosition] = o.positions[v];
-      cv.attr[kNormal] = o.normals[v];
-      cv.attr[kColour] = o.colours[v];
-    }
-  }
+  const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];
+  if ((c0 | c1 | c2) & kNotFinite) return;  // no defined position: draw nothing
   // Entirely outside one frustum plane: nothing of it can be seen (draw's clip_tri).
-  const std::uint32_t c0 = outcode(poly[0].clip), c1 = outcode(poly[1].clip);
-  const std::uint32_t c2 = outcode(poly[2].clip);
   if (c0 & c1 & c2) return;
 
   V3 flat(T(0));
@@ -157,25 +163,45 @@ void Pipeline<T>::assemble(std::uint32_t object, std::uint32_t triangle, Chunk& 
     flat = scene::phongShade(terms_[object], centroid, normal, colour, eye_);
   }
   const std::int32_t primitive = o.firstPrimitive + static_cast<std::int32_t>(triangle);
+  const bool gouraud = options_.shading == scene::Shading::Gouraud;
   if ((c0 | c1 | c2) == 0) {
-    emit(poly[0], poly[1], poly[2], static_cast<std::int32_t>(object), primitive, flat, out);
+    std::array<SetupVertex, 3> v;
+    for (int k = 0; k < 3; ++k) {
+      const unsigned i = idx[k];
+      v[k].screen = o.screen[i];
+      v[k].attr = gouraud ? std::array<const V3*, 3>{nullptr, nullptr, &o.lit[i]}
+                          : std::array<const V3*, 3>{&o.positions[i], &o.normals[i], &o.colours[i]};
+    }
+    emit(v, static_cast<std::int32_t>(object), primitive, flat, out);
     return;
+  }
+  std::array<ClipVertex<T>, kMaxClipVertices> poly;
+  for (int k = 0; k < 3; ++k) {
+    const unsigned v = idx[k];
+    ClipVertex<T>& cv = poly[k];
+    cv.clip = o.clip[v];
+    cv.clipT = o.clipPositionT(v);
+    if (gouraud) {
+      cv.attr[kColour] = o.lit[v];
+    } else {
+      cv.attr[kPosition] = o.positions[v];
+      cv.attr[kNormal] = o.normals[v];
+      cv.attr[kColour] = o.colours[v];
+    }
   }
   const bool screenLinear = options_.interpolation == scene::Interpolation::Affine;
   const int n = clipPolygon(poly, 3, c0 | c1 | c2, screenLinear);
   // draw's emit_poly with the last vertex provoking: (p[i-1], p[i], p[0]).
   for (int i = 2; i < n; ++i)
-    emit(poly[i - 1], poly[i], poly[0], static_cast<std::int32_t>(object), primitive, flat, out);
+    emit({setupVertex(poly[i - 1]), setupVertex(poly[i]), setupVertex(poly[0])},
+         static_cast<std::int32_t>(object), primitive, flat, out);
 }
 
 template <typename T>
-void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const ClipVertex<T>& c,
-                       std::int32_t object, std::int32_t primitive, const V3& flat, Chunk& out) {
-  const std::array<const ClipVertex<T>*, 3> v{&a, &b, &c};
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
-  const float sy = kFramebufferYZeroTop ? -hh : hh;
+void Pipeline<T>::emit(const std::array<SetupVertex, 3>& v, std::int32_t object,
+                       std::int32_t primitive, const V3& flat, Chunk& out) {
   std::array<WindowVertex, 3> win;
-  for (int k = 0; k < 3; ++k) win[k] = windowVertex(v[k]->clip, width_, height_);
+  for (int k = 0; k < 3; ++k) win[k] = v[k].screen.window;
   RasterTriangle r;
   std::array<int, 3> order;
   if (!setupTriangle(win, width_, height_, r, order)) return;
@@ -188,11 +214,10 @@ void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const Cli
     std::array<T, 3> x, y, oow;
     const bool persp = options_.interpolation == scene::Interpolation::Perspective;
     for (int k = 0; k < 3; ++k) {
-      const auto& p = v[order[k]]->clipT;
-      const T iw = T(1) / p.w;
-      x[k] = p.x * iw * T(hw) + T(hw);
-      y[k] = p.y * iw * T(sy) + T(hh);
-      oow[k] = persp ? iw : T(1);
+      const ScreenVertex& p = v[order[k]].screen;
+      x[k] = p.x;
+      y[k] = p.y;
+      oow[k] = persp ? p.iw : T(1);
     }
     const PlaneSetup<T> planes(x, y, options_.planes == scene::Planes::Precise);
     s.originX = planes.origin()[0];
@@ -202,7 +227,7 @@ void Pipeline<T>::emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const Cli
     for (int a = first; a < 3; ++a)
       for (int c = 0; c < 3; ++c) {
         std::array<T, 3> val;
-        for (int k = 0; k < 3; ++k) val[k] = v[order[k]]->attr[a][c] * oow[k];
+        for (int k = 0; k < 3; ++k) val[k] = (*v[order[k]].attr[a])[c] * oow[k];
         s.attr[a][c] = planes(val[0], val[1], val[2]);
       }
   }
@@ -254,6 +279,8 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
     o.clip.resize(n);
     if constexpr (!std::is_same_v<T, float>) o.clipT.resize(n);
     if (options_.shading == scene::Shading::Gouraud) o.lit.resize(n);
+    o.screen.resize(n);
+    o.code.resize(n);
   }
   pool.run(static_cast<int>(vertexRanges_.size()), [&](int i) {
     const VertexRange& r = vertexRanges_[static_cast<std::size_t>(i)];

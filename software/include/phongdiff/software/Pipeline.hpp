@@ -42,6 +42,20 @@ class Pipeline final : public PipelineBase {
   using V3 = scene::Vec3<T>;
   using V4 = glm::vec<4, T, glm::defaultp>;
 
+  // Where setup needs a vertex: its window position (coverage and depth) and, in T, its
+  // position for the planes and 1/w.
+  struct ScreenVertex {
+    WindowVertex window;
+    T x, y, iw;
+  };
+  // ... and its varyings, by address.
+  struct SetupVertex {
+    ScreenVertex screen;
+    std::array<const V3*, 3> attr;
+  };
+  // A vertex code besides the outcode's planes: no defined position, never drawn.
+  static constexpr std::uint32_t kNotFinite = 1u << 31;
+
   struct ObjectData {
     std::vector<glm::vec3> positionsF;  // the oracle's positions cast to float: coverage
     std::vector<V3> positions, normals, colours;
@@ -51,6 +65,8 @@ class Pipeline final : public PipelineBase {
     std::vector<glm::vec4> clip;
     std::vector<V4> clipT;  // the oracle's clip positions in double (float: clip itself)
     std::vector<V3> lit;    // gouraud vertex colours
+    std::vector<ScreenVertex> screen;
+    std::vector<std::uint32_t> code;  // outcode, or kNotFinite
     const glm::vec3& coveragePosition(std::size_t v) const {
       if constexpr (std::is_same_v<T, float>) return positions[v];
       return positionsF[v];
@@ -74,8 +90,10 @@ class Pipeline final : public PipelineBase {
   void vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                    std::size_t end);
   void assemble(std::uint32_t object, std::uint32_t triangle, Chunk& out);
-  void emit(const ClipVertex<T>& a, const ClipVertex<T>& b, const ClipVertex<T>& c,
-            std::int32_t object, std::int32_t primitive, const V3& flat, Chunk& out);
+  ScreenVertex screenVertex(const glm::vec4& clip, const V4& clipT) const;
+  SetupVertex setupVertex(const ClipVertex<T>& v) const;
+  void emit(const std::array<SetupVertex, 3>& v, std::int32_t object, std::int32_t primitive,
+            const V3& flat, Chunk& out);
   void bin(Chunk& chunk) const;
   void setupChunk(std::size_t c);
   // explain's pieces (PipelineTrace.cpp).
