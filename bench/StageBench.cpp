@@ -3,7 +3,8 @@
 // once from a scene through the stages' public headers. The uv sphere of 1M triangles at
 // 1920x1080 and, when present, the course scene h3. Not run by ctest:
 //   build/bench/stage_bench [--benchmark_filter=Shade]
-// The binning here is a copy of Pipeline::bin (private there): 4 lines, kept in step.
+// The binning here is the simplest form of Pipeline::bin (private there), over one array
+// rather than per 1024-triangle chunk.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
