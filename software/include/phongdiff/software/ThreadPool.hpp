@@ -21,15 +21,13 @@ class ThreadPool {
   int size() const { return static_cast<int>(workers_.size()) + 1; }
   void run(int tasks, const std::function<void(int)>& task);
 
- private:
-  void workerLoop();
-  void drain();
-
- public:
   // Pauses a thread spins for work (or the caller for the workers) before it sleeps.
   static constexpr int kSpinIterations = 4000;
 
  private:
+  void workerLoop();
+  void drain();
+
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
