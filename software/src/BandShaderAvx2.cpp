@@ -35,7 +35,7 @@ struct Batch {
   int count = 0;
   std::int32_t object = -1;
   alignas(32) std::int32_t px[8] = {};
-  alignas(32) std::int32_t tri[8] = {};
+  const ShadeTriangle<float>* tri[8] = {};  // looked up once per run of one triangle
 };
 
 // The fields the pass reads (1/w, origin, the nine varying planes) are the first 32
@@ -125,7 +125,7 @@ template <bool Perspective, bool Uniform>
 void shadeLanes(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
                 std::int32_t* rowPrim) {
   const float* row[8];
-  for (int i = 0; i < 8; ++i) row[i] = rowOf(in, b.tri[i]);
+  for (int i = 0; i < 8; ++i) row[i] = reinterpret_cast<const float*>(b.tri[i]);
   const Rows<Uniform> rows(row);
   // planePoint: u = px - originX, v = py - originY, w = 1 / (1/w interpolated).
   const Float8 px(_mm256_cvtepi32_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(b.px))));
@@ -149,7 +149,7 @@ void shadeLanes(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
     out[1] = g[i];
     out[2] = bl[i];
     out[3] = 1.0f;
-    rowPrim[b.px[i]] = in.shade[b.tri[i]].primitive;
+    rowPrim[b.px[i]] = b.tri[i]->primitive;
   }
 }
 
@@ -177,6 +177,7 @@ void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t*
   constexpr int kAhead = 8;
   Batch b;
   std::int32_t lastTriangle = -1, lastObject = -1;
+  const ShadeTriangle<float>* last = nullptr;
   for (int py = y0; py < y1; ++py) {
     const int row = kFramebufferYZeroTop ? py : image.height - 1 - py;
     float* out = image.pixel(0, row);
@@ -194,13 +195,14 @@ void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t*
         if (px + kAhead < w && win[px + kAhead] >= 0)
           _mm_prefetch(reinterpret_cast<const char*>(&in.shade[win[px + kAhead]]), _MM_HINT_T0);
         lastTriangle = i;
-        lastObject = in.shade[i].object;
+        last = &in.shade[i];
+        lastObject = last->object;
       }
       const std::int32_t object = lastObject;
       if (b.count > 0 && object != b.object) shadeBatch<Perspective>(in, b, py, out, prim);
       b.object = object;
       b.px[b.count] = px;
-      b.tri[b.count] = i;
+      b.tri[b.count] = last;
       if (++b.count == 8) shadeBatch<Perspective>(in, b, py, out, prim);
     }
     if (b.count > 0) shadeBatch<Perspective>(in, b, py, out, prim);
