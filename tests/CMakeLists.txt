@@ -14,6 +14,14 @@ function(phongdiff_test name)
   # compiles a test file about a quarter faster so, and the tests spend their time in
   # the libraries.
   target_compile_options(${name} PRIVATE -O1)
+  # In the sanitizer build, the tests' own code is compiled without the sanitizers (their
+  # runtime is still linked, and the libraries and the phongdiff executable under test keep
+  # them): instrumenting the test bodies took half of that build's time. The cost: an
+  # inline function that a test also instantiates may run uninstrumented in the library.
+  if(PHONGDIFF_SANITIZE OR PHONGDIFF_FUZZ)
+    target_compile_options(${name} PRIVATE -fno-sanitize=all
+      $<$<CXX_COMPILER_ID:Clang>:-Wno-unused-command-line-argument>)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

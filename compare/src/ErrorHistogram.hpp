@@ -5,8 +5,8 @@
 // walk over the error map, counting the lower 16 bits in those bins only, finds the value.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "phongdiff/compare/ErrorMap.hpp"
@@ -20,7 +20,7 @@ class ErrorHistogram {
 
   ErrorHistogram() : counts_(kBins, 0) {}
 
-  void add(float error) { ++counts_[bits(error) >> 16]; }
+  void add(float error) { ++counts_[std::bit_cast<std::uint32_t>(error) >> 16]; }
 
   void merge(const ErrorHistogram& other) {
     for (std::size_t i = 0; i < kBins; ++i) counts_[i] += other.counts_[i];
@@ -46,7 +46,7 @@ class ErrorHistogram {
     const bool flagged = map.flags.size() == map.error.size();
     for (std::size_t i = 0; i < map.error.size(); ++i) {
       if (flagged && (map.flags[i] & ErrorMap::kMasked)) continue;
-      const std::uint32_t v = bits(map.error[i]);
+      const std::uint32_t v = std::bit_cast<std::uint32_t>(map.error[i]);
       for (int q = 0; q < 4; ++q)
         if ((v >> 16) == bin[q]) ++fine[q * kBins + (v & 0xffff)];
     }
@@ -55,23 +55,12 @@ class ErrorHistogram {
       std::uint64_t cumulative = below[q];
       std::size_t low = 0;
       while (cumulative + fine[q * kBins + low] < rank[q]) cumulative += fine[q * kBins + low++];
-      value[q] = fromBits(static_cast<std::uint32_t>(bin[q] << 16 | low));
+      value[q] = std::bit_cast<float>(static_cast<std::uint32_t>(bin[q] << 16 | low));
     }
     return {value[0], value[1], value[2], value[3]};
   }
 
  private:
-  static std::uint32_t bits(float f) {
-    std::uint32_t u;
-    std::memcpy(&u, &f, sizeof u);
-    return u;
-  }
-  static float fromBits(std::uint32_t u) {
-    float f;
-    std::memcpy(&f, &u, sizeof f);
-    return f;
-  }
-
   std::vector<std::uint64_t> counts_;
 };
 

@@ -6,9 +6,9 @@
 // below it: the same index, exactly, for every float. A table on the upper 16 bits of the float
 // gives the index at the start of each bin; at most a few thresholds fall inside one bin.
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "ErrorScale.hpp"
@@ -24,7 +24,7 @@ class ScaleIndex {
       std::uint32_t lo = threshold_[k - 1], hi = kInfinityBits;
       while (lo < hi) {
         const std::uint32_t mid = lo + (hi - lo) / 2;
-        if (direct(fromBits(mid)) >= k)
+        if (direct(std::bit_cast<float>(mid)) >= k)
           hi = mid;
         else
           lo = mid + 1;
@@ -41,7 +41,7 @@ class ScaleIndex {
 
   int operator()(float e) const {
     if (!(e > 0.0f)) return std::isnan(e) ? direct(e) : zero_;  // NaN, 0, negative
-    const std::uint32_t v = bits(e);
+    const std::uint32_t v = std::bit_cast<std::uint32_t>(e);
     int k = start_[v >> 16];
     while (k < 255 && threshold_[k + 1] <= v) ++k;
     return k;
@@ -53,17 +53,6 @@ class ScaleIndex {
  private:
   static constexpr std::uint32_t kBins = 1u << 15;  // the positive floats' upper 16 bits
   static constexpr std::uint32_t kInfinityBits = 0x7f800000u;
-
-  static std::uint32_t bits(float f) {
-    std::uint32_t u;
-    std::memcpy(&u, &f, sizeof u);
-    return u;
-  }
-  static float fromBits(std::uint32_t u) {
-    float f;
-    std::memcpy(&f, &u, sizeof f);
-    return f;
-  }
 
   ErrorScale scale_;
   std::array<std::uint32_t, 256> threshold_{};

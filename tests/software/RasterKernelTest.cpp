@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "KernelGuard.hpp"
 #include "TestScenes.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/Clipper.hpp"
@@ -24,17 +25,6 @@
 
 namespace phongdiff::software {
 namespace {
-
-class KernelGuard {
- public:
-  KernelGuard() : saved_(shadingKernel()) {}
-  ~KernelGuard() { setShadingKernel(saved_); }
-  KernelGuard(const KernelGuard&) = delete;
-  KernelGuard& operator=(const KernelGuard&) = delete;
-
- private:
-  ShadingKernel saved_;
-};
 
 // A framebuffer drawn band by band; each band in its own allocation followed by guard
 // cells, so that a write past a band's end shows.

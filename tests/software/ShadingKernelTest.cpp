@@ -12,24 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "KernelGuard.hpp"
 #include "TestScenes.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
 namespace {
-
-// Restores the kernel chosen at start-up when a test ends.
-class KernelGuard {
- public:
-  KernelGuard() : saved_(shadingKernel()) {}
-  ~KernelGuard() { setShadingKernel(saved_); }
-  KernelGuard(const KernelGuard&) = delete;
-  KernelGuard& operator=(const KernelGuard&) = delete;
-
- private:
-  ShadingKernel saved_;
-};
 
 scene::Image renderWith(ShadingKernel k, const scene::Scene& s, const scene::RenderOptions& o) {
   setShadingKernel(k);
