@@ -10,6 +10,8 @@ build_dir=${BUILD_DIR:-$root/build}
 args=(-DCMAKE_BUILD_TYPE=Release)
 if command -v ccache >/dev/null; then
   args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # The compile line names the coverage allowlist, not its contents: hash them too.
+  export CCACHE_EXTRAFILES=$root/fuzz/coverage.allowlist
 fi
 if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then
   args+=(-G Ninja)
