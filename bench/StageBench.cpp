@@ -34,19 +34,25 @@ struct StageData {
   std::vector<std::array<std::array<scene::Vec3<float>, 3>, 3>> attrs;  // [vertex][slot]
   std::vector<RasterTriangle> raster;
   std::vector<ShadeTriangle<float>> shade;
-  std::vector<std::vector<std::uint32_t>> bins;
+  std::vector<std::vector<RasterTriangle>> bins;
+  std::vector<std::vector<std::int32_t>> binIds;
   std::vector<float> depth;
   std::vector<std::int32_t> winner;
   std::vector<scene::PhongTerms<float>> terms;
   int width = 0, height = 0;
 };
 
+// Each band's triangles copied in draw order with their ids, as the pipeline's band
+// task hands them to the rasterizer.
 void bin(StageData& d) {
   for (auto& b : d.bins) b.clear();
+  for (auto& b : d.binIds) b.clear();
   for (std::uint32_t i = 0; i < d.raster.size(); ++i)
     for (int band = d.raster[i].minY / software::kBandRows;
-         band <= d.raster[i].maxY / software::kBandRows; ++band)
-      d.bins[static_cast<std::size_t>(band)].push_back(i);
+         band <= d.raster[i].maxY / software::kBandRows; ++band) {
+      d.bins[static_cast<std::size_t>(band)].push_back(d.raster[i]);
+      d.binIds[static_cast<std::size_t>(band)].push_back(static_cast<std::int32_t>(i));
+    }
 }
 
 // Setup of every triangle: snapped edges (setupTriangle) and the perspective planes of
@@ -92,7 +98,7 @@ void rasterize(StageData& d) {
     const software::BandTarget target{d.width, y0, y1, d.depth.data() + offset,
                                       d.winner.data() + offset};
     software::TileRasterizer::clear(target);
-    software::TileRasterizer::rasterize(d.raster, d.bins[band], 0, true, target);
+    software::TileRasterizer::rasterize(d.bins[band], d.binIds[band], true, target);
   }
 }
 
@@ -146,6 +152,7 @@ std::unique_ptr<StageData> prepare(scene::Scene s) {
   d->terms.push_back(scene::makePhongTerms<float>(s.objects[0].material, s, scene::Terms{}));
   d->bins.resize(
       static_cast<std::size_t>((d->height + software::kBandRows - 1) / software::kBandRows));
+  d->binIds.resize(d->bins.size());
   d->depth.resize(static_cast<std::size_t>(d->width) * d->height);
   d->winner.resize(d->depth.size());
   d->scene = std::move(s);

@@ -1,5 +1,6 @@
 #include "phongdiff/diagnose/VariantRenderer.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -26,10 +27,9 @@ scene::Image VariantRenderer::render(const Variant& variant) {
   auto it = cache_.find(key);
   if (it == cache_.end()) {
     software::SoftwareRenderer renderer;
-    if (variant.flipsNormals())
-      renderer.prepare(withFlippedNormals(scene_), variant.renderOptions(correct_));
-    else
-      renderer.prepare(scene_, variant.renderOptions(correct_));
+    std::optional<scene::Scene> flipped;  // must outlive the frame (scene::Renderer)
+    if (variant.flipsNormals()) flipped = withFlippedNormals(scene_);
+    renderer.prepare(flipped ? *flipped : scene_, variant.renderOptions(correct_));
     it = cache_.emplace(key, renderer.render()).first;
   }
   scene::Image image = it->second;

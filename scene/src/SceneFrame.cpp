@@ -14,13 +14,27 @@ glm::dvec3 frameOrigin(const Scene& world, Coordinates coordinates) {
   }
 }
 
-Scene moveOrigin(const Scene& world, glm::dvec3 origin) {
-  Scene s = world;
-  for (Object& o : s.objects)
-    for (glm::dvec3& p : o.mesh.positions) p -= origin;
+Scene movedShell(const Scene& world, glm::dvec3 origin) {
+  Scene s;
+  s.name = world.name;
+  s.sourcePath = world.sourcePath;
+  for (const Object& o : world.objects) s.objects.push_back({o.name, {}, o.material});
+  s.camera = world.camera;
+  s.image = world.image;
+  s.ambient = world.ambient;
+  s.lights = world.lights;
   for (Light& l : s.lights) l.position -= origin;
   s.camera.eye -= origin;
   s.camera.lookat -= origin;
+  return s;
+}
+
+Scene moveOrigin(const Scene& world, glm::dvec3 origin) {
+  Scene s = movedShell(world, origin);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    s.objects[i].mesh = world.objects[i].mesh;
+    for (glm::dvec3& p : s.objects[i].mesh.positions) p -= origin;
+  }
   return s;
 }
 

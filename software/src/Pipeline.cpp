@@ -6,6 +6,7 @@
 #include <string>
 #include <type_traits>
 
+#include "PipelinePieces.hpp"
 #include "VertexLightingAvx2.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneFrame.hpp"
@@ -16,9 +17,6 @@
 #include "phongdiff/software/TileRasterizer.hpp"
 
 namespace phongdiff::software {
-
-// A chunk's pieces (up to kMaxClipVertices - 2 per clipped triangle) fit its id range.
-static_assert(kChunkSize * (kMaxClipVertices - 2) <= (std::size_t{1} << kChunkIdBits));
 
 namespace {
 
@@ -43,11 +41,10 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
       background_(world.image.background) {
   if (width_ <= 0 || height_ <= 0)
     throw scene::InputError(world.sourcePath, "/image", "a positive width and height");
-  std::optional<scene::Scene> moved;
-  if (options.coordinates != scene::Coordinates::World)
-    moved = scene::inFrame(world, options.coordinates);
-  const scene::Scene& s = moved ? *moved : world;
+  // The frame's camera and lights; each vertex is moved as it is converted, as
+  // scene::moveOrigin moves it, so that the scene is not copied.
   frameOrigin_ = scene::frameOrigin(world, options.coordinates);
+  const scene::Scene s = scene::movedShell(world, frameOrigin_);
   const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
   mvpF_ = glm::mat4(mvp);
   if constexpr (std::is_same_v<T, float>)
@@ -57,23 +54,38 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
   eye_ = V3(s.camera.eye);
 
   std::int32_t first = 0;
-  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
-    scene::Mesh mesh = s.objects[oi].mesh;
+  for (std::size_t oi = 0; oi < world.objects.size(); ++oi) {
+    const scene::Mesh& mesh = world.objects[oi].mesh;
+    const std::size_t nv = mesh.positions.size();
     for (const glm::uvec3& t : mesh.triangles)
-      if (t.x >= mesh.positions.size() || t.y >= mesh.positions.size() ||
-          t.z >= mesh.positions.size())
+      if (t.x >= nv || t.y >= nv || t.z >= nv)
         throw scene::InputError(s.sourcePath, "/objects/" + std::to_string(oi) + "/mesh",
                                 "triangle indices within the vertex list");
-    if (mesh.normals.size() != mesh.positions.size()) scene::computeVertexNormals(mesh);
+    auto moved = [&](std::size_t v) { return mesh.positions[v] - frameOrigin_; };
+    std::vector<glm::dvec3> computedNormals;  // only for a mesh without normals
+    if (mesh.normals.size() != nv) {
+      scene::Mesh m;
+      m.positions.resize(nv);
+      for (std::size_t v = 0; v < nv; ++v) m.positions[v] = moved(v);
+      m.triangles = mesh.triangles;
+      scene::computeVertexNormals(m);
+      computedNormals = std::move(m.normals);
+    }
+    const std::vector<glm::dvec3>& normals =
+        computedNormals.empty() ? mesh.normals : computedNormals;
     ObjectData o;
-    const bool hasColours = mesh.colors.size() == mesh.positions.size();
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      if constexpr (!std::is_same_v<T, float>) o.positionsF.push_back(glm::vec3(mesh.positions[v]));
-      o.positions.push_back(V3(mesh.positions[v]));
-      o.normals.push_back(V3(mesh.normals[v]));
+    const bool hasColours = mesh.colors.size() == nv;
+    if constexpr (!std::is_same_v<T, float>) o.positionsF.reserve(nv);
+    o.positions.reserve(nv);
+    o.normals.reserve(nv);
+    o.colours.reserve(nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+      if constexpr (!std::is_same_v<T, float>) o.positionsF.push_back(glm::vec3(moved(v)));
+      o.positions.push_back(V3(moved(v)));
+      o.normals.push_back(V3(normals[v]));
       o.colours.push_back(hasColours ? V3(mesh.colors[v]) : V3(T(1)));
     }
-    o.triangles = mesh.triangles;
+    o.triangles = mesh.triangles;  // a view: see ObjectData
     o.firstPrimitive = first;
     first += static_cast<std::int32_t>(mesh.triangles.size());
     objects_.push_back(std::move(o));
@@ -96,25 +108,24 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     for (std::size_t b = 0; b < n; b += kChunkSize)
       vertexRanges_.push_back({oi, b, std::min(n, b + kChunkSize)});
   }
-  const std::size_t chunks = (drawOrder_.size() + kChunkSize - 1) / kChunkSize;
-  if (chunks > (std::size_t{1} << (31 - kChunkIdBits)))
-    throw scene::InputError(
-        world.sourcePath, "/objects",
-        "at most " + std::to_string(kChunkSize << (31 - kChunkIdBits)) + " triangles in all");
-  chunks_.resize(chunks);
-  chunkShade_.resize(chunks);
+  // A winner id holds the draw index in its 27 high bits (pieceId).
+  constexpr std::size_t kMaxTriangles = std::size_t{1} << (31 - kIdDrawShift);
+  if (drawOrder_.size() > kMaxTriangles)
+    throw scene::InputError(world.sourcePath, "/objects",
+                            "at most " + std::to_string(kMaxTriangles) + " triangles in all");
+  bins_.resize((drawOrder_.size() + kChunkSize - 1) / kChunkSize);
+  bandIds_.resize(static_cast<std::size_t>(bands_));
 }
 
 template <typename T>
 void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                               std::size_t end) {
   for (std::size_t v = begin; v < end; ++v) {
-    o.clip[v] = transform(mvpF_, o.coveragePosition(v));
-    if constexpr (!std::is_same_v<T, float>) o.clipT[v] = transform(mvpT_, o.positions[v]);
+    const ClipPositions p = clipPositions(o, v);
     // Once per vertex what setup would otherwise compute for every triangle using it.
-    const V4& clipT = o.clipPositionT(v);
-    o.screen[v] = screenVertex(o.clip[v], clipT);
-    o.code[v] = finite(o.clip[v]) && finite(clipT) ? outcode(o.clip[v]) : kNotFinite;
+    o.screen[v] = screenVertex(p.clip, p.clipT);
+    o.code[v] = finite(p.clip) && finite(p.clipT) ? outcode(p.clip) : kNotFinite;
+    o.fixedY[v] = snapToFixed(o.screen[v].window.y);
   }
   if (options_.shading == scene::Shading::Gouraud) {
     if constexpr (std::is_same_v<T, float>) {
@@ -125,6 +136,16 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
     for (std::size_t v = begin; v < end; ++v)
       o.lit[v] = scene::phongShade(terms, o.positions[v], o.normals[v], o.colours[v], eye_);
   }
+}
+
+template <typename T>
+typename Pipeline<T>::ClipPositions Pipeline<T>::clipPositions(const ObjectData& o,
+                                                               std::size_t v) const {
+  const glm::vec4 clip = transform(mvpF_, o.coveragePosition(v));
+  if constexpr (std::is_same_v<T, float>)
+    return {clip, clip};
+  else
+    return {clip, transform(mvpT_, o.positions[v])};
 }
 
 template <typename T>
@@ -145,68 +166,82 @@ typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& 
 }
 
 template <typename T>
-void Pipeline<T>::assemble(std::uint32_t object, std::uint32_t triangle, Chunk& out) {
-  const ObjectData& o = objects_[object];
-  const glm::uvec3 idx = o.triangles[triangle];
-  const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];
-  if ((c0 | c1 | c2) & kNotFinite) return;  // no defined position: draw nothing
-  // Entirely outside one frustum plane: nothing of it can be seen (draw's clip_tri).
-  if (c0 & c1 & c2) return;
-
-  V3 flat(T(0));
-  if (options_.shading == scene::Shading::Flat) {
-    // Flat shading: centroid, unit face normal cross(b - a, c - a), mean vertex colour.
-    const V3 &p0 = o.positions[idx.x], &p1 = o.positions[idx.y], &p2 = o.positions[idx.z];
-    const V3 centroid = (p0 + p1 + p2) / T(3);
-    const V3 normal = scene::safeNormalize(glm::cross(p1 - p0, p2 - p0));
-    const V3 colour = (o.colours[idx.x] + o.colours[idx.y] + o.colours[idx.z]) / T(3);
-    flat = scene::phongShade(terms_[object], centroid, normal, colour, eye_);
+bool Pipeline<T>::rowSpan(std::uint32_t draw, int& first, int& last) const {
+  const scene::TriangleRef ref = drawOrder_[draw];
+  const ObjectData& o = objects_[ref.object];
+  const glm::uvec3 idx = o.triangles[ref.triangle];
+  const std::uint32_t codes = o.code[idx.x] | o.code[idx.y] | o.code[idx.z];
+  if (codes == 0) {
+    // Unclipped: the rows setupTriangle will find (or fewer: it may still drop it).
+    const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
+    const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
+    first = rows.first;
+    last = rows.last;
+    return first <= last;
   }
-  const std::int32_t primitive = o.firstPrimitive + static_cast<std::int32_t>(triangle);
-  const bool gouraud = options_.shading == scene::Shading::Gouraud;
-  if ((c0 | c1 | c2) == 0) {
-    std::array<SetupVertex, 3> v;
-    for (int k = 0; k < 3; ++k) {
-      const unsigned i = idx[k];
-      v[k].screen = o.screen[i];
-      v[k].attr = gouraud ? std::array<const V3*, 3>{nullptr, nullptr, &o.lit[i]}
-                          : std::array<const V3*, 3>{&o.positions[i], &o.normals[i], &o.colours[i]};
-    }
-    emit(v, static_cast<std::int32_t>(object), primitive, flat, out);
-    return;
-  }
-  std::array<ClipVertex<T>, kMaxClipVertices> poly;
-  for (int k = 0; k < 3; ++k) {
-    const unsigned v = idx[k];
-    ClipVertex<T>& cv = poly[k];
-    cv.clip = o.clip[v];
-    cv.clipT = o.clipPositionT(v);
-    if (gouraud) {
-      cv.attr[kColour] = o.lit[v];
-    } else {
-      cv.attr[kPosition] = o.positions[v];
-      cv.attr[kNormal] = o.normals[v];
-      cv.attr[kColour] = o.colours[v];
-    }
-  }
-  const bool screenLinear = options_.interpolation == scene::Interpolation::Affine;
-  const int n = clipPolygon(poly, 3, c0 | c1 | c2, screenLinear);
-  // draw's emit_poly with the last vertex provoking: (p[i-1], p[i], p[0]).
-  for (int i = 2; i < n; ++i)
-    emit({setupVertex(poly[i - 1]), setupVertex(poly[i]), setupVertex(poly[0])},
-         static_cast<std::int32_t>(object), primitive, flat, out);
+  // Clipped or not drawn (rare): the union of what setup makes of its pieces.
+  first = height_;
+  last = -1;
+  RasterTriangle r;
+  forEachSetUp(
+      draw, [&]() -> RasterTriangle& { return r; },
+      [&](std::int32_t) {
+        first = std::min(first, r.minY);
+        last = std::max(last, r.maxY);
+      });
+  return first <= last;
 }
 
 template <typename T>
-void Pipeline<T>::emit(const std::array<SetupVertex, 3>& v, std::int32_t object,
-                       std::int32_t primitive, const V3& flat, Chunk& out) {
-  std::array<WindowVertex, 3> win;
-  for (int k = 0; k < 3; ++k) win[k] = v[k].screen.window;
-  RasterTriangle r;
-  std::array<int, 3> order;
-  if (!setupTriangle(win, width_, height_, r, order)) return;
+void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
+  // A counting sort by band that keeps draw order. Built in vectors on this thread's
+  // stack: the chunks' own vector headers share cache lines with their neighbours'.
+  std::vector<std::uint32_t> start = std::move(out.bandStart);
+  std::vector<std::uint32_t> draws = std::move(out.draws);
+  const std::size_t b = c * kChunkSize;
+  const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
+  std::array<std::array<int, 2>, kChunkSize> bands;  // first and last band, or {1, 0}
+  start.assign(static_cast<std::size_t>(bands_) + 1, 0);
+  for (std::size_t i = b; i < e; ++i) {
+    int first = 0, last = -1;
+    std::array<int, 2>& span = bands[i - b];
+    span = {1, 0};
+    if (!rowSpan(static_cast<std::uint32_t>(i), first, last)) continue;
+    span = {first / kBandRows, last / kBandRows};
+    for (int band = span[0]; band <= span[1]; ++band) ++start[static_cast<std::size_t>(band) + 1];
+  }
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  draws.resize(start.back());
+  for (std::size_t i = b; i < e; ++i) {
+    const std::array<int, 2>& span = bands[i - b];
+    for (int band = span[0]; band <= span[1]; ++band)
+      draws[start[static_cast<std::size_t>(band)]++] = static_cast<std::uint32_t>(i);
+  }
+  // Each start moved to the next band's: shift back.
+  for (std::size_t k = start.size() - 1; k > 0; --k) start[k] = start[k - 1];
+  start[0] = 0;
+  out.bandStart = std::move(start);
+  out.draws = std::move(draws);
+}
+
+template <typename T>
+typename Pipeline<T>::V3 Pipeline<T>::flatColour(const scene::TriangleRef& ref) const {
+  // Flat shading: centroid, unit face normal cross(b - a, c - a), mean vertex colour.
+  const ObjectData& o = objects_[ref.object];
+  const glm::uvec3 idx = o.triangles[ref.triangle];
+  const V3 &p0 = o.positions[idx.x], &p1 = o.positions[idx.y], &p2 = o.positions[idx.z];
+  const V3 centroid = (p0 + p1 + p2) / T(3);
+  const V3 normal = scene::safeNormalize(glm::cross(p1 - p0, p2 - p0));
+  const V3 colour = (o.colours[idx.x] + o.colours[idx.y] + o.colours[idx.z]) / T(3);
+  return scene::phongShade(terms_[ref.object], centroid, normal, colour, eye_);
+}
+
+template <typename T>
+ShadeTriangle<T> Pipeline<T>::planes(const std::array<SetupVertex, 3>& v,
+                                     const std::array<int, 3>& order,
+                                     const scene::TriangleRef& ref) const {
   ShadeTriangle<T> s;
-  s.flat = flat;
+  s.flat = options_.shading == scene::Shading::Flat ? flatColour(ref) : V3(T(0));
   s.originX = s.originY = T(0);
   if (options_.shading != scene::Shading::Flat) {
     // Planes over the window positions in T (for the oracle from its double clip
@@ -219,98 +254,132 @@ void Pipeline<T>::emit(const std::array<SetupVertex, 3>& v, std::int32_t object,
       y[k] = p.y;
       oow[k] = persp ? p.iw : T(1);
     }
-    const PlaneSetup<T> planes(x, y, options_.planes == scene::Planes::Precise);
-    s.originX = planes.origin()[0];
-    s.originY = planes.origin()[1];
-    s.oow = planes(oow[0], oow[1], oow[2]);
+    const PlaneSetup<T> setup(x, y, options_.planes == scene::Planes::Precise);
+    s.originX = setup.origin()[0];
+    s.originY = setup.origin()[1];
+    s.oow = setup(oow[0], oow[1], oow[2]);
     const int first = options_.shading == scene::Shading::Gouraud ? kColour : 0;
     for (int a = first; a < 3; ++a)
       for (int c = 0; c < 3; ++c) {
         std::array<T, 3> val;
         for (int k = 0; k < 3; ++k) val[k] = (*v[order[k]].attr[a])[c] * oow[k];
-        s.attr[a][c] = planes(val[0], val[1], val[2]);
+        s.attr[a][c] = setup(val[0], val[1], val[2]);
       }
   }
-  s.object = object;
-  s.primitive = primitive;
-  out.raster.push_back(r);
-  out.shade.push_back(s);
+  s.object = static_cast<std::int32_t>(ref.object);
+  s.primitive = primitiveOf(ref);
+  return s;
 }
 
 template <typename T>
-void Pipeline<T>::bin(Chunk& chunk) const {
-  // A counting sort by band: the lists keep draw order, and their storage is reused.
-  chunk.bandStart.assign(static_cast<std::size_t>(bands_) + 1, 0);
-  for (const RasterTriangle& r : chunk.raster)
-    for (int band = r.minY / kBandRows; band <= r.maxY / kBandRows; ++band)
-      ++chunk.bandStart[static_cast<std::size_t>(band) + 1];
-  for (std::size_t b = 1; b < chunk.bandStart.size(); ++b)
-    chunk.bandStart[b] += chunk.bandStart[b - 1];
-  chunk.binned.resize(chunk.bandStart.back());
-  for (std::uint32_t i = 0; i < chunk.raster.size(); ++i) {
-    const RasterTriangle& r = chunk.raster[i];
-    for (int band = r.minY / kBandRows; band <= r.maxY / kBandRows; ++band)
-      chunk.binned[chunk.bandStart[static_cast<std::size_t>(band)]++] = i;
+ShadeTriangle<T> Pipeline<T>::shadeTriangle(std::int32_t id) const {
+  const std::uint32_t draw = idDraw(id);
+  const int fan = idFan(id);
+  const scene::TriangleRef ref = drawOrder_[draw];
+  ShadeTriangle<T> s{};
+  int i = 0;
+  forEachPiece(draw, [&](const std::array<SetupVertex, 3>& v, bool) {
+    if (i++ == fan) s = planes(v, idOrder(id), ref);
+  });
+  return s;
+}
+
+template <typename T>
+void Pipeline<T>::rasterizeBand(int band) {
+  // Each triangle binned here is set up here, into a small batch that stays in this
+  // core's cache: set-up triangles never travel between threads, and none is stored.
+  // A pixel's winner is written as the index of its triangle among the band's.
+  constexpr int kBatch = 64;
+  std::array<RasterTriangle, kBatch> tris;
+  std::array<std::int32_t, kBatch> local;
+  int n = 0;
+  std::vector<std::int32_t> ids = std::move(bandIds_[static_cast<std::size_t>(band)]);
+  ids.clear();
+  const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
+  const std::size_t offset = static_cast<std::size_t>(y0) * width_;
+  const BandTarget target{width_, y0, y1, depth_.data() + offset, winner_.data() + offset};
+  TileRasterizer::clear(target);
+  const bool depthTest = options_.visibility == scene::Visibility::ZBuffer;
+  auto flush = [&] {
+    TileRasterizer::rasterize({tris.data(), static_cast<std::size_t>(n)},
+                              {local.data(), static_cast<std::size_t>(n)}, depthTest, target);
+    n = 0;
+  };
+  for (const ChunkBins& chunk : bins_) {
+    const std::uint32_t* draw = chunk.draws.data() + chunk.bandStart[band];
+    const std::uint32_t* end = chunk.draws.data() + chunk.bandStart[band + 1];
+    for (; draw != end; ++draw)
+      forEachSetUp(
+          *draw, [&]() -> RasterTriangle& { return tris[n]; },
+          [&](std::int32_t id) {
+            local[n] = static_cast<std::int32_t>(ids.size());
+            ids.push_back(id);
+            if (++n == kBatch) flush();
+          });
   }
-  // Each start moved to the next band's: shift back.
-  for (std::size_t b = chunk.bandStart.size() - 1; b > 0; --b)
-    chunk.bandStart[b] = chunk.bandStart[b - 1];
-  chunk.bandStart[0] = 0;
+  if (n > 0) flush();
+  bandIds_[static_cast<std::size_t>(band)] = std::move(ids);
 }
 
 template <typename T>
-void Pipeline<T>::setupChunk(std::size_t c) {
-  Chunk& chunk = chunks_[c];
-  chunk.raster.clear();
-  chunk.shade.clear();
-  const std::size_t b = c * kChunkSize;
-  const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
-  for (std::size_t i = b; i < e; ++i) assemble(drawOrder_[i].object, drawOrder_[i].triangle, chunk);
-  bin(chunk);
-  chunkShade_[c] = chunk.shade.data();
+void Pipeline<T>::shadeBand(int band, scene::Image& image) const {
+  // The planes of the band's winners only, at their band-local index (a triangle crossing
+  // bands is set up once per band); the other entries are never read.
+  struct Scratch {
+    std::unique_ptr<ShadeTriangle<T>[]> tris;  // not value-initialised: most stay unused
+    std::size_t capacity = 0;
+    std::vector<std::uint8_t> won;  // [local + 1]: slot 0 takes the background's -1
+    std::vector<const ShadeTriangle<T>*> chunks;
+  };
+  thread_local Scratch scratch;
+  const std::vector<std::int32_t>& ids = bandIds_[static_cast<std::size_t>(band)];
+  const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
+  const std::size_t offset = static_cast<std::size_t>(y0) * width_;
+  const std::size_t pixels = static_cast<std::size_t>(y1 - y0) * width_;
+  const std::int32_t* winner = winner_.data() + offset;
+  if (scratch.capacity < ids.size()) {
+    scratch.capacity = std::max(ids.size(), 2 * scratch.capacity);
+    scratch.tris.reset(new ShadeTriangle<T>[scratch.capacity]);
+  }
+  scratch.won.assign(ids.size() + 1, 0);
+  for (std::size_t i = 0; i < pixels; ++i) scratch.won[static_cast<std::size_t>(winner[i] + 1)] = 1;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (scratch.won[k + 1]) scratch.tris[k] = shadeTriangle(ids[k]);
+  scratch.chunks.clear();
+  for (std::size_t k = 0; k < ids.size(); k += std::size_t{1} << kChunkIdBits)
+    scratch.chunks.push_back(scratch.tris.get() + k);
+  const ShadeInputs<T> inputs{{scratch.chunks}, &terms_, eye_, background_};
+  BandShader<T>::shade(inputs, options_.shading, options_.interpolation, y0, y1, winner, image);
 }
 
 template <typename T>
 void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
-  // Vertex stage, then setup and binning, in parallel over fixed ranges; each chunk's
-  // triangles keep their place and id, so the result does not depend on the threads.
+  // Vertex stage, binning, then per band setup, rasterization and shading, in parallel
+  // over fixed ranges; a triangle's id is its place in the draw order, so the result does
+  // not depend on the threads.
   for (ObjectData& o : objects_) {
     const std::size_t n = o.positions.size();
-    o.clip.resize(n);
-    if constexpr (!std::is_same_v<T, float>) o.clipT.resize(n);
     if (options_.shading == scene::Shading::Gouraud) o.lit.resize(n);
     o.screen.resize(n);
     o.code.resize(n);
+    o.fixedY.resize(n);
   }
   pool.run(static_cast<int>(vertexRanges_.size()), [&](int i) {
     const VertexRange& r = vertexRanges_[static_cast<std::size_t>(i)];
     vertexStage(objects_[r.object], terms_[r.object], r.begin, r.end);
   });
-  pool.run(static_cast<int>(chunks_.size()),
-           [&](int c) { setupChunk(static_cast<std::size_t>(c)); });
+  pool.run(static_cast<int>(bins_.size()), [&](int c) {
+    binChunk(static_cast<std::size_t>(c), bins_[static_cast<std::size_t>(c)]);
+  });
 
   // Every pixel is written by the shading pass: the storage is reused as it is.
   const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
   if (image.width != width_ || image.height != height_ || image.rgba.size() != 4 * pixels)
     image = scene::Image(width_, height_);
   if (image.primitive.size() != pixels) image.primitive.resize(pixels);
-  const ShadeInputs<T> inputs{{chunkShade_}, &terms_, eye_, background_};
-  const bool depthTest = options_.visibility == scene::Visibility::ZBuffer;
   pool.run(bands_, [&](int band) {
-    const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
-    const std::size_t offset = static_cast<std::size_t>(y0) * width_;
-    const BandTarget target{width_, y0, y1, depth_.data() + offset, winner_.data() + offset};
-    TileRasterizer::clear(target);
-    for (std::size_t c = 0; c < chunks_.size(); ++c) {
-      const Chunk& chunk = chunks_[c];
-      const std::uint32_t* list = chunk.binned.data() + chunk.bandStart[band];
-      const std::size_t count = chunk.bandStart[band + 1] - chunk.bandStart[band];
-      if (count == 0) continue;
-      TileRasterizer::rasterize(chunk.raster, {list, count},
-                                static_cast<std::int32_t>(c << kChunkIdBits), depthTest, target);
-    }
-    BandShader<T>::shade(inputs, options_.shading, options_.interpolation, y0, y1, target.winner,
-                         image);
+    rasterizeBand(band);
+    shadeBand(band, image);
   });
 }
 

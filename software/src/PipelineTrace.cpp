@@ -3,6 +3,8 @@
 // planePoint/varyingAt and phongShade as BandShader, so `value` is the image's pixel.
 #include <algorithm>
 
+#include "PipelinePieces.hpp"
+
 #include "phongdiff/scene/TermRecorder.hpp"
 #include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
@@ -48,17 +50,22 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
   scene::RendererExplanation e;
   const int px = x, py = kFramebufferYZeroTop ? y : height_ - 1 - y;
   const std::size_t at = static_cast<std::size_t>(py) * width_ + px;
-  const std::int32_t winner = winner_[at];
-  // The chunks in order hold the pieces in draw order: every piece whose coverage holds
-  // the pixel centre.
-  for (std::size_t c = 0; c < chunks_.size(); ++c) {
-    const Chunk& chunk = chunks_[c];
-    for (std::size_t i = 0; i < chunk.raster.size(); ++i) {
-      if (!coversPixel(chunk.raster[i], px, py)) continue;
-      const auto id = static_cast<std::int32_t>((c << kChunkIdBits) + i);
-      if (id == winner) e.winner = static_cast<int>(e.history.size());
-      e.history.push_back({chunk.shade[i].primitive, depthAt(chunk.raster[i], px, py)});
-    }
+  const std::int32_t local = winner_[at];
+  const std::int32_t winner =
+      local < 0
+          ? -1
+          : bandIds_[static_cast<std::size_t>(py / kBandRows)][static_cast<std::size_t>(local)];
+  // Every piece whose coverage holds the pixel centre, in draw order, set up again as the
+  // band that drew it did.
+  for (std::uint32_t draw = 0; draw < drawOrder_.size(); ++draw) {
+    RasterTriangle r;
+    forEachSetUp(
+        draw, [&]() -> RasterTriangle& { return r; },
+        [&](std::int32_t id) {
+          if (!coversPixel(r, px, py)) return;
+          if (id == winner) e.winner = static_cast<int>(e.history.size());
+          e.history.push_back({primitiveOf(drawOrder_[draw]), depthAt(r, px, py)});
+        });
   }
   e.value = {background_.r, background_.g, background_.b, 0.0f};
   if (winner < 0) return e;
@@ -74,7 +81,7 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
 template <typename T>
 void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
                                  scene::RendererExplanation& e) const {
-  const ShadeTriangle<T>& s = ShadeTriangles<T>{chunkShade_}[winner];
+  const ShadeTriangle<T> s = shadeTriangle(winner);
   const ObjectData& o = objects_[static_cast<std::size_t>(s.object)];
   const glm::uvec3 idx = o.triangles[static_cast<std::size_t>(s.primitive - o.firstPrimitive)];
   const scene::PhongTerms<T>& terms = terms_[static_cast<std::size_t>(s.object)];
@@ -152,19 +159,17 @@ void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
 // arithmetic but with planes referred to the piece's first vertex.
 template <typename T>
 glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const {
-  const ShadeTriangle<T>* chunk = chunkShade_[static_cast<std::size_t>(winner >> kChunkIdBits)];
-  const std::int32_t index = winner & kChunkIdMask;
-  const ShadeTriangle<T>& s = chunk[index];
-  const ObjectData& o = objects_[static_cast<std::size_t>(s.object)];
-  const glm::uvec3 idx = o.triangles[static_cast<std::size_t>(s.primitive - o.firstPrimitive)];
-  // Which of the triangle's emitted pieces won: its pieces are consecutive in its chunk.
-  int piece = 0;
-  for (std::int32_t i = index - 1; i >= 0 && chunk[i].primitive == s.primitive; --i) ++piece;
+  const scene::TriangleRef ref = drawOrder_[idDraw(winner)];
+  const ObjectData& o = objects_[ref.object];
+  const glm::uvec3 idx = o.triangles[ref.triangle];
+  const int fan = idFan(winner);  // which triangle of the fan won
+  const std::array<int, 3> order = idOrder(winner);
 
   std::array<ClipVertex<T>, kMaxClipVertices> poly;
   for (int k = 0; k < 3; ++k) {
-    poly[k].clip = o.clip[idx[k]];
-    poly[k].clipT = o.clipPositionT(idx[k]);
+    const ClipPositions p = clipPositions(o, idx[k]);
+    poly[k].clip = p.clip;
+    poly[k].clipT = p.clipT;
     for (int j = 0; j < 3; ++j) poly[k].attr[j] = scene::Vec3<T>(T(0));
     poly[k].attr[0][k] = T(1);
   }
@@ -179,12 +184,7 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
     const std::array<const ClipVertex<T>*, 3> v =
         codes == 0 ? std::array<const ClipVertex<T>*, 3>{&poly[0], &poly[1], &poly[2]}
                    : std::array<const ClipVertex<T>*, 3>{&poly[i - 1], &poly[i], &poly[0]};
-    std::array<WindowVertex, 3> win;
-    for (int k = 0; k < 3; ++k) win[k] = windowVertex(v[k]->clip, width_, height_);
-    RasterTriangle r;
-    std::array<int, 3> order;
-    if (!setupTriangle(win, width_, height_, r, order)) continue;  // emit() drops it too
-    if (piece-- > 0) continue;
+    if (i - 2 != fan) continue;
     std::array<T, 3> x, y, oow;
     for (int k = 0; k < 3; ++k) {
       const auto& p = v[order[k]]->clipT;

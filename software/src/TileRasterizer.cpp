@@ -67,22 +67,20 @@ void TileRasterizer::clear(const BandTarget& target) {
 }
 
 void TileRasterizer::rasterize(std::span<const RasterTriangle> tris,
-                               std::span<const std::uint32_t> list, std::int32_t firstId,
-                               bool depthTest, const BandTarget& target) {
-  if (shadingKernel() == ShadingKernel::Avx2)
-    return rasterizeAvx2(tris, list, firstId, depthTest, target);
-  rasterizeScalar(tris, list, firstId, depthTest, target);
+                               std::span<const std::int32_t> ids, bool depthTest,
+                               const BandTarget& target) {
+  if (shadingKernel() == ShadingKernel::Avx2) return rasterizeAvx2(tris, ids, depthTest, target);
+  rasterizeScalar(tris, ids, depthTest, target);
 }
 
 void TileRasterizer::rasterizeScalar(std::span<const RasterTriangle> tris,
-                                     std::span<const std::uint32_t> list, std::int32_t firstId,
-                                     bool depthTest, const BandTarget& target) {
-  for (const std::uint32_t i : list) {
-    const std::int32_t id = firstId + static_cast<std::int32_t>(i);
+                                     std::span<const std::int32_t> ids, bool depthTest,
+                                     const BandTarget& target) {
+  for (std::size_t i = 0; i < tris.size(); ++i) {
     if (depthTest)
-      drawScalar<true>(tris[i], id, target);
+      drawScalar<true>(tris[i], ids[i], target);
     else
-      drawScalar<false>(tris[i], id, target);
+      drawScalar<false>(tris[i], ids[i], target);
   }
 }
 

@@ -243,14 +243,13 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
 
 }  // namespace
 
-void rasterizeAvx2(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
-                   std::int32_t firstId, bool depthTest, const BandTarget& target) {
-  for (const std::uint32_t i : list) {
-    const std::int32_t id = firstId + static_cast<std::int32_t>(i);
+void rasterizeAvx2(std::span<const RasterTriangle> tris, std::span<const std::int32_t> ids,
+                   bool depthTest, const BandTarget& target) {
+  for (std::size_t i = 0; i < tris.size(); ++i) {
     if (depthTest)
-      drawTriangle<true>(tris[i], id, target);
+      drawTriangle<true>(tris[i], ids[i], target);
     else
-      drawTriangle<false>(tris[i], id, target);
+      drawTriangle<false>(tris[i], ids[i], target);
   }
 }
 

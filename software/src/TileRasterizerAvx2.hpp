@@ -9,7 +9,7 @@
 
 namespace phongdiff::software {
 
-void rasterizeAvx2(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
-                   std::int32_t firstId, bool depthTest, const BandTarget& target);
+void rasterizeAvx2(std::span<const RasterTriangle> tris, std::span<const std::int32_t> ids,
+                   bool depthTest, const BandTarget& target);
 
 }  // namespace phongdiff::software

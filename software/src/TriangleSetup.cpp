@@ -40,6 +40,25 @@ bool edgeValuesFitInt32(const RasterTriangle& t) {
   return 2 * x * y + kFixedOne * (x + y) <= kLimit;
 }
 
+PixelRows pixelRows(std::int32_t minYf, std::int32_t maxYf, int height) {
+  // y rounding follows the edge rule, as llvmpipe computes the box (max exclusive).
+  const int adj = kBottomEdgeRule ? 1 : 0;
+  return {std::max((minYf + adj) >> kFixedOrder, 0),
+          std::min((maxYf - 1 + adj) >> kFixedOrder, height - 1)};
+}
+
+namespace {
+
+// Twice the signed area of the snapped triangle (1/256^2 px^2).
+std::int64_t snappedArea(const std::array<std::int32_t, 3>& x,
+                         const std::array<std::int32_t, 3>& y) {
+  const std::int64_t dx01 = x[0] - x[1], dy01 = y[0] - y[1];
+  const std::int64_t dx20 = x[2] - x[0], dy20 = y[2] - y[0];
+  return dx01 * dy20 - dx20 * dy01;
+}
+
+}  // namespace
+
 bool setupTriangle(const std::array<WindowVertex, 3>& v, int width, int height, RasterTriangle& out,
                    std::array<int, 3>& order) {
   std::array<std::int32_t, 3> x{}, y{};
@@ -47,12 +66,7 @@ bool setupTriangle(const std::array<WindowVertex, 3>& v, int width, int height, 
     x[i] = snapToFixed(v[i].x);
     y[i] = snapToFixed(v[i].y);
   }
-  auto area = [&] {
-    const std::int64_t dx01 = x[0] - x[1], dy01 = y[0] - y[1];
-    const std::int64_t dx20 = x[2] - x[0], dy20 = y[2] - y[0];
-    return dx01 * dy20 - dx20 * dy01;
-  };
-  std::int64_t a = area();
+  std::int64_t a = snappedArea(x, y);
   if (a == 0) return false;
   order = {0, 1, 2};
   if (a < 0) {
@@ -63,14 +77,14 @@ bool setupTriangle(const std::array<WindowVertex, 3>& v, int width, int height, 
   }
   out.area = a;
 
-  // Pixel box as llvmpipe computes it (max exclusive, y rounding follows the edge rule).
-  const int adj = kBottomEdgeRule ? 1 : 0;
+  // Pixel box as llvmpipe computes it (max exclusive).
   const std::int32_t minXf = std::min({x[0], x[1], x[2]}), maxXf = std::max({x[0], x[1], x[2]});
-  const std::int32_t minYf = std::min({y[0], y[1], y[2]}), maxYf = std::max({y[0], y[1], y[2]});
+  const PixelRows rows =
+      pixelRows(std::min({y[0], y[1], y[2]}), std::max({y[0], y[1], y[2]}), height);
   out.minX = std::max(minXf >> kFixedOrder, 0);
   out.maxX = std::min((maxXf - 1) >> kFixedOrder, width - 1);
-  out.minY = std::max((minYf + adj) >> kFixedOrder, 0);
-  out.maxY = std::min((maxYf - 1 + adj) >> kFixedOrder, height - 1);
+  out.minY = rows.first;
+  out.maxY = rows.last;
   if (out.minX > out.maxX || out.minY > out.maxY) return false;
 
   for (int i = 0; i < 3; ++i) {

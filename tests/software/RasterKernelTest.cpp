@@ -75,11 +75,20 @@ Frame draw(Kernel kernel, const std::vector<RasterTriangle>& tris, int width, in
     TileRasterizer::clear(b);
     if (kernel == Kernel::Definition) {
       drawByDefinition(tris, list, depthTest, b);
-    } else if (kernel == Kernel::Scalar) {
-      TileRasterizer::rasterizeScalar(tris, list, 0, depthTest, b);
     } else {
-      setShadingKernel(ShadingKernel::Avx2);
-      TileRasterizer::rasterize(tris, list, 0, depthTest, b);
+      // The band's triangles in list order, each with its index as id.
+      std::vector<RasterTriangle> band;
+      std::vector<std::int32_t> ids;
+      for (const std::uint32_t i : list) {
+        band.push_back(tris[i]);
+        ids.push_back(static_cast<std::int32_t>(i));
+      }
+      if (kernel == Kernel::Scalar) {
+        TileRasterizer::rasterizeScalar(band, ids, depthTest, b);
+      } else {
+        setShadingKernel(ShadingKernel::Avx2);
+        TileRasterizer::rasterize(band, ids, depthTest, b);
+      }
     }
     for (std::size_t k = n; k < depth.size(); ++k)
       f.guardsIntact =

@@ -1,7 +1,8 @@
 #pragma once
 // The one interface the app and the benchmarks drive every renderer through.
 // prepare() does the per-scene work (conversion, upload); render() is one frame
-// and is what --repeat times.
+// and is what --repeat times. The scene given to prepare() must outlive the frames
+// rendered from it: a renderer may read its meshes rather than copy them.
 #include <string>
 
 #include "phongdiff/scene/Image.hpp"

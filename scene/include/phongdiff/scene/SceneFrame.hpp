@@ -15,6 +15,11 @@ glm::dvec3 frameOrigin(const Scene& world, Coordinates coordinates);
 // value is the same as in the world scene, but float sees small coordinates near origin.
 Scene moveOrigin(const Scene& world, glm::dvec3 origin);
 
+// moveOrigin's scene without the meshes (every object keeps its name and material, its
+// mesh is empty): for a renderer that moves each vertex itself, p - origin, as it reads
+// it, rather than holding a second copy of every mesh.
+Scene movedShell(const Scene& world, glm::dvec3 origin);
+
 // The scene as every renderer sees it: moveOrigin(world, frameOrigin(world, coordinates)).
 // Computed here once so that software and GL shade the very same numbers.
 inline Scene inFrame(const Scene& world, Coordinates coordinates) {

@@ -4,6 +4,7 @@
 // pixels and the same visible triangle; only the shading arithmetic differs.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -20,6 +21,11 @@
 #include "phongdiff/software/TriangleSetup.hpp"
 
 namespace phongdiff::software {
+
+// Rows per band: the unit of rasterization work handed to a thread.
+inline constexpr int kBandRows = 32;
+// Vertices or triangles per unit of vertex-stage / setup work.
+inline constexpr std::size_t kChunkSize = 1024;
 
 class PipelineBase {
  public:
@@ -59,43 +65,76 @@ class Pipeline final : public PipelineBase {
   struct ObjectData {
     std::vector<glm::vec3> positionsF;  // the oracle's positions cast to float: coverage
     std::vector<V3> positions, normals, colours;
-    std::vector<glm::uvec3> triangles;
+    // The scene's own index list: the scene outlives its frames (scene::Renderer).
+    std::span<const glm::uvec3> triangles;
     std::int32_t firstPrimitive = 0;
     // Per frame:
-    std::vector<glm::vec4> clip;
-    std::vector<V4> clipT;  // the oracle's clip positions in double (float: clip itself)
-    std::vector<V3> lit;    // gouraud vertex colours
+    std::vector<V3> lit;  // gouraud vertex colours
     std::vector<ScreenVertex> screen;
-    std::vector<std::uint32_t> code;  // outcode, or kNotFinite
+    std::vector<std::uint32_t> code;   // outcode, or kNotFinite
+    std::vector<std::int32_t> fixedY;  // snapToFixed(window y): binning's rows
     const glm::vec3& coveragePosition(std::size_t v) const {
       if constexpr (std::is_same_v<T, float>) return positions[v];
       return positionsF[v];
     }
-    const V4& clipPositionT(std::size_t v) const {
-      if constexpr (std::is_same_v<T, float>) return clip[v];
-      return clipT[v];
-    }
   };
+  // Vertex v's clip positions, for coverage in float and for the planes in T (the same
+  // for float), computed again where the clipper needs them rather than kept per vertex.
+  struct ClipPositions {
+    glm::vec4 clip;
+    V4 clipT;
+  };
+  ClipPositions clipPositions(const ObjectData& o, std::size_t v) const;
 
-  // The set-up triangles of one range of the draw order, where setup wrote them (ids
-  // (chunk << kChunkIdBits) + index: no concatenation), binned per band: band b's
-  // triangles, in draw order, are binned[bandStart[b] .. bandStart[b + 1]).
-  struct Chunk {
-    std::vector<RasterTriangle> raster;
-    std::vector<ShadeTriangle<T>> shade;
+  // A triangle's winner id says where it came from: its place in the draw order, its
+  // place in its clipped polygon's fan (0 when unclipped) and whether setup reversed its
+  // first two vertices. Its setup and planes are made again from that wherever they are
+  // needed, so that nothing per triangle is stored between the stages. The draw index
+  // fits 27 bits (the constructor's triangle limit), a fan has at most 7 triangles.
+  static constexpr int kIdDrawShift = 4;
+  static_assert(kMaxClipVertices - 2 <= 8);
+  static std::int32_t pieceId(std::uint32_t draw, std::uint32_t fan, bool swapped) {
+    return static_cast<std::int32_t>(draw << kIdDrawShift | fan << 1 | (swapped ? 1u : 0u));
+  }
+  static std::uint32_t idDraw(std::int32_t id) {
+    return static_cast<std::uint32_t>(id) >> kIdDrawShift;
+  }
+  static int idFan(std::int32_t id) { return id >> 1 & 7; }
+  static std::array<int, 3> idOrder(std::int32_t id) {
+    return (id & 1) != 0 ? std::array<int, 3>{1, 0, 2} : std::array<int, 3>{0, 1, 2};
+  }
+
+  // One chunk of the draw order binned per band by its triangles' pixel rows: band b's
+  // triangles, in draw order, are draws[bandStart[b] .. bandStart[b + 1]).
+  struct ChunkBins {
     std::vector<std::uint32_t> bandStart;
-    std::vector<std::uint32_t> binned;
+    std::vector<std::uint32_t> draws;
   };
 
   void vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                    std::size_t end);
-  void assemble(std::uint32_t object, std::uint32_t triangle, Chunk& out);
+  // Calls f(vertices, clipped) for each triangle draw order entry `draw` becomes:
+  // itself, or the fan of its clipped polygon; none when it cannot be seen.
+  template <typename F>
+  void forEachPiece(std::uint32_t draw, F&& f) const;
+  // Sets up each piece of `draw` into dest() and calls f(its id) for those setup keeps.
+  template <typename Dest, typename F>
+  void forEachSetUp(std::uint32_t draw, Dest&& dest, F&& f) const;
   ScreenVertex screenVertex(const glm::vec4& clip, const V4& clipT) const;
   SetupVertex setupVertex(const ClipVertex<T>& v) const;
-  void emit(const std::array<SetupVertex, 3>& v, std::int32_t object, std::int32_t primitive,
-            const V3& flat, Chunk& out);
-  void bin(Chunk& chunk) const;
-  void setupChunk(std::size_t c);
+  // The rows [first, last] the pieces of `draw` can cover; false when none is drawn.
+  bool rowSpan(std::uint32_t draw, int& first, int& last) const;
+  void binChunk(std::size_t c, ChunkBins& out) const;
+  // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
+  ShadeTriangle<T> shadeTriangle(std::int32_t id) const;
+  ShadeTriangle<T> planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
+                          const scene::TriangleRef& ref) const;
+  V3 flatColour(const scene::TriangleRef& ref) const;
+  std::int32_t primitiveOf(const scene::TriangleRef& ref) const {
+    return objects_[ref.object].firstPrimitive + static_cast<std::int32_t>(ref.triangle);
+  }
+  void rasterizeBand(int band);
+  void shadeBand(int band, scene::Image& image) const;
   // explain's pieces (PipelineTrace.cpp).
   void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
   glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;
@@ -119,15 +158,12 @@ class Pipeline final : public PipelineBase {
   int bands_ = 0;
 
   // Per frame, kept to reuse their storage.
-  std::vector<Chunk> chunks_;
-  std::vector<const ShadeTriangle<T>*> chunkShade_;  // chunks_[c].shade.data()
+  std::vector<ChunkBins> bins_;
   std::vector<float> depth_;
+  // Per pixel the band-local index of its winner: the triangles a band set up, in order,
+  // are bandIds_[band] (their winner ids), so that shading finds them without a lookup.
   std::vector<std::int32_t> winner_;
+  std::vector<std::vector<std::int32_t>> bandIds_;
 };
-
-// Rows per band: the unit of rasterization work handed to a thread.
-inline constexpr int kBandRows = 16;
-// Vertices or triangles per unit of vertex-stage / setup work.
-inline constexpr std::size_t kChunkSize = 1024;
 
 }  // namespace phongdiff::software

@@ -22,14 +22,13 @@ class TileRasterizer {
  public:
   // Depth 1 and no winner over the whole band.
   static void clear(const BandTarget& target);
-  // Draws tris[list[i]] in list order into a band cleared before; a pixel it wins gets
-  // firstId + list[i] (so that triangles kept in several arrays still get one id each).
-  static void rasterize(std::span<const RasterTriangle> tris, std::span<const std::uint32_t> list,
-                        std::int32_t firstId, bool depthTest, const BandTarget& target);
+  // Draws tris[i] in order into a band cleared before; a pixel it wins gets ids[i].
+  static void rasterize(std::span<const RasterTriangle> tris, std::span<const std::int32_t> ids,
+                        bool depthTest, const BandTarget& target);
   // The scalar reference alone, whatever the kernel switch says (tests, benchmarks).
   static void rasterizeScalar(std::span<const RasterTriangle> tris,
-                              std::span<const std::uint32_t> list, std::int32_t firstId,
-                              bool depthTest, const BandTarget& target);
+                              std::span<const std::int32_t> ids, bool depthTest,
+                              const BandTarget& target);
 };
 
 }  // namespace phongdiff::software

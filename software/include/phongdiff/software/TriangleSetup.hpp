@@ -75,6 +75,15 @@ bool edgeValuesFitInt32(const RasterTriangle& t);
 // round((v - 0.5) * 256) in float, ties to even (cvtps2dq under the default rounding).
 std::int32_t snapToFixed(float v);
 
+// Inclusive pixel rows, none when first > last.
+struct PixelRows {
+  int first, last;
+};
+
+// The rows of setupTriangle's pixel box for snapped y extremes (1/256 px), clipped to the
+// framebuffer's height.
+PixelRows pixelRows(std::int32_t minYf, std::int32_t maxYf, int height);
+
 // Sets up v[0..2]. Returns false when the snapped triangle has zero area or its box
 // misses the width x height framebuffer. order[i] is the input vertex used as setup
 // vertex i: a clockwise (negative-area) triangle is reordered (v1, v0, v2) as llvmpipe
