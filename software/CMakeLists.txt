@@ -11,6 +11,7 @@ add_library(phongdiff_software
   src/TileRasterizer.cpp
   src/TileRasterizerAvx2.cpp
   src/TriangleSetup.cpp
+  src/TriangleSetupAvx2.cpp
   src/VertexLightingAvx2.cpp
 )
 add_library(phongdiff::software ALIAS phongdiff_software)
@@ -26,4 +27,6 @@ set_source_files_properties(src/BandShaderAvx2.cpp src/VertexLightingAvx2.cpp PR
                             COMPILE_OPTIONS -mavx2)
 # The eight-lane visibility pass, likewise behind the runtime check.
 set_source_files_properties(src/TileRasterizerAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+# The eight-lane triangle setup, likewise behind the runtime check.
+set_source_files_properties(src/TriangleSetupAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 phongdiff_warnings(phongdiff_software)

@@ -12,5 +12,8 @@ phongdiff_test(software_tests
   ExplainTest.cpp
   ShadingKernelTest.cpp
   RasterKernelTest.cpp
+  TriangleSetupAvx2Test.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)
+# TriangleSetupAvx2Test calls the library's private eight-lane setup directly.
+target_include_directories(software_tests PRIVATE ${CMAKE_SOURCE_DIR}/software/src)
