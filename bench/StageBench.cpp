@@ -11,12 +11,14 @@
 #include <memory>
 #include <vector>
 
+#include "TriangleSetupAvx2.hpp"  // private to the library: the include path names software/src
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 #include "phongdiff/software/Pipeline.hpp"
 #include "phongdiff/software/PlaneSetup.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 #include "phongdiff/software/TileRasterizer.hpp"
 #include "phongdiff/software/TriangleSetup.hpp"
 
@@ -179,6 +181,60 @@ void BM_Setup(benchmark::State& state) {
     for (auto _ : state) setup(*d);
 }
 
+// setupTriangle alone (no perspective planes) over every triangle, the accepted ones and
+// their setup order kept in arrays; the same through setupTriangles8Avx2, eight at a time,
+// with the packing of its input and the compaction of its output timed too.
+void BM_SetupEdges(benchmark::State& state) {
+  if (StageData* d = dataOrSkip(state)) {
+    std::vector<RasterTriangle> raster(d->windows.size());
+    std::vector<std::uint8_t> swapped(d->windows.size());
+    for (auto _ : state) {
+      std::size_t n = 0;
+      for (const auto& w : d->windows) {
+        std::array<int, 3> order;
+        if (!software::setupTriangle(w, d->width, d->height, raster[n], order)) continue;
+        swapped[n++] = order[0] == 1;
+      }
+      benchmark::DoNotOptimize(n);
+      benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(d->windows.size()));
+  }
+}
+
+void BM_SetupEdges8(benchmark::State& state) {
+  if (!software::avx2Supported()) return state.SkipWithError("no AVX2 on this CPU");
+  if (StageData* d = dataOrSkip(state)) {
+    std::vector<RasterTriangle> raster(d->windows.size());
+    std::vector<std::uint8_t> swapped(d->windows.size());
+    for (auto _ : state) {
+      std::size_t n = 0;
+      for (std::size_t t = 0; t < d->windows.size(); t += 8) {
+        const int count = int(std::min<std::size_t>(8, d->windows.size() - t));
+        software::WindowTriangles8 in;
+        for (int i = 0; i < count; ++i)
+          for (int k = 0; k < 3; ++k) {
+            in.x[k][i] = d->windows[t + i][k].x;
+            in.y[k][i] = d->windows[t + i][k].y;
+            in.z[k][i] = d->windows[t + i][k].z;
+          }
+        RasterTriangle out[8];
+        unsigned flipped;
+        for (unsigned m =
+                 software::setupTriangles8Avx2(in, count, d->width, d->height, out, &flipped);
+             m != 0; m &= m - 1) {
+          const int i = __builtin_ctz(m);
+          raster[n] = out[i];
+          swapped[n++] = (flipped >> i) & 1u;
+        }
+      }
+      benchmark::DoNotOptimize(n);
+      benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(d->windows.size()));
+  }
+}
+
 void BM_Bin(benchmark::State& state) {
   if (StageData* d = dataOrSkip(state))
     for (auto _ : state) bin(*d);
@@ -200,6 +256,8 @@ void BM_Shade(benchmark::State& state) {
 // Argument: 0 the 1M sphere at 1920x1080, 1 h3. One thread each (the pipeline runs the
 // rasterization and shading bands on its pool; here they run in a row).
 BENCHMARK(BM_Setup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetupEdges)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetupEdges8)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Bin)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Shade)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
