@@ -202,36 +202,52 @@ void BM_SetupEdges(benchmark::State& state) {
   }
 }
 
+// Second argument 1: the input packed into WindowTriangles8 before the timing (the cost of
+// the setup alone), else packed in the loop from the AoS window vertices.
 void BM_SetupEdges8(benchmark::State& state) {
   if (!software::avx2Supported()) return state.SkipWithError("no AVX2 on this CPU");
   if (StageData* d = dataOrSkip(state)) {
-    std::vector<RasterTriangle> raster(d->windows.size());
-    std::vector<std::uint8_t> swapped(d->windows.size());
+    const std::size_t size = d->windows.size();
+    auto pack = [&](std::size_t t, software::WindowTriangles8& in) {
+      for (std::size_t i = 0; i < 8 && t + i < size; ++i)
+        for (int k = 0; k < 3; ++k) {
+          in.x[k][i] = d->windows[t + i][k].x;
+          in.y[k][i] = d->windows[t + i][k].y;
+          in.z[k][i] = d->windows[t + i][k].z;
+        }
+    };
+    const bool prepacked = state.range(1) != 0;
+    std::vector<software::WindowTriangles8> packed(prepacked ? (size + 7) / 8 : 0);
+    for (std::size_t b = 0; b < packed.size(); ++b) pack(8 * b, packed[b]);
+    std::vector<RasterTriangle> raster(size);
+    std::vector<std::uint8_t> swapped(size);
     for (auto _ : state) {
       std::size_t n = 0;
-      for (std::size_t t = 0; t < d->windows.size(); t += 8) {
-        const int count = int(std::min<std::size_t>(8, d->windows.size() - t));
-        software::WindowTriangles8 in;
-        for (int i = 0; i < count; ++i)
-          for (int k = 0; k < 3; ++k) {
-            in.x[k][i] = d->windows[t + i][k].x;
-            in.y[k][i] = d->windows[t + i][k].y;
-            in.z[k][i] = d->windows[t + i][k].z;
-          }
-        RasterTriangle out[8];
+      for (std::size_t t = 0; t < size; t += 8) {
+        const int count = int(std::min<std::size_t>(8, size - t));
+        software::WindowTriangles8 local;
+        const software::WindowTriangles8* in = &local;
+        if (prepacked)
+          in = &packed[t / 8];
+        else
+          pack(t, local);
+        // Set up in place at raster[n..n + count) (n <= t: there is room), then the accepted
+        // lanes moved down over the rejected ones.
         unsigned flipped;
-        for (unsigned m =
-                 software::setupTriangles8Avx2(in, count, d->width, d->height, out, &flipped);
-             m != 0; m &= m - 1) {
+        const unsigned accepted = software::setupTriangles8Avx2(*in, count, d->width, d->height,
+                                                                raster.data() + n, &flipped);
+        std::size_t j = n;
+        for (unsigned m = accepted; m != 0; m &= m - 1) {
           const int i = __builtin_ctz(m);
-          raster[n] = out[i];
-          swapped[n++] = (flipped >> i) & 1u;
+          if (n + i != j) raster[j] = raster[n + i];
+          swapped[j++] = (flipped >> i) & 1u;
         }
+        n = j;
       }
       benchmark::DoNotOptimize(n);
       benchmark::ClobberMemory();
     }
-    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(d->windows.size()));
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(size));
   }
 }
 
@@ -257,7 +273,12 @@ void BM_Shade(benchmark::State& state) {
 // rasterization and shading bands on its pool; here they run in a row).
 BENCHMARK(BM_Setup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SetupEdges)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SetupEdges8)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetupEdges8)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Bin)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Shade)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -65,33 +66,91 @@ inline __m256 blendFloat(__m256 a, __m256 b, __m256i mask) {
   return _mm256_blendv_ps(a, b, _mm256_castsi256_ps(mask));
 }
 
-// p[0] and p[1] exchanged on the lanes of `mask`.
-inline void swapFirstTwo(__m256 (&p)[3], __m256i mask) {
-  const __m256 p0 = p[0];
-  p[0] = blendFloat(p[0], p[1], mask);
-  p[1] = blendFloat(p[1], p0, mask);
-}
-
 inline unsigned laneBits(__m256i mask) {
   return static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(mask)));
 }
 
-// What the lanes hand to the per-lane stores.
-struct Lanes {
-  alignas(32) std::int64_t c[3][2][4];  // edge k, lane i: c[k][i & 1][i >> 1]
-  alignas(32) std::int64_t area[2][4];
-  alignas(32) std::int32_t dcdx[3][8], dcdy[3][8], bias[3][8];
-  alignas(32) std::int32_t minX[8], maxX[8], minY[8], maxY[8], int32Edges[8];
-  alignas(32) float z0[8], dzdx[8], dzdy[8];
+// The stores below write RasterTriangle's bytes directly, in 16- and 8-byte pieces.
+static_assert(offsetof(EdgePlane, c) == 0 && offsetof(EdgePlane, bias) == 8 &&
+              offsetof(EdgePlane, dcdx) == 16 && offsetof(EdgePlane, dcdy) == 20 &&
+              sizeof(EdgePlane) == 24);
+static_assert(offsetof(RasterTriangle, edge) == 0 && offsetof(RasterTriangle, area) == 72 &&
+              offsetof(RasterTriangle, minX) == 80 && offsetof(RasterTriangle, maxX) == 84 &&
+              offsetof(RasterTriangle, minY) == 88 && offsetof(RasterTriangle, maxY) == 92 &&
+              offsetof(RasterTriangle, z0) == 96 && offsetof(RasterTriangle, dzdx) == 100 &&
+              offsetof(RasterTriangle, dzdy) == 104 &&
+              offsetof(RasterTriangle, int32Edges) == 108 && sizeof(bool) == 1 &&
+              sizeof(RasterTriangle) == 112);
+
+// The eight lanes' results transposed into RasterTriangle's byte layout. A 16-byte piece of
+// lane i is the 128-bit half i >> 2 of quad[i & 3]; an 8-byte piece of lane i is 64-bit
+// element i & 1 of that half of pair[(i >> 1) & 1].
+struct Rows {
+  __m256i edgeCBias[3][4];   // c, bias (int64 each)
+  __m256i edgeSlopes[3][2];  // dcdx, dcdy
+  __m256i area[2];
+  __m256i box[4];    // minX, maxX, minY, maxY
+  __m256i depth[4];  // z0, dzdx, dzdy, int32Edges as int32 0 or 1 (the bool, then padding)
 };
 
-inline void storeWide(std::int64_t (&dst)[2][4], Wide w) {
-  _mm256_store_si256(reinterpret_cast<__m256i*>(dst[0]), w.even);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(dst[1]), w.odd);
+// a, b, c, d (int32 lanes) into quads: lane i's {a_i, b_i, c_i, d_i}.
+inline void transpose4(__m256i a, __m256i b, __m256i c, __m256i d, __m256i (&quad)[4]) {
+  const __m256i ab0 = _mm256_unpacklo_epi32(a, b), ab1 = _mm256_unpackhi_epi32(a, b);
+  const __m256i cd0 = _mm256_unpacklo_epi32(c, d), cd1 = _mm256_unpackhi_epi32(c, d);
+  quad[0] = _mm256_unpacklo_epi64(ab0, cd0);
+  quad[1] = _mm256_unpackhi_epi64(ab0, cd0);
+  quad[2] = _mm256_unpacklo_epi64(ab1, cd1);
+  quad[3] = _mm256_unpackhi_epi64(ab1, cd1);
 }
 
-inline void store(std::int32_t* dst, __m256i v) {
-  _mm256_store_si256(reinterpret_cast<__m256i*>(dst), v);
+// Wide values and int32 lanes b (widened as unsigned) into quads: lane i's {w_i, b_i}.
+inline void interleaveWide(Wide w, __m256i b, __m256i (&quad)[4]) {
+  const __m256i bEven = _mm256_and_si256(b, _mm256_set1_epi64x(0xFFFFFFFFll));
+  const __m256i bOdd = _mm256_srli_epi64(b, 32);
+  quad[0] = _mm256_unpacklo_epi64(w.even, bEven);
+  quad[1] = _mm256_unpacklo_epi64(w.odd, bOdd);
+  quad[2] = _mm256_unpackhi_epi64(w.even, bEven);
+  quad[3] = _mm256_unpackhi_epi64(w.odd, bOdd);
+}
+
+// Wide values into pairs: lane i's value is element i & 1 of half i >> 2 of pair[(i >> 1) & 1].
+inline void pairWide(Wide w, __m256i (&pair)[2]) {
+  pair[0] = _mm256_unpacklo_epi64(w.even, w.odd);
+  pair[1] = _mm256_unpackhi_epi64(w.even, w.odd);
+}
+
+template <int Half>
+inline __m128i half(__m256i v) {
+  if constexpr (Half == 0)
+    return _mm256_castsi256_si128(v);
+  else
+    return _mm256_extracti128_si256(v, 1);
+}
+
+inline void store16(unsigned char* p, __m128i v) {
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v);
+}
+
+template <int Element>
+inline void store8(unsigned char* p, __m128i v) {
+  if constexpr (Element == 0)
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(p), v);
+  else
+    _mm_storeh_pd(reinterpret_cast<double*>(p), _mm_castsi128_pd(v));
+}
+
+// All of lane I's RasterTriangle, padding included.
+template <int I>
+inline void writeLane(const Rows& r, RasterTriangle* t) {
+  constexpr int h = I >> 2, q = I & 3, pr = (I >> 1) & 1, e = I & 1;
+  unsigned char* p = reinterpret_cast<unsigned char*>(t);
+  for (int k = 0; k < 3; ++k) {
+    store16(p + 24 * k, half<h>(r.edgeCBias[k][q]));
+    store8<e>(p + 24 * k + 16, half<h>(r.edgeSlopes[k][pr]));
+  }
+  store8<e>(p + 72, half<h>(r.area[pr]));
+  store16(p + 80, half<h>(r.box[q]));
+  store16(p + 96, half<h>(r.depth[q]));
 }
 
 }  // namespace
@@ -101,18 +160,30 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
   const unsigned live = count >= 8 ? 0xFFu : count <= 0 ? 0u : (1u << count) - 1u;
   const __m256i zero = _mm256_setzero_si256();
 
+  const __m256 fx0 = _mm256_load_ps(in.x[0]), fx1 = _mm256_load_ps(in.x[1]),
+               fx2 = _mm256_load_ps(in.x[2]);
+  const __m256 fy0 = _mm256_load_ps(in.y[0]), fy1 = _mm256_load_ps(in.y[1]),
+               fy2 = _mm256_load_ps(in.y[2]);
+  const __m256 fz0 = _mm256_load_ps(in.z[0]), fz1 = _mm256_load_ps(in.z[1]),
+               fz2 = _mm256_load_ps(in.z[2]);
+
   // snapToFixed: (v - 0.5) * 256, each rounded in float, then cvtps2dq.
   __m256i x[3], y[3];
   __m256i rangeSigns = zero;
   {
     const __m256 half = _mm256_set1_ps(0.5f), scale = _mm256_set1_ps(float(kFixedOne));
     const __m256i offset = _mm256_set1_epi32(kRangeOffset);
-    for (int k = 0; k < 3; ++k) {
-      x[k] = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(in.x[k]), half), scale));
-      y[k] = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(in.y[k]), half), scale));
-      rangeSigns = _mm256_or_si256(rangeSigns, _mm256_add_epi32(x[k], offset));
-      rangeSigns = _mm256_or_si256(rangeSigns, _mm256_add_epi32(y[k], offset));
-    }
+    auto snap = [&](__m256 v) {
+      const __m256i s = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_sub_ps(v, half), scale));
+      rangeSigns = _mm256_or_si256(rangeSigns, _mm256_add_epi32(s, offset));
+      return s;
+    };
+    x[0] = snap(fx0);
+    x[1] = snap(fx1);
+    x[2] = snap(fx2);
+    y[0] = snap(fy0);
+    y[1] = snap(fy1);
+    y[2] = snap(fy2);
   }
   const unsigned scalarLanes = laneBits(rangeSigns) & live;
 
@@ -138,8 +209,11 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
     y[1] = _mm256_blendv_epi8(y[1], y0, negative);
   }
 
-  Lanes l;
-  storeWide(l.area, area);
+  Rows rows;
+  {
+    // |area| of lanes 0..7 in the layout of pairs: the area is a lone 8-byte piece.
+    pairWide(area, rows.area);
+  }
 
   // Pixel box, as setupTriangle.
   constexpr int adj = kBottomEdgeRule ? 1 : 0;
@@ -160,10 +234,7 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
   const __m256i rejected = _mm256_or_si256(
       zeroArea, _mm256_or_si256(_mm256_cmpgt_epi32(minX, maxX), _mm256_cmpgt_epi32(minY, maxY)));
   const unsigned vectorAccepted = ~laneBits(rejected) & live & ~scalarLanes;
-  store(l.minX, minX);
-  store(l.maxX, maxX);
-  store(l.minY, minY);
-  store(l.maxY, maxY);
+  transpose4(minX, maxX, minY, maxY, rows.box);
 
   // Edges with the fill bias, and the extents for the int32 bound.
   __m256i extentX = zero, extentY = zero;  // largest |dcdy|, |dcdx|
@@ -171,19 +242,20 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
     const int j = (i + 1) % 3;
     const __m256i dcdx = _mm256_sub_epi32(y[i], y[j]);
     const __m256i dcdy = _mm256_sub_epi32(x[i], x[j]);
-    storeWide(l.c[i], subWide(mulWide(dcdx, x[i]), mulWide(dcdy, y[i])));
+    const Wide c = subWide(mulWide(dcdx, x[i]), mulWide(dcdy, y[i]));
     const __m256i horizontalOwner =
         kBottomEdgeRule ? _mm256_cmpgt_epi32(zero, dcdy) : _mm256_cmpgt_epi32(dcdy, zero);
     const __m256i owns =
         _mm256_or_si256(_mm256_cmpgt_epi32(zero, dcdx),
                         _mm256_and_si256(_mm256_cmpeq_epi32(dcdx, zero), horizontalOwner));
-    store(l.dcdx[i], dcdx);
-    store(l.dcdy[i], dcdy);
-    store(l.bias[i], _mm256_srli_epi32(owns, 31));
+    interleaveWide(c, _mm256_srli_epi32(owns, 31), rows.edgeCBias[i]);
+    rows.edgeSlopes[i][0] = _mm256_unpacklo_epi32(dcdx, dcdy);
+    rows.edgeSlopes[i][1] = _mm256_unpackhi_epi32(dcdx, dcdy);
     extentX = _mm256_max_epi32(extentX, _mm256_abs_epi32(dcdy));
     extentY = _mm256_max_epi32(extentY, _mm256_abs_epi32(dcdx));
   }
 
+  __m256i int32Edges;
   // edgeValuesFitInt32: both extents <= INT32_MAX / 256, then 2xy + 256 (x + y) <= INT32_MAX
   // in int64. Where the first holds, x, y < 2^23: xy < 2^46 and 256 (x + y) < 2^32, so the
   // sum is exact; 256 (x + y) is taken as unsigned 32-bit when widened.
@@ -202,69 +274,54 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
     const __m256i limit = _mm256_set1_epi64x(kLimit);
     const __m256i over =
         narrowMask(_mm256_cmpgt_epi64(boundEven, limit), _mm256_cmpgt_epi64(boundOdd, limit));
-    store(l.int32Edges, _mm256_andnot_si256(_mm256_or_si256(tooWide, over), _mm256_set1_epi32(1)));
+    int32Edges = _mm256_andnot_si256(_mm256_or_si256(tooWide, over), _mm256_set1_epi32(1));
   }
 
   // Depth plane from the unsnapped floats in setup order, the operations of setupTriangle
   // in its order.
   {
-    __m256 px[3], py[3], pz[3];
-    for (int k = 0; k < 3; ++k) {
-      px[k] = _mm256_load_ps(in.x[k]);
-      py[k] = _mm256_load_ps(in.y[k]);
-      pz[k] = _mm256_load_ps(in.z[k]);
-    }
-    swapFirstTwo(px, negative);
-    swapFirstTwo(py, negative);
-    swapFirstTwo(pz, negative);
-    const __m256 dx01f = _mm256_sub_ps(px[0], px[1]), dy01f = _mm256_sub_ps(py[0], py[1]);
-    const __m256 dx20f = _mm256_sub_ps(px[2], px[0]), dy20f = _mm256_sub_ps(py[2], py[0]);
+    // Named vectors, no arrays: an array of vectors taken by reference was copied through
+    // the stack in 16-byte pieces and read back whole, which stalls the store forwarding.
+    const __m256 p0x = blendFloat(fx0, fx1, negative), p1x = blendFloat(fx1, fx0, negative);
+    const __m256 p0y = blendFloat(fy0, fy1, negative), p1y = blendFloat(fy1, fy0, negative);
+    const __m256 p0z = blendFloat(fz0, fz1, negative), p1z = blendFloat(fz1, fz0, negative);
+    const __m256 p2x = fx2, p2y = fy2, p2z = fz2;
+    const __m256 dx01f = _mm256_sub_ps(p0x, p1x), dy01f = _mm256_sub_ps(p0y, p1y);
+    const __m256 dx20f = _mm256_sub_ps(p2x, p0x), dy20f = _mm256_sub_ps(p2y, p0y);
     const __m256 ooa =
         _mm256_div_ps(_mm256_set1_ps(1.0f),
                       _mm256_sub_ps(_mm256_mul_ps(dx01f, dy20f), _mm256_mul_ps(dy01f, dx20f)));
     const __m256 dx20o = _mm256_mul_ps(dx20f, ooa), dy20o = _mm256_mul_ps(dy20f, ooa);
     const __m256 dx01o = _mm256_mul_ps(dx01f, ooa), dy01o = _mm256_mul_ps(dy01f, ooa);
-    const __m256 dz01 = _mm256_sub_ps(pz[0], pz[1]), dz20 = _mm256_sub_ps(pz[2], pz[0]);
+    const __m256 dz01 = _mm256_sub_ps(p0z, p1z), dz20 = _mm256_sub_ps(p2z, p0z);
     __m256 dzdx = _mm256_sub_ps(_mm256_mul_ps(dz01, dy20o), _mm256_mul_ps(dz20, dy01o));
     __m256 dzdy = _mm256_sub_ps(_mm256_mul_ps(dz20, dx01o), _mm256_mul_ps(dz01, dx20o));
     const __m256 half = _mm256_set1_ps(0.5f);
-    const __m256 x0c = _mm256_sub_ps(px[0], half), y0c = _mm256_sub_ps(py[0], half);
+    const __m256 x0c = _mm256_sub_ps(p0x, half), y0c = _mm256_sub_ps(p0y, half);
     __m256 z0 =
-        _mm256_sub_ps(pz[0], _mm256_add_ps(_mm256_mul_ps(dzdx, x0c), _mm256_mul_ps(dzdy, y0c)));
+        _mm256_sub_ps(p0z, _mm256_add_ps(_mm256_mul_ps(dzdx, x0c), _mm256_mul_ps(dzdy, y0c)));
     // The constant-depth fallback where the plane is not finite.
     const __m256i fallback =
         _mm256_or_si256(nonFinite(z0), _mm256_or_si256(nonFinite(dzdx), nonFinite(dzdy)));
     const __m256 mean =
-        _mm256_div_ps(_mm256_add_ps(_mm256_add_ps(pz[0], pz[1]), pz[2]), _mm256_set1_ps(3.0f));
+        _mm256_div_ps(_mm256_add_ps(_mm256_add_ps(p0z, p1z), p2z), _mm256_set1_ps(3.0f));
     z0 = blendFloat(z0, mean, fallback);
     dzdx = blendFloat(dzdx, _mm256_setzero_ps(), fallback);
     dzdy = blendFloat(dzdy, _mm256_setzero_ps(), fallback);
-    _mm256_store_ps(l.z0, z0);
-    _mm256_store_ps(l.dzdx, dzdx);
-    _mm256_store_ps(l.dzdy, dzdy);
+    transpose4(_mm256_castps_si256(z0), _mm256_castps_si256(dzdx), _mm256_castps_si256(dzdy),
+               int32Edges, rows.depth);
   }
 
-  for (unsigned m = vectorAccepted; m != 0; m &= m - 1) {
-    const int i = __builtin_ctz(m);
-    const int half = i & 1, slot = i >> 1;
-    RasterTriangle& t = out[i];
-    for (int k = 0; k < 3; ++k) {
-      EdgePlane& e = t.edge[k];
-      e.c = l.c[k][half][slot];
-      e.bias = l.bias[k][i];
-      e.dcdx = l.dcdx[k][i];
-      e.dcdy = l.dcdy[k][i];
-    }
-    t.area = l.area[half][slot];
-    t.minX = l.minX[i];
-    t.maxX = l.maxX[i];
-    t.minY = l.minY[i];
-    t.maxY = l.maxY[i];
-    t.z0 = l.z0[i];
-    t.dzdx = l.dzdx[i];
-    t.dzdy = l.dzdy[i];
-    t.int32Edges = l.int32Edges[i] != 0;
-  }
+  // Every lane below count is written, accepted or not (the others' contents are left
+  // open): no branch on acceptance. The lanes set up by setupTriangle are overwritten below.
+  if (count > 0) writeLane<0>(rows, out);
+  if (count > 1) writeLane<1>(rows, out + 1);
+  if (count > 2) writeLane<2>(rows, out + 2);
+  if (count > 3) writeLane<3>(rows, out + 3);
+  if (count > 4) writeLane<4>(rows, out + 4);
+  if (count > 5) writeLane<5>(rows, out + 5);
+  if (count > 6) writeLane<6>(rows, out + 6);
+  if (count > 7) writeLane<7>(rows, out + 7);
   unsigned accepted = vectorAccepted;
   unsigned swappedBits = laneBits(negative) & vectorAccepted;
 
