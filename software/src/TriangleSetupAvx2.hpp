@@ -12,12 +12,13 @@ struct WindowTriangles8 {
   alignas(32) float x[3][8], y[3][8], z[3][8];
 };
 
-// Sets up lanes 0..count-1 (count <= 8; other lanes ignored). Returns a bit mask: bit i set
-// where setupTriangle would return true for lane i; for those lanes out[i] is exactly what
-// setupTriangle writes (at index i, not packed: the caller compacts) and bit i of *swapped is
-// set where its order is {1,0,2} (else {0,1,2}). out[i] of the other lanes may be written
-// with anything. Lanes whose snapped coordinates lie outside what the lanes compute exactly
-// (|snapped| > 2^30: beyond about 4.19 million pixels, or non-finite) go to setupTriangle.
+// Sets up lanes 0..count-1 (count <= 8; other lanes ignored, out[count..7] not written).
+// Returns a bit mask: bit i set where setupTriangle would return true for lane i; for those
+// lanes out[i] is exactly what setupTriangle writes (at index i, not packed: the caller
+// compacts) and bit i of *swapped is set where its order is {1,0,2} (else {0,1,2}). out[i] of
+// a rejected lane below count may be written with anything. Lanes with a snapped coordinate
+// outside [-2^30, 2^30 - 1] (beyond about +-4.19 million pixels), NaN or infinite, go to
+// setupTriangle itself.
 unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
                              RasterTriangle* out, unsigned* swapped);
 
