@@ -1,9 +1,9 @@
 // The eight-lane triangle setup against setupTriangle, lane by lane and field by field (float
-// fields by their bits): random triangles of every awkward kind (1-3 px, large, slivers,
-// zero area, clockwise, boxes off the framebuffer, snapping ties, horizontal edges, depth
-// planes that overflow, coordinates at and past the edge of the lanes' exact range, NaN and
-// inf), in batches of 1 to 8 lanes on framebuffers of several sizes. Each test also counts
-// that its inputs reached the cases it is there for.
+// fields by their bits, a NaN as any NaN: see sameFloat): random triangles of every awkward kind
+// (1-3 px, large, slivers, zero area, clockwise, boxes off the framebuffer, snapping ties,
+// horizontal edges, depth planes that overflow, coordinates at and past the edge of the lanes'
+// exact range, NaN and inf), in batches of 1 to 8 lanes on framebuffers of several sizes. Each test
+// also counts that its inputs reached the cases it is there for.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "TriangleSetupAvx2.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
@@ -100,9 +101,17 @@ std::string describe(const Triangle& v) {
   return s;
 }
 
-// Field-by-field identity (float fields by their bits); empty when identical.
+// The same float bits, or both NaN. Which NaN comes out of an operation on two NaNs (a
+// sum of NaN depths in the fallback, say) is not fixed by setupTriangle's source: x86 returns
+// the first operand's, and the compiler may order a commutative operation either way (the
+// sanitizer build's setupTriangle returns another NaN than this build's for some inputs).
+bool sameFloat(float a, float b) {
+  return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b) ||
+         (std::isnan(a) && std::isnan(b));
+}
+
+// Field-by-field identity (float fields by their bits, NaN as NaN); empty when identical.
 std::string difference(const RasterTriangle& a, const RasterTriangle& b) {
-  auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f); };
   std::string d;
   for (int k = 0; k < 3; ++k) {
     const EdgePlane &ea = a.edge[k], &eb = b.edge[k];
@@ -111,9 +120,9 @@ std::string difference(const RasterTriangle& a, const RasterTriangle& b) {
   }
   if (a.area != b.area) d += "area ";
   if (a.minX != b.minX || a.maxX != b.maxX || a.minY != b.minY || a.maxY != b.maxY) d += "box ";
-  if (bits(a.z0) != bits(b.z0)) d += "z0 ";
-  if (bits(a.dzdx) != bits(b.dzdx)) d += "dzdx ";
-  if (bits(a.dzdy) != bits(b.dzdy)) d += "dzdy ";
+  if (!sameFloat(a.z0, b.z0)) d += "z0 ";
+  if (!sameFloat(a.dzdx, b.dzdx)) d += "dzdx ";
+  if (!sameFloat(a.dzdy, b.dzdy)) d += "dzdy ";
   if (a.int32Edges != b.int32Edges) d += "int32Edges ";
   return d;
 }
@@ -500,8 +509,12 @@ TEST(TriangleSetupAvx2, SetsUpOnlyTheLanesBelowCount) {
   unsigned swapped = 0;
   EXPECT_EQ(setupTriangles8Avx2(in, 0, 64, 64, out, &swapped), 0u);
   EXPECT_EQ(swapped, 0u);
-  for (int count = 1; count <= 8; ++count)
-    EXPECT_EQ(setupTriangles8Avx2(in, count, 64, 64, out, &swapped), (1u << count) - 1u);
+  for (int count = 1; count <= 8; ++count) {
+    // Into an array of exactly count elements (a write past it shows under ASan).
+    std::vector<RasterTriangle> exact(static_cast<std::size_t>(count));
+    EXPECT_EQ(setupTriangles8Avx2(in, count, 64, 64, exact.data(), &swapped), (1u << count) - 1u);
+  }
+  EXPECT_EQ(setupTriangles8Avx2(in, 8, 64, 64, out, &swapped), 0xFFu);
   RasterTriangle ref;
   std::array<int, 3> order;
   ASSERT_TRUE(setupTriangle(small, 64, 64, ref, order));
