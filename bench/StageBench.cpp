@@ -11,12 +11,14 @@
 #include <memory>
 #include <vector>
 
+#include "TriangleSetupAvx2.hpp"  // private to the library: the include path names software/src
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/BandShader.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 #include "phongdiff/software/Pipeline.hpp"
 #include "phongdiff/software/PlaneSetup.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 #include "phongdiff/software/TileRasterizer.hpp"
 #include "phongdiff/software/TriangleSetup.hpp"
 
@@ -186,6 +188,76 @@ void BM_Setup(benchmark::State& state) {
     for (auto _ : state) setup(*d);
 }
 
+// setupTriangle alone (no perspective planes) over every triangle, the accepted ones and
+// their setup order kept in arrays; the same through setupTriangles8Avx2, eight at a time,
+// with the packing of its input and the compaction of its output timed too.
+void BM_SetupEdges(benchmark::State& state) {
+  if (StageData* d = dataOrSkip(state)) {
+    std::vector<RasterTriangle> raster(d->windows.size());
+    std::vector<std::uint8_t> swapped(d->windows.size());
+    for (auto _ : state) {
+      std::size_t n = 0;
+      for (const auto& w : d->windows) {
+        std::array<int, 3> order;
+        if (!software::setupTriangle(w, d->width, d->height, raster[n], order)) continue;
+        swapped[n++] = order[0] == 1;
+      }
+      benchmark::DoNotOptimize(n);
+      benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(d->windows.size()));
+  }
+}
+
+// Second argument 1: the input packed into WindowTriangles8 before the timing (the cost of
+// the setup alone), else packed in the loop from the AoS window vertices.
+void BM_SetupEdges8(benchmark::State& state) {
+  if (!software::avx2Supported()) return state.SkipWithError("no AVX2 on this CPU");
+  if (StageData* d = dataOrSkip(state)) {
+    const std::size_t size = d->windows.size();
+    auto pack = [&](std::size_t t, software::WindowTriangles8& in) {
+      for (std::size_t i = 0; i < 8 && t + i < size; ++i)
+        for (int k = 0; k < 3; ++k) {
+          in.x[k][i] = d->windows[t + i][k].x;
+          in.y[k][i] = d->windows[t + i][k].y;
+          in.z[k][i] = d->windows[t + i][k].z;
+        }
+    };
+    const bool prepacked = state.range(1) != 0;
+    std::vector<software::WindowTriangles8> packed(prepacked ? (size + 7) / 8 : 0);
+    for (std::size_t b = 0; b < packed.size(); ++b) pack(8 * b, packed[b]);
+    std::vector<RasterTriangle> raster(size);
+    std::vector<std::uint8_t> swapped(size);
+    for (auto _ : state) {
+      std::size_t n = 0;
+      for (std::size_t t = 0; t < size; t += 8) {
+        const int count = int(std::min<std::size_t>(8, size - t));
+        software::WindowTriangles8 local;
+        const software::WindowTriangles8* in = &local;
+        if (prepacked)
+          in = &packed[t / 8];
+        else
+          pack(t, local);
+        // Set up in place at raster[n..n + count) (n <= t: there is room), then the accepted
+        // lanes moved down over the rejected ones.
+        unsigned flipped;
+        const unsigned accepted = software::setupTriangles8Avx2(*in, count, d->width, d->height,
+                                                                raster.data() + n, &flipped);
+        std::size_t j = n;
+        for (unsigned m = accepted; m != 0; m &= m - 1) {
+          const int i = __builtin_ctz(m);
+          if (n + i != j) raster[j] = raster[n + i];
+          swapped[j++] = (flipped >> i) & 1u;
+        }
+        n = j;
+      }
+      benchmark::DoNotOptimize(n);
+      benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(size));
+  }
+}
+
 void BM_Bin(benchmark::State& state) {
   if (StageData* d = dataOrSkip(state))
     for (auto _ : state) bin(*d);
@@ -207,6 +279,13 @@ void BM_Shade(benchmark::State& state) {
 // Argument: 0 the 1M sphere at 1920x1080, 1 h3. One thread each (the pipeline runs the
 // rasterization and shading bands on its pool; here they run in a row).
 BENCHMARK(BM_Setup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetupEdges)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetupEdges8)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Bin)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Shade)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
