@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "PipelinePieces.hpp"
+#include "TriangleSetupAvx2.hpp"
 #include "VertexLightingAvx2.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneFrame.hpp"
@@ -305,18 +306,61 @@ void Pipeline<T>::rasterizeBand(int band) {
                               {local.data(), static_cast<std::size_t>(n)}, depthTest, target);
     n = 0;
   };
+  auto accept = [&](std::int32_t id) {
+    local[n] = static_cast<std::int32_t>(ids.size());
+    ids.push_back(id);
+  };
+  // Unclipped triangles are set up eight at a time where the CPU has AVX2 (the same bits:
+  // TriangleSetupAvx2.hpp); the others, and any pending group before them, keep draw order.
+  const bool lanes = shadingKernel() == ShadingKernel::Avx2;
+  WindowTriangles8 group;
+  std::array<std::uint32_t, 8> groupDraw;
+  int g = 0;
+  auto setUpGroup = [&] {
+    if (g == 0) return;
+    if (n + 8 > kBatch) flush();
+    unsigned swapped = 0;
+    const unsigned kept = setupTriangles8Avx2(group, g, width_, height_, &tris[n], &swapped);
+    const int base = n;
+    for (int i = 0; i < g; ++i) {
+      if ((kept >> i & 1u) == 0) continue;
+      if (n != base + i) tris[n] = tris[base + i];  // over a rejected lane: order is kept
+      accept(pieceId(groupDraw[static_cast<std::size_t>(i)], 0, (swapped >> i & 1u) != 0));
+      ++n;
+    }
+    g = 0;
+    if (n == kBatch) flush();
+  };
   for (const ChunkBins& chunk : bins_) {
     const std::uint32_t* draw = chunk.draws.data() + chunk.bandStart[band];
     const std::uint32_t* end = chunk.draws.data() + chunk.bandStart[band + 1];
-    for (; draw != end; ++draw)
+    for (; draw != end; ++draw) {
+      if (lanes) {
+        const scene::TriangleRef ref = drawOrder_[*draw];
+        const ObjectData& o = objects_[ref.object];
+        const glm::uvec3 idx = o.triangles[ref.triangle];
+        if ((o.code[idx.x] | o.code[idx.y] | o.code[idx.z]) == 0) {
+          for (int k = 0; k < 3; ++k) {
+            const WindowVertex& w = o.screen[idx[k]].window;
+            group.x[k][g] = w.x;
+            group.y[k][g] = w.y;
+            group.z[k][g] = w.z;
+          }
+          groupDraw[static_cast<std::size_t>(g)] = *draw;
+          if (++g == 8) setUpGroup();
+          continue;
+        }
+        setUpGroup();
+      }
       forEachSetUp(
           *draw, [&]() -> RasterTriangle& { return tris[n]; },
           [&](std::int32_t id) {
-            local[n] = static_cast<std::int32_t>(ids.size());
-            ids.push_back(id);
+            accept(id);
             if (++n == kBatch) flush();
           });
+    }
   }
+  setUpGroup();
   if (n > 0) flush();
   bandIds_[static_cast<std::size_t>(band)] = std::move(ids);
 }
