@@ -167,12 +167,13 @@ typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& 
 }
 
 template <typename T>
-bool Pipeline<T>::rowSpan(std::uint32_t draw, int& first, int& last) const {
+bool Pipeline<T>::rowSpan(std::uint32_t draw, int& first, int& last, bool& unclipped) const {
   const scene::TriangleRef ref = drawOrder_[draw];
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
   const std::uint32_t codes = o.code[idx.x] | o.code[idx.y] | o.code[idx.z];
-  if (codes == 0) {
+  unclipped = codes == 0;
+  if (unclipped) {
     // Unclipped: the rows setupTriangle will find (or fewer: it may still drop it).
     const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
     const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
@@ -202,13 +203,16 @@ void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
   const std::size_t b = c * kChunkSize;
   const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
   std::array<std::array<int, 2>, kChunkSize> bands;  // first and last band, or {1, 0}
+  std::array<std::uint32_t, kChunkSize> entry;         // the draw index and its flag
   start.assign(static_cast<std::size_t>(bands_) + 1, 0);
   for (std::size_t i = b; i < e; ++i) {
     int first = 0, last = -1;
+    bool unclipped = false;
     std::array<int, 2>& span = bands[i - b];
     span = {1, 0};
-    if (!rowSpan(static_cast<std::uint32_t>(i), first, last)) continue;
+    if (!rowSpan(static_cast<std::uint32_t>(i), first, last, unclipped)) continue;
     span = {first / kBandRows, last / kBandRows};
+    entry[i - b] = static_cast<std::uint32_t>(i) | (unclipped ? kUnclippedEntry : 0u);
     for (int band = span[0]; band <= span[1]; ++band) ++start[static_cast<std::size_t>(band) + 1];
   }
   for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
@@ -216,7 +220,7 @@ void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
   for (std::size_t i = b; i < e; ++i) {
     const std::array<int, 2>& span = bands[i - b];
     for (int band = span[0]; band <= span[1]; ++band)
-      draws[start[static_cast<std::size_t>(band)]++] = static_cast<std::uint32_t>(i);
+      draws[start[static_cast<std::size_t>(band)]++] = entry[i - b];
   }
   // Each start moved to the next band's: shift back.
   for (std::size_t k = start.size() - 1; k > 0; --k) start[k] = start[k - 1];
@@ -335,25 +339,26 @@ void Pipeline<T>::rasterizeBand(int band) {
     const std::uint32_t* draw = chunk.draws.data() + chunk.bandStart[band];
     const std::uint32_t* end = chunk.draws.data() + chunk.bandStart[band + 1];
     for (; draw != end; ++draw) {
+      const std::uint32_t d = *draw & ~kUnclippedEntry;
       if (lanes) {
-        const scene::TriangleRef ref = drawOrder_[*draw];
-        const ObjectData& o = objects_[ref.object];
-        const glm::uvec3 idx = o.triangles[ref.triangle];
-        if ((o.code[idx.x] | o.code[idx.y] | o.code[idx.z]) == 0) {
+        if ((*draw & kUnclippedEntry) != 0) {
+          const scene::TriangleRef ref = drawOrder_[d];
+          const ObjectData& o = objects_[ref.object];
+          const glm::uvec3 idx = o.triangles[ref.triangle];
           for (int k = 0; k < 3; ++k) {
             const WindowVertex& w = o.screen[idx[k]].window;
             group.x[k][g] = w.x;
             group.y[k][g] = w.y;
             group.z[k][g] = w.z;
           }
-          groupDraw[static_cast<std::size_t>(g)] = *draw;
+          groupDraw[static_cast<std::size_t>(g)] = d;
           if (++g == 8) setUpGroup();
           continue;
         }
         setUpGroup();
       }
       forEachSetUp(
-          *draw, [&]() -> RasterTriangle& { return tris[n]; },
+          d, [&]() -> RasterTriangle& { return tris[n]; },
           [&](std::int32_t id) {
             accept(id);
             if (++n == kBatch) flush();

@@ -105,7 +105,9 @@ class Pipeline final : public PipelineBase {
   }
 
   // One chunk of the draw order binned per band by its triangles' pixel rows: band b's
-  // triangles, in draw order, are draws[bandStart[b] .. bandStart[b + 1]).
+  // triangles, in draw order, are draws[bandStart[b] .. bandStart[b + 1]): draw indices,
+  // with kUnclippedEntry set on those that need no clipping.
+  static constexpr std::uint32_t kUnclippedEntry = 1u << 31;
   struct ChunkBins {
     std::vector<std::uint32_t> bandStart;
     std::vector<std::uint32_t> draws;
@@ -123,7 +125,7 @@ class Pipeline final : public PipelineBase {
   ScreenVertex screenVertex(const glm::vec4& clip, const V4& clipT) const;
   SetupVertex setupVertex(const ClipVertex<T>& v) const;
   // The rows [first, last] the pieces of `draw` can cover; false when none is drawn.
-  bool rowSpan(std::uint32_t draw, int& first, int& last) const;
+  bool rowSpan(std::uint32_t draw, int& first, int& last, bool& unclipped) const;
   void binChunk(std::size_t c, ChunkBins& out) const;
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
   ShadeTriangle<T> shadeTriangle(std::int32_t id) const;
