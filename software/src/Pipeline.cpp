@@ -94,13 +94,10 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     terms_.push_back(
         scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms, options.model));
   }
-  if (options.visibility == scene::Visibility::Painter) {
+  // The z-buffer draws the objects' triangles in their own order: refOf computes it.
+  if (options.visibility == scene::Visibility::Painter)
     drawOrder_ = scene::painterOrder(world);  // the same order in either frame
-  } else {
-    for (std::uint32_t oi = 0; oi < objects_.size(); ++oi)
-      for (std::uint32_t t = 0; t < objects_[oi].triangles.size(); ++t)
-        drawOrder_.push_back({oi, t});
-  }
+  drawCount_ = static_cast<std::size_t>(first);
   bands_ = (height_ + kBandRows - 1) / kBandRows;
   depth_.resize(static_cast<std::size_t>(width_) * height_);
   winner_.resize(static_cast<std::size_t>(width_) * height_);
@@ -111,11 +108,21 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
   }
   // A winner id holds the draw index in its 27 high bits (pieceId).
   constexpr std::size_t kMaxTriangles = std::size_t{1} << (31 - kIdDrawShift);
-  if (drawOrder_.size() > kMaxTriangles)
+  if (drawCount_ > kMaxTriangles)
     throw scene::InputError(world.sourcePath, "/objects",
                             "at most " + std::to_string(kMaxTriangles) + " triangles in all");
-  bins_.resize((drawOrder_.size() + kChunkSize - 1) / kChunkSize);
+  bins_.resize((drawCount_ + kChunkSize - 1) / kChunkSize);
   bandIds_.resize(static_cast<std::size_t>(bands_));
+}
+
+template <typename T>
+scene::TriangleRef Pipeline<T>::refOf(std::uint32_t draw) const {
+  if (!drawOrder_.empty()) return drawOrder_[draw];
+  std::uint32_t o = 0;
+  while (o + 1 < objects_.size() &&
+         objects_[o + 1].firstPrimitive <= static_cast<std::int32_t>(draw))
+    ++o;
+  return {o, draw - static_cast<std::uint32_t>(objects_[o].firstPrimitive)};
 }
 
 template <typename T>
@@ -168,7 +175,7 @@ typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& 
 
 template <typename T>
 bool Pipeline<T>::rowSpan(std::uint32_t draw, int& first, int& last, bool& unclipped) const {
-  const scene::TriangleRef ref = drawOrder_[draw];
+  const scene::TriangleRef ref = refOf(draw);
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
   const std::uint32_t codes = o.code[idx.x] | o.code[idx.y] | o.code[idx.z];
@@ -201,9 +208,9 @@ void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
   std::vector<std::uint32_t> start = std::move(out.bandStart);
   std::vector<std::uint32_t> draws = std::move(out.draws);
   const std::size_t b = c * kChunkSize;
-  const std::size_t e = std::min(drawOrder_.size(), b + kChunkSize);
+  const std::size_t e = std::min(drawCount_, b + kChunkSize);
   std::array<std::array<int, 2>, kChunkSize> bands;  // first and last band, or {1, 0}
-  std::array<std::uint32_t, kChunkSize> entry;         // the draw index and its flag
+  std::array<std::uint32_t, kChunkSize> entry;       // the draw index and its flag
   start.assign(static_cast<std::size_t>(bands_) + 1, 0);
   for (std::size_t i = b; i < e; ++i) {
     int first = 0, last = -1;
@@ -280,7 +287,7 @@ template <typename T>
 ShadeTriangle<T> Pipeline<T>::shadeTriangle(std::int32_t id) const {
   const std::uint32_t draw = idDraw(id);
   const int fan = idFan(id);
-  const scene::TriangleRef ref = drawOrder_[draw];
+  const scene::TriangleRef ref = refOf(draw);
   ShadeTriangle<T> s{};
   int i = 0;
   forEachPiece(draw, [&](const std::array<SetupVertex, 3>& v, bool) {
@@ -342,7 +349,7 @@ void Pipeline<T>::rasterizeBand(int band) {
       const std::uint32_t d = *draw & ~kUnclippedEntry;
       if (lanes) {
         if ((*draw & kUnclippedEntry) != 0) {
-          const scene::TriangleRef ref = drawOrder_[d];
+          const scene::TriangleRef ref = refOf(d);
           const ObjectData& o = objects_[ref.object];
           const glm::uvec3 idx = o.triangles[ref.triangle];
           for (int k = 0; k < 3; ++k) {

@@ -12,7 +12,7 @@ namespace phongdiff::software {
 template <typename T>
 template <typename F>
 void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
-  const scene::TriangleRef ref = drawOrder_[draw];
+  const scene::TriangleRef ref = refOf(draw);
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
   const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];

@@ -57,14 +57,14 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
           : bandIds_[static_cast<std::size_t>(py / kBandRows)][static_cast<std::size_t>(local)];
   // Every piece whose coverage holds the pixel centre, in draw order, set up again as the
   // band that drew it did.
-  for (std::uint32_t draw = 0; draw < drawOrder_.size(); ++draw) {
+  for (std::uint32_t draw = 0; draw < drawCount_; ++draw) {
     RasterTriangle r;
     forEachSetUp(
         draw, [&]() -> RasterTriangle& { return r; },
         [&](std::int32_t id) {
           if (!coversPixel(r, px, py)) return;
           if (id == winner) e.winner = static_cast<int>(e.history.size());
-          e.history.push_back({primitiveOf(drawOrder_[draw]), depthAt(r, px, py)});
+          e.history.push_back({primitiveOf(refOf(draw)), depthAt(r, px, py)});
         });
   }
   e.value = {background_.r, background_.g, background_.b, 0.0f};
@@ -159,7 +159,7 @@ void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
 // arithmetic but with planes referred to the piece's first vertex.
 template <typename T>
 glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const {
-  const scene::TriangleRef ref = drawOrder_[idDraw(winner)];
+  const scene::TriangleRef ref = refOf(idDraw(winner));
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
   const int fan = idFan(winner);  // which triangle of the fan won

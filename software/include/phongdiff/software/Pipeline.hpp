@@ -132,6 +132,8 @@ class Pipeline final : public PipelineBase {
   ShadeTriangle<T> planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
                           const scene::TriangleRef& ref) const;
   V3 flatColour(const scene::TriangleRef& ref) const;
+  // Draw order entry `draw`: painter's order, or the objects' triangles one after another.
+  scene::TriangleRef refOf(std::uint32_t draw) const;
   std::int32_t primitiveOf(const scene::TriangleRef& ref) const {
     return objects_[ref.object].firstPrimitive + static_cast<std::int32_t>(ref.triangle);
   }
@@ -149,9 +151,10 @@ class Pipeline final : public PipelineBase {
   V3 eye_;
   std::vector<ObjectData> objects_;
   std::vector<scene::PhongTerms<T>> terms_;
-  std::vector<scene::TriangleRef> drawOrder_;
-  glm::dvec3 frameOrigin_{0.0};           // explain reports positions in world space
-  std::vector<std::string> objectNames_;  // for explain
+  std::vector<scene::TriangleRef> drawOrder_;  // painter's order only
+  std::size_t drawCount_ = 0;                  // triangles in the draw order
+  glm::dvec3 frameOrigin_{0.0};                // explain reports positions in world space
+  std::vector<std::string> objectNames_;       // for explain
 
   struct VertexRange {
     std::size_t object, begin, end;
