@@ -48,12 +48,7 @@ class Pipeline final : public PipelineBase {
   using V3 = scene::Vec3<T>;
   using V4 = glm::vec<4, T, glm::defaultp>;
 
-  // Where setup needs a vertex: its window position (coverage and depth) and, in T, its
-  // position for the planes and 1/w.
-  struct ScreenVertex {
-    WindowVertex window;
-    T x, y, iw;
-  };
+  using ScreenVertex = software::ScreenVertex<T>;
   // ... and its varyings, by address.
   struct SetupVertex {
     ScreenVertex screen;

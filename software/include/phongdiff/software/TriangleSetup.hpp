@@ -18,6 +18,15 @@ struct WindowVertex {
   float z;
 };
 
+// Where setup needs a vertex: its window position (coverage and depth) and, in the
+// shading arithmetic T, its position for the planes and 1/w (for float, x and y equal
+// the window's: the same operations).
+template <typename T>
+struct ScreenVertex {
+  WindowVertex window;
+  T x, y, iw;
+};
+
 // The viewport transform of llvmpipe's draw module: multiply by 1/w, then scale and
 // translate (glViewport(0, 0, width, height), glDepthRange(0, 1)).
 inline WindowVertex windowVertex(const glm::vec4& clip, int width, int height) {
