@@ -174,21 +174,8 @@ typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& 
 }
 
 template <typename T>
-bool Pipeline<T>::rowSpan(std::uint32_t draw, int& first, int& last, bool& unclipped) const {
-  const scene::TriangleRef ref = refOf(draw);
-  const ObjectData& o = objects_[ref.object];
-  const glm::uvec3 idx = o.triangles[ref.triangle];
-  const std::uint32_t codes = o.code[idx.x] | o.code[idx.y] | o.code[idx.z];
-  unclipped = codes == 0;
-  if (unclipped) {
-    // Unclipped: the rows setupTriangle will find (or fewer: it may still drop it).
-    const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
-    const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
-    first = rows.first;
-    last = rows.last;
-    return first <= last;
-  }
-  // Clipped or not drawn (rare): the union of what setup makes of its pieces.
+bool Pipeline<T>::clippedRowSpan(std::uint32_t draw, int& first, int& last) const {
+  // The union of what setup makes of the pieces.
   first = height_;
   last = -1;
   RasterTriangle r;
@@ -213,13 +200,28 @@ void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
   std::array<std::uint32_t, kChunkSize> entry;       // the draw index and its flag
   start.assign(static_cast<std::size_t>(bands_) + 1, 0);
   for (std::size_t i = b; i < e; ++i) {
-    int first = 0, last = -1;
-    bool unclipped = false;
+    const auto draw = static_cast<std::uint32_t>(i);
+    const scene::TriangleRef ref = refOf(draw);
+    const ObjectData& o = objects_[ref.object];
+    const glm::uvec3 idx = o.triangles[ref.triangle];
+    const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];
     std::array<int, 2>& span = bands[i - b];
     span = {1, 0};
-    if (!rowSpan(static_cast<std::uint32_t>(i), first, last, unclipped)) continue;
+    int first = 0, last = -1;
+    if ((c0 | c1 | c2) == 0) {
+      // Unclipped: the rows setupTriangle will find (it may still drop the triangle).
+      const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
+      const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
+      first = rows.first;
+      last = rows.last;
+      entry[i - b] = draw | kUnclippedEntry;
+    } else if (((c0 | c1 | c2) & kNotFinite) == 0 && (c0 & c1 & c2) == 0) {
+      // Clipped (rare): setup of the pieces says.
+      if (!clippedRowSpan(draw, first, last)) continue;
+      entry[i - b] = draw;
+    }
+    if (first > last) continue;  // not drawn, or below or above the framebuffer
     span = {first / kBandRows, last / kBandRows};
-    entry[i - b] = static_cast<std::uint32_t>(i) | (unclipped ? kUnclippedEntry : 0u);
     for (int band = span[0]; band <= span[1]; ++band) ++start[static_cast<std::size_t>(band) + 1];
   }
   for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];

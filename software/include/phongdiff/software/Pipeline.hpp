@@ -119,8 +119,8 @@ class Pipeline final : public PipelineBase {
   void forEachSetUp(std::uint32_t draw, Dest&& dest, F&& f) const;
   ScreenVertex screenVertex(const glm::vec4& clip, const V4& clipT) const;
   SetupVertex setupVertex(const ClipVertex<T>& v) const;
-  // The rows [first, last] the pieces of `draw` can cover; false when none is drawn.
-  bool rowSpan(std::uint32_t draw, int& first, int& last, bool& unclipped) const;
+  // The rows [first, last] the pieces of clipped triangle `draw` cover; false for none.
+  [[gnu::noinline]] bool clippedRowSpan(std::uint32_t draw, int& first, int& last) const;
   void binChunk(std::size_t c, ChunkBins& out) const;
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
   ShadeTriangle<T> shadeTriangle(std::int32_t id) const;
