@@ -251,10 +251,10 @@ typename Pipeline<T>::V3 Pipeline<T>::flatColour(const scene::TriangleRef& ref) 
 }
 
 template <typename T>
-ShadeTriangle<T> Pipeline<T>::planes(const std::array<SetupVertex, 3>& v,
-                                     const std::array<int, 3>& order,
-                                     const scene::TriangleRef& ref) const {
-  ShadeTriangle<T> s;
+void Pipeline<T>::planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
+                         const scene::TriangleRef& ref, ShadeTriangle<T>& s) const {
+  // Written in place, field by field: the slot is not cleared first (most of a band's are
+  // never used), and a returned copy would be read back in wider loads than were written.
   s.flat = options_.shading == scene::Shading::Flat ? flatColour(ref) : V3(T(0));
   s.originX = s.originY = T(0);
   if (options_.shading != scene::Shading::Flat) {
@@ -282,20 +282,17 @@ ShadeTriangle<T> Pipeline<T>::planes(const std::array<SetupVertex, 3>& v,
   }
   s.object = static_cast<std::int32_t>(ref.object);
   s.primitive = primitiveOf(ref);
-  return s;
 }
 
 template <typename T>
-ShadeTriangle<T> Pipeline<T>::shadeTriangle(std::int32_t id) const {
+void Pipeline<T>::shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const {
   const std::uint32_t draw = idDraw(id);
   const int fan = idFan(id);
   const scene::TriangleRef ref = refOf(draw);
-  ShadeTriangle<T> s{};
   int i = 0;
   forEachPiece(draw, [&](const std::array<SetupVertex, 3>& v, bool) {
-    if (i++ == fan) s = planes(v, idOrder(id), ref);
+    if (i++ == fan) planes(v, idOrder(id), ref, out);
   });
-  return s;
 }
 
 template <typename T>
@@ -402,7 +399,7 @@ void Pipeline<T>::shadeBand(int band, scene::Image& image) const {
   scratch.won.assign(ids.size() + 1, 0);
   for (std::size_t i = 0; i < pixels; ++i) scratch.won[static_cast<std::size_t>(winner[i] + 1)] = 1;
   for (std::size_t k = 0; k < ids.size(); ++k)
-    if (scratch.won[k + 1]) scratch.tris[k] = shadeTriangle(ids[k]);
+    if (scratch.won[k + 1]) shadeTriangle(ids[k], scratch.tris[k]);
   scratch.chunks.clear();
   for (std::size_t k = 0; k < ids.size(); k += std::size_t{1} << kChunkIdBits)
     scratch.chunks.push_back(scratch.tris.get() + k);

@@ -81,7 +81,8 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
 template <typename T>
 void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
                                  scene::RendererExplanation& e) const {
-  const ShadeTriangle<T> s = shadeTriangle(winner);
+  ShadeTriangle<T> s{};
+  shadeTriangle(winner, s);
   const ObjectData& o = objects_[static_cast<std::size_t>(s.object)];
   const glm::uvec3 idx = o.triangles[static_cast<std::size_t>(s.primitive - o.firstPrimitive)];
   const scene::PhongTerms<T>& terms = terms_[static_cast<std::size_t>(s.object)];

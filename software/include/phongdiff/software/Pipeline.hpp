@@ -123,9 +123,9 @@ class Pipeline final : public PipelineBase {
   [[gnu::noinline]] bool clippedRowSpan(std::uint32_t draw, int& first, int& last) const;
   void binChunk(std::size_t c, ChunkBins& out) const;
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
-  ShadeTriangle<T> shadeTriangle(std::int32_t id) const;
-  ShadeTriangle<T> planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
-                          const scene::TriangleRef& ref) const;
+  void shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const;
+  void planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
+              const scene::TriangleRef& ref, ShadeTriangle<T>& out) const;
   V3 flatColour(const scene::TriangleRef& ref) const;
   // Draw order entry `draw`: painter's order, or the objects' triangles one after another.
   scene::TriangleRef refOf(std::uint32_t draw) const;
