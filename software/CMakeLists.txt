@@ -13,6 +13,7 @@ add_library(phongdiff_software
   src/TriangleSetup.cpp
   src/TriangleSetupAvx2.cpp
   src/VertexLightingAvx2.cpp
+  src/VertexTransform.cpp
 )
 add_library(phongdiff::software ALIAS phongdiff_software)
 target_include_directories(phongdiff_software PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
