@@ -14,6 +14,7 @@ add_library(phongdiff_software
   src/TriangleSetupAvx2.cpp
   src/VertexLightingAvx2.cpp
   src/VertexTransform.cpp
+  src/VertexTransformAvx2.cpp
 )
 add_library(phongdiff::software ALIAS phongdiff_software)
 target_include_directories(phongdiff_software PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -30,4 +31,6 @@ set_source_files_properties(src/BandShaderAvx2.cpp src/VertexLightingAvx2.cpp PR
 set_source_files_properties(src/TileRasterizerAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 # The eight-lane triangle setup, likewise behind the runtime check.
 set_source_files_properties(src/TriangleSetupAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+# The eight-lane vertex transform, likewise behind the runtime check.
+set_source_files_properties(src/VertexTransformAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 phongdiff_warnings(phongdiff_software)

@@ -1,0 +1,171 @@
+#include "VertexTransformAvx2.hpp"
+
+#include <immintrin.h>
+
+#include <cstring>
+
+#include "phongdiff/software/FillConvention.hpp"
+
+namespace phongdiff::software {
+
+namespace {
+
+// This file is compiled with -mavx2. Inline functions of headers (windowVertex, glm's
+// operators, std::min, ...) instantiated here could be the copy the linker keeps for baseline
+// code, so the matrix and the vertices are read as floats and nothing of glm is called.
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+static_assert(sizeof(glm::mat4) == 16 * sizeof(float));
+static_assert(sizeof(ScreenVertex<float>) == 6 * sizeof(float));
+
+// The matrix's sixteen floats broadcast, column j's row r at [4 * j + r], and the viewport's
+// constants. Built per call (no vector constant at namespace scope: its initialiser would
+// run AVX2 code at start-up on any CPU).
+struct Constants {
+  __m256 m[16];
+  __m256 hw, hh, sy, half, fixedOne, notFinite, absMask, infinity;
+};
+
+// Eight vec3 (24 floats from f) as lanes of x, y and z: three loads of two halves, then in
+// each half the transpose of four vertices.
+inline void load8(const float* f, __m256& x, __m256& y, __m256& z) {
+  // Half h holds vertices 4h .. 4h + 3: floats 12h .. 12h + 11.
+  const __m256 m03 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(f)),
+                                          _mm_loadu_ps(f + 12), 1);  // x0 y0 z0 x1
+  const __m256 m14 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(f + 4)),
+                                          _mm_loadu_ps(f + 16), 1);  // y1 z1 x2 y2
+  const __m256 m25 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(f + 8)),
+                                          _mm_loadu_ps(f + 20), 1);        // z2 x3 y3 z3
+  const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
+  const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
+  x = _mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0));
+  y = _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0));
+  z = _mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1));
+}
+
+// Row r of the clip position: ((m[0][r] x + m[1][r] y) + m[2][r] z) + m[3][r], as transform.
+inline __m256 clipRow(const Constants& k, int r, __m256 x, __m256 y, __m256 z) {
+  const __m256 xy = _mm256_add_ps(_mm256_mul_ps(k.m[r], x), _mm256_mul_ps(k.m[4 + r], y));
+  return _mm256_add_ps(_mm256_add_ps(xy, _mm256_mul_ps(k.m[8 + r], z)), k.m[12 + r]);
+}
+
+// Clipper.cpp's outcode: bit k where !(planeDistance(clip, k) >= 0), NaN counting as outside
+// (the unordered not-greater-or-equal compare).
+inline __m256i outcode8(__m256 x, __m256 y, __m256 z, __m256 w) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 d[6] = {_mm256_sub_ps(w, x), _mm256_add_ps(x, w), _mm256_sub_ps(w, y),
+                       _mm256_add_ps(y, w), _mm256_add_ps(z, w), _mm256_sub_ps(w, z)};
+  __m256i code = _mm256_setzero_si256();
+  for (int p = 0; p < 6; ++p) {
+    const __m256i outside = _mm256_castps_si256(_mm256_cmp_ps(d[p], zero, _CMP_NGE_UQ));
+    code = _mm256_or_si256(code, _mm256_and_si256(outside, _mm256_set1_epi32(1 << p)));
+  }
+  return code;
+}
+
+// All-ones where |v| < inf: not NaN and not infinite, as std::isfinite.
+inline __m256 finite8(const Constants& k, __m256 v) {
+  return _mm256_cmp_ps(_mm256_and_ps(v, k.absMask), k.infinity, _CMP_LT_OQ);
+}
+
+// snapToFixed: static_cast<int32_t>(lrint(scaled)). lrint is the 64-bit conversion (cvtss2si
+// to a 64-bit register: round under MXCSR, INT64_MIN for NaN and |scaled| >= 2^63), of which
+// the cast keeps the low 32 bits. Below 2^31 in magnitude that is cvtps2dq's result. Above, the
+// float is an integer m 2^e (m its 24-bit significand, e >= 8): the low 32 bits are m << e
+// (0 once e >= 32, which also covers 2^63 and more, infinity and NaN), negated when negative.
+inline __m256i snap8(const Constants& k, __m256 window) {
+  const __m256 scaled = _mm256_mul_ps(_mm256_sub_ps(window, k.half), k.fixedOne);
+  const __m256i small = _mm256_cvtps_epi32(scaled);
+  const __m256i bits = _mm256_castps_si256(scaled);
+  const __m256i exponent = _mm256_and_si256(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(0xff));
+  const __m256i significand = _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x7fffff)),
+                                              _mm256_set1_epi32(0x800000));
+  // exponent - 150 >= 8 here; _mm256_sllv_epi32 gives 0 for shifts of 32 or more.
+  const __m256i magnitude =
+      _mm256_sllv_epi32(significand, _mm256_sub_epi32(exponent, _mm256_set1_epi32(150)));
+  const __m256i negative = _mm256_srai_epi32(bits, 31);
+  const __m256i large =
+      _mm256_sub_epi32(_mm256_xor_si256(magnitude, negative), negative);  // -m where negative
+  const __m256i isSmall = _mm256_cmpgt_epi32(_mm256_set1_epi32(127 + 31), exponent);
+  return _mm256_blendv_epi8(large, small, isSmall);
+}
+
+// Eight vertices from f (24 floats) to screen (48 floats), code and fixedY (eight each).
+inline void transform8(const Constants& k, const float* f, float* screen, std::uint32_t* code,
+                       std::int32_t* fixedY) {
+  __m256 px, py, pz;
+  load8(f, px, py, pz);
+  const __m256 x = clipRow(k, 0, px, py, pz), y = clipRow(k, 1, px, py, pz),
+               z = clipRow(k, 2, px, py, pz), w = clipRow(k, 3, px, py, pz);
+  // windowVertex and Pipeline<float>::screenVertex: a division, then (c iw) s + t.
+  const __m256 iw = _mm256_div_ps(_mm256_set1_ps(1.0f), w);
+  const __m256 wx = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(x, iw), k.hw), k.hw);
+  const __m256 wy = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(y, iw), k.sy), k.hh);
+  const __m256 wz = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(z, iw), k.half), k.half);
+
+  const __m256 finite = _mm256_and_ps(_mm256_and_ps(finite8(k, x), finite8(k, y)),
+                                      _mm256_and_ps(finite8(k, z), finite8(k, w)));
+  const __m256i codes = _mm256_castps_si256(
+      _mm256_blendv_ps(k.notFinite, _mm256_castsi256_ps(outcode8(x, y, z, w)), finite));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(code), codes);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(fixedY), snap8(k, wy));
+
+  // Vertex i as (wx, wy, wz, iw): q[i] holds vertex i in its low half and i + 4 in its high.
+  const __m256 t0 = _mm256_unpacklo_ps(wx, wy), t1 = _mm256_unpackhi_ps(wx, wy);
+  const __m256 t2 = _mm256_unpacklo_ps(wz, iw), t3 = _mm256_unpackhi_ps(wz, iw);
+  const __m256 q[4] = {_mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)),
+                       _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+                       _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)),
+                       _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))};
+  // A pair of vertices (a, b) is 12 floats: wx wy wz wx | wy iw wx wy | wz wx wy iw.
+  __m256 o[6];
+  for (int pair = 0; pair < 2; ++pair) {
+    const __m256 a = q[2 * pair], b = q[2 * pair + 1];
+    o[3 * pair] = _mm256_shuffle_ps(a, a, _MM_SHUFFLE(0, 2, 1, 0));
+    o[3 * pair + 1] = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 3, 1));
+    o[3 * pair + 2] = _mm256_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
+  }
+  // o's low halves are vertices 0-3 (floats 0-23), the high halves vertices 4-7.
+  for (int i = 0; i < 3; ++i) {
+    _mm256_storeu_ps(screen + 8 * i, _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x20));
+    _mm256_storeu_ps(screen + 24 + 8 * i, _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x31));
+  }
+}
+
+}  // namespace
+
+void transformVerticesAvx2(const glm::mat4& mvp, const glm::vec3* positions, std::size_t count,
+                           int width, int height, std::uint32_t notFiniteCode,
+                           ScreenVertex<float>* screen, std::uint32_t* code, std::int32_t* fixedY) {
+  float m[16];
+  std::memcpy(m, &mvp, sizeof m);
+  Constants k;
+  for (int i = 0; i < 16; ++i) k.m[i] = _mm256_set1_ps(m[i]);
+  const float hw = 0.5f * static_cast<float>(width), hh = 0.5f * static_cast<float>(height);
+  k.hw = _mm256_set1_ps(hw);
+  k.hh = _mm256_set1_ps(hh);
+  k.sy = _mm256_set1_ps(kFramebufferYZeroTop ? -hh : hh);
+  k.half = _mm256_set1_ps(0.5f);
+  k.fixedOne = _mm256_set1_ps(static_cast<float>(kFixedOne));
+  k.notFinite = _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(notFiniteCode)));
+  k.absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  k.infinity = _mm256_castsi256_ps(_mm256_set1_epi32(0x7f800000));
+
+  const float* in = reinterpret_cast<const float*>(positions);
+  float* out = reinterpret_cast<float*>(screen);
+  std::size_t v = 0;
+  for (; v + 8 <= count; v += 8) transform8(k, in + 3 * v, out + 6 * v, code + v, fixedY + v);
+  if (v == count) return;
+  // The last 1-7 vertices through the same lanes, padded with zeros whose results are dropped.
+  const std::size_t n = count - v;
+  float padded[24] = {};
+  float screenTail[48];
+  std::uint32_t codeTail[8];
+  std::int32_t fixedYTail[8];
+  std::memcpy(padded, in + 3 * v, n * 3 * sizeof(float));
+  transform8(k, padded, screenTail, codeTail, fixedYTail);
+  std::memcpy(out + 6 * v, screenTail, n * 6 * sizeof(float));
+  std::memcpy(code + v, codeTail, n * sizeof(std::uint32_t));
+  std::memcpy(fixedY + v, fixedYTail, n * sizeof(std::int32_t));
+}
+
+}  // namespace phongdiff::software
