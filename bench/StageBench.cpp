@@ -1,7 +1,7 @@
-// Per-stage benchmarks of the software pipeline (docs/performance.md): triangle setup,
-// binning, rasterization (visibility) and shading, each timed alone on data prepared
-// once from a scene through the stages' public headers. The uv sphere of 1M triangles at
-// 1920x1080 and, when present, the course scene h3. Not run by ctest:
+// Per-stage benchmarks of the software pipeline (docs/performance.md): vertex transform, triangle
+// setup, binning, rasterization (visibility) and shading, each timed alone on data prepared once
+// from a scene through the stages' public headers. The uv sphere of 1M triangles at 1920x1080 and,
+// when present, the course scene h3. Not run by ctest:
 //   build/bench/stage_bench [--benchmark_filter=Shade]
 // The binning here is the simplest form of Pipeline::bin (private there), over one array
 // rather than per 1024-triangle chunk.
@@ -9,9 +9,14 @@
 
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "TriangleSetupAvx2.hpp"  // private to the library: the include path names software/src
+#include "VertexTransform.hpp"
+#include "VertexTransformAvx2.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/BandShader.hpp"
@@ -276,6 +281,35 @@ void BM_Shade(benchmark::State& state) {
   }
 }
 
+// The float vertex stage's transform (clip, screen vertex, outcode, snapped y) of
+// state.range(0) random vertices in and around a perspective view, scalar and AVX2.
+template <bool Avx2>
+void BM_VertexTransformOf(benchmark::State& state) {
+  if (Avx2 && !software::avx2Supported()) return state.SkipWithError("no AVX2 on this CPU");
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> unit(-1.2f, 1.2f);
+  std::vector<glm::vec3> positions(n);
+  for (glm::vec3& p : positions) p = glm::vec3(unit(rng), unit(rng), unit(rng));
+  const glm::mat4 mvp = glm::perspective(0.8f, 16.0f / 9.0f, 0.1f, 100.0f) *
+                        glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  std::vector<software::ScreenVertex<float>> screen(n);
+  std::vector<std::uint32_t> code(n);
+  std::vector<std::int32_t> fixedY(n);
+  for (auto _ : state) {
+    (Avx2 ? software::transformVerticesAvx2 : software::transformVertices)(
+        mvp, positions.data(), n, 1920, 1080, 1u << 31, screen.data(), code.data(), fixedY.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(n));
+}
+void BM_VertexTransform(benchmark::State& state) {
+  BM_VertexTransformOf<false>(state);
+}
+void BM_VertexTransformAvx2(benchmark::State& state) {
+  BM_VertexTransformOf<true>(state);
+}
+
 // Argument: 0 the 1M sphere at 1920x1080, 1 h3. One thread each (the pipeline runs the
 // rasterization and shading bands on its pool; here they run in a row).
 BENCHMARK(BM_Setup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
@@ -289,6 +323,9 @@ BENCHMARK(BM_SetupEdges8)
 BENCHMARK(BM_Bin)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rasterize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Shade)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// Argument: the number of vertices.
+BENCHMARK(BM_VertexTransform)->Arg(500000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VertexTransformAvx2)->Arg(500000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
