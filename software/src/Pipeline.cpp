@@ -9,6 +9,8 @@
 #include "PipelinePieces.hpp"
 #include "TriangleSetupAvx2.hpp"
 #include "VertexLightingAvx2.hpp"
+#include "VertexTransform.hpp"
+#include "VertexTransformAvx2.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneFrame.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
@@ -128,12 +130,19 @@ scene::TriangleRef Pipeline<T>::refOf(std::uint32_t draw) const {
 template <typename T>
 void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                               std::size_t end) {
-  for (std::size_t v = begin; v < end; ++v) {
-    const ClipPositions p = clipPositions(o, v);
-    // Once per vertex what setup would otherwise compute for every triangle using it.
-    o.screen[v] = screenVertex(p.clip, p.clipT);
-    o.code[v] = finite(p.clip) && finite(p.clipT) ? outcode(p.clip) : kNotFinite;
-    o.fixedY[v] = snapToFixed(o.screen[v].window.y);
+  // Once per vertex what setup would otherwise compute for every triangle using it.
+  if constexpr (std::is_same_v<T, float>) {
+    const auto transform =
+        shadingKernel() != ShadingKernel::Scalar ? transformVerticesAvx2 : transformVertices;
+    transform(mvpF_, &o.positions[begin], end - begin, width_, height_, kNotFinite,
+              &o.screen[begin], &o.code[begin], &o.fixedY[begin]);
+  } else {
+    for (std::size_t v = begin; v < end; ++v) {
+      const ClipPositions p = clipPositions(o, v);
+      o.screen[v] = screenVertex(p.clip, p.clipT);
+      o.code[v] = finite(p.clip) && finite(p.clipT) ? outcode(p.clip) : kNotFinite;
+      o.fixedY[v] = snapToFixed(o.screen[v].window.y);
+    }
   }
   if (options_.shading == scene::Shading::Gouraud) {
     if constexpr (std::is_same_v<T, float>) {
