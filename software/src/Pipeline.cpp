@@ -231,15 +231,50 @@ void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
     }
     if (first > last) continue;  // not drawn, or below or above the framebuffer
     span = {first / kBandRows, last / kBandRows};
-    for (int band = span[0]; band <= span[1]; ++band) ++start[static_cast<std::size_t>(band) + 1];
   }
-  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-  draws.resize(start.back());
+  // Consecutive triangles mostly share one band: their count and place are kept in a
+  // register while they do, rather than incremented in memory, one store after another.
+  int runBand = 0;
+  std::uint32_t run = 0;
   for (std::size_t i = b; i < e; ++i) {
     const std::array<int, 2>& span = bands[i - b];
+    if (span[0] == runBand && span[1] == runBand) {
+      ++run;
+      continue;
+    }
+    start[static_cast<std::size_t>(runBand) + 1] += run;
+    run = 0;
+    if (span[0] == span[1]) {
+      runBand = span[0];
+      run = 1;
+      continue;
+    }
+    for (int band = span[0]; band <= span[1]; ++band) ++start[static_cast<std::size_t>(band) + 1];
+  }
+  start[static_cast<std::size_t>(runBand) + 1] += run;
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  draws.resize(start.back());
+  runBand = 0;
+  std::uint32_t at = start[0];  // where band runBand's next entry goes
+  for (std::size_t i = b; i < e; ++i) {
+    const std::array<int, 2>& span = bands[i - b];
+    if (span[0] == runBand && span[1] == runBand) {
+      draws[at++] = entry[i - b];
+      continue;
+    }
+    if (span[0] > span[1]) continue;
+    start[static_cast<std::size_t>(runBand)] = at;
+    if (span[0] == span[1]) {
+      runBand = span[0];
+      at = start[static_cast<std::size_t>(runBand)];
+      draws[at++] = entry[i - b];
+      continue;
+    }
     for (int band = span[0]; band <= span[1]; ++band)
       draws[start[static_cast<std::size_t>(band)]++] = entry[i - b];
+    at = start[static_cast<std::size_t>(runBand)];
   }
+  start[static_cast<std::size_t>(runBand)] = at;
   // Each start moved to the next band's: shift back.
   for (std::size_t k = start.size() - 1; k > 0; --k) start[k] = start[k - 1];
   start[0] = 0;
