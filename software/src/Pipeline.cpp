@@ -368,11 +368,17 @@ void Pipeline<T>::rasterizeBand(int band) {
   // TriangleSetupAvx2.hpp); the others, and any pending group before them, keep draw order.
   const bool lanes = shadingKernel() == ShadingKernel::Avx2;
   WindowTriangles8 group;
+  // Each vertex window is followed by ScreenVertex's x: the 16 bytes packWindows8Avx2 reads.
+  static_assert(sizeof(ScreenVertex) >= sizeof(WindowVertex) + sizeof(float));
+  const WindowVertex* corners[3][8];
   std::array<std::uint32_t, 8> groupDraw;
   int g = 0;
   auto setUpGroup = [&] {
     if (g == 0) return;
     if (n + 8 > kBatch) flush();
+    for (int k = 0; k < 3; ++k)
+      for (int i = g; i < 8; ++i) corners[k][i] = corners[k][0];  // read, not set up
+    packWindows8Avx2(corners, group);
     unsigned swapped = 0;
     const unsigned kept = setupTriangles8Avx2(group, g, width_, height_, &tris[n], &swapped);
     const int base = n;
@@ -395,12 +401,7 @@ void Pipeline<T>::rasterizeBand(int band) {
           const scene::TriangleRef ref = refOf(d);
           const ObjectData& o = objects_[ref.object];
           const glm::uvec3 idx = o.triangles[ref.triangle];
-          for (int k = 0; k < 3; ++k) {
-            const WindowVertex& w = o.screen[idx[k]].window;
-            group.x[k][g] = w.x;
-            group.y[k][g] = w.y;
-            group.z[k][g] = w.z;
-          }
+          for (int k = 0; k < 3; ++k) corners[k][g] = &o.screen[idx[k]].window;
           groupDraw[static_cast<std::size_t>(g)] = d;
           if (++g == 8) setUpGroup();
           continue;

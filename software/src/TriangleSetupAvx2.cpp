@@ -341,4 +341,20 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
   return accepted;
 }
 
+void packWindows8Avx2(const WindowVertex* const (&v)[3][8], WindowTriangles8& out) {
+  for (int k = 0; k < 3; ++k) {
+    // Rows (x, y, z, next) of vertices i and i + 4 side by side, then a 4 x 4 transpose in
+    // each 128-bit half: x, y and z of the eight vertices, lane i = vertex i.
+    __m256 r[4];
+    for (int i = 0; i < 4; ++i)
+      r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(&v[k][i]->x)),
+                                  _mm_loadu_ps(&v[k][i + 4]->x), 1);
+    const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    _mm256_store_ps(out.x[k], _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)));
+    _mm256_store_ps(out.y[k], _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)));
+    _mm256_store_ps(out.z[k], _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)));
+  }
+}
+
 }  // namespace phongdiff::software

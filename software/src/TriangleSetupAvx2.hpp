@@ -22,4 +22,10 @@ struct WindowTriangles8 {
 unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
                              RasterTriangle* out, unsigned* swapped);
 
+// Fills `out` from the vertices at v[k][lane] (each pointer with 16 readable bytes: a
+// WindowVertex followed by at least 4 more), transposed in registers and written with
+// full-width stores, so that setupTriangles8Avx2's loads of them are forwarded from the
+// stores (eight triangles' 72 scalar stores make those loads wait until the stores retire).
+void packWindows8Avx2(const WindowVertex* const (&v)[3][8], WindowTriangles8& out);
+
 }  // namespace phongdiff::software
