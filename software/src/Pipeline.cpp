@@ -81,16 +81,17 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     if constexpr (!std::is_same_v<T, float>) o.positionsF.reserve(nv);
     o.positions.reserve(nv);
     o.normals.reserve(nv);
-    o.colours.reserve(nv);
+    if (hasColours) o.colours.reserve(nv);
     for (std::size_t v = 0; v < nv; ++v) {
       if constexpr (!std::is_same_v<T, float>) o.positionsF.push_back(glm::vec3(moved(v)));
       o.positions.push_back(V3(moved(v)));
       o.normals.push_back(V3(normals[v]));
-      o.colours.push_back(hasColours ? V3(mesh.colors[v]) : V3(T(1)));
+      if (hasColours) o.colours.push_back(V3(mesh.colors[v]));
     }
     o.triangles = mesh.triangles;  // a view: see ObjectData
     o.firstPrimitive = first;
     first += static_cast<std::int32_t>(mesh.triangles.size());
+    if (!hasColours && whiteRange_.empty()) whiteRange_.assign(kChunkSize, V3(T(1)));
     objects_.push_back(std::move(o));
     objectNames_.push_back(s.objects[oi].name);
     terms_.push_back(
@@ -147,11 +148,12 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
   if (options_.shading == scene::Shading::Gouraud) {
     if constexpr (std::is_same_v<T, float>) {
       if (shadingKernel() == ShadingKernel::Avx2)
-        return lightVerticesAvx2(terms, &o.positions[begin], &o.normals[begin], &o.colours[begin],
+        return lightVerticesAvx2(terms, &o.positions[begin], &o.normals[begin],
+                                 o.colours.empty() ? whiteRange_.data() : &o.colours[begin],
                                  eye_, end - begin, &o.lit[begin]);
     }
     for (std::size_t v = begin; v < end; ++v)
-      o.lit[v] = scene::phongShade(terms, o.positions[v], o.normals[v], o.colours[v], eye_);
+      o.lit[v] = scene::phongShade(terms, o.positions[v], o.normals[v], o.colour(v), eye_);
   }
 }
 
@@ -290,7 +292,7 @@ typename Pipeline<T>::V3 Pipeline<T>::flatColour(const scene::TriangleRef& ref) 
   const V3 &p0 = o.positions[idx.x], &p1 = o.positions[idx.y], &p2 = o.positions[idx.z];
   const V3 centroid = (p0 + p1 + p2) / T(3);
   const V3 normal = scene::safeNormalize(glm::cross(p1 - p0, p2 - p0));
-  const V3 colour = (o.colours[idx.x] + o.colours[idx.y] + o.colours[idx.z]) / T(3);
+  const V3 colour = (o.colour(idx.x) + o.colour(idx.y) + o.colour(idx.z)) / T(3);
   return scene::phongShade(terms_[ref.object], centroid, normal, colour, eye_);
 }
 

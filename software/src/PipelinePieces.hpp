@@ -26,7 +26,7 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
       const unsigned i = idx[k];
       v[k].screen = o.screen[i];
       v[k].attr = gouraud ? std::array<const V3*, 3>{nullptr, nullptr, &o.lit[i]}
-                          : std::array<const V3*, 3>{&o.positions[i], &o.normals[i], &o.colours[i]};
+                          : std::array<const V3*, 3>{&o.positions[i], &o.normals[i], &o.colour(i)};
     }
     f(v, false);
     return;
@@ -43,7 +43,7 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
     } else {
       cv.attr[kPosition] = o.positions[v];
       cv.attr[kNormal] = o.normals[v];
-      cv.attr[kColour] = o.colours[v];
+      cv.attr[kColour] = o.colour(v);
     }
   }
   const bool screenLinear = options_.interpolation == scene::Interpolation::Affine;

@@ -117,7 +117,7 @@ void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
       for (int k = 0; k < 3; ++k) {
         const unsigned v = idx[k];
         scene::ShadingTerms& t = e.vertexTerms.emplace_back();
-        (void)scene::phongShade(terms, o.positions[v], o.normals[v], o.colours[v], eye_,
+        (void)scene::phongShade(terms, o.positions[v], o.normals[v], o.colour(v), eye_,
                                 scene::TermRecorder{&t});
       }
       e.position = weighted(o.positions) + frameOrigin_;
@@ -135,7 +135,7 @@ void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
       const V3 centroid = (p0 + p1 + p2) / T(3);
       const V3 raw = glm::cross(p1 - p0, p2 - p0);
       const V3 normal = scene::safeNormalize(raw);
-      const V3 colour = (o.colours[idx.x] + o.colours[idx.y] + o.colours[idx.z]) / T(3);
+      const V3 colour = (o.colour(idx.x) + o.colour(idx.y) + o.colour(idx.z)) / T(3);
       e.terms.emplace();
       lit =
           scene::phongShade(terms, centroid, normal, colour, eye_, scene::TermRecorder{&*e.terms});

@@ -59,7 +59,10 @@ class Pipeline final : public PipelineBase {
 
   struct ObjectData {
     std::vector<glm::vec3> positionsF;  // the oracle's positions cast to float: coverage
-    std::vector<V3> positions, normals, colours;
+    std::vector<V3> positions, normals;
+    std::vector<V3> colours;  // empty when the mesh has none: every vertex is white
+    V3 white{T(1)};
+    const V3& colour(std::size_t v) const { return colours.empty() ? white : colours[v]; }
     // The scene's own index list: the scene outlives its frames (scene::Renderer).
     std::span<const glm::uvec3> triangles;
     std::int32_t firstPrimitive = 0;
@@ -145,6 +148,7 @@ class Pipeline final : public PipelineBase {
   glm::mat<4, 4, T, glm::defaultp> mvpT_;
   V3 eye_;
   std::vector<ObjectData> objects_;
+  std::vector<V3> whiteRange_;  // kChunkSize white colours: the lighting of a colourless range
   std::vector<scene::PhongTerms<T>> terms_;
   std::vector<scene::TriangleRef> drawOrder_;  // painter's order only
   std::size_t drawCount_ = 0;                  // triangles in the draw order
