@@ -149,8 +149,8 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
     if constexpr (std::is_same_v<T, float>) {
       if (shadingKernel() == ShadingKernel::Avx2)
         return lightVerticesAvx2(terms, &o.positions[begin], &o.normals[begin],
-                                 o.colours.empty() ? whiteRange_.data() : &o.colours[begin],
-                                 eye_, end - begin, &o.lit[begin]);
+                                 o.colours.empty() ? whiteRange_.data() : &o.colours[begin], eye_,
+                                 end - begin, &o.lit[begin]);
     }
     for (std::size_t v = begin; v < end; ++v)
       o.lit[v] = scene::phongShade(terms, o.positions[v], o.normals[v], o.colour(v), eye_);
@@ -424,32 +424,39 @@ void Pipeline<T>::rasterizeBand(int band) {
 }
 
 template <typename T>
-void Pipeline<T>::shadeBand(int band, scene::Image& image) const {
-  // The planes of the band's winners only, at their band-local index (a triangle crossing
-  // bands is set up once per band); the other entries are never read.
+void Pipeline<T>::shadeBand(int band, scene::Image& image) {
+  // The planes of the band's winners only (a triangle crossing bands is set up once per
+  // band), in the order the band set them up; the band's pixels are renumbered to that
+  // list, and so is the band's id list, which explain reads.
   struct Scratch {
-    std::unique_ptr<ShadeTriangle<T>[]> tris;  // not value-initialised: most stay unused
-    std::size_t capacity = 0;
-    std::vector<std::uint8_t> won;  // [local + 1]: slot 0 takes the background's -1
+    std::vector<ShadeTriangle<T>> tris;
+    std::vector<std::int32_t> slot;  // [local + 1]: the winner's place, -1 for none
     std::vector<const ShadeTriangle<T>*> chunks;
   };
   thread_local Scratch scratch;
-  const std::vector<std::int32_t>& ids = bandIds_[static_cast<std::size_t>(band)];
+  std::vector<std::int32_t>& ids = bandIds_[static_cast<std::size_t>(band)];
   const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
   const std::size_t offset = static_cast<std::size_t>(y0) * width_;
   const std::size_t pixels = static_cast<std::size_t>(y1 - y0) * width_;
-  const std::int32_t* winner = winner_.data() + offset;
-  if (scratch.capacity < ids.size()) {
-    scratch.capacity = std::max(ids.size(), 2 * scratch.capacity);
-    scratch.tris.reset(new ShadeTriangle<T>[scratch.capacity]);
-  }
-  scratch.won.assign(ids.size() + 1, 0);
-  for (std::size_t i = 0; i < pixels; ++i) scratch.won[static_cast<std::size_t>(winner[i] + 1)] = 1;
+  std::int32_t* winner = winner_.data() + offset;
+  scratch.slot.assign(ids.size() + 1, -1);
+  for (std::size_t i = 0; i < pixels; ++i)
+    scratch.slot[static_cast<std::size_t>(winner[i] + 1)] = 0;
+  std::size_t won = 0;
   for (std::size_t k = 0; k < ids.size(); ++k)
-    if (scratch.won[k + 1]) shadeTriangle(ids[k], scratch.tris[k]);
+    if (scratch.slot[k + 1] == 0) {
+      scratch.slot[k + 1] = static_cast<std::int32_t>(won);
+      ids[won++] = ids[k];
+    }
+  scratch.slot[0] = -1;
+  ids.resize(won);
+  for (std::size_t i = 0; i < pixels; ++i)
+    winner[i] = scratch.slot[static_cast<std::size_t>(winner[i] + 1)];
+  if (scratch.tris.size() < won) scratch.tris.resize(won);
+  for (std::size_t k = 0; k < won; ++k) shadeTriangle(ids[k], scratch.tris[k]);
   scratch.chunks.clear();
-  for (std::size_t k = 0; k < ids.size(); k += std::size_t{1} << kChunkIdBits)
-    scratch.chunks.push_back(scratch.tris.get() + k);
+  for (std::size_t k = 0; k < won; k += std::size_t{1} << kChunkIdBits)
+    scratch.chunks.push_back(scratch.tris.data() + k);
   const ShadeInputs<T> inputs{{scratch.chunks}, &terms_, eye_, background_};
   BandShader<T>::shade(inputs, options_.shading, options_.interpolation, y0, y1, winner, image);
 }

@@ -136,7 +136,7 @@ class Pipeline final : public PipelineBase {
     return objects_[ref.object].firstPrimitive + static_cast<std::int32_t>(ref.triangle);
   }
   void rasterizeBand(int band);
-  void shadeBand(int band, scene::Image& image) const;
+  void shadeBand(int band, scene::Image& image);
   // explain's pieces (PipelineTrace.cpp).
   void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
   glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;
@@ -164,8 +164,9 @@ class Pipeline final : public PipelineBase {
   // Per frame, kept to reuse their storage.
   std::vector<ChunkBins> bins_;
   std::vector<float> depth_;
-  // Per pixel the band-local index of its winner: the triangles a band set up, in order,
-  // are bandIds_[band] (their winner ids), so that shading finds them without a lookup.
+  // Per pixel the band-local index of its winner: the band's winners, in the order the
+  // band set them up, are bandIds_[band] (their winner ids), so that shading finds them
+  // without a lookup.
   std::vector<std::int32_t> winner_;
   std::vector<std::vector<std::int32_t>> bandIds_;
 };
