@@ -222,10 +222,31 @@ void drawBlocks(const RasterTriangle& t, const Lanes& l, std::int32_t id, int ys
   }
 }
 
+// A box of at most 2 x 2 pixels in the band (most triangles of a fine mesh; many cover
+// no sample at all): each pixel tested on its own, in the scalar reference's int64 edge
+// values and depth operations, without building any lanes.
+template <bool DepthTest>
+void drawTiny(const RasterTriangle& t, std::int32_t id, int ys, int ye, const BandTarget& b) {
+  for (int py = ys; py <= ye; ++py) {
+    const std::size_t row = static_cast<std::size_t>(py - b.y0) * b.width;
+    const float zRow = static_cast<float>(py) * t.dzdy;
+    for (int px = t.minX; px <= t.maxX; ++px) {
+      if ((biasedValue(t.edge[0], px, py) | biasedValue(t.edge[1], px, py) |
+           biasedValue(t.edge[2], px, py)) < 0)
+        continue;
+      const float z = clampDepth((t.z0 + t.dzdx * static_cast<float>(px)) + zRow);
+      if (DepthTest && !(z < b.depth[row + px])) continue;
+      b.depth[row + px] = z;
+      b.winner[row + px] = id;
+    }
+  }
+}
+
 template <bool DepthTest>
 void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b) {
   const int ys = maxInt(t.minY, b.y0), ye = minInt(t.maxY, b.y1 - 1);
   if (ys > ye) return;
+  if (t.maxX - t.minX < 2 && ye - ys < 2) return drawTiny<DepthTest>(t, id, ys, ye, b);
   const Lanes l{_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(id),
                 _mm256_set1_ps(t.z0), _mm256_set1_ps(t.dzdx), t.dzdy};
   const bool fitsInt32 = t.int32Edges;
