@@ -63,7 +63,7 @@ void bin(StageData& d) {
 }
 
 // Setup of every triangle: snapped edges (setupTriangle) and the perspective planes of
-// position, normal and colour, as the pipeline's emit() builds them.
+// position, normal and colour, as the pipeline's planes() builds them.
 void setup(StageData& d) {
   d.raster.clear();
   d.shade.clear();
@@ -110,7 +110,7 @@ void rasterize(StageData& d) {
 }
 
 void shade(StageData& d, scene::Image& image) {
-  // One array read as the pipeline's chunks: chunk c's first triangle is id c << kChunkIdBits.
+  // One array read in the shading pass's blocks: block c's first triangle is c << kChunkIdBits.
   std::vector<const ShadeTriangle<float>*> chunks;
   for (std::size_t i = 0; i < d.shade.size(); i += std::size_t{1} << software::kChunkIdBits)
     chunks.push_back(d.shade.data() + i);

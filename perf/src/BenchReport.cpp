@@ -131,8 +131,9 @@ std::string benchMarkdown(const BenchResult& result) {
   const json& m = result.machine;
   out << "# phongdiff bench\n\n"
       << "Machine: " << m.value("cpu", "?") << ", " << m.value("hardware_threads", 0)
-      << " hardware threads, software built for " << m.value("isa", "?")
-      << "; GL: " << m.value("gl", std::string("(no llvmpipe row ran)"))
+      << " hardware threads, software built for " << m.value("isa", "?") << " ("
+      << m.value("software", std::string("no software row ran"))
+      << "); GL: " << m.value("gl", std::string("(no llvmpipe row ran)"))
       << ". Threads N = " << result.threads << " (software rows and LP_NUM_THREADS), "
       << result.warmup << " warm-up frame(s), up to " << result.frames
       << " timed frames per row; times are medians, ± half the interquartile range.\n\n"

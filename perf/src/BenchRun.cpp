@@ -110,6 +110,8 @@ BenchResult runBench(const BenchOptions& options, const RendererFactory& factory
         }
         if (spec.isLlvmpipe() && r.error.empty() && !result.machine.contains("gl"))
           result.machine["gl"] = r.description;
+        if (spec.renderer == "software" && r.error.empty() && !result.machine.contains("software"))
+          result.machine["software"] = r.description;
         out.rows.push_back(r);
       }
     }

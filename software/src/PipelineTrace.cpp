@@ -156,7 +156,7 @@ void Pipeline<T>::explainVisible(std::int32_t winner, int px, int py,
 // The perspective-correct weights of the scene triangle's a, b, c at the pixel. They are
 // carried through the clipper as a fourth varying would be (a crossing mixes its two
 // endpoints' weights with the same t as the varyings), then set up and interpolated on
-// the visible piece as emit() and the shading pass do a varying, in the renderer's
+// the visible piece as planes() and the shading pass do a varying, in the renderer's
 // arithmetic but with planes referred to the piece's first vertex.
 template <typename T>
 glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const {
@@ -181,7 +181,7 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
   const float sy = kFramebufferYZeroTop ? -hh : hh;
   for (int i = 2; i < n; ++i) {
-    // emit()'s vertex order: unclipped (a, b, c), clipped fan (p[i-1], p[i], p[0]).
+    // forEachPiece's vertex order: unclipped (a, b, c), clipped fan (p[i-1], p[i], p[0]).
     const std::array<const ClipVertex<T>*, 3> v =
         codes == 0 ? std::array<const ClipVertex<T>*, 3>{&poly[0], &poly[1], &poly[2]}
                    : std::array<const ClipVertex<T>*, 3>{&poly[i - 1], &poly[i], &poly[0]};

@@ -7,6 +7,7 @@
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/software/Pipeline.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 #include "phongdiff/software/ThreadPool.hpp"
 
 namespace phongdiff::software {
@@ -68,7 +69,10 @@ scene::RendererExplanation SoftwareRenderer::explain(int x, int y) const {
 std::string SoftwareRenderer::description() const {
   const std::string kind = precision_ == Precision::Float ? "software float" : "oracle double";
   if (threads_ == 0) return kind;
-  return kind + ", " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+  // The kernels chosen at run time (ShadingKernel.hpp): the build itself is baseline x86-64.
+  const char* kernels = shadingKernel() == ShadingKernel::Scalar ? "scalar" : "AVX2 lanes";
+  return kind + ", " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads") + ", " +
+         kernels;
 }
 
 }  // namespace phongdiff::software

@@ -7,6 +7,7 @@
 #include "TestScenes.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
+#include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
 namespace {
@@ -18,8 +19,9 @@ TEST(SoftwareRenderer, DescribesPrecisionAndThreads) {
   SoftwareRenderer f(Precision::Float), d(Precision::Double);
   f.prepare(s, o);
   d.prepare(s, o);
-  EXPECT_EQ(f.description(), "software float, 2 threads");
-  EXPECT_EQ(d.description(), "oracle double, 2 threads");
+  const std::string kernels = shadingKernel() == ShadingKernel::Scalar ? "scalar" : "AVX2 lanes";
+  EXPECT_EQ(f.description(), "software float, 2 threads, " + kernels);
+  EXPECT_EQ(d.description(), "oracle double, 2 threads, " + kernels);
 }
 
 TEST(SoftwareRenderer, NegativeThreadCountIsAnInputError) {

@@ -12,8 +12,9 @@
 
 namespace phongdiff::software {
 
-// Set-up triangles stay in the arrays their setup chunk wrote: the winner id of a
-// triangle is (chunk << kChunkIdBits) + its index in the chunk.
+// The shading pass reads a triangle by the index the winner buffer holds, from blocks of
+// 2^kChunkIdBits triangles: index i is chunks[i >> kChunkIdBits][i & kChunkIdMask] (the
+// pipeline hands it one band's winners in one array, cut into such blocks).
 inline constexpr int kChunkIdBits = 13;
 inline constexpr std::int32_t kChunkIdMask = (1 << kChunkIdBits) - 1;
 

@@ -26,7 +26,8 @@ class SoftwareRenderer final : public scene::Renderer {
   void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
   scene::Image render() override;               // fills rgba and primitive
   void renderInto(scene::Image& out) override;  // the same, reusing out's storage
-  std::string description() const override;  // "software float, 2 threads" / "oracle double, ..."
+  // "software float, 2 threads, AVX2 lanes" / "oracle double, ..., scalar"
+  std::string description() const override;
   // What the last render() did at image pixel (x, y), row 0 at the top (docs/explain.md);
   // renderer "software" or "oracle". Throws std::logic_error before a render and
   // scene::InputError for a pixel outside the image.
