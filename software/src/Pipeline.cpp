@@ -426,32 +426,35 @@ void Pipeline<T>::rasterizeBand(int band) {
 template <typename T>
 void Pipeline<T>::shadeBand(int band, scene::Image& image) {
   // The planes of the band's winners only (a triangle crossing bands is set up once per
-  // band), in the order the band set them up; the band's pixels are renumbered to that
-  // list, and so is the band's id list, which explain reads.
+  // band), in the order the band's pixels first show them; the pixels are renumbered to
+  // that list in the same pass, and the band's id list becomes it (explain reads it).
   struct Scratch {
     std::vector<ShadeTriangle<T>> tris;
-    std::vector<std::int32_t> slot;  // [local + 1]: the winner's place, -1 for none
+    std::vector<std::int32_t> slot;  // [local + 1]: the winner's place, kUnseen, -1 for none
+    std::vector<std::int32_t> winners;
     std::vector<const ShadeTriangle<T>*> chunks;
   };
+  constexpr std::int32_t kUnseen = -2;
   thread_local Scratch scratch;
   std::vector<std::int32_t>& ids = bandIds_[static_cast<std::size_t>(band)];
   const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
   const std::size_t offset = static_cast<std::size_t>(y0) * width_;
   const std::size_t pixels = static_cast<std::size_t>(y1 - y0) * width_;
   std::int32_t* winner = winner_.data() + offset;
-  scratch.slot.assign(ids.size() + 1, -1);
-  for (std::size_t i = 0; i < pixels; ++i)
-    scratch.slot[static_cast<std::size_t>(winner[i] + 1)] = 0;
-  std::size_t won = 0;
-  for (std::size_t k = 0; k < ids.size(); ++k)
-    if (scratch.slot[k + 1] == 0) {
-      scratch.slot[k + 1] = static_cast<std::int32_t>(won);
-      ids[won++] = ids[k];
-    }
+  scratch.slot.assign(ids.size() + 1, kUnseen);
   scratch.slot[0] = -1;
-  ids.resize(won);
-  for (std::size_t i = 0; i < pixels; ++i)
-    winner[i] = scratch.slot[static_cast<std::size_t>(winner[i] + 1)];
+  scratch.winners.clear();
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const auto k = static_cast<std::size_t>(winner[i] + 1);
+    std::int32_t at = scratch.slot[k];
+    if (at == kUnseen) {
+      at = scratch.slot[k] = static_cast<std::int32_t>(scratch.winners.size());
+      scratch.winners.push_back(ids[k - 1]);
+    }
+    winner[i] = at;
+  }
+  ids.swap(scratch.winners);
+  const std::size_t won = ids.size();
   if (scratch.tris.size() < won) scratch.tris.resize(won);
   for (std::size_t k = 0; k < won; ++k) shadeTriangle(ids[k], scratch.tris[k]);
   scratch.chunks.clear();
