@@ -16,7 +16,6 @@
 
 #include "TriangleSetupAvx2.hpp"  // private to the library: the include path names software/src
 #include "VertexTransform.hpp"
-#include "VertexTransformAvx2.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/BandShader.hpp"

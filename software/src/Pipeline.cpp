@@ -10,7 +10,6 @@
 #include "TriangleSetupAvx2.hpp"
 #include "VertexLightingAvx2.hpp"
 #include "VertexTransform.hpp"
-#include "VertexTransformAvx2.hpp"
 #include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneFrame.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"

@@ -136,11 +136,12 @@ void drawNarrow(const RasterTriangle& t, const Lanes& l, int ys, int ye, const B
     }
 }
 
-// One block whose values do not fit in int32 even where an edge crosses it: int64, pixel
-// by pixel, as the scalar reference evaluates them (rare: edges thousands of pixels long).
+// A w x h block pixel by pixel, in the scalar reference's int64 edge values and depth
+// operations: a block whose values do not fit in int32 even where an edge crosses it
+// (rare: edges thousands of pixels long), and the boxes of tiny triangles.
 template <bool DepthTest>
-void drawBlockInt64(const RasterTriangle& t, std::int32_t id, int bx, int by, int w, int h,
-                    const BandTarget& b) {
+void drawPixels(const RasterTriangle& t, std::int32_t id, int bx, int by, int w, int h,
+                const BandTarget& b) {
   for (int py = by; py < by + h; ++py) {
     const std::size_t row = static_cast<std::size_t>(py - b.y0) * b.width;
     const float zRow = static_cast<float>(py) * t.dzdy;
@@ -163,7 +164,7 @@ void drawBlockInt64(const RasterTriangle& t, std::int32_t id, int bx, int by, in
 // skipped; an edge whose minimum is >= 0 covers the whole block and is not evaluated in
 // it; with none left the block is drawn without coverage tests. The edges that cross a
 // block have values between their minimum and maximum there; for a triangle that is not
-// int32Edges a block whose crossing edges exceed int32 goes to drawBlockInt64.
+// int32Edges a block whose crossing edges exceed int32 goes to drawPixels.
 template <bool DepthTest>
 void drawBlocks(const RasterTriangle& t, const Lanes& l, std::int32_t id, int ys, int ye,
                 bool fitsInt32, const BandTarget& b) {
@@ -193,7 +194,7 @@ void drawBlocks(const RasterTriangle& t, const Lanes& l, std::int32_t id, int ys
         fits = fits && (fitsInt32 || !crosses[k] || (lo >= kMin && hi <= kMax));
       }
       const int w = minInt(8, x1 - bx + 1);
-      if (!skip && !fits) drawBlockInt64<DepthTest>(t, id, bx, by, w, h, b);
+      if (!skip && !fits) drawPixels<DepthTest>(t, id, bx, by, w, h, b);
       if (!skip && fits) {
         const __m256i columns = w == 8 ? all : firstLanes(l, w);
         const __m256 zColumn = columnDepth(l, bx);
@@ -222,31 +223,14 @@ void drawBlocks(const RasterTriangle& t, const Lanes& l, std::int32_t id, int ys
   }
 }
 
-// A box of at most 2 x 2 pixels in the band (most triangles of a fine mesh; many cover
-// no sample at all): each pixel tested on its own, in the scalar reference's int64 edge
-// values and depth operations, without building any lanes.
-template <bool DepthTest>
-void drawTiny(const RasterTriangle& t, std::int32_t id, int ys, int ye, const BandTarget& b) {
-  for (int py = ys; py <= ye; ++py) {
-    const std::size_t row = static_cast<std::size_t>(py - b.y0) * b.width;
-    const float zRow = static_cast<float>(py) * t.dzdy;
-    for (int px = t.minX; px <= t.maxX; ++px) {
-      if ((biasedValue(t.edge[0], px, py) | biasedValue(t.edge[1], px, py) |
-           biasedValue(t.edge[2], px, py)) < 0)
-        continue;
-      const float z = clampDepth((t.z0 + t.dzdx * static_cast<float>(px)) + zRow);
-      if (DepthTest && !(z < b.depth[row + px])) continue;
-      b.depth[row + px] = z;
-      b.winner[row + px] = id;
-    }
-  }
-}
-
 template <bool DepthTest>
 void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b) {
   const int ys = maxInt(t.minY, b.y0), ye = minInt(t.maxY, b.y1 - 1);
   if (ys > ye) return;
-  if (t.maxX - t.minX < 2 && ye - ys < 2) return drawTiny<DepthTest>(t, id, ys, ye, b);
+  // A box of at most 2 x 2 pixels in the band (most triangles of a fine mesh; many cover
+  // no sample at all): each pixel tested on its own, without building any lanes.
+  if (t.maxX - t.minX < 2 && ye - ys < 2)
+    return drawPixels<DepthTest>(t, id, t.minX, ys, t.maxX - t.minX + 1, ye - ys + 1, b);
   const Lanes l{_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(id),
                 _mm256_set1_ps(t.z0), _mm256_set1_ps(t.dzdx), t.dzdy};
   const bool fitsInt32 = t.int32Edges;

@@ -21,4 +21,11 @@ void transformVertices(const glm::mat4& mvp, const glm::vec3* positions, std::si
                        int width, int height, std::uint32_t notFiniteCode,
                        ScreenVertex<float>* screen, std::uint32_t* code, std::int32_t* fixedY);
 
+// The same in eight AVX2 lanes, no FMA: the same bits for every vertex, NaN and infinity
+// included (a NaN's payload aside where two different NaNs meet: see
+// VertexTransformAvx2Test).
+void transformVerticesAvx2(const glm::mat4& mvp, const glm::vec3* positions, std::size_t count,
+                           int width, int height, std::uint32_t notFiniteCode,
+                           ScreenVertex<float>* screen, std::uint32_t* code, std::int32_t* fixedY);
+
 }  // namespace phongdiff::software

@@ -1,4 +1,4 @@
-#include "VertexTransformAvx2.hpp"
+#include "VertexTransform.hpp"
 
 #include <immintrin.h>
 

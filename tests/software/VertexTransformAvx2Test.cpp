@@ -17,7 +17,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "VertexTransform.hpp"
-#include "VertexTransformAvx2.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
