@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -19,21 +18,6 @@
 #include "phongdiff/software/TileRasterizer.hpp"
 
 namespace phongdiff::software {
-
-namespace {
-
-// GLSL's mat4 * vec4(p, 1): col0 * x + col1 * y + col2 * z + col3, left to right.
-template <typename M, typename V>
-auto transform(const M& m, const V& p) {
-  return ((m[0] * p.x + m[1] * p.y) + m[2] * p.z) + m[3];
-}
-
-template <typename V>
-bool finite(const V& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
-}
-
-}  // namespace
 
 template <typename T>
 Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& options)
@@ -139,8 +123,8 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
   } else {
     for (std::size_t v = begin; v < end; ++v) {
       const ClipPositions p = clipPositions(o, v);
-      o.screen[v] = screenVertex(p.clip, p.clipT);
-      o.code[v] = finite(p.clip) && finite(p.clipT) ? outcode(p.clip) : kNotFinite;
+      o.screen[v] = screenVertexOf(p.clip, p.clipT, width_, height_);
+      o.code[v] = finiteClip(p.clip) && finiteClip(p.clipT) ? outcode(p.clip) : kNotFinite;
       o.fixedY[v] = snapToFixed(o.screen[v].window.y);
     }
   }
@@ -159,28 +143,16 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
 template <typename T>
 typename Pipeline<T>::ClipPositions Pipeline<T>::clipPositions(const ObjectData& o,
                                                                std::size_t v) const {
-  const glm::vec4 clip = transform(mvpF_, o.coveragePosition(v));
+  const glm::vec4 clip = clipPosition(mvpF_, o.coveragePosition(v));
   if constexpr (std::is_same_v<T, float>)
     return {clip, clip};
   else
-    return {clip, transform(mvpT_, o.positions[v])};
-}
-
-template <typename T>
-typename Pipeline<T>::ScreenVertex Pipeline<T>::screenVertex(const glm::vec4& clip,
-                                                             const V4& clipT) const {
-  // The window position in float, as llvmpipe's draw module; the planes' position and 1/w
-  // in T from the clip position in T (the oracle's double), with the same operations.
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
-  const float sy = kFramebufferYZeroTop ? -hh : hh;
-  const T iw = T(1) / clipT.w;
-  return {windowVertex(clip, width_, height_), clipT.x * iw * T(hw) + T(hw),
-          clipT.y * iw * T(sy) + T(hh), iw};
+    return {clip, clipPosition(mvpT_, o.positions[v])};
 }
 
 template <typename T>
 typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& v) const {
-  return {screenVertex(v.clip, v.clipT), {&v.attr[0], &v.attr[1], &v.attr[2]}};
+  return {screenVertexOf(v.clip, v.clipT, width_, height_), {&v.attr[0], &v.attr[1], &v.attr[2]}};
 }
 
 template <typename T>
@@ -225,8 +197,8 @@ void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
       first = rows.first;
       last = rows.last;
       entry[i - b] = draw | kUnclippedEntry;
-    } else if (((c0 | c1 | c2) & kNotFinite) == 0 && (c0 & c1 & c2) == 0) {
-      // Clipped (rare): setup of the pieces says.
+    } else {
+      // Clipped, or culled by forEachPiece (rare): setup of the pieces says.
       if (!clippedRowSpan(draw, first, last)) continue;
       entry[i - b] = draw;
     }
@@ -298,8 +270,8 @@ typename Pipeline<T>::V3 Pipeline<T>::flatColour(const scene::TriangleRef& ref) 
 template <typename T>
 void Pipeline<T>::planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
                          const scene::TriangleRef& ref, ShadeTriangle<T>& s) const {
-  // Written in place, field by field: the slot is not cleared first (most of a band's are
-  // never used), and a returned copy would be read back in wider loads than were written.
+  // Written in place, field by field: a returned copy would be read back in wider loads
+  // than were written.
   s.flat = options_.shading == scene::Shading::Flat ? flatColour(ref) : V3(T(0));
   s.originX = s.originY = T(0);
   if (options_.shading != scene::Shading::Flat) {

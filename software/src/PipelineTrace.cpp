@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "PipelinePieces.hpp"
+#include "VertexTransform.hpp"
 
 #include "phongdiff/scene/TermRecorder.hpp"
 #include "phongdiff/software/BandShader.hpp"
@@ -178,38 +179,34 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
   const bool persp = options_.interpolation == scene::Interpolation::Perspective;
   int n = 3;
   if (codes != 0) n = clipPolygon(poly, 3, codes, !persp);
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
-  const float sy = kFramebufferYZeroTop ? -hh : hh;
-  for (int i = 2; i < n; ++i) {
-    // forEachPiece's vertex order: unclipped (a, b, c), clipped fan (p[i-1], p[i], p[0]).
-    const std::array<const ClipVertex<T>*, 3> v =
-        codes == 0 ? std::array<const ClipVertex<T>*, 3>{&poly[0], &poly[1], &poly[2]}
-                   : std::array<const ClipVertex<T>*, 3>{&poly[i - 1], &poly[i], &poly[0]};
-    if (i - 2 != fan) continue;
-    std::array<T, 3> x, y, oow;
-    for (int k = 0; k < 3; ++k) {
-      const auto& p = v[order[k]]->clipT;
-      const T iw = T(1) / p.w;
-      x[k] = p.x * iw * T(hw) + T(hw);
-      y[k] = p.y * iw * T(sy) + T(hh);
-      oow[k] = persp ? iw : T(1);
-    }
-    // Referred to the piece's first vertex (the precise planes): llvmpipe's, referred to
-    // pixel (0, 0), would lose bits far from it and the weights would not sum to 1.
-    const PlaneSetup<T> planes(x, y, true);
-    ShadeTriangle<T> b{};
-    b.originX = planes.origin()[0];
-    b.originY = planes.origin()[1];
-    b.oow = planes(oow[0], oow[1], oow[2]);
-    for (int c = 0; c < 3; ++c) {
-      std::array<T, 3> val;
-      for (int k = 0; k < 3; ++k) val[k] = v[order[k]]->attr[0][c] * oow[k];
-      b.attr[0][c] = planes(val[0], val[1], val[2]);
-    }
-    if (persp) return glm::dvec3(varyingAt<true>(b, planePoint<true>(b, px, py), 0));
-    return glm::dvec3(varyingAt<false>(b, planePoint<false>(b, px, py), 0));
+  const int i = fan + 2;               // the winning fan triangle
+  if (i >= n) return glm::dvec3(0.0);  // not reached: the winner is one of these pieces
+  // forEachPiece's vertex order: unclipped (a, b, c), clipped fan (p[i-1], p[i], p[0]).
+  const std::array<const ClipVertex<T>*, 3> v =
+      codes == 0 ? std::array<const ClipVertex<T>*, 3>{&poly[0], &poly[1], &poly[2]}
+                 : std::array<const ClipVertex<T>*, 3>{&poly[i - 1], &poly[i], &poly[0]};
+  std::array<T, 3> x, y, oow;
+  for (int k = 0; k < 3; ++k) {
+    const ClipVertex<T>& c = *v[order[k]];
+    const ScreenVertex p = screenVertexOf(c.clip, c.clipT, width_, height_);
+    x[k] = p.x;
+    y[k] = p.y;
+    oow[k] = persp ? p.iw : T(1);
   }
-  return glm::dvec3(0.0);  // not reached: the winner is one of these pieces
+  // Referred to the piece's first vertex (the precise planes): llvmpipe's, referred to
+  // pixel (0, 0), would lose bits far from it and the weights would not sum to 1.
+  const PlaneSetup<T> planes(x, y, true);
+  ShadeTriangle<T> b{};
+  b.originX = planes.origin()[0];
+  b.originY = planes.origin()[1];
+  b.oow = planes(oow[0], oow[1], oow[2]);
+  for (int c = 0; c < 3; ++c) {
+    std::array<T, 3> val;
+    for (int k = 0; k < 3; ++k) val[k] = v[order[k]]->attr[0][c] * oow[k];
+    b.attr[0][c] = planes(val[0], val[1], val[2]);
+  }
+  if (persp) return glm::dvec3(varyingAt<true>(b, planePoint<true>(b, px, py), 0));
+  return glm::dvec3(varyingAt<false>(b, planePoint<false>(b, px, py), 0));
 }
 
 // This file's members only: the class itself is instantiated in Pipeline.cpp.

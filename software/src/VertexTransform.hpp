@@ -3,15 +3,45 @@
 // the clipper's outcode and the snapped window y. transformVertices is the scalar reference
 // (VertexTransform.cpp, baseline flags); transformVerticesAvx2 (VertexTransformAvx2.cpp,
 // -mavx2) gives the same bits eight vertices at a time. Call it only where avx2Supported().
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
+#include "phongdiff/software/FillConvention.hpp"
 #include "phongdiff/software/TriangleSetup.hpp"
 
 namespace phongdiff::software {
+
+// The per-vertex rules, for the float and the double (oracle) pipeline alike. Templates
+// that the AVX2 file does not instantiate: its lanes are written out.
+
+// GLSL's mat4 * vec4(p, 1): col0 * x + col1 * y + col2 * z + col3, left to right.
+template <typename M, typename V>
+auto clipPosition(const M& m, const V& p) {
+  return ((m[0] * p.x + m[1] * p.y) + m[2] * p.z) + m[3];
+}
+
+template <typename V>
+bool finiteClip(const V& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+// The window position in float, as llvmpipe's draw module; the planes' position and 1/w
+// in T from the clip position in T (the oracle's double; for float the same as `clip`),
+// with the same operations, so that for float they equal the window's x and y.
+template <typename T>
+ScreenVertex<T> screenVertexOf(const glm::vec4& clip, const glm::vec<4, T, glm::defaultp>& clipT,
+                               int width, int height) {
+  const float hw = 0.5f * static_cast<float>(width), hh = 0.5f * static_cast<float>(height);
+  const float sy = kFramebufferYZeroTop ? -hh : hh;
+  const T iw = T(1) / clipT.w;
+  return {windowVertex(clip, width, height), clipT.x * iw * T(hw) + T(hw),
+          clipT.y * iw * T(sy) + T(hh), iw};
+}
 
 // For v < count: clip = mvp * (positions[v], 1) as GLSL's mat4 * vec4, column by column left
 // to right; screen[v] = {windowVertex(clip), its window x and y, 1 / clip.w};

@@ -120,7 +120,6 @@ class Pipeline final : public PipelineBase {
   // Sets up each piece of `draw` into dest() and calls f(its id) for those setup keeps.
   template <typename Dest, typename F>
   void forEachSetUp(std::uint32_t draw, Dest&& dest, F&& f) const;
-  ScreenVertex screenVertex(const glm::vec4& clip, const V4& clipT) const;
   SetupVertex setupVertex(const ClipVertex<T>& v) const;
   // The rows [first, last] the pieces of clipped triangle `draw` cover; false for none.
   [[gnu::noinline]] bool clippedRowSpan(std::uint32_t draw, int& first, int& last) const;
