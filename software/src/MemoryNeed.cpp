@@ -11,7 +11,7 @@ std::uint64_t memoryNeed(const scene::Scene& scene, Precision precision) {
   // its triangle ids (20 B), with room for the band scratch. Per vertex: the converted
   // attributes and the per-frame window position, codes and gouraud colour (80 B in
   // float, 160 B in double). Per triangle: its band bins (about 4.5 B). Set-up triangles
-  // are not stored (a frame of 1M triangles in 525k vertices peaked at 103 MiB for the
+  // are not stored (a frame of 1M triangles in 525k vertices peaked at 97 MiB for the
   // whole process, scene included).
   const std::uint64_t perPixel = 36;
   const std::uint64_t perVertex = isFloat ? 96 : 176;
