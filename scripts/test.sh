@@ -20,13 +20,19 @@ phase "release tests"
 # times its usual cost, clang at about one and a half (measured per file). libOSMesa
 # (and the LLVM it JITs with) keeps a few allocations for the process lifetime:
 # suppressed by library name in lsan.supp, leak checking stays on.
+# use_tls=0: clang 14's LeakSanitizer misreads a dynamic thread-local block of the
+# dlopen'd Mesa/LLVM on Debian 12's glibc 2.36 ("DTLS 10 at 0xc9d-...") and crashes in
+# its own scan at exit ("Tracer caught signal 11", ScanRangeForPointers), depending on
+# the heap's state: 4 to 8 of 12 runs of the SoftwareVsGl gouraud tests. Not scanning
+# thread-local storage can only report more leaks, never fewer (what only TLS points to
+# counts as leaked): it reported GDAL's TLS caches, suppressed by name in lsan.supp.
 BUILD_DIR="$root/build-sanitize" "$root/scripts/build.sh" -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DPHONGDIFF_SANITIZE=ON -DPHONGDIFF_FUZZ=ON \
   -DPHONGDIFF_BUILD_BENCH=OFF
 phase "sanitizer build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0 \
+LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0:use_tls=0 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs"
 phase "sanitizer tests"
 
