@@ -1,10 +1,12 @@
 #include "phongdiff/software/Pipeline.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 #include <type_traits>
 
+#include "BandSpansAvx2.hpp"
 #include "PipelinePieces.hpp"
 #include "TriangleSetupAvx2.hpp"
 #include "VertexLightingAvx2.hpp"
@@ -97,7 +99,8 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
   if (drawCount_ > kMaxTriangles)
     throw scene::InputError(world.sourcePath, "/objects",
                             "at most " + std::to_string(kMaxTriangles) + " triangles in all");
-  bins_.resize((drawCount_ + kChunkSize - 1) / kChunkSize);
+  spans_.resize(drawCount_);
+  chunkBands_.resize((drawCount_ + kChunkSize - 1) / kChunkSize);
   bandIds_.resize(static_cast<std::size_t>(bands_));
 }
 
@@ -171,88 +174,65 @@ bool Pipeline<T>::clippedRowSpan(std::uint32_t draw, int& first, int& last) cons
 }
 
 template <typename T>
-void Pipeline<T>::binChunk(std::size_t c, ChunkBins& out) const {
-  // A counting sort by band that keeps draw order. Built in vectors on this thread's
-  // stack: the chunks' own vector headers share cache lines with their neighbours'.
-  std::vector<std::uint32_t> start = std::move(out.bandStart);
-  std::vector<std::uint32_t> draws = std::move(out.draws);
+std::uint32_t Pipeline<T>::bandSpan(std::uint32_t draw) const {
+  const scene::TriangleRef ref = refOf(draw);
+  const ObjectData& o = objects_[ref.object];
+  const glm::uvec3 idx = o.triangles[ref.triangle];
+  const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];
+  int first = 0, last = -1;
+  std::uint32_t clipped = 0;
+  if ((c0 | c1 | c2) == 0) {
+    // Unclipped: the rows setupTriangle will find (it may still drop the triangle).
+    const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
+    const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
+    first = rows.first;
+    last = rows.last;
+  } else {
+    // Clipped, or culled by forEachPiece (rare): setup of the pieces says.
+    clippedRowSpan(draw, first, last);
+    clipped = kClippedSpan;
+  }
+  if (first > last) return kNoSpan;  // not drawn, or below or above the framebuffer
+  return static_cast<std::uint32_t>(first / kBandRows) |
+         static_cast<std::uint32_t>(last / kBandRows) << 16 | clipped;
+}
+
+template <typename T>
+void Pipeline<T>::binChunk(std::size_t c) {
   const std::size_t b = c * kChunkSize;
   const std::size_t e = std::min(drawCount_, b + kChunkSize);
-  std::array<std::array<int, 2>, kChunkSize> bands;  // first and last band, or {1, 0}
-  std::array<std::uint32_t, kChunkSize> entry;       // the draw index and its flag
-  start.assign(static_cast<std::size_t>(bands_) + 1, 0);
-  for (std::size_t i = b; i < e; ++i) {
-    const auto draw = static_cast<std::uint32_t>(i);
-    const scene::TriangleRef ref = refOf(draw);
-    const ObjectData& o = objects_[ref.object];
-    const glm::uvec3 idx = o.triangles[ref.triangle];
-    const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];
-    std::array<int, 2>& span = bands[i - b];
-    span = {1, 0};
-    int first = 0, last = -1;
-    if ((c0 | c1 | c2) == 0) {
-      // Unclipped: the rows setupTriangle will find (it may still drop the triangle).
-      const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
-      const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
-      first = rows.first;
-      last = rows.last;
-      entry[i - b] = draw | kUnclippedEntry;
-    } else {
-      // Clipped, or culled by forEachPiece (rare): setup of the pieces says.
-      if (!clippedRowSpan(draw, first, last)) continue;
-      entry[i - b] = draw;
-    }
-    if (first > last) continue;  // not drawn, or below or above the framebuffer
-    span = {first / kBandRows, last / kBandRows};
+  int lo = bands_, hi = -1;
+  auto scalar = [&](std::size_t i) {
+    const std::uint32_t s = spans_[i] = bandSpan(static_cast<std::uint32_t>(i));
+    if (spanFirst(s) > spanLast(s)) return;
+    lo = std::min(lo, spanFirst(s));
+    hi = std::max(hi, spanLast(s));
+  };
+  if (!drawOrder_.empty() || shadingKernel() == ShadingKernel::Scalar) {
+    for (std::size_t i = b; i < e; ++i) scalar(i);
+    chunkBands_[c] = {lo, hi};
+    return;
   }
-  // Consecutive triangles mostly share one band: their count and place are kept in a
-  // register while they do, rather than incremented in memory, one store after another.
-  int runBand = 0;
-  std::uint32_t run = 0;
-  for (std::size_t i = b; i < e; ++i) {
-    const std::array<int, 2>& span = bands[i - b];
-    if (span[0] == runBand && span[1] == runBand) {
-      ++run;
-      continue;
-    }
-    start[static_cast<std::size_t>(runBand) + 1] += run;
-    run = 0;
-    if (span[0] == span[1]) {
-      runBand = span[0];
-      run = 1;
-      continue;
-    }
-    for (int band = span[0]; band <= span[1]; ++band) ++start[static_cast<std::size_t>(band) + 1];
+  // The objects' triangles in their own order: the lanes take each object's part of the
+  // chunk, and leave the triangles that need clipping to bandSpan.
+  std::array<std::uint32_t, kChunkSize> needScalar;
+  for (const ObjectData& o : objects_) {
+    const auto first = static_cast<std::size_t>(o.firstPrimitive);
+    const std::size_t from = std::max(b, first), to = std::min(e, first + o.triangles.size());
+    if (from >= to) continue;
+    const BandSpanInput in{o.triangles.data() + (from - first),
+                           to - from,
+                           o.code.data(),
+                           o.fixedY.data(),
+                           height_,
+                           kBandShift};
+    int l = 0, h = 0;
+    const std::size_t n = bandSpansAvx2(in, &spans_[from], needScalar.data(), &l, &h);
+    lo = std::min(lo, l);
+    hi = std::max(hi, h);
+    for (std::size_t k = 0; k < n; ++k) scalar(from + needScalar[k]);
   }
-  start[static_cast<std::size_t>(runBand) + 1] += run;
-  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-  draws.resize(start.back());
-  runBand = 0;
-  std::uint32_t at = start[0];  // where band runBand's next entry goes
-  for (std::size_t i = b; i < e; ++i) {
-    const std::array<int, 2>& span = bands[i - b];
-    if (span[0] == runBand && span[1] == runBand) {
-      draws[at++] = entry[i - b];
-      continue;
-    }
-    if (span[0] > span[1]) continue;
-    start[static_cast<std::size_t>(runBand)] = at;
-    if (span[0] == span[1]) {
-      runBand = span[0];
-      at = start[static_cast<std::size_t>(runBand)];
-      draws[at++] = entry[i - b];
-      continue;
-    }
-    for (int band = span[0]; band <= span[1]; ++band)
-      draws[start[static_cast<std::size_t>(band)]++] = entry[i - b];
-    at = start[static_cast<std::size_t>(runBand)];
-  }
-  start[static_cast<std::size_t>(runBand)] = at;
-  // Each start moved to the next band's: shift back.
-  for (std::size_t k = start.size() - 1; k > 0; --k) start[k] = start[k - 1];
-  start[0] = 0;
-  out.bandStart = std::move(start);
-  out.draws = std::move(draws);
+  chunkBands_[c] = {lo, hi};
 }
 
 template <typename T>
@@ -364,29 +344,42 @@ void Pipeline<T>::rasterizeBand(int band) {
     g = 0;
     if (n == kBatch) flush();
   };
-  for (const ChunkBins& chunk : bins_) {
-    const std::uint32_t* draw = chunk.draws.data() + chunk.bandStart[band];
-    const std::uint32_t* end = chunk.draws.data() + chunk.bandStart[band + 1];
-    for (; draw != end; ++draw) {
-      const std::uint32_t d = *draw & ~kUnclippedEntry;
+  for (std::size_t c = 0; c < chunkBands_.size(); ++c) {
+    if (band < chunkBands_[c][0] || band > chunkBands_[c][1]) continue;
+    const std::size_t e = std::min(drawCount_, (c + 1) * kChunkSize);
+    for (std::size_t block = c * kChunkSize; block < e; block += 64) {
+      const std::size_t count = std::min<std::size_t>(64, e - block);
+      std::uint64_t in = 0;
       if (lanes) {
-        if ((*draw & kUnclippedEntry) != 0) {
-          const scene::TriangleRef ref = refOf(d);
-          const ObjectData& o = objects_[ref.object];
-          const glm::uvec3 idx = o.triangles[ref.triangle];
-          for (int k = 0; k < 3; ++k) corners[k][g] = &o.screen[idx[k]].window;
-          groupDraw[static_cast<std::size_t>(g)] = d;
-          if (++g == 8) setUpGroup();
-          continue;
+        in = bandMaskAvx2(&spans_[block], count, band);
+      } else {
+        for (std::size_t k = 0; k < count; ++k) {
+          const std::uint32_t span = spans_[block + k];
+          if (spanFirst(span) <= band && band <= spanLast(span)) in |= std::uint64_t{1} << k;
         }
-        setUpGroup();
       }
-      forEachSetUp(
-          d, [&]() -> RasterTriangle& { return tris[n]; },
-          [&](std::int32_t id) {
-            accept(id);
-            if (++n == kBatch) flush();
-          });
+      for (; in != 0; in &= in - 1) {
+        const std::size_t i = block + static_cast<std::size_t>(std::countr_zero(in));
+        const auto d = static_cast<std::uint32_t>(i);
+        if (lanes) {
+          if ((spans_[i] & kClippedSpan) == 0) {
+            const scene::TriangleRef ref = refOf(d);
+            const ObjectData& o = objects_[ref.object];
+            const glm::uvec3 idx = o.triangles[ref.triangle];
+            for (int k = 0; k < 3; ++k) corners[k][g] = &o.screen[idx[k]].window;
+            groupDraw[static_cast<std::size_t>(g)] = d;
+            if (++g == 8) setUpGroup();
+            continue;
+          }
+          setUpGroup();
+        }
+        forEachSetUp(
+            d, [&]() -> RasterTriangle& { return tris[n]; },
+            [&](std::int32_t id) {
+              accept(id);
+              if (++n == kBatch) flush();
+            });
+      }
     }
   }
   setUpGroup();
@@ -451,9 +444,8 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
     const VertexRange& r = vertexRanges_[static_cast<std::size_t>(i)];
     vertexStage(objects_[r.object], terms_[r.object], r.begin, r.end);
   });
-  pool.run(static_cast<int>(bins_.size()), [&](int c) {
-    binChunk(static_cast<std::size_t>(c), bins_[static_cast<std::size_t>(c)]);
-  });
+  pool.run(static_cast<int>(chunkBands_.size()),
+           [&](int c) { binChunk(static_cast<std::size_t>(c)); });
 
   // Every pixel is written by the shading pass: the storage is reused as it is.
   const std::size_t pixels = static_cast<std::size_t>(width_) * height_;

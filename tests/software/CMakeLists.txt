@@ -12,6 +12,7 @@ phongdiff_test(software_tests
   ExplainTest.cpp
   ShadingKernelTest.cpp
   RasterKernelTest.cpp
+  BandSpansAvx2Test.cpp
   TriangleSetupAvx2Test.cpp
   VertexTransformAvx2Test.cpp
 )

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "phongdiff/scene/Image.hpp"
+#include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/PainterOrder.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/PixelExplanation.hpp"
@@ -23,7 +24,8 @@
 namespace phongdiff::software {
 
 // Rows per band: the unit of rasterization work handed to a thread.
-inline constexpr int kBandRows = 32;
+inline constexpr int kBandShift = 5;
+inline constexpr int kBandRows = 1 << kBandShift;
 // Vertices or triangles per unit of vertex-stage / setup work.
 inline constexpr std::size_t kChunkSize = 1024;
 
@@ -102,14 +104,15 @@ class Pipeline final : public PipelineBase {
     return (id & 1) != 0 ? std::array<int, 3>{1, 0, 2} : std::array<int, 3>{0, 1, 2};
   }
 
-  // One chunk of the draw order binned per band by its triangles' pixel rows: band b's
-  // triangles, in draw order, are draws[bandStart[b] .. bandStart[b + 1]): draw indices,
-  // with kUnclippedEntry set on those that need no clipping.
-  static constexpr std::uint32_t kUnclippedEntry = 1u << 31;
-  struct ChunkBins {
-    std::vector<std::uint32_t> bandStart;
-    std::vector<std::uint32_t> draws;
-  };
+  // Binning: per triangle the bands [first, last] its pixel rows reach, as
+  // first | last << 16, with kClippedSpan set for one that needs clipping; first > last
+  // when it draws nothing. A band reads, in draw order, the spans of the chunks whose
+  // range reaches it: no sort, and nothing per band is written.
+  static constexpr std::uint32_t kClippedSpan = 1u << 31;
+  static constexpr std::uint32_t kNoSpan = 1;  // first 1 > last 0
+  static_assert(scene::limits::kMaxImageSide / kBandRows < (1 << 15));
+  static int spanFirst(std::uint32_t s) { return static_cast<int>(s & 0xFFFFu); }
+  static int spanLast(std::uint32_t s) { return static_cast<int>(s >> 16 & 0x7FFFu); }
 
   void vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                    std::size_t end);
@@ -123,7 +126,8 @@ class Pipeline final : public PipelineBase {
   SetupVertex setupVertex(const ClipVertex<T>& v) const;
   // The rows [first, last] the pieces of clipped triangle `draw` cover; false for none.
   [[gnu::noinline]] bool clippedRowSpan(std::uint32_t draw, int& first, int& last) const;
-  void binChunk(std::size_t c, ChunkBins& out) const;
+  std::uint32_t bandSpan(std::uint32_t draw) const;  // the scalar reference of the lanes
+  void binChunk(std::size_t c);
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
   void shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const;
   void planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
@@ -161,7 +165,8 @@ class Pipeline final : public PipelineBase {
   int bands_ = 0;
 
   // Per frame, kept to reuse their storage.
-  std::vector<ChunkBins> bins_;
+  std::vector<std::uint32_t> spans_;            // per draw order entry
+  std::vector<std::array<int, 2>> chunkBands_;  // per chunk: the bands its spans reach
   std::vector<float> depth_;
   // Per pixel the band-local index of its winner: the band's winners, in the order the
   // band set them up, are bandIds_[band] (their winner ids), so that shading finds them

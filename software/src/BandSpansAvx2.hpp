@@ -1,0 +1,33 @@
+#pragma once
+// Binning's band spans in eight AVX2 lanes (BandSpansAvx2.cpp, compiled with -mavx2): for
+// consecutive triangles of one mesh, what Pipeline::binChunk computes for each, bit for bit.
+// Call only where avx2Supported().
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+namespace phongdiff::software {
+
+struct BandSpanInput {
+  const glm::uvec3* triangles;  // n triangles' vertex indices
+  std::size_t n;
+  const std::uint32_t* code;   // per vertex: outcode, or a not-finite flag
+  const std::int32_t* fixedY;  // per vertex: snapToFixed(window y)
+  int height;                  // framebuffer rows
+  int bandShift;               // log2 of the rows per band
+};
+
+// span[i] = first band | last band << 16 of the rows pixelRows gives for triangle i, or
+// 1 (first 1 > last 0) for none, where the three vertex codes are 0. The indices of the
+// others (some code set: clipped, culled or not finite) go to needScalar in order, their
+// span left for the caller; returns their count. *lo, *hi become the least first and the
+// greatest last band of the spans written, or (INT32_MAX, -1) for none.
+std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar,
+                          int* lo, int* hi);
+
+// Bit i set where span[i] (i < count <= 64) reaches `band`: first <= band <= last, with the
+// last band in bits 16..30 (bit 31 is the caller's flag).
+std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int band);
+
+}  // namespace phongdiff::software
