@@ -1,6 +1,7 @@
 add_library(phongdiff_software
   src/BandShader.cpp
   src/BandSpansAvx2.cpp
+  src/BandWinnersAvx2.cpp
   src/BandShaderAvx2.cpp
   src/Clipper.cpp
   src/MemoryNeed.cpp
@@ -30,8 +31,9 @@ set_source_files_properties(src/BandShaderAvx2.cpp src/VertexLightingAvx2.cpp PR
                             COMPILE_OPTIONS -mavx2)
 # The eight-lane visibility pass, likewise behind the runtime check.
 set_source_files_properties(src/TileRasterizerAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
-# Binning's band spans and the eight-lane triangle setup, likewise behind the runtime check.
-set_source_files_properties(src/BandSpansAvx2.cpp src/TriangleSetupAvx2.cpp PROPERTIES
+# Binning's band spans, the band's winner list and the eight-lane triangle setup, likewise
+# behind the runtime check.
+set_source_files_properties(src/BandSpansAvx2.cpp src/BandWinnersAvx2.cpp src/TriangleSetupAvx2.cpp PROPERTIES
                             COMPILE_OPTIONS -mavx2)
 # The eight-lane vertex transform, likewise behind the runtime check.
 set_source_files_properties(src/VertexTransformAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "BandSpansAvx2.hpp"
+#include "BandWinnersAvx2.hpp"
 #include "PipelinePieces.hpp"
 #include "TriangleSetupAvx2.hpp"
 #include "VertexLightingAvx2.hpp"
@@ -394,29 +395,35 @@ void Pipeline<T>::shadeBand(int band, scene::Image& image) {
   // that list in the same pass, and the band's id list becomes it (explain reads it).
   struct Scratch {
     std::vector<ShadeTriangle<T>> tris;
-    std::vector<std::int32_t> slot;  // [local + 1]: the winner's place, kUnseen, -1 for none
+    std::vector<std::int32_t> slot;  // [local + 1]: the winner's place, kUnseenWinner, -1: none
     std::vector<std::int32_t> winners;
     std::vector<const ShadeTriangle<T>*> chunks;
   };
-  constexpr std::int32_t kUnseen = -2;
   thread_local Scratch scratch;
   std::vector<std::int32_t>& ids = bandIds_[static_cast<std::size_t>(band)];
   const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
   const std::size_t offset = static_cast<std::size_t>(y0) * width_;
   const std::size_t pixels = static_cast<std::size_t>(y1 - y0) * width_;
   std::int32_t* winner = winner_.data() + offset;
-  scratch.slot.assign(ids.size() + 1, kUnseen);
+  scratch.slot.assign(ids.size() + 1, kUnseenWinner);
   scratch.slot[0] = -1;
-  scratch.winners.clear();
-  for (std::size_t i = 0; i < pixels; ++i) {
-    const auto k = static_cast<std::size_t>(winner[i] + 1);
-    std::int32_t at = scratch.slot[k];
-    if (at == kUnseen) {
-      at = scratch.slot[k] = static_cast<std::int32_t>(scratch.winners.size());
-      scratch.winners.push_back(ids[k - 1]);
+  scratch.winners.resize(ids.size());
+  std::size_t listed = 0;
+  if (shadingKernel() == ShadingKernel::Avx2) {
+    listed =
+        listWinnersAvx2(winner, pixels, scratch.slot.data(), ids.data(), scratch.winners.data(), 0);
+  } else {
+    for (std::size_t i = 0; i < pixels; ++i) {
+      const auto k = static_cast<std::size_t>(winner[i] + 1);
+      std::int32_t at = scratch.slot[k];
+      if (at == kUnseenWinner) {
+        at = scratch.slot[k] = static_cast<std::int32_t>(listed);
+        scratch.winners[listed++] = ids[k - 1];
+      }
+      winner[i] = at;
     }
-    winner[i] = at;
   }
+  scratch.winners.resize(listed);
   ids.swap(scratch.winners);
   const std::size_t won = ids.size();
   if (scratch.tris.size() < won) scratch.tris.resize(won);

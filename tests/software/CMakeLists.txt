@@ -13,6 +13,7 @@ phongdiff_test(software_tests
   ShadingKernelTest.cpp
   RasterKernelTest.cpp
   BandSpansAvx2Test.cpp
+  BandWinnersAvx2Test.cpp
   TriangleSetupAvx2Test.cpp
   VertexTransformAvx2Test.cpp
 )

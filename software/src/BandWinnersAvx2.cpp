@@ -1,0 +1,42 @@
+#include "BandWinnersAvx2.hpp"
+
+#include <immintrin.h>
+
+namespace phongdiff::software {
+
+namespace {
+
+// One pixel as the scalar pass does it.
+inline std::int32_t place(std::int32_t w, std::int32_t* slot, const std::int32_t* ids,
+                          std::int32_t* list, std::size_t& listed) {
+  std::int32_t& s = slot[w + 1];
+  if (s == kUnseenWinner) {
+    s = static_cast<std::int32_t>(listed);
+    list[listed++] = ids[w];
+  }
+  return s;
+}
+
+}  // namespace
+
+std::size_t listWinnersAvx2(std::int32_t* winner, std::size_t pixels, std::int32_t* slot,
+                            const std::int32_t* ids, std::int32_t* list, std::size_t listed) {
+  // Eight pixels whose winners all have a place already take theirs with one gather; a
+  // group with an unseen one goes pixel by pixel, so places follow first sight exactly.
+  const __m256i one = _mm256_set1_epi32(1), unseen = _mm256_set1_epi32(kUnseenWinner);
+  std::size_t i = 0;
+  for (; i + 8 <= pixels; i += 8) {
+    __m256i* p = reinterpret_cast<__m256i*>(winner + i);
+    const __m256i w = _mm256_loadu_si256(p);
+    const __m256i at = _mm256_i32gather_epi32(slot, _mm256_add_epi32(w, one), 4);
+    if (_mm256_testz_si256(_mm256_cmpeq_epi32(at, unseen), _mm256_cmpeq_epi32(at, unseen))) {
+      _mm256_storeu_si256(p, at);
+      continue;
+    }
+    for (std::size_t j = i; j < i + 8; ++j) winner[j] = place(winner[j], slot, ids, list, listed);
+  }
+  for (; i < pixels; ++i) winner[i] = place(winner[i], slot, ids, list, listed);
+  return listed;
+}
+
+}  // namespace phongdiff::software
