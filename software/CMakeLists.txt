@@ -5,6 +5,7 @@ add_library(phongdiff_software
   src/MemoryNeed.cpp
   src/Pipeline.cpp
   src/PipelineTrace.cpp
+  src/PlaneSetupAvx2.cpp
   src/ShadingKernel.cpp
   src/SoftwareRenderer.cpp
   src/ThreadPool.cpp
@@ -33,4 +34,6 @@ set_source_files_properties(src/TileRasterizerAvx2.cpp PROPERTIES COMPILE_OPTION
 set_source_files_properties(src/TriangleSetupAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 # The eight-lane vertex transform, likewise behind the runtime check.
 set_source_files_properties(src/VertexTransformAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+# The eight-lane interpolation planes, likewise behind the runtime check.
+set_source_files_properties(src/PlaneSetupAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 phongdiff_warnings(phongdiff_software)

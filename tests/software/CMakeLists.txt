@@ -13,9 +13,10 @@ phongdiff_test(software_tests
   ShadingKernelTest.cpp
   RasterKernelTest.cpp
   TriangleSetupAvx2Test.cpp
+  PlaneSetupAvx2Test.cpp
   VertexTransformAvx2Test.cpp
 )
 target_link_libraries(software_tests PRIVATE phongdiff::software)
-# TriangleSetupAvx2Test and VertexTransformAvx2Test call the library's private eight-lane
-# kernels directly.
+# TriangleSetupAvx2Test, PlaneSetupAvx2Test and VertexTransformAvx2Test call the library's
+# private eight-lane kernels directly.
 target_include_directories(software_tests PRIVATE ${CMAKE_SOURCE_DIR}/software/src)
