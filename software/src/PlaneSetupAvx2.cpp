@@ -24,6 +24,11 @@ static_assert(offsetof(ShadeTriangle<float>, oow) == 0 &&
               offsetof(ShadeTriangle<float>, attr) == 20 &&
               sizeof(ShadeTriangle<float>::attr) == 9 * sizeof(Plane<float>) &&
               offsetof(ShadeTriangle<float>, flat) == 128);
+// packPlaneInputs8Avx2 reads ScreenVertex<float>'s window.z, x, y, iw as one 16-byte piece
+// and a varying as three floats.
+static_assert(offsetof(ScreenVertex<float>, x) == 12 && offsetof(ScreenVertex<float>, y) == 16 &&
+              offsetof(ScreenVertex<float>, iw) == 20 && sizeof(ScreenVertex<float>) == 24);
+static_assert(sizeof(scene::Vec3<float>) == 3 * sizeof(float));
 constexpr std::size_t kColourOffset = 20 + kColour * 3 * sizeof(Plane<float>);  // 92
 
 // PlaneSetup's per-triangle terms, eight lanes. degenerate is all ones where ooa is not
@@ -173,7 +178,50 @@ void planes8(const PlaneInputs8& in, int count, int firstVarying, ShadeTriangle<
     phongPlanes<Relative>(s, in, oow, origin, count, out);
 }
 
+// Four floats of eight lanes, v[i] = {f0, f1, f2, f3} of lane i, into rows: lane i of f[j] is
+// f_j of lane i.
+struct Quads8 {
+  __m256 f[4];
+};
+
+inline Quads8 transposeQuads(const __m128 (&v)[8]) {
+  __m256 r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(v[i]), v[i + 4], 1);
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  return {{_mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)),
+           _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+           _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)),
+           _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))}};
+}
+
 }  // namespace
+
+void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
+                          const scene::Vec3<float>* const (&attr)[3][3][8], int count,
+                          int firstVarying, bool perspective, PlaneInputs8& out) {
+  const __m256 one = _mm256_set1_ps(1.0f);
+  // x, y, z: the first three floats only (a varying may end its allocation).
+  const __m128i xyz = _mm_setr_epi32(-1, -1, -1, 0);
+  for (int k = 0; k < 3; ++k) {
+    __m128 v[8];
+    for (int i = 0; i < 8; ++i)
+      v[i] = _mm_loadu_ps(reinterpret_cast<const float*>(screen[k][i < count ? i : 0]) + 2);
+    const Quads8 q = transposeQuads(v);  // window.z, x, y, iw
+    _mm256_store_ps(out.x[k], q.f[1]);
+    _mm256_store_ps(out.y[k], q.f[2]);
+    _mm256_store_ps(out.oow[k], perspective ? q.f[3] : one);
+  }
+  for (int a = firstVarying; a < 3; ++a)
+    for (int k = 0; k < 3; ++k) {
+      __m128 v[8];
+      for (int i = 0; i < 8; ++i)
+        v[i] = _mm_maskload_ps(reinterpret_cast<const float*>(attr[a][k][i < count ? i : 0]), xyz);
+      const Quads8 q = transposeQuads(v);
+      for (int c = 0; c < 3; ++c) _mm256_store_ps(out.value[a][c][k], q.f[c]);
+    }
+}
 
 void planes8Avx2(const PlaneInputs8& in, int count, int firstVarying, bool relative,
                  ShadeTriangle<float>* out) {

@@ -19,6 +19,10 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
+
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "PlaneSetupAvx2.hpp"
 #include "phongdiff/software/PlaneSetup.hpp"
@@ -489,8 +493,174 @@ TEST(PlaneSetupAvx2, WorkedPlanesAndDegenerateLanes) {
   EXPECT_EQ(out[0].attr[1][1].at(14.0f - 9.5f, 20.0f - 19.5f), 1.0f + 29.0f + 61.5f);
 }
 
+// Memory whose last byte is followed by an inaccessible page: a read past `bytes` faults.
+class GuardedBuffer {
+ public:
+  explicit GuardedBuffer(std::size_t bytes) {
+    const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    size_ = (bytes + page - 1) / page * page + page;
+    void* p = mmap(nullptr, size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    base_ = p == MAP_FAILED ? nullptr : static_cast<unsigned char*>(p);
+    if (base_ && mprotect(base_ + size_ - page, page, PROT_NONE) != 0) {
+      munmap(base_, size_);
+      base_ = nullptr;
+    }
+    end_ = base_ ? base_ + size_ - page : nullptr;
+  }
+  ~GuardedBuffer() {
+    if (base_) munmap(base_, size_);
+  }
+  GuardedBuffer(const GuardedBuffer&) = delete;
+  GuardedBuffer& operator=(const GuardedBuffer&) = delete;
+  // n objects of T ending where the accessible memory ends.
+  template <typename T>
+  T* last(std::size_t n) const {
+    return end_ ? reinterpret_cast<T*>(end_ - n * sizeof(T)) : nullptr;
+  }
+
+ private:
+  unsigned char* base_ = nullptr;
+  unsigned char* end_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+// The packing against the fields read one by one: every row bit for bit, lanes at and past
+// count lane 0's, value rows below firstVarying not written, and no byte read past a
+// varying (the arrays end at an inaccessible page, and their last elements are often used;
+// the pointers of lanes at and past count are null).
+TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
+  if (!avx2Supported()) GTEST_SKIP() << "no AVX2 on this CPU";
+  constexpr std::size_t kVertices = 64;
+  GuardedBuffer screenMemory(kVertices * sizeof(ScreenVertex<float>));
+  GuardedBuffer attrMemory(kVertices * sizeof(scene::Vec3<float>));
+  ScreenVertex<float>* screens = screenMemory.last<ScreenVertex<float>>(kVertices);
+  scene::Vec3<float>* attrs = attrMemory.last<scene::Vec3<float>>(kVertices);
+  ASSERT_NE(screens, nullptr);
+  ASSERT_NE(attrs, nullptr);
+  Generator gen(11, true);
+  long lastUsed = 0, batches = 0;
+  for (int batch = 0; batch < 20'000; ++batch) {
+    for (std::size_t j = 0; j < kVertices; ++j) {
+      screens[j] = {{gen.anyFloat(), gen.anyFloat(), gen.anyFloat()},
+                    gen.anyFloat(),
+                    gen.anyFloat(),
+                    gen.anyFloat()};
+      attrs[j] = {gen.anyFloat(), gen.anyFloat(), gen.anyFloat()};
+    }
+    const int count = 1 + gen.pick(8);
+    const int firstVarying = gen.chance(50) ? 0 : kColour;
+    const bool perspective = gen.chance(50);
+    auto index = [&] {
+      return gen.chance(20) ? kVertices - 1 : static_cast<std::size_t>(gen.pick(64));
+    };
+    const ScreenVertex<float>* screen[3][8] = {};
+    const scene::Vec3<float>* attr[3][3][8] = {};
+    for (int i = 0; i < count; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t j = index();
+        lastUsed += j == kVertices - 1;
+        screen[k][i] = screens + j;
+        for (int a = firstVarying; a < 3; ++a) attr[a][k][i] = attrs + index();
+      }
+    PlaneInputs8 expected, packed;
+    std::memset(&expected, kSentinel, sizeof expected);
+    std::memset(&packed, kSentinel, sizeof packed);
+    for (int i = 0; i < 8; ++i) {
+      const int from = i < count ? i : 0;
+      for (int k = 0; k < 3; ++k) {
+        expected.x[k][i] = screen[k][from]->x;
+        expected.y[k][i] = screen[k][from]->y;
+        expected.oow[k][i] = perspective ? screen[k][from]->iw : 1.0f;
+        for (int a = firstVarying; a < 3; ++a)
+          for (int c = 0; c < 3; ++c) expected.value[a][c][k][i] = (*attr[a][k][from])[c];
+      }
+    }
+    packPlaneInputs8Avx2(screen, attr, count, firstVarying, perspective, packed);
+    ++batches;
+    ASSERT_EQ(std::memcmp(&expected, &packed, sizeof expected), 0)
+        << "batch " << batch << ": count " << count << ", firstVarying " << firstVarying
+        << (perspective ? ", perspective" : ", affine");
+  }
+  EXPECT_EQ(batches, 20'000);
+  EXPECT_GT(lastUsed, 10'000);  // the element next to the inaccessible page
+}
+
 // Not a check: ns per triangle of the scalar PlaneSetup loop and of the lanes, over 1024
-// ordinary triangles. Run with --gtest_also_run_disabled_tests.
+// ordinary triangles, with the inputs gathered from set-up vertices as Pipeline<float>::planes
+// reads them (scalar) or packed (lanes). Run with --gtest_also_run_disabled_tests, and with
+// this file built at -O3 (the tests' -O1 slows the scalar loop, which is compiled here).
+TEST(PlaneSetupAvx2, DISABLED_TimingFromVertices) {
+  if (!avx2Supported()) GTEST_SKIP() << "no AVX2 on this CPU";
+  constexpr int kBatches = 128, kRepeats = 2000, kVertices = 3 * 8 * kBatches;
+  Generator gen(6, false);
+  std::vector<ScreenVertex<float>> screens(kVertices);
+  std::vector<scene::Vec3<float>> attrs(3 * kVertices);
+  for (int j = 0; j < kVertices; ++j) {
+    const float cx = gen.uniform(0.0f, 1900.0f), cy = gen.uniform(0.0f, 1000.0f);
+    screens[j] = {{cx, cy, 0.5f}, cx, cy, gen.uniform(0.2f, 0.5f)};
+    for (int a = 0; a < 3; ++a)
+      attrs[3 * j + a] = {gen.uniform(-1.0f, 1.0f), gen.uniform(-1.0f, 1.0f),
+                          gen.uniform(-1.0f, 1.0f)};
+  }
+  // Triangles of random vertices, as a mesh's index buffer scatters them.
+  struct Pointers {
+    const ScreenVertex<float>* screen[3][8];
+    const scene::Vec3<float>* attr[3][3][8];
+  };
+  std::vector<Pointers> batches(kBatches);
+  for (Pointers& b : batches)
+    for (int i = 0; i < 8; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const int j = gen.pick(kVertices);
+        b.screen[k][i] = &screens[j];
+        for (int a = 0; a < 3; ++a) b.attr[a][k][i] = &attrs[3 * j + a];
+      }
+  static Shade out[kBatches * 8];
+  for (const int firstVarying : {kColour, 0})
+    for (const bool relative : {false, true}) {
+      using Clock = std::chrono::steady_clock;
+      const auto t0 = Clock::now();
+      for (int r = 0; r < kRepeats; ++r)
+        for (int b = 0; b < kBatches; ++b)
+          for (int i = 0; i < 8; ++i) {
+            // Pipeline<float>::planes' reads and arithmetic.
+            const Pointers& p = batches[b];
+            Shade& s = out[8 * b + i];
+            std::array<float, 3> x, y, oow;
+            for (int k = 0; k < 3; ++k) {
+              x[k] = p.screen[k][i]->x;
+              y[k] = p.screen[k][i]->y;
+              oow[k] = p.screen[k][i]->iw;
+            }
+            const PlaneSetup<float> setup(x, y, relative);
+            s.originX = setup.origin()[0];
+            s.originY = setup.origin()[1];
+            s.oow = setup(oow[0], oow[1], oow[2]);
+            for (int a = firstVarying; a < 3; ++a)
+              for (int c = 0; c < 3; ++c) {
+                std::array<float, 3> val;
+                for (int k = 0; k < 3; ++k) val[k] = (*p.attr[a][k][i])[c] * oow[k];
+                s.attr[a][c] = setup(val[0], val[1], val[2]);
+              }
+          }
+      const auto t1 = Clock::now();
+      PlaneInputs8 in;
+      for (int r = 0; r < kRepeats; ++r)
+        for (int b = 0; b < kBatches; ++b) {
+          packPlaneInputs8Avx2(batches[b].screen, batches[b].attr, 8, firstVarying, true, in);
+          planes8Avx2(in, 8, firstVarying, relative, out + 8 * b);
+        }
+      const auto t2 = Clock::now();
+      const double n = double(kRepeats) * kBatches * 8;
+      std::printf("%s %s: scalar %.2f ns/triangle, packed lanes %.2f ns/triangle\n",
+                  firstVarying == 0 ? "phong" : "gouraud", relative ? "relative" : "llvmpipe",
+                  std::chrono::duration<double, std::nano>(t1 - t0).count() / n,
+                  std::chrono::duration<double, std::nano>(t2 - t1).count() / n);
+    }
+}
+
+// Not a check: ns per triangle of the scalar PlaneSetup loop and of the lanes, over 1024
+// ordinary triangles, from the SoA inputs. Run as DISABLED_TimingFromVertices.
 TEST(PlaneSetupAvx2, DISABLED_Timing) {
   if (!avx2Supported()) GTEST_SKIP() << "no AVX2 on this CPU";
   constexpr int kBatches = 128, kRepeats = 2000;
