@@ -651,11 +651,30 @@ TEST(PlaneSetupAvx2, DISABLED_TimingFromVertices) {
           planes8Avx2(in, 8, firstVarying, relative, out + 8 * b);
         }
       const auto t2 = Clock::now();
+      // The inputs gathered by scalar stores instead.
+      for (int r = 0; r < kRepeats; ++r)
+        for (int b = 0; b < kBatches; ++b) {
+          const Pointers& p = batches[b];
+          for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < 8; ++i) {
+              in.x[k][i] = p.screen[k][i]->x;
+              in.y[k][i] = p.screen[k][i]->y;
+              in.oow[k][i] = p.screen[k][i]->iw;
+              for (int a = firstVarying; a < 3; ++a)
+                for (int c = 0; c < 3; ++c) in.value[a][c][k][i] = (*p.attr[a][k][i])[c];
+            }
+          planes8Avx2(in, 8, firstVarying, relative, out + 8 * b);
+        }
+      const auto t3 = Clock::now();
       const double n = double(kRepeats) * kBatches * 8;
-      std::printf("%s %s: scalar %.2f ns/triangle, packed lanes %.2f ns/triangle\n",
-                  firstVarying == 0 ? "phong" : "gouraud", relative ? "relative" : "llvmpipe",
-                  std::chrono::duration<double, std::nano>(t1 - t0).count() / n,
-                  std::chrono::duration<double, std::nano>(t2 - t1).count() / n);
+      auto ns = [&](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double, std::nano>(b - a).count() / n;
+      };
+      std::printf(
+          "%s %s: scalar %.2f ns/triangle, packed lanes %.2f ns/triangle, scalar-gathered lanes "
+          "%.2f ns/triangle\n",
+          firstVarying == 0 ? "phong" : "gouraud", relative ? "relative" : "llvmpipe", ns(t0, t1),
+          ns(t1, t2), ns(t2, t3));
     }
 }
 
