@@ -9,6 +9,8 @@
 #include "BandSpansAvx2.hpp"
 #include "BandWinnersAvx2.hpp"
 #include "PipelinePieces.hpp"
+#include "PlaneSetupAvx2.hpp"
+#include "TileRasterizerAvx2.hpp"
 #include "TriangleSetupAvx2.hpp"
 #include "VertexLightingAvx2.hpp"
 #include "VertexTransform.hpp"
@@ -294,6 +296,64 @@ void Pipeline<T>::shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const {
 }
 
 template <typename T>
+void Pipeline<T>::shadeWinners(std::span<const std::int32_t> ids, ShadeTriangle<T>* out) const {
+  const scene::Shading shading = options_.shading;
+  if constexpr (std::is_same_v<T, float>) {
+    if (shadingKernel() == ShadingKernel::Avx2 && shading != scene::Shading::Flat) {
+      // Unclipped winners eight at a time in lanes (PlaneSetupAvx2.hpp, the same bits); their
+      // setup vertices are their own, in the order setup chose. Clipped ones (rare) as below.
+      const bool gouraud = shading == scene::Shading::Gouraud;
+      const int firstVarying = gouraud ? kColour : 0;
+      const bool perspective = options_.interpolation == scene::Interpolation::Perspective;
+      const bool relative = options_.planes == scene::Planes::Precise;
+      const ScreenVertex* screen[3][8];
+      const V3* attr[3][3][8] = {};
+      PlaneInputs8 in;
+      std::size_t start = 0;
+      int g = 0;
+      auto planesOfGroup = [&] {
+        if (g == 0) return;
+        packPlaneInputs8Avx2(screen, attr, g, firstVarying, perspective, in);
+        planes8Avx2(in, g, firstVarying, relative, out + start);
+        g = 0;
+      };
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        const std::int32_t id = ids[k];
+        const std::uint32_t draw = idDraw(id);
+        if ((spans_[draw] & kClippedSpan) != 0) {
+          planesOfGroup();
+          shadeTriangle(id, out[k]);
+          continue;
+        }
+        if (g == 0) start = k;
+        const scene::TriangleRef ref = refOf(draw);
+        const ObjectData& o = objects_[ref.object];
+        const glm::uvec3 idx = o.triangles[ref.triangle];
+        const std::array<int, 3> order = idOrder(id);
+        for (int v = 0; v < 3; ++v) {
+          const unsigned i = idx[order[v]];
+          screen[v][g] = &o.screen[i];
+          if (gouraud) {
+            attr[kColour][v][g] = &o.lit[i];
+          } else {
+            attr[kPosition][v][g] = &o.positions[i];
+            attr[kNormal][v][g] = &o.normals[i];
+            attr[kColour][v][g] = &o.colour(i);
+          }
+        }
+        out[k].flat = V3(T(0));
+        out[k].object = static_cast<std::int32_t>(ref.object);
+        out[k].primitive = primitiveOf(ref);
+        if (++g == 8) planesOfGroup();
+      }
+      planesOfGroup();
+      return;
+    }
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) shadeTriangle(ids[k], out[k]);
+}
+
+template <typename T>
 void Pipeline<T>::rasterizeBand(int band) {
   // Each triangle binned here is set up here, into a small batch that stays in this
   // core's cache: set-up triangles never travel between threads, and none is stored.
@@ -322,6 +382,7 @@ void Pipeline<T>::rasterizeBand(int band) {
   // TriangleSetupAvx2.hpp); the others, and any pending group before them, keep draw order.
   const bool lanes = shadingKernel() == ShadingKernel::Avx2;
   WindowTriangles8 group;
+  SmallTriangles8 small;
   // Each vertex window is followed by ScreenVertex's x: the 16 bytes packWindows8Avx2 reads.
   static_assert(sizeof(ScreenVertex) >= sizeof(WindowVertex) + sizeof(float));
   const WindowVertex* corners[3][8];
@@ -334,14 +395,34 @@ void Pipeline<T>::rasterizeBand(int band) {
       for (int i = g; i < 8; ++i) corners[k][i] = corners[k][0];  // read, not set up
     packWindows8Avx2(corners, group);
     unsigned swapped = 0;
-    const unsigned kept = setupTriangles8Avx2(group, g, width_, height_, &tris[n], &swapped);
+    const unsigned kept =
+        setupTriangles8Avx2(group, g, width_, height_, &tris[n], &swapped, y0, y1, small);
     const int base = n;
+    // Lanes in order: a run of small ones is drawn at once, after the triangles before it.
+    std::int32_t local[8];
+    unsigned run = 0;
+    auto drawRun = [&] {
+      if (run == 0) return;
+      if (n > 0) flush();
+      drawSmallTrianglesAvx2(small, run, local, depthTest, target);
+      run = 0;
+    };
     for (int i = 0; i < g; ++i) {
       if ((kept >> i & 1u) == 0) continue;
-      if (n != base + i) tris[n] = tris[base + i];  // over a rejected lane: order is kept
-      accept(pieceId(groupDraw[static_cast<std::size_t>(i)], 0, (swapped >> i & 1u) != 0));
+      const std::int32_t id =
+          pieceId(groupDraw[static_cast<std::size_t>(i)], 0, (swapped >> i & 1u) != 0);
+      if ((small.lanes >> i & 1u) != 0) {
+        local[i] = static_cast<std::int32_t>(ids.size());
+        ids.push_back(id);
+        run |= 1u << i;
+        continue;
+      }
+      drawRun();
+      if (n != base + i) tris[n] = tris[base + i];  // over a rejected or small lane
+      accept(id);
       ++n;
     }
+    drawRun();
     g = 0;
     if (n == kBatch) flush();
   };
@@ -427,7 +508,7 @@ void Pipeline<T>::shadeBand(int band, scene::Image& image) {
   ids.swap(scratch.winners);
   const std::size_t won = ids.size();
   if (scratch.tris.size() < won) scratch.tris.resize(won);
-  for (std::size_t k = 0; k < won; ++k) shadeTriangle(ids[k], scratch.tris[k]);
+  shadeWinners(ids, scratch.tris.data());
   scratch.chunks.clear();
   for (std::size_t k = 0; k < won; k += std::size_t{1} << kChunkIdBits)
     scratch.chunks.push_back(scratch.tris.data() + k);

@@ -153,10 +153,9 @@ inline void writeLane(const Rows& r, RasterTriangle* t) {
   store16(p + 96, half<h>(r.depth[q]));
 }
 
-}  // namespace
-
-unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
-                             RasterTriangle* out, unsigned* swapped) {
+template <bool Small>
+unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, RasterTriangle* out,
+                unsigned* swapped, int bandY0, int bandY1, SmallTriangles8* small) {
   const unsigned live = count >= 8 ? 0xFFu : count <= 0 ? 0u : (1u << count) - 1u;
   const __m256i zero = _mm256_setzero_si256();
 
@@ -237,12 +236,32 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
   transpose4(minX, maxX, minY, maxY, rows.box);
 
   // Edges with the fill bias, and the extents for the int32 bound.
-  __m256i extentX = zero, extentY = zero;  // largest |dcdy|, |dcdx|
+  __m256i extentX = zero, extentY = zero;      // largest |dcdy|, |dcdx|
+  __m256i edgeStart[3], edgeDx[3], edgeDy[3];  // for the small lanes
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     const __m256i dcdx = _mm256_sub_epi32(y[i], y[j]);
     const __m256i dcdy = _mm256_sub_epi32(x[i], x[j]);
     const Wide c = subWide(mulWide(dcdx, x[i]), mulWide(dcdy, y[i]));
+    if constexpr (Small) {
+      // The biased value minus one at the small box's corner (minX, ys), in int32: the
+      // low 32 bits of the int64 value, which is that value where it fits (modular).
+      const __m256i ys = _mm256_max_epi32(minY, _mm256_set1_epi32(bandY0));
+      const __m256i cLow =
+          _mm256_sub_epi32(_mm256_mullo_epi32(dcdx, x[i]), _mm256_mullo_epi32(dcdy, y[i]));
+      // The fill bias minus one: 0 where the edge owns its samples, else -1 (~owns).
+      const __m256i horizontalOwner =
+          kBottomEdgeRule ? _mm256_cmpgt_epi32(zero, dcdy) : _mm256_cmpgt_epi32(dcdy, zero);
+      const __m256i owns =
+          _mm256_or_si256(_mm256_cmpgt_epi32(zero, dcdx),
+                          _mm256_and_si256(_mm256_cmpeq_epi32(dcdx, zero), horizontalOwner));
+      const __m256i biasMinusOne = _mm256_xor_si256(owns, _mm256_set1_epi32(-1));
+      edgeDx[i] = _mm256_sub_epi32(zero, _mm256_slli_epi32(dcdx, kFixedOrder));
+      edgeDy[i] = _mm256_slli_epi32(dcdy, kFixedOrder);
+      edgeStart[i] = _mm256_add_epi32(
+          _mm256_add_epi32(cLow, biasMinusOne),
+          _mm256_add_epi32(_mm256_mullo_epi32(edgeDy[i], ys), _mm256_mullo_epi32(edgeDx[i], minX)));
+    }
     const __m256i horizontalOwner =
         kBottomEdgeRule ? _mm256_cmpgt_epi32(zero, dcdy) : _mm256_cmpgt_epi32(dcdy, zero);
     const __m256i owns =
@@ -279,6 +298,7 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
 
   // Depth plane from the unsnapped floats in setup order, the operations of setupTriangle
   // in its order.
+  __m256 planeZ0, planeDzdx, planeDzdy;
   {
     // Named vectors, no arrays: an array of vectors taken by reference was copied through
     // the stack in 16-byte pieces and read back whole, which stalls the store forwarding.
@@ -310,18 +330,70 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
     dzdy = blendFloat(dzdy, _mm256_setzero_ps(), fallback);
     transpose4(_mm256_castps_si256(z0), _mm256_castps_si256(dzdx), _mm256_castps_si256(dzdy),
                int32Edges, rows.depth);
+    planeZ0 = z0;
+    planeDzdx = dzdx;
+    planeDzdy = dzdy;
+  }
+
+  if constexpr (Small) {
+    // Lanes whose box within the band is at most 4 x 4 and whose values fit in int32.
+    const __m256i ys = _mm256_max_epi32(minY, _mm256_set1_epi32(bandY0));
+    const __m256i ye = _mm256_min_epi32(maxY, _mm256_set1_epi32(bandY1 - 1));
+    const __m256i lastDx = _mm256_sub_epi32(maxX, minX), lastDy = _mm256_sub_epi32(ye, ys);
+    const __m256i three = _mm256_set1_epi32(3);
+    const __m256i fits = _mm256_andnot_si256(
+        _mm256_or_si256(_mm256_cmpgt_epi32(lastDx, three), _mm256_cmpgt_epi32(lastDy, three)),
+        _mm256_cmpgt_epi32(int32Edges, zero));
+    small->lanes = laneBits(fits) & vectorAccepted;
+    if (small->lanes != 0) {
+      // Coverage of the 16 samples as bits, and their depths: (z0 + dzdx px) + py dzdy
+      // clamped as clampDepth does (see the visibility pass).
+      __m256i mask = zero;
+      __m256 zColumn[4];
+      const __m256 pxf = _mm256_cvtepi32_ps(minX);
+      for (int dx = 0; dx < 4; ++dx)
+        zColumn[dx] = _mm256_add_ps(
+            planeZ0, _mm256_mul_ps(planeDzdx, _mm256_add_ps(pxf, _mm256_set1_ps(float(dx)))));
+      const __m256 one = _mm256_set1_ps(1.0f), zeroF = _mm256_setzero_ps();
+      __m256i row[3] = {edgeStart[0], edgeStart[1], edgeStart[2]};
+      for (int dy = 0; dy < 4; ++dy) {
+        const __m256i rowLive = _mm256_cmpgt_epi32(_mm256_set1_epi32(dy), lastDy);  // -1: past
+        const __m256 zRow = _mm256_mul_ps(
+            _mm256_cvtepi32_ps(_mm256_add_epi32(ys, _mm256_set1_epi32(dy))), planeDzdy);
+        __m256i e[3] = {row[0], row[1], row[2]};
+        for (int dx = 0; dx < 4; ++dx) {
+          const int j = dx + 4 * dy;
+          const __m256i outside = _mm256_or_si256(
+              _mm256_or_si256(rowLive, _mm256_cmpgt_epi32(_mm256_set1_epi32(dx), lastDx)),
+              _mm256_or_si256(e[0], _mm256_or_si256(e[1], e[2])));
+          // Sign bit of `outside` clear: covered; bit j set then.
+          mask = _mm256_or_si256(
+              mask, _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), _mm256_set1_epi32(1 << j)));
+          const __m256 z = _mm256_add_ps(zColumn[dx], zRow);
+          _mm256_store_ps(small->z[j], _mm256_min_ps(one, _mm256_max_ps(zeroF, z)));
+          for (int k = 0; k < 3; ++k) e[k] = _mm256_add_epi32(e[k], edgeDx[k]);
+        }
+        for (int k = 0; k < 3; ++k) row[k] = _mm256_add_epi32(row[k], edgeDy[k]);
+      }
+      _mm256_store_si256(reinterpret_cast<__m256i*>(small->mask), mask);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(small->minX), minX);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(small->ys), ys);
+    }
   }
 
   // Every lane below count is written, accepted or not (the others' contents are left
-  // open): no branch on acceptance. The lanes set up by setupTriangle are overwritten below.
-  if (count > 0) writeLane<0>(rows, out);
-  if (count > 1) writeLane<1>(rows, out + 1);
-  if (count > 2) writeLane<2>(rows, out + 2);
-  if (count > 3) writeLane<3>(rows, out + 3);
-  if (count > 4) writeLane<4>(rows, out + 4);
-  if (count > 5) writeLane<5>(rows, out + 5);
-  if (count > 6) writeLane<6>(rows, out + 6);
-  if (count > 7) writeLane<7>(rows, out + 7);
+  // open): no branch on acceptance; small lanes are not. The lanes set up by setupTriangle
+  // are overwritten below.
+  unsigned write = count >= 8 ? 0xFFu : count <= 0 ? 0u : (1u << count) - 1u;
+  if constexpr (Small) write &= ~small->lanes;
+  if (write & 1u) writeLane<0>(rows, out);
+  if (write & 2u) writeLane<1>(rows, out + 1);
+  if (write & 4u) writeLane<2>(rows, out + 2);
+  if (write & 8u) writeLane<3>(rows, out + 3);
+  if (write & 16u) writeLane<4>(rows, out + 4);
+  if (write & 32u) writeLane<5>(rows, out + 5);
+  if (write & 64u) writeLane<6>(rows, out + 6);
+  if (write & 128u) writeLane<7>(rows, out + 7);
   unsigned accepted = vectorAccepted;
   unsigned swappedBits = laneBits(negative) & vectorAccepted;
 
@@ -339,6 +411,19 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
   }
   *swapped = swappedBits;
   return accepted;
+}
+
+}  // namespace
+
+unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
+                             RasterTriangle* out, unsigned* swapped) {
+  return setUp8<false>(in, count, width, height, out, swapped, 0, 0, nullptr);
+}
+
+unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
+                             RasterTriangle* out, unsigned* swapped, int y0, int y1,
+                             SmallTriangles8& small) {
+  return setUp8<true>(in, count, width, height, out, swapped, y0, y1, &small);
 }
 
 void packWindows8Avx2(const WindowVertex* const (&v)[3][8], WindowTriangles8& out) {

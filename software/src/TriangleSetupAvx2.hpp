@@ -22,6 +22,23 @@ struct WindowTriangles8 {
 unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
                              RasterTriangle* out, unsigned* swapped);
 
+// The small triangles of a group, drawn without their RasterTriangle (drawSmallTriangle):
+// accepted lanes whose values fit in int32 (int32Edges) and whose box, within band rows
+// [y0, y1), is at most 4 x 4 pixels. Sample j = dx + 4 dy is pixel (minX + dx, ys + dy),
+// ys = max(minY, y0): bit j of mask says the triangle covers it (covers()), z[j] is its
+// depth as the visibility pass computes it, clamp((z0 + dzdx px) + py dzdy).
+struct SmallTriangles8 {
+  alignas(32) float z[16][8];
+  alignas(32) std::int32_t minX[8], ys[8];
+  alignas(32) std::uint32_t mask[8];
+  unsigned lanes;  // bit i: lane i is small (its out[i] is not written)
+};
+
+// setupTriangles8Avx2, and the small lanes for the band of rows [y0, y1).
+unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
+                             RasterTriangle* out, unsigned* swapped, int y0, int y1,
+                             SmallTriangles8& small);
+
 // Fills `out` from the vertices at v[k][lane] (each pointer with 16 readable bytes: a
 // WindowVertex followed by at least 4 more), transposed in registers and written with
 // full-width stores, so that setupTriangles8Avx2's loads of them are forwarded from the

@@ -14,6 +14,7 @@ phongdiff_test(software_tests
   RasterKernelTest.cpp
   BandSpansAvx2Test.cpp
   BandWinnersAvx2Test.cpp
+  SmallTrianglesAvx2Test.cpp
   TriangleSetupAvx2Test.cpp
   PlaneSetupAvx2Test.cpp
   VertexTransformAvx2Test.cpp

@@ -130,6 +130,8 @@ class Pipeline final : public PipelineBase {
   void binChunk(std::size_t c);
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
   void shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const;
+  // shadeTriangle of each of a band's winners, into out[0 .. ids.size()).
+  void shadeWinners(std::span<const std::int32_t> ids, ShadeTriangle<T>* out) const;
   void planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
               const scene::TriangleRef& ref, ShadeTriangle<T>& out) const;
   V3 flatColour(const scene::TriangleRef& ref) const;
