@@ -18,7 +18,6 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
   // pixelRows: first = max((minY + adj) >> 8, 0), last = min((maxY - 1 + adj) >> 8, h - 1).
   constexpr int adj = kBottomEdgeRule ? 1 : 0;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i stride3 = _mm256_mullo_epi32(lane, _mm256_set1_epi32(3));
   const __m256i zero = _mm256_setzero_si256();
   const __m256i adjFirst = _mm256_set1_epi32(adj), adjLast = _mm256_set1_epi32(adj - 1);
   const __m256i lastRow = _mm256_set1_epi32(in.height - 1);
@@ -27,30 +26,45 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
   __m256i loBand = _mm256_set1_epi32(std::numeric_limits<std::int32_t>::max());
   __m256i hiBand = _mm256_set1_epi32(-1);
   std::size_t scalar = 0;
-  const int* code = reinterpret_cast<const int*>(in.code);
+  // Vertex k of triangle i is word 3 i + k of the index list: three loads of its 24 words,
+  // two blends and one permute per k (no gathers).
+  const __m256i pick[3] = {_mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5),
+                           _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6),
+                           _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)};
+  const __m256i outside = _mm256_set1_epi32(kOutsideFixedY);
   for (std::size_t b = 0; b < in.n; b += 8) {
     const std::size_t count = in.n - b < 8 ? in.n - b : 8;
     const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(count)), lane);
     const int* tri = reinterpret_cast<const int*>(in.triangles + b);
-    // Lanes past the end read vertex 0 (the first triangle's first index is valid).
-    __m256i v[3], c = zero, minY, maxY;
-    for (int k = 0; k < 3; ++k) v[k] = _mm256_mask_i32gather_epi32(zero, tri + k, stride3, live, 4);
-    for (int k = 0; k < 3; ++k) c = _mm256_or_si256(c, _mm256_i32gather_epi32(code, v[k], 4));
-    {
-      const __m256i y0 = _mm256_i32gather_epi32(in.fixedY, v[0], 4);
-      const __m256i y1 = _mm256_i32gather_epi32(in.fixedY, v[1], 4);
-      const __m256i y2 = _mm256_i32gather_epi32(in.fixedY, v[2], 4);
-      minY = _mm256_min_epi32(_mm256_min_epi32(y0, y1), y2);
-      maxY = _mm256_max_epi32(_mm256_max_epi32(y0, y1), y2);
+    __m256i word[3];
+    for (int w = 0; w < 3; ++w) {
+      // Past the end, masked loads read nothing and give index 0 (a valid vertex).
+      const __m256i within =
+          _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(3 * count) - 8 * w), lane);
+      word[w] = _mm256_maskload_epi32(tri + 8 * w, within);
     }
+    // Word 3 i + k of lane i lies at position (3 i + k) mod 8 of load (3 i + k) / 8: for
+    // k = 0 loads 1 and 2 give positions {1, 4, 7} and {2, 5}, for k = 1 {2, 5} and
+    // {0, 3, 6}, for k = 2 {0, 3, 6} and {1, 4, 7}.
+    const __m256i v0 = _mm256_permutevar8x32_epi32(
+        _mm256_blend_epi32(_mm256_blend_epi32(word[0], word[1], 0x92), word[2], 0x24), pick[0]);
+    const __m256i v1 = _mm256_permutevar8x32_epi32(
+        _mm256_blend_epi32(_mm256_blend_epi32(word[0], word[1], 0x24), word[2], 0x49), pick[1]);
+    const __m256i v2 = _mm256_permutevar8x32_epi32(
+        _mm256_blend_epi32(_mm256_blend_epi32(word[0], word[1], 0x49), word[2], 0x92), pick[2]);
+    const __m256i y0 = _mm256_i32gather_epi32(in.fixedY, v0, 4);
+    const __m256i y1 = _mm256_i32gather_epi32(in.fixedY, v1, 4);
+    const __m256i y2 = _mm256_i32gather_epi32(in.fixedY, v2, 4);
+    const __m256i minY = _mm256_min_epi32(_mm256_min_epi32(y0, y1), y2);
+    const __m256i maxY = _mm256_max_epi32(_mm256_max_epi32(y0, y1), y2);
     const __m256i first =
         _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minY, adjFirst), kFixedOrder), zero);
     const __m256i last =
         _mm256_min_epi32(_mm256_srai_epi32(_mm256_add_epi32(maxY, adjLast), kFixedOrder), lastRow);
-    // Some vertex outside a frustum plane or not finite: the caller's (scalar) path.
-    const __m256i clippedAny = _mm256_xor_si256(_mm256_cmpeq_epi32(c, zero), _mm256_set1_epi32(-1));
+    // Some vertex outside the frustum or not finite: the caller's (scalar) path.
+    const __m256i clipped = _mm256_cmpeq_epi32(minY, outside);
     const __m256i drawn =
-        _mm256_andnot_si256(_mm256_or_si256(clippedAny, _mm256_cmpgt_epi32(first, last)), live);
+        _mm256_andnot_si256(_mm256_or_si256(clipped, _mm256_cmpgt_epi32(first, last)), live);
     const __m256i firstBand = _mm256_sra_epi32(first, bandShift);
     const __m256i lastBand = _mm256_sra_epi32(last, bandShift);
     const __m256i packed = _mm256_or_si256(firstBand, _mm256_slli_epi32(lastBand, 16));
@@ -59,7 +73,7 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
     loBand = _mm256_min_epi32(loBand, _mm256_blendv_epi8(loBand, firstBand, drawn));
     hiBand = _mm256_max_epi32(hiBand, _mm256_blendv_epi8(hiBand, lastBand, drawn));
     for (unsigned m = static_cast<unsigned>(
-             _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(clippedAny, live))));
+             _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(clipped, live))));
          m != 0; m &= m - 1)
       needScalar[scalar++] =
           static_cast<std::uint32_t>(b) + static_cast<std::uint32_t>(__builtin_ctz(m));

@@ -4,23 +4,29 @@
 // Call only where avx2Supported().
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include <glm/vec3.hpp>
 
 namespace phongdiff::software {
 
+// The fixedY of a vertex outside the frustum or not finite: no vertex inside (window y in
+// [0, height]) snaps to it.
+inline constexpr std::int32_t kOutsideFixedY = std::numeric_limits<std::int32_t>::min();
+
 struct BandSpanInput {
   const glm::uvec3* triangles;  // n triangles' vertex indices
   std::size_t n;
-  const std::uint32_t* code;   // per vertex: outcode, or a not-finite flag
-  const std::int32_t* fixedY;  // per vertex: snapToFixed(window y)
+  // Per vertex: snapToFixed(window y) where the vertex is inside the frustum (outcode 0),
+  // else kOutsideFixedY.
+  const std::int32_t* fixedY;
   int height;                  // framebuffer rows
   int bandShift;               // log2 of the rows per band
 };
 
 // span[i] = first band | last band << 16 of the rows pixelRows gives for triangle i, or
-// 1 (first 1 > last 0) for none, where the three vertex codes are 0. The indices of the
-// others (some code set: clipped, culled or not finite) go to needScalar in order, their
+// 1 (first 1 > last 0) for none, where the three vertices are inside the frustum. The
+// indices of the others (to be clipped, culled, or not finite) go to needScalar in order, their
 // span left for the caller; returns their count. *lo, *hi become the least first and the
 // greatest last band of the spans written, or (INT32_MAX, -1) for none.
 std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar,

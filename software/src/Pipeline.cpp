@@ -134,6 +134,9 @@ void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, 
       o.fixedY[v] = snapToFixed(o.screen[v].window.y);
     }
   }
+  // Binning tells a triangle that needs clipping from its rows alone.
+  for (std::size_t v = begin; v < end; ++v)
+    o.fixedY[v] = o.code[v] == 0 ? o.fixedY[v] : kOutsideFixedY;
   if (options_.shading == scene::Shading::Gouraud) {
     if constexpr (std::is_same_v<T, float>) {
       if (shadingKernel() == ShadingKernel::Avx2)
@@ -223,11 +226,7 @@ void Pipeline<T>::binChunk(std::size_t c) {
     const auto first = static_cast<std::size_t>(o.firstPrimitive);
     const std::size_t from = std::max(b, first), to = std::min(e, first + o.triangles.size());
     if (from >= to) continue;
-    const BandSpanInput in{o.triangles.data() + (from - first),
-                           to - from,
-                           o.code.data(),
-                           o.fixedY.data(),
-                           height_,
+    const BandSpanInput in{o.triangles.data() + (from - first), to - from, o.fixedY.data(), height_,
                            kBandShift};
     int l = 0, h = 0;
     const std::size_t n = bandSpansAvx2(in, &spans_[from], needScalar.data(), &l, &h);

@@ -1,8 +1,8 @@
 // Binning's band spans in eight lanes against the scalar formula (pixelRows of the snapped
 // y extremes, divided into bands), triangle by triangle: random meshes with rows on and
 // next to pixel-centre boundaries, above, below and across the framebuffer, vertices with
-// outcodes (which go to the caller's scalar path, in order), every tail length, and the
-// least and greatest band. Counts show that each case was reached.
+// outcodes (kOutsideFixedY: they go to the caller's scalar path, in order), every tail length, and
+// the least and greatest band. Counts show that each case was reached.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,7 +56,11 @@ void check(std::mt19937& rng, std::size_t vertices, std::size_t n, int height, C
   constexpr std::uint32_t kUnwritten = 0xDEADBEEF;
   std::vector<std::uint32_t> span(n + 8, kUnwritten), scalar(n + 8, kUnwritten);
   int lo = 0, hi = 0;
-  const BandSpanInput in{tris.data(), n, code.data(), fixedY.data(), height, kBandShift};
+  // As the vertex stage leaves them: a vertex with a code has kOutsideFixedY.
+  std::vector<std::int32_t> binningY = fixedY;
+  for (std::size_t v = 0; v < vertices; ++v)
+    if (code[v] != 0) binningY[v] = kOutsideFixedY;
+  const BandSpanInput in{tris.data(), n, binningY.data(), height, kBandShift};
   const std::size_t nScalar = bandSpansAvx2(in, span.data(), scalar.data(), &lo, &hi);
   std::vector<std::uint32_t> expectedScalar;
   int expectedLo = std::numeric_limits<std::int32_t>::max(), expectedHi = -1;
@@ -105,13 +109,12 @@ TEST(BandSpansAvx2, NothingDrawnGivesEmptyRange) {
   if (!avx2Supported()) GTEST_SKIP() << "no AVX2 on this CPU";
   // Three vertices on one row boundary: no pixel row between them.
   const std::vector<std::int32_t> fixedY{10 * kFixedOne, 10 * kFixedOne, 10 * kFixedOne};
-  const std::vector<std::uint32_t> code{0, 0, 0};
   const std::vector<glm::uvec3> tris{{0, 1, 2}};
   std::uint32_t span = 0, scalar = 0;
   int lo = 0, hi = 0;
-  EXPECT_EQ(bandSpansAvx2({tris.data(), 1, code.data(), fixedY.data(), 100, kBandShift}, &span,
-                          &scalar, &lo, &hi),
-            0u);
+  EXPECT_EQ(
+      bandSpansAvx2({tris.data(), 1, fixedY.data(), 100, kBandShift}, &span, &scalar, &lo, &hi),
+      0u);
   EXPECT_EQ(span, 1u);
   EXPECT_EQ(lo, std::numeric_limits<std::int32_t>::max());
   EXPECT_EQ(hi, -1);

@@ -72,7 +72,8 @@ class Pipeline final : public PipelineBase {
     std::vector<V3> lit;  // gouraud vertex colours
     std::vector<ScreenVertex> screen;
     std::vector<std::uint32_t> code;   // outcode, or kNotFinite
-    std::vector<std::int32_t> fixedY;  // snapToFixed(window y): binning's rows
+    // Binning's rows: snapToFixed(window y) where code is 0, else kOutsideFixedY.
+    std::vector<std::int32_t> fixedY;
     const glm::vec3& coveragePosition(std::size_t v) const {
       if constexpr (std::is_same_v<T, float>) return positions[v];
       return positionsF[v];
