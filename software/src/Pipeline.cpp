@@ -90,8 +90,6 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     drawOrder_ = scene::painterOrder(world);  // the same order in either frame
   drawCount_ = static_cast<std::size_t>(first);
   bands_ = (height_ + kBandRows - 1) / kBandRows;
-  depth_.resize(static_cast<std::size_t>(width_) * height_);
-  winner_.resize(static_cast<std::size_t>(width_) * height_);
   for (std::size_t oi = 0; oi < objects_.size(); ++oi) {
     const std::size_t n = objects_[oi].positions.size();
     for (std::size_t b = 0; b < n; b += kChunkSize)
@@ -104,7 +102,6 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
                             "at most " + std::to_string(kMaxTriangles) + " triangles in all");
   spans_.resize(drawCount_);
   chunkBands_.resize((drawCount_ + kChunkSize - 1) / kChunkSize);
-  bandIds_.resize(static_cast<std::size_t>(bands_));
 }
 
 template <typename T>
@@ -353,7 +350,7 @@ void Pipeline<T>::shadeWinners(std::span<const std::int32_t> ids, ShadeTriangle<
 }
 
 template <typename T>
-void Pipeline<T>::rasterizeBand(int band) {
+void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
   // Each triangle binned here is set up here, into a small batch that stays in this
   // core's cache: set-up triangles never travel between threads, and none is stored.
   // A pixel's winner is written as the index of its triangle among the band's.
@@ -361,11 +358,13 @@ void Pipeline<T>::rasterizeBand(int band) {
   std::array<RasterTriangle, kBatch> tris;
   std::array<std::int32_t, kBatch> local;
   int n = 0;
-  std::vector<std::int32_t> ids = std::move(bandIds_[static_cast<std::size_t>(band)]);
+  std::vector<std::int32_t>& ids = out.ids;
   ids.clear();
   const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
-  const std::size_t offset = static_cast<std::size_t>(y0) * width_;
-  const BandTarget target{width_, y0, y1, depth_.data() + offset, winner_.data() + offset};
+  const std::size_t pixels = static_cast<std::size_t>(y1 - y0) * width_;
+  out.depth.resize(pixels);
+  out.winner.resize(pixels);
+  const BandTarget target{width_, y0, y1, out.depth.data(), out.winner.data()};
   TileRasterizer::clear(target);
   const bool depthTest = options_.visibility == scene::Visibility::ZBuffer;
   auto flush = [&] {
@@ -465,14 +464,13 @@ void Pipeline<T>::rasterizeBand(int band) {
   }
   setUpGroup();
   if (n > 0) flush();
-  bandIds_[static_cast<std::size_t>(band)] = std::move(ids);
 }
 
 template <typename T>
-void Pipeline<T>::shadeBand(int band, scene::Image& image) {
+void Pipeline<T>::shadeBand(int band, BandBuffers& in, scene::Image& image) const {
   // The planes of the band's winners only (a triangle crossing bands is set up once per
   // band), in the order the band's pixels first show them; the pixels are renumbered to
-  // that list in the same pass, and the band's id list becomes it (explain reads it).
+  // that list in the same pass.
   struct Scratch {
     std::vector<ShadeTriangle<T>> tris;
     std::vector<std::int32_t> slot;  // [local + 1]: the winner's place, kUnseenWinner, -1: none
@@ -480,11 +478,10 @@ void Pipeline<T>::shadeBand(int band, scene::Image& image) {
     std::vector<const ShadeTriangle<T>*> chunks;
   };
   thread_local Scratch scratch;
-  std::vector<std::int32_t>& ids = bandIds_[static_cast<std::size_t>(band)];
+  std::vector<std::int32_t>& ids = in.ids;
   const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height_);
-  const std::size_t offset = static_cast<std::size_t>(y0) * width_;
   const std::size_t pixels = static_cast<std::size_t>(y1 - y0) * width_;
-  std::int32_t* winner = winner_.data() + offset;
+  std::int32_t* winner = in.winner.data();
   scratch.slot.assign(ids.size() + 1, kUnseenWinner);
   scratch.slot[0] = -1;
   scratch.winners.resize(ids.size());
@@ -540,8 +537,10 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
     image = scene::Image(width_, height_);
   if (image.primitive.size() != pixels) image.primitive.resize(pixels);
   pool.run(bands_, [&](int band) {
-    rasterizeBand(band);
-    shadeBand(band, image);
+    // A band's buffers stay in its thread's cache for the next band; explain makes its own.
+    thread_local BandBuffers buffers;
+    rasterizeBand(band, buffers);
+    shadeBand(band, buffers, image);
   });
 }
 

@@ -1,5 +1,5 @@
-// Pipeline<T>::explain: what the last frame did at one pixel (docs/explain.md). It reads
-// the frame's own set-up triangles, depth and winner buffers and shades with the same
+// Pipeline<T>::explain: what the last frame did at one pixel (docs/explain.md). It draws
+// the pixel's band again with the frame's own code and inputs and shades with the same
 // planePoint/varyingAt and phongShade as BandShader, so `value` is the image's pixel.
 #include <algorithm>
 
@@ -50,12 +50,13 @@ template <typename T>
 scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
   scene::RendererExplanation e;
   const int px = x, py = kFramebufferYZeroTop ? y : height_ - 1 - y;
-  const std::size_t at = static_cast<std::size_t>(py) * width_ + px;
-  const std::int32_t local = winner_[at];
-  const std::int32_t winner =
-      local < 0
-          ? -1
-          : bandIds_[static_cast<std::size_t>(py / kBandRows)][static_cast<std::size_t>(local)];
+  // The frame keeps no visibility buffers: the pixel's band is drawn again, by the same
+  // code from the same inputs, hence to the same depth and winner.
+  BandBuffers band;
+  rasterizeBand(py / kBandRows, band);
+  const std::size_t at = static_cast<std::size_t>(py % kBandRows) * width_ + px;
+  const std::int32_t local = band.winner[at];
+  const std::int32_t winner = local < 0 ? -1 : band.ids[static_cast<std::size_t>(local)];
   // Every piece whose coverage holds the pixel centre, in draw order, set up again as the
   // band that drew it did.
   for (std::uint32_t draw = 0; draw < drawCount_; ++draw) {
@@ -74,7 +75,7 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
   e.why = options_.visibility == scene::Visibility::ZBuffer
               ? "z-buffer: the smallest depth (LESS: a tie keeps the first drawn)"
               : "painter's order: the last drawn (no depth test)";
-  e.depth = depth_[at];
+  e.depth = band.depth[at];
   explainVisible(winner, px, py, e);
   return e;
 }

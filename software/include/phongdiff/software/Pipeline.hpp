@@ -71,7 +71,7 @@ class Pipeline final : public PipelineBase {
     // Per frame:
     std::vector<V3> lit;  // gouraud vertex colours
     std::vector<ScreenVertex> screen;
-    std::vector<std::uint32_t> code;   // outcode, or kNotFinite
+    std::vector<std::uint32_t> code;  // outcode, or kNotFinite
     // Binning's rows: snapToFixed(window y) where code is 0, else kOutsideFixedY.
     std::vector<std::int32_t> fixedY;
     const glm::vec3& coveragePosition(std::size_t v) const {
@@ -141,8 +141,16 @@ class Pipeline final : public PipelineBase {
   std::int32_t primitiveOf(const scene::TriangleRef& ref) const {
     return objects_[ref.object].firstPrimitive + static_cast<std::int32_t>(ref.triangle);
   }
-  void rasterizeBand(int band);
-  void shadeBand(int band, scene::Image& image);
+  // One band's visibility, made by rasterizeBand in buffers its caller owns (each render
+  // thread's own, reused band after band, or explain's): per pixel the index of its winner
+  // among the band's set-up triangles, whose winner ids are `ids`, and its depth.
+  struct BandBuffers {
+    std::vector<float> depth;
+    std::vector<std::int32_t> winner;
+    std::vector<std::int32_t> ids;
+  };
+  void rasterizeBand(int band, BandBuffers& out) const;
+  void shadeBand(int band, BandBuffers& in, scene::Image& image) const;
   // explain's pieces (PipelineTrace.cpp).
   void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
   glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;
@@ -170,12 +178,6 @@ class Pipeline final : public PipelineBase {
   // Per frame, kept to reuse their storage.
   std::vector<std::uint32_t> spans_;            // per draw order entry
   std::vector<std::array<int, 2>> chunkBands_;  // per chunk: the bands its spans reach
-  std::vector<float> depth_;
-  // Per pixel the band-local index of its winner: the band's winners, in the order the
-  // band set them up, are bandIds_[band] (their winner ids), so that shading finds them
-  // without a lookup.
-  std::vector<std::int32_t> winner_;
-  std::vector<std::vector<std::int32_t>> bandIds_;
 };
 
 }  // namespace phongdiff::software
