@@ -208,12 +208,6 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
     y[1] = _mm256_blendv_epi8(y[1], y0, negative);
   }
 
-  Rows rows;
-  {
-    // |area| of lanes 0..7 in the layout of pairs: the area is a lone 8-byte piece.
-    pairWide(area, rows.area);
-  }
-
   // Pixel box, as setupTriangle.
   constexpr int adj = kBottomEdgeRule ? 1 : 0;
   const __m256i minX =
@@ -233,45 +227,35 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
   const __m256i rejected = _mm256_or_si256(
       zeroArea, _mm256_or_si256(_mm256_cmpgt_epi32(minX, maxX), _mm256_cmpgt_epi32(minY, maxY)));
   const unsigned vectorAccepted = ~laneBits(rejected) & live & ~scalarLanes;
-  transpose4(minX, maxX, minY, maxY, rows.box);
 
   // Edges with the fill bias, and the extents for the int32 bound.
   __m256i extentX = zero, extentY = zero;      // largest |dcdy|, |dcdx|
   __m256i edgeStart[3], edgeDx[3], edgeDy[3];  // for the small lanes
+  __m256i dcdx[3], dcdy[3], owns[3];
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
-    const __m256i dcdx = _mm256_sub_epi32(y[i], y[j]);
-    const __m256i dcdy = _mm256_sub_epi32(x[i], x[j]);
-    const Wide c = subWide(mulWide(dcdx, x[i]), mulWide(dcdy, y[i]));
+    dcdx[i] = _mm256_sub_epi32(y[i], y[j]);
+    dcdy[i] = _mm256_sub_epi32(x[i], x[j]);
+    const __m256i horizontalOwner =
+        kBottomEdgeRule ? _mm256_cmpgt_epi32(zero, dcdy[i]) : _mm256_cmpgt_epi32(dcdy[i], zero);
+    owns[i] = _mm256_or_si256(_mm256_cmpgt_epi32(zero, dcdx[i]),
+                              _mm256_and_si256(_mm256_cmpeq_epi32(dcdx[i], zero), horizontalOwner));
     if constexpr (Small) {
       // The biased value minus one at the small box's corner (minX, ys), in int32: the
-      // low 32 bits of the int64 value, which is that value where it fits (modular).
+      // low 32 bits of the int64 value, which is that value where it fits (modular). The
+      // fill bias minus one is 0 where the edge owns its samples, else -1 (~owns).
       const __m256i ys = _mm256_max_epi32(minY, _mm256_set1_epi32(bandY0));
       const __m256i cLow =
-          _mm256_sub_epi32(_mm256_mullo_epi32(dcdx, x[i]), _mm256_mullo_epi32(dcdy, y[i]));
-      // The fill bias minus one: 0 where the edge owns its samples, else -1 (~owns).
-      const __m256i horizontalOwner =
-          kBottomEdgeRule ? _mm256_cmpgt_epi32(zero, dcdy) : _mm256_cmpgt_epi32(dcdy, zero);
-      const __m256i owns =
-          _mm256_or_si256(_mm256_cmpgt_epi32(zero, dcdx),
-                          _mm256_and_si256(_mm256_cmpeq_epi32(dcdx, zero), horizontalOwner));
-      const __m256i biasMinusOne = _mm256_xor_si256(owns, _mm256_set1_epi32(-1));
-      edgeDx[i] = _mm256_sub_epi32(zero, _mm256_slli_epi32(dcdx, kFixedOrder));
-      edgeDy[i] = _mm256_slli_epi32(dcdy, kFixedOrder);
+          _mm256_sub_epi32(_mm256_mullo_epi32(dcdx[i], x[i]), _mm256_mullo_epi32(dcdy[i], y[i]));
+      const __m256i biasMinusOne = _mm256_xor_si256(owns[i], _mm256_set1_epi32(-1));
+      edgeDx[i] = _mm256_sub_epi32(zero, _mm256_slli_epi32(dcdx[i], kFixedOrder));
+      edgeDy[i] = _mm256_slli_epi32(dcdy[i], kFixedOrder);
       edgeStart[i] = _mm256_add_epi32(
           _mm256_add_epi32(cLow, biasMinusOne),
           _mm256_add_epi32(_mm256_mullo_epi32(edgeDy[i], ys), _mm256_mullo_epi32(edgeDx[i], minX)));
     }
-    const __m256i horizontalOwner =
-        kBottomEdgeRule ? _mm256_cmpgt_epi32(zero, dcdy) : _mm256_cmpgt_epi32(dcdy, zero);
-    const __m256i owns =
-        _mm256_or_si256(_mm256_cmpgt_epi32(zero, dcdx),
-                        _mm256_and_si256(_mm256_cmpeq_epi32(dcdx, zero), horizontalOwner));
-    interleaveWide(c, _mm256_srli_epi32(owns, 31), rows.edgeCBias[i]);
-    rows.edgeSlopes[i][0] = _mm256_unpacklo_epi32(dcdx, dcdy);
-    rows.edgeSlopes[i][1] = _mm256_unpackhi_epi32(dcdx, dcdy);
-    extentX = _mm256_max_epi32(extentX, _mm256_abs_epi32(dcdy));
-    extentY = _mm256_max_epi32(extentY, _mm256_abs_epi32(dcdx));
+    extentX = _mm256_max_epi32(extentX, _mm256_abs_epi32(dcdy[i]));
+    extentY = _mm256_max_epi32(extentY, _mm256_abs_epi32(dcdx[i]));
   }
 
   __m256i int32Edges;
@@ -328,8 +312,6 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
     z0 = blendFloat(z0, mean, fallback);
     dzdx = blendFloat(dzdx, _mm256_setzero_ps(), fallback);
     dzdy = blendFloat(dzdy, _mm256_setzero_ps(), fallback);
-    transpose4(_mm256_castps_si256(z0), _mm256_castps_si256(dzdx), _mm256_castps_si256(dzdy),
-               int32Edges, rows.depth);
     planeZ0 = z0;
     planeDzdx = dzdx;
     planeDzdy = dzdy;
@@ -386,14 +368,29 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
   // are overwritten below.
   unsigned write = count >= 8 ? 0xFFu : count <= 0 ? 0u : (1u << count) - 1u;
   if constexpr (Small) write &= ~small->lanes;
-  if (write & 1u) writeLane<0>(rows, out);
-  if (write & 2u) writeLane<1>(rows, out + 1);
-  if (write & 4u) writeLane<2>(rows, out + 2);
-  if (write & 8u) writeLane<3>(rows, out + 3);
-  if (write & 16u) writeLane<4>(rows, out + 4);
-  if (write & 32u) writeLane<5>(rows, out + 5);
-  if (write & 64u) writeLane<6>(rows, out + 6);
-  if (write & 128u) writeLane<7>(rows, out + 7);
+  if (write != 0) {
+    // RasterTriangle's fields, in its byte layout: the int64 edge constants, the slopes,
+    // |area|, the box and the depth plane.
+    Rows rows;
+    pairWide(area, rows.area);  // the area is a lone 8-byte piece
+    transpose4(minX, maxX, minY, maxY, rows.box);
+    for (int i = 0; i < 3; ++i) {
+      const Wide c = subWide(mulWide(dcdx[i], x[i]), mulWide(dcdy[i], y[i]));
+      interleaveWide(c, _mm256_srli_epi32(owns[i], 31), rows.edgeCBias[i]);
+      rows.edgeSlopes[i][0] = _mm256_unpacklo_epi32(dcdx[i], dcdy[i]);
+      rows.edgeSlopes[i][1] = _mm256_unpackhi_epi32(dcdx[i], dcdy[i]);
+    }
+    transpose4(_mm256_castps_si256(planeZ0), _mm256_castps_si256(planeDzdx),
+               _mm256_castps_si256(planeDzdy), int32Edges, rows.depth);
+    if (write & 1u) writeLane<0>(rows, out);
+    if (write & 2u) writeLane<1>(rows, out + 1);
+    if (write & 4u) writeLane<2>(rows, out + 2);
+    if (write & 8u) writeLane<3>(rows, out + 3);
+    if (write & 16u) writeLane<4>(rows, out + 4);
+    if (write & 32u) writeLane<5>(rows, out + 5);
+    if (write & 64u) writeLane<6>(rows, out + 6);
+    if (write & 128u) writeLane<7>(rows, out + 7);
+  }
   unsigned accepted = vectorAccepted;
   unsigned swappedBits = laneBits(negative) & vectorAccepted;
 
