@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "Vec3Lanes.hpp"
 #include "phongdiff/scene/Float8.hpp"
 
 namespace phongdiff::software {
@@ -13,12 +14,11 @@ using scene::Vec3x8;
 
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
 
-// Eight consecutive vec3 (24 floats from p) as three lanes of x, y and z.
+// Eight consecutive vec3 as three lanes of x, y and z.
 Vec3x8 load8(const glm::vec3* p) {
-  const float* f = &p->x;
-  const __m256i index = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
-  return {Float8(_mm256_i32gather_ps(f, index, 4)), Float8(_mm256_i32gather_ps(f + 1, index, 4)),
-          Float8(_mm256_i32gather_ps(f + 2, index, 4))};
+  __m256 x, y, z;
+  loadVec3x8(&p->x, x, y, z);
+  return {Float8(x), Float8(y), Float8(z)};
 }
 
 // The first n of eight vertices from p, the last repeated into the unused lanes.
@@ -41,11 +41,13 @@ void lightVerticesAvx2(const scene::PhongTerms<float>& terms, const glm::vec3* p
     const Vec3x8 N = full ? load8(normals + v) : loadPartial(normals + v, n);
     const Vec3x8 c = full ? load8(colours + v) : loadPartial(colours + v, n);
     const Vec3x8 I = scene::phongShadeLanes<Float8>(terms, p, N, c, e);
-    alignas(32) float x[8], y[8], z[8];
-    I.x.store(x);
-    I.y.store(y);
-    I.z.store(z);
-    for (std::size_t i = 0; i < n; ++i) lit[v + i] = glm::vec3(x[i], y[i], z[i]);
+    if (full) {
+      storeVec3x8(&lit[v].x, I.x.v, I.y.v, I.z.v);
+      continue;
+    }
+    glm::vec3 out[8];
+    storeVec3x8(&out[0].x, I.x.v, I.y.v, I.z.v);
+    for (std::size_t i = 0; i < n; ++i) lit[v + i] = out[i];
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "Vec3Lanes.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 
 namespace phongdiff::software {
@@ -24,23 +25,6 @@ struct Constants {
   __m256 m[16];
   __m256 hw, hh, sy, half, fixedOne, notFinite, absMask, infinity;
 };
-
-// Eight vec3 (24 floats from f) as lanes of x, y and z: three loads of two halves, then in
-// each half the transpose of four vertices.
-inline void load8(const float* f, __m256& x, __m256& y, __m256& z) {
-  // Half h holds vertices 4h .. 4h + 3: floats 12h .. 12h + 11.
-  const __m256 m03 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(f)),
-                                          _mm_loadu_ps(f + 12), 1);  // x0 y0 z0 x1
-  const __m256 m14 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(f + 4)),
-                                          _mm_loadu_ps(f + 16), 1);  // y1 z1 x2 y2
-  const __m256 m25 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(f + 8)),
-                                          _mm_loadu_ps(f + 20), 1);        // z2 x3 y3 z3
-  const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
-  const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
-  x = _mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0));
-  y = _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0));
-  z = _mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1));
-}
 
 // Row r of the clip position: ((m[0][r] x + m[1][r] y) + m[2][r] z) + m[3][r], as transform.
 inline __m256 clipRow(const Constants& k, int r, __m256 x, __m256 y, __m256 z) {
@@ -93,7 +77,7 @@ inline __m256i snap8(const Constants& k, __m256 window) {
 inline void transform8(const Constants& k, const float* f, float* screen, std::uint32_t* code,
                        std::int32_t* fixedY) {
   __m256 px, py, pz;
-  load8(f, px, py, pz);
+  loadVec3x8(f, px, py, pz);
   const __m256 x = clipRow(k, 0, px, py, pz), y = clipRow(k, 1, px, py, pz),
                z = clipRow(k, 2, px, py, pz), w = clipRow(k, 3, px, py, pz);
   // windowVertex and Pipeline<float>::screenVertex: a division, then (c iw) s + t.
