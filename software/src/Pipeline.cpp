@@ -536,9 +536,22 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
   if (image.width != width_ || image.height != height_ || image.rgba.size() != 4 * pixels)
     image = scene::Image(width_, height_);
   if (image.primitive.size() != pixels) image.primitive.resize(pixels);
-  pool.run(bands_, [&](int band) {
+  // The bands with the most triangles first (longest first), so that the threads end
+  // together: each chunk's triangles counted evenly over the bands its range reaches.
+  std::vector<double> load(static_cast<std::size_t>(bands_), 0.0);
+  for (std::size_t c = 0; c < chunkBands_.size(); ++c) {
+    const auto [lo, hi] = chunkBands_[c];
+    for (int b = lo; b <= hi; ++b) load[static_cast<std::size_t>(b)] += 1.0 / (hi - lo + 1);
+  }
+  std::vector<int> order(static_cast<std::size_t>(bands_));
+  for (int b = 0; b < bands_; ++b) order[static_cast<std::size_t>(b)] = b;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return load[static_cast<std::size_t>(a)] > load[static_cast<std::size_t>(b)];
+  });
+  pool.run(bands_, [&](int task) {
     // A band's buffers stay in its thread's cache for the next band; explain makes its own.
     thread_local BandBuffers buffers;
+    const int band = order[static_cast<std::size_t>(task)];
     rasterizeBand(band, buffers);
     shadeBand(band, buffers, image);
   });
