@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include "Vec3Lanes.hpp"
@@ -109,6 +110,17 @@ inline void transform8(const Constants& k, const float* f, float* screen, std::u
     o[3 * pair + 2] = _mm256_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
   }
   // o's low halves are vertices 0-3 (floats 0-23), the high halves vertices 4-7.
+  if ((reinterpret_cast<std::uintptr_t>(screen) & 15u) == 0) {
+    for (int i = 0; i < 3; ++i) {
+      const __m256 lo = _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x20);
+      const __m256 hi = _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x31);
+      _mm_stream_ps(screen + 8 * i, _mm256_castps256_ps128(lo));
+      _mm_stream_ps(screen + 8 * i + 4, _mm256_extractf128_ps(lo, 1));
+      _mm_stream_ps(screen + 24 + 8 * i, _mm256_castps256_ps128(hi));
+      _mm_stream_ps(screen + 24 + 8 * i + 4, _mm256_extractf128_ps(hi, 1));
+    }
+    return;
+  }
   for (int i = 0; i < 3; ++i) {
     _mm256_storeu_ps(screen + 8 * i, _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x20));
     _mm256_storeu_ps(screen + 24 + 8 * i, _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x31));
@@ -138,7 +150,7 @@ void transformVerticesAvx2(const glm::mat4& mvp, const glm::vec3* positions, std
   float* out = reinterpret_cast<float*>(screen);
   std::size_t v = 0;
   for (; v + 8 <= count; v += 8) transform8(k, in + 3 * v, out + 6 * v, code + v, fixedY + v);
-  if (v == count) return;
+  if (v == count) return _mm_sfence();
   // The last 1-7 vertices through the same lanes, padded with zeros whose results are dropped.
   const std::size_t n = count - v;
   float padded[24] = {};
@@ -150,6 +162,7 @@ void transformVerticesAvx2(const glm::mat4& mvp, const glm::vec3* positions, std
   std::memcpy(out + 6 * v, screenTail, n * 6 * sizeof(float));
   std::memcpy(code + v, codeTail, n * sizeof(std::uint32_t));
   std::memcpy(fixedY + v, fixedYTail, n * sizeof(std::int32_t));
+  _mm_sfence();
 }
 
 }  // namespace phongdiff::software
