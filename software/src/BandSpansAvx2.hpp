@@ -20,8 +20,8 @@ struct BandSpanInput {
   // Per vertex: snapToFixed(window y) where the vertex is inside the frustum (outcode 0),
   // else kOutsideFixedY.
   const std::int32_t* fixedY;
-  int height;                  // framebuffer rows
-  int bandShift;               // log2 of the rows per band
+  int height;     // framebuffer rows
+  int bandShift;  // log2 of the rows per band
 };
 
 // span[i] = first band | last band << 16 of the rows pixelRows gives for triangle i, or

@@ -264,13 +264,12 @@ void drawSmallTrianglesAvx2(const SmallTriangles8& small, unsigned lanes,
   std::uint64_t words[2] = {0, 0};
   for (int i = 0; i < 8; ++i)
     if ((lanes >> i & 1u) != 0) words[i >> 2] |= std::uint64_t{small.mask[i]} << (16 * (i & 3));
-  const auto width = static_cast<std::size_t>(b.width);
+  const std::ptrdiff_t row[4] = {0, b.width, 2 * b.width, 3 * b.width};
   for (int w = 0; w < 2; ++w)
     for (std::uint64_t m = words[w]; m != 0; m &= m - 1) {
       const int bit = __builtin_ctzll(m);
       const int lane = 4 * w + (bit >> 4), j = bit & 15;
-      const std::size_t at = static_cast<std::size_t>(small.ys[lane] - b.y0 + (j >> 2)) * width +
-                             static_cast<std::size_t>(small.minX[lane] + (j & 3));
+      const std::ptrdiff_t at = small.pixel[lane] + row[j >> 2] + (j & 3);
       const float z = small.z[j][lane];
       const float old = b.depth[at];
       const bool pass = !depthTest || z < old;

@@ -358,8 +358,11 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
         for (int k = 0; k < 3; ++k) row[k] = _mm256_add_epi32(row[k], edgeDy[k]);
       }
       _mm256_store_si256(reinterpret_cast<__m256i*>(small->mask), mask);
-      _mm256_store_si256(reinterpret_cast<__m256i*>(small->minX), minX);
-      _mm256_store_si256(reinterpret_cast<__m256i*>(small->ys), ys);
+      const __m256i pixel =
+          _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(ys, _mm256_set1_epi32(bandY0)),
+                                              _mm256_set1_epi32(width)),
+                           minX);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(small->pixel), pixel);
     }
   }
 

@@ -22,14 +22,15 @@ struct WindowTriangles8 {
 unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
                              RasterTriangle* out, unsigned* swapped);
 
-// The small triangles of a group, drawn without their RasterTriangle (drawSmallTriangle):
+// The small triangles of a group, drawn without their RasterTriangle (drawSmallTriangles):
 // accepted lanes whose values fit in int32 (int32Edges) and whose box, within band rows
 // [y0, y1), is at most 4 x 4 pixels. Sample j = dx + 4 dy is pixel (minX + dx, ys + dy),
-// ys = max(minY, y0): bit j of mask says the triangle covers it (covers()), z[j] is its
-// depth as the visibility pass computes it, clamp((z0 + dzdx px) + py dzdy).
+// ys = max(minY, y0), at index pixel + dy * width + dx of the band's buffers: bit j of mask
+// says the triangle covers it (covers()), z[j] is its depth as the visibility pass computes
+// it, clamp((z0 + dzdx px) + py dzdy).
 struct SmallTriangles8 {
   alignas(32) float z[16][8];
-  alignas(32) std::int32_t minX[8], ys[8];
+  alignas(32) std::int32_t pixel[8];  // (ys - y0) * width + minX
   alignas(32) std::uint32_t mask[8];
   unsigned lanes;  // bit i: lane i is small (its out[i] is not written)
 };

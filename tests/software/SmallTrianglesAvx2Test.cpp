@@ -1,9 +1,9 @@
 // The small lanes of the eight-lane setup (SmallTriangles8) against setupTriangle and the
 // coverage and depth rules of the visibility pass, lane by lane: which lanes are small,
-// their box corner, the covered samples (bit for bit covers(), samples on edges and vertices
-// included) and the depth of each (its bits), over random 1-6 pixel triangles on a quarter-
-// and 1/256-pixel grid, either orientation, in and across bands, and some too large or with
-// int64 edge values. Counts show that each case was reached.
+// their box corner (as a band index), the covered samples (bit for bit covers(), samples on edges
+// and vertices included) and the depth of each (its bits), over random 1-6 pixel triangles on a
+// quarter- and 1/256-pixel grid, either orientation, in and across bands, and some too large or
+// with int64 edge values. Counts show that each case was reached.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -101,8 +101,7 @@ TEST(SmallTrianglesAvx2, MatchSetupAndVisibilityRules) {
       ++counts.small;
       counts.clockwise += order[0] == 1;
       counts.notInBand += ys > ye;
-      ASSERT_EQ(small.minX[i], t.minX);
-      ASSERT_EQ(small.ys[i], ys);
+      ASSERT_EQ(small.pixel[i], (ys - y0) * kWidth + t.minX);
       for (int j = 0; j < 16; ++j) {
         const int px = t.minX + (j & 3), py = ys + (j >> 2);
         const bool inBox = px <= t.maxX && py <= ye;
