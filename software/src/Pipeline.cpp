@@ -405,6 +405,21 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
       drawSmallTrianglesAvx2(small, run, local, depthTest, target);
       run = 0;
     };
+    const unsigned all = (1u << g) - 1u;
+    if (kept == all && small.lanes == all) {
+      // Every lane small (most groups of a fine mesh): their ids in one go.
+      const std::size_t first = ids.size();
+      ids.resize(first + static_cast<std::size_t>(g));
+      for (int i = 0; i < g; ++i) {
+        local[i] = static_cast<std::int32_t>(first) + i;
+        ids[first + static_cast<std::size_t>(i)] =
+            pieceId(groupDraw[static_cast<std::size_t>(i)], 0, (swapped >> i & 1u) != 0);
+      }
+      run = all;
+      drawRun();
+      g = 0;
+      return;
+    }
     for (int i = 0; i < g; ++i) {
       if ((kept >> i & 1u) == 0) continue;
       const std::int32_t id =
