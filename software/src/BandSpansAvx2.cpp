@@ -91,11 +91,12 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
   return scalar;
 }
 
-std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int band) {
+std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int band,
+                           std::uint64_t* flagged) {
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i b = _mm256_set1_epi32(band), low = _mm256_set1_epi32(0xFFFF);
   const __m256i last = _mm256_set1_epi32(0x7FFF);
-  std::uint64_t mask = 0;
+  std::uint64_t mask = 0, flags = 0;
   for (std::size_t k = 0; k < count; k += 8) {
     const int left = static_cast<int>(count - k);
     const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(left), lane);
@@ -105,7 +106,11 @@ std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int ban
                         _mm256_cmpgt_epi32(b, _mm256_and_si256(_mm256_srli_epi32(s, 16), last)));
     const __m256i in = _mm256_andnot_si256(outside, live);
     mask |= static_cast<std::uint64_t>(_mm256_movemask_ps(_mm256_castsi256_ps(in))) << k;
+    flags |=
+        static_cast<std::uint64_t>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(in, s))))
+        << k;
   }
+  *flagged = flags;
   return mask;
 }
 

@@ -33,7 +33,8 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
                           int* lo, int* hi);
 
 // Bit i set where span[i] (i < count <= 64) reaches `band`: first <= band <= last, with the
-// last band in bits 16..30 (bit 31 is the caller's flag).
-std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int band);
+// last band in bits 16..30; in *flagged, those of them whose bit 31 (the caller's flag) is set.
+std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int band,
+                           std::uint64_t* flagged);
 
 }  // namespace phongdiff::software

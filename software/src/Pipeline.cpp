@@ -444,24 +444,39 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
     const std::size_t e = std::min(drawCount_, (c + 1) * kChunkSize);
     for (std::size_t block = c * kChunkSize; block < e; block += 64) {
       const std::size_t count = std::min<std::size_t>(64, e - block);
-      std::uint64_t in = 0;
+      std::uint64_t in = 0, clipped = 0;
       if (lanes) {
-        in = bandMaskAvx2(&spans_[block], count, band);
+        in = bandMaskAvx2(&spans_[block], count, band, &clipped);
       } else {
         for (std::size_t k = 0; k < count; ++k) {
           const std::uint32_t span = spans_[block + k];
           if (spanFirst(span) <= band && band <= spanLast(span)) in |= std::uint64_t{1} << k;
         }
       }
+      // The block's object, where it has one (its index triples then in one array).
+      const scene::TriangleRef first = refOf(static_cast<std::uint32_t>(block));
+      const bool oneObject =
+          lanes && drawOrder_.empty() &&
+          refOf(static_cast<std::uint32_t>(block + count - 1)).object == first.object;
+      const ObjectData& o = objects_[first.object];
+      const glm::uvec3* triangles = o.triangles.data() + first.triangle;
       for (; in != 0; in &= in - 1) {
-        const std::size_t i = block + static_cast<std::size_t>(std::countr_zero(in));
+        const int k = std::countr_zero(in);
+        const std::size_t i = block + static_cast<std::size_t>(k);
         const auto d = static_cast<std::uint32_t>(i);
+        if (oneObject && (clipped >> k & 1u) == 0) {
+          const glm::uvec3 idx = triangles[k];
+          for (int v = 0; v < 3; ++v) corners[v][g] = &o.screen[idx[v]].window;
+          groupDraw[static_cast<std::size_t>(g)] = d;
+          if (++g == 8) setUpGroup();
+          continue;
+        }
         if (lanes) {
           if ((spans_[i] & kClippedSpan) == 0) {
             const scene::TriangleRef ref = refOf(d);
-            const ObjectData& o = objects_[ref.object];
-            const glm::uvec3 idx = o.triangles[ref.triangle];
-            for (int k = 0; k < 3; ++k) corners[k][g] = &o.screen[idx[k]].window;
+            const ObjectData& on = objects_[ref.object];
+            const glm::uvec3 idx = on.triangles[ref.triangle];
+            for (int v = 0; v < 3; ++v) corners[v][g] = &on.screen[idx[v]].window;
             groupDraw[static_cast<std::size_t>(g)] = d;
             if (++g == 8) setUpGroup();
             continue;
