@@ -13,8 +13,7 @@ namespace phongdiff::software {
 // namespace scope (its initialiser would run AVX2 code at start-up on any CPU).
 static_assert(sizeof(glm::uvec3) == 3 * sizeof(std::uint32_t));
 
-std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar,
-                          int* lo, int* hi) {
+std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar) {
   // pixelRows: first = max((minY + adj) >> 8, 0), last = min((maxY - 1 + adj) >> 8, h - 1).
   constexpr int adj = kBottomEdgeRule ? 1 : 0;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -23,8 +22,6 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
   const __m256i lastRow = _mm256_set1_epi32(in.height - 1);
   const __m256i none = _mm256_set1_epi32(1);
   const __m128i bandShift = _mm_cvtsi32_si128(in.bandShift);
-  __m256i loBand = _mm256_set1_epi32(std::numeric_limits<std::int32_t>::max());
-  __m256i hiBand = _mm256_set1_epi32(-1);
   std::size_t scalar = 0;
   // Vertex k of triangle i is word 3 i + k of the index list: three loads of its 24 words,
   // two blends and one permute per k (no gathers).
@@ -70,25 +67,43 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
     const __m256i packed = _mm256_or_si256(firstBand, _mm256_slli_epi32(lastBand, 16));
     const __m256i out = _mm256_blendv_epi8(none, packed, drawn);
     _mm256_maskstore_epi32(reinterpret_cast<int*>(span + b), live, out);
-    loBand = _mm256_min_epi32(loBand, _mm256_blendv_epi8(loBand, firstBand, drawn));
-    hiBand = _mm256_max_epi32(hiBand, _mm256_blendv_epi8(hiBand, lastBand, drawn));
     for (unsigned m = static_cast<unsigned>(
              _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(clipped, live))));
          m != 0; m &= m - 1)
       needScalar[scalar++] =
           static_cast<std::uint32_t>(b) + static_cast<std::uint32_t>(__builtin_ctz(m));
   }
-  alignas(32) int l[8], h[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(l), loBand);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(h), hiBand);
-  int a = l[0], z = h[0];
-  for (int i = 1; i < 8; ++i) {
-    a = l[i] < a ? l[i] : a;
-    z = h[i] > z ? h[i] : z;
-  }
-  *lo = a;
-  *hi = z;
   return scalar;
+}
+
+void blockBandsAvx2(const std::uint32_t* span, std::size_t count, int* range) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i low = _mm256_set1_epi32(0xFFFF), last15 = _mm256_set1_epi32(0x7FFF);
+  const __m256i none = _mm256_set1_epi32(std::numeric_limits<std::int32_t>::max());
+  const __m256i minusOne = _mm256_set1_epi32(-1);
+  for (std::size_t block = 0; block < count; block += 64) {
+    __m256i lo = none, hi = minusOne;
+    const std::size_t end = count - block < 64 ? count : block + 64;
+    for (std::size_t k = block; k < end; k += 8) {
+      const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(end - k)), lane);
+      const __m256i s = _mm256_maskload_epi32(reinterpret_cast<const int*>(span + k), live);
+      const __m256i first = _mm256_and_si256(s, low);
+      const __m256i lastBand = _mm256_and_si256(_mm256_srli_epi32(s, 16), last15);
+      const __m256i drawn = _mm256_andnot_si256(_mm256_cmpgt_epi32(first, lastBand), live);
+      lo = _mm256_min_epi32(lo, _mm256_blendv_epi8(none, first, drawn));
+      hi = _mm256_max_epi32(hi, _mm256_blendv_epi8(minusOne, lastBand, drawn));
+    }
+    alignas(32) int l[8], h[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(l), lo);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(h), hi);
+    int a = l[0], z = h[0];
+    for (int i = 1; i < 8; ++i) {
+      a = l[i] < a ? l[i] : a;
+      z = h[i] > z ? h[i] : z;
+    }
+    range[2 * (block / 64)] = a;
+    range[2 * (block / 64) + 1] = z;
+  }
 }
 
 std::uint64_t bandMaskAvx2(const std::uint32_t* span, std::size_t count, int band,

@@ -26,11 +26,14 @@ struct BandSpanInput {
 
 // span[i] = first band | last band << 16 of the rows pixelRows gives for triangle i, or
 // 1 (first 1 > last 0) for none, where the three vertices are inside the frustum. The
-// indices of the others (to be clipped, culled, or not finite) go to needScalar in order, their
-// span left for the caller; returns their count. *lo, *hi become the least first and the
-// greatest last band of the spans written, or (INT32_MAX, -1) for none.
-std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar,
-                          int* lo, int* hi);
+// indices of the others (to be clipped, culled, or not finite) go to needScalar in order,
+// their span left for the caller; returns their count.
+std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar);
+
+// For each block of 64 spans from span (the last may be shorter: count in all), the least
+// first and the greatest last band of those that draw something (first <= last), into
+// range[2 b] and range[2 b + 1]; (INT32_MAX, -1) for a block of none.
+void blockBandsAvx2(const std::uint32_t* span, std::size_t count, int* range);
 
 // Bit i set where span[i] (i < count <= 64) reaches `band`: first <= band <= last, with the
 // last band in bits 16..30; in *flagged, those of them whose bit 31 (the caller's flag) is set.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -102,6 +103,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
                             "at most " + std::to_string(kMaxTriangles) + " triangles in all");
   spans_.resize(drawCount_);
   chunkBands_.resize((drawCount_ + kChunkSize - 1) / kChunkSize);
+  blockBands_.resize((drawCount_ + kBlock - 1) / kBlock);
 }
 
 template <typename T>
@@ -204,34 +206,47 @@ template <typename T>
 void Pipeline<T>::binChunk(std::size_t c) {
   const std::size_t b = c * kChunkSize;
   const std::size_t e = std::min(drawCount_, b + kChunkSize);
-  int lo = bands_, hi = -1;
-  auto scalar = [&](std::size_t i) {
-    const std::uint32_t s = spans_[i] = bandSpan(static_cast<std::uint32_t>(i));
-    if (spanFirst(s) > spanLast(s)) return;
-    lo = std::min(lo, spanFirst(s));
-    hi = std::max(hi, spanLast(s));
-  };
   if (!drawOrder_.empty() || shadingKernel() == ShadingKernel::Scalar) {
-    for (std::size_t i = b; i < e; ++i) scalar(i);
-    chunkBands_[c] = {lo, hi};
-    return;
+    for (std::size_t i = b; i < e; ++i) spans_[i] = bandSpan(static_cast<std::uint32_t>(i));
+  } else {
+    // The objects' triangles in their own order: the lanes take each object's part of the
+    // chunk, and leave the triangles that need clipping to bandSpan.
+    std::array<std::uint32_t, kChunkSize> needScalar;
+    for (const ObjectData& o : objects_) {
+      const auto first = static_cast<std::size_t>(o.firstPrimitive);
+      const std::size_t from = std::max(b, first), to = std::min(e, first + o.triangles.size());
+      if (from >= to) continue;
+      const BandSpanInput in{o.triangles.data() + (from - first), to - from, o.fixedY.data(),
+                             height_, kBandShift};
+      const std::size_t n = bandSpansAvx2(in, &spans_[from], needScalar.data());
+      for (std::size_t k = 0; k < n; ++k)
+        spans_[from + needScalar[k]] = bandSpan(static_cast<std::uint32_t>(from + needScalar[k]));
+    }
   }
-  // The objects' triangles in their own order: the lanes take each object's part of the
-  // chunk, and leave the triangles that need clipping to bandSpan.
-  std::array<std::uint32_t, kChunkSize> needScalar;
-  for (const ObjectData& o : objects_) {
-    const auto first = static_cast<std::size_t>(o.firstPrimitive);
-    const std::size_t from = std::max(b, first), to = std::min(e, first + o.triangles.size());
-    if (from >= to) continue;
-    const BandSpanInput in{o.triangles.data() + (from - first), to - from, o.fixedY.data(), height_,
-                           kBandShift};
-    int l = 0, h = 0;
-    const std::size_t n = bandSpansAvx2(in, &spans_[from], needScalar.data(), &l, &h);
-    lo = std::min(lo, l);
-    hi = std::max(hi, h);
-    for (std::size_t k = 0; k < n; ++k) scalar(from + needScalar[k]);
+  // The bands each block of kBlock reaches, which a band checks before the block's spans,
+  // and the chunk's.
+  std::array<int, 2 * kChunkSize / kBlock> range;
+  if (shadingKernel() == ShadingKernel::Avx2) {
+    blockBandsAvx2(&spans_[b], e - b, range.data());
+  } else {
+    for (std::size_t block = b; block < e; block += kBlock) {
+      int l = std::numeric_limits<std::int32_t>::max(), h = -1;
+      for (std::size_t i = block; i < std::min(e, block + kBlock); ++i)
+        if (spanFirst(spans_[i]) <= spanLast(spans_[i])) {
+          l = std::min(l, spanFirst(spans_[i]));
+          h = std::max(h, spanLast(spans_[i]));
+        }
+      range[2 * ((block - b) / kBlock)] = l;
+      range[2 * ((block - b) / kBlock) + 1] = h;
+    }
   }
-  chunkBands_[c] = {lo, hi};
+  std::array<int, 2> chunk{std::numeric_limits<std::int32_t>::max(), -1};
+  for (std::size_t block = b; block < e; block += kBlock) {
+    const std::size_t k = 2 * ((block - b) / kBlock);
+    blockBands_[block / kBlock] = {range[k], range[k + 1]};
+    chunk = {std::min(chunk[0], range[k]), std::max(chunk[1], range[k + 1])};
+  }
+  chunkBands_[c] = chunk;
 }
 
 template <typename T>
@@ -442,8 +457,10 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
   for (std::size_t c = 0; c < chunkBands_.size(); ++c) {
     if (band < chunkBands_[c][0] || band > chunkBands_[c][1]) continue;
     const std::size_t e = std::min(drawCount_, (c + 1) * kChunkSize);
-    for (std::size_t block = c * kChunkSize; block < e; block += 64) {
-      const std::size_t count = std::min<std::size_t>(64, e - block);
+    for (std::size_t block = c * kChunkSize; block < e; block += kBlock) {
+      const std::array<int, 2>& reach = blockBands_[block / kBlock];
+      if (band < reach[0] || band > reach[1]) continue;
+      const std::size_t count = std::min(kBlock, e - block);
       std::uint64_t in = 0, clipped = 0;
       if (lanes) {
         in = bandMaskAvx2(&spans_[block], count, band, &clipped);

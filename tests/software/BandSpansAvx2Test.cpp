@@ -55,15 +55,13 @@ void check(std::mt19937& rng, std::size_t vertices, std::size_t n, int height, C
   }
   constexpr std::uint32_t kUnwritten = 0xDEADBEEF;
   std::vector<std::uint32_t> span(n + 8, kUnwritten), scalar(n + 8, kUnwritten);
-  int lo = 0, hi = 0;
   // As the vertex stage leaves them: a vertex with a code has kOutsideFixedY.
   std::vector<std::int32_t> binningY = fixedY;
   for (std::size_t v = 0; v < vertices; ++v)
     if (code[v] != 0) binningY[v] = kOutsideFixedY;
   const BandSpanInput in{tris.data(), n, binningY.data(), height, kBandShift};
-  const std::size_t nScalar = bandSpansAvx2(in, span.data(), scalar.data(), &lo, &hi);
+  const std::size_t nScalar = bandSpansAvx2(in, span.data(), scalar.data());
   std::vector<std::uint32_t> expectedScalar;
-  int expectedLo = std::numeric_limits<std::int32_t>::max(), expectedHi = -1;
   for (std::size_t i = 0; i < n; ++i) {
     const glm::uvec3 t = tris[i];
     if ((code[t.x] | code[t.y] | code[t.z]) != 0) {
@@ -77,8 +75,6 @@ void check(std::mt19937& rng, std::size_t vertices, std::size_t n, int height, C
     if (rows.first <= rows.last) {
       const int first = rows.first >> kBandShift, last = rows.last >> kBandShift;
       expected = static_cast<std::uint32_t>(first) | static_cast<std::uint32_t>(last) << 16;
-      expectedLo = std::min(expectedLo, first);
-      expectedHi = std::max(expectedHi, last);
       ++(first == last ? counts.drawn : counts.multiBand);
     } else {
       ++counts.noRows;
@@ -88,8 +84,26 @@ void check(std::mt19937& rng, std::size_t vertices, std::size_t n, int height, C
   for (std::size_t i = n; i < n + 8; ++i) ASSERT_EQ(span[i], kUnwritten) << "past the end";
   ASSERT_EQ(nScalar, expectedScalar.size());
   for (std::size_t k = 0; k < nScalar; ++k) ASSERT_EQ(scalar[k], expectedScalar[k]);
-  EXPECT_EQ(lo, expectedLo);
-  EXPECT_EQ(hi, expectedHi);
+  // The blocks' band ranges over the spans, the caller's among them (any value: here
+  // random spans, empty ones included).
+  for (std::size_t i = 0; i < n; ++i)
+    if (span[i] == kUnwritten || (code[tris[i].x] | code[tris[i].y] | code[tris[i].z]) != 0)
+      span[i] = rng() % 3 == 0 ? 1u : (rng() % 8) | (8 + rng() % 8) << 16 | (rng() & 1u) << 31;
+  std::vector<int> range(2 * ((n + 63) / 64) + 2, 12345);
+  blockBandsAvx2(span.data(), n, range.data());
+  for (std::size_t block = 0; block < n; block += 64) {
+    int lo = std::numeric_limits<std::int32_t>::max(), hi = -1;
+    for (std::size_t i = block; i < std::min(n, block + 64); ++i) {
+      const int first = static_cast<int>(span[i] & 0xFFFF),
+                last = static_cast<int>(span[i] >> 16 & 0x7FFF);
+      if (first > last) continue;
+      lo = std::min(lo, first);
+      hi = std::max(hi, last);
+    }
+    EXPECT_EQ(range[2 * (block / 64)], lo) << "block " << block / 64 << " of " << n;
+    EXPECT_EQ(range[2 * (block / 64) + 1], hi) << "block " << block / 64 << " of " << n;
+  }
+  EXPECT_EQ(range[2 * ((n + 63) / 64)], 12345) << "past the last block";
 }
 
 TEST(BandSpansAvx2, SameSpansAsScalarFormula) {
@@ -111,13 +125,12 @@ TEST(BandSpansAvx2, NothingDrawnGivesEmptyRange) {
   const std::vector<std::int32_t> fixedY{10 * kFixedOne, 10 * kFixedOne, 10 * kFixedOne};
   const std::vector<glm::uvec3> tris{{0, 1, 2}};
   std::uint32_t span = 0, scalar = 0;
-  int lo = 0, hi = 0;
-  EXPECT_EQ(
-      bandSpansAvx2({tris.data(), 1, fixedY.data(), 100, kBandShift}, &span, &scalar, &lo, &hi),
-      0u);
+  EXPECT_EQ(bandSpansAvx2({tris.data(), 1, fixedY.data(), 100, kBandShift}, &span, &scalar), 0u);
   EXPECT_EQ(span, 1u);
-  EXPECT_EQ(lo, std::numeric_limits<std::int32_t>::max());
-  EXPECT_EQ(hi, -1);
+  int range[2] = {0, 0};
+  blockBandsAvx2(&span, 1, range);
+  EXPECT_EQ(range[0], std::numeric_limits<std::int32_t>::max());
+  EXPECT_EQ(range[1], -1);
 }
 
 }  // namespace

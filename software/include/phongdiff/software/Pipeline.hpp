@@ -129,6 +129,8 @@ class Pipeline final : public PipelineBase {
   [[gnu::noinline]] bool clippedRowSpan(std::uint32_t draw, int& first, int& last) const;
   std::uint32_t bandSpan(std::uint32_t draw) const;  // the scalar reference of the lanes
   void binChunk(std::size_t c);
+  // Triangles per block: the unit in which a band picks its triangles from the spans.
+  static constexpr std::size_t kBlock = 64;
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
   void shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const;
   // shadeTriangle of each of a band's winners, into out[0 .. ids.size()).
@@ -178,6 +180,7 @@ class Pipeline final : public PipelineBase {
   // Per frame, kept to reuse their storage.
   std::vector<std::uint32_t> spans_;            // per draw order entry
   std::vector<std::array<int, 2>> chunkBands_;  // per chunk: the bands its spans reach
+  std::vector<std::array<int, 2>> blockBands_;  // the same per block of kBlock triangles
 };
 
 }  // namespace phongdiff::software
