@@ -339,24 +339,33 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
       const __m256 one = _mm256_set1_ps(1.0f), zeroF = _mm256_setzero_ps();
       __m256i row[3] = {edgeStart[0], edgeStart[1], edgeStart[2]};
       for (int dy = 0; dy < 4; ++dy) {
-        const __m256i rowLive = _mm256_cmpgt_epi32(_mm256_set1_epi32(dy), lastDy);  // -1: past
         const __m256 zRow = _mm256_mul_ps(
             _mm256_cvtepi32_ps(_mm256_add_epi32(ys, _mm256_set1_epi32(dy))), planeDzdy);
         __m256i e[3] = {row[0], row[1], row[2]};
         for (int dx = 0; dx < 4; ++dx) {
           const int j = dx + 4 * dy;
-          const __m256i outside = _mm256_or_si256(
-              _mm256_or_si256(rowLive, _mm256_cmpgt_epi32(_mm256_set1_epi32(dx), lastDx)),
-              _mm256_or_si256(e[0], _mm256_or_si256(e[1], e[2])));
-          // Sign bit of `outside` clear: covered; bit j set then.
+          // Sign bit of the three edges' or clear: covered; bit j set then.
+          const __m256i any = _mm256_or_si256(e[0], _mm256_or_si256(e[1], e[2]));
           mask = _mm256_or_si256(
-              mask, _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), _mm256_set1_epi32(1 << j)));
+              mask, _mm256_andnot_si256(_mm256_srai_epi32(any, 31), _mm256_set1_epi32(1 << j)));
           const __m256 z = _mm256_add_ps(zColumn[dx], zRow);
           _mm256_store_ps(small->z[j], _mm256_min_ps(one, _mm256_max_ps(zeroF, z)));
           for (int k = 0; k < 3; ++k) e[k] = _mm256_add_epi32(e[k], edgeDx[k]);
         }
         for (int k = 0; k < 3; ++k) row[k] = _mm256_add_epi32(row[k], edgeDy[k]);
       }
+      // Only samples in the box: rows 0..lastDy (none when the box misses the band) and in
+      // each row columns 0..lastDx (4 bits a row; lanes that are not small are not read).
+      const __m256i one32 = _mm256_set1_epi32(1);
+      const __m256i rows = _mm256_max_epi32(_mm256_add_epi32(lastDy, one32), zero);
+      const __m256i rowBits =
+          _mm256_sub_epi32(_mm256_sllv_epi32(one32, _mm256_slli_epi32(rows, 2)), one32);
+      const __m256i columns =
+          _mm256_sub_epi32(_mm256_sllv_epi32(one32, _mm256_add_epi32(lastDx, one32)), one32);
+      const __m256i columnBits = _mm256_or_si256(
+          _mm256_or_si256(columns, _mm256_slli_epi32(columns, 4)),
+          _mm256_or_si256(_mm256_slli_epi32(columns, 8), _mm256_slli_epi32(columns, 12)));
+      mask = _mm256_and_si256(mask, _mm256_and_si256(rowBits, columnBits));
       _mm256_store_si256(reinterpret_cast<__m256i*>(small->mask), mask);
       const __m256i pixel =
           _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(ys, _mm256_set1_epi32(bandY0)),
