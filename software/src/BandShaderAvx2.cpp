@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "LaneTranspose.hpp"
 #include "phongdiff/scene/Float8.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 
@@ -46,26 +47,9 @@ static_assert(kAttr + 9 * kPlaneFloats == kFields && kRowFloats >= kFields);
 
 // Columns j of the 8x8 block whose row i is rows[i]: out[j] holds rows[i][j] in lane i.
 void transpose8(const __m256 (&r)[8], Float8* out) {
-  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
-  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
-  const __m256 s0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 s1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-  const __m256 s2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 s3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-  const __m256 s4 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 s5 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(3, 2, 3, 2));
-  const __m256 s6 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 s7 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(3, 2, 3, 2));
-  out[0] = Float8(_mm256_permute2f128_ps(s0, s4, 0x20));
-  out[1] = Float8(_mm256_permute2f128_ps(s1, s5, 0x20));
-  out[2] = Float8(_mm256_permute2f128_ps(s2, s6, 0x20));
-  out[3] = Float8(_mm256_permute2f128_ps(s3, s7, 0x20));
-  out[4] = Float8(_mm256_permute2f128_ps(s0, s4, 0x31));
-  out[5] = Float8(_mm256_permute2f128_ps(s1, s5, 0x31));
-  out[6] = Float8(_mm256_permute2f128_ps(s2, s6, 0x31));
-  out[7] = Float8(_mm256_permute2f128_ps(s3, s7, 0x31));
+  __m256 c[8];
+  transpose8x8(r, c);
+  for (int j = 0; j < 8; ++j) out[j] = Float8(c[j]);
 }
 
 // The triangles' data: field `at` of triangle row[i] in lane i. Loaded row by row and

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstring>
 
+#include "LaneTranspose.hpp"
+
 namespace phongdiff::software {
 
 namespace {
@@ -83,32 +85,6 @@ inline void attributePlane(const Setup& s, const PlaneInputs8& in, const __m256 
                   _mm256_mul_ps(_mm256_load_ps(in.value[a][c][2]), oow[2]), row);
 }
 
-// Rows r[0..7] (lane j of r[i]: float i of triangle j) into columns: c[j] holds triangle j's
-// eight floats in row order.
-inline void transpose8(const __m256* r, __m256 (&c)[8]) {
-  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
-  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
-  // Triangles j (low half) and j + 4 (high half), rows 0..3 and 4..7.
-  const __m256 q0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 q1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-  const __m256 q2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 q3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-  const __m256 q4 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 q5 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(3, 2, 3, 2));
-  const __m256 q6 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(1, 0, 1, 0));
-  const __m256 q7 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(3, 2, 3, 2));
-  c[0] = _mm256_permute2f128_ps(q0, q4, 0x20);
-  c[1] = _mm256_permute2f128_ps(q1, q5, 0x20);
-  c[2] = _mm256_permute2f128_ps(q2, q6, 0x20);
-  c[3] = _mm256_permute2f128_ps(q3, q7, 0x20);
-  c[4] = _mm256_permute2f128_ps(q0, q4, 0x31);
-  c[5] = _mm256_permute2f128_ps(q1, q5, 0x31);
-  c[6] = _mm256_permute2f128_ps(q2, q6, 0x31);
-  c[7] = _mm256_permute2f128_ps(q3, q7, 0x31);
-}
-
 inline unsigned char* bytesOf(ShadeTriangle<float>* t) {
   return reinterpret_cast<unsigned char*>(t);
 }
@@ -126,7 +102,7 @@ void phongPlanes(const Setup& s, const PlaneInputs8& in, const __m256 (&oow)[3],
       attributePlane<Relative>(s, in, oow, a, c, row + 5 + 3 * (3 * a + c));
   for (int b = 0; b < 4; ++b) {
     __m256 col[8];
-    transpose8(row + 8 * b, col);
+    transpose8x8(row + 8 * b, col);
     for (int i = 0; i < count; ++i)
       _mm256_storeu_ps(reinterpret_cast<float*>(bytesOf(out + i) + 32 * b), col[i]);
   }
@@ -149,8 +125,8 @@ void gouraudPlanes(const Setup& s, const PlaneInputs8& in, const __m256 (&oow)[3
   row[6] = row[7] = _mm256_setzero_ps();
   for (int j = 0; j < 8; ++j) row[8 + j] = colour[j];
   __m256 head[8], tail[8];
-  transpose8(row, head);
-  transpose8(row + 8, tail);
+  transpose8x8(row, head);
+  transpose8x8(row + 8, tail);
   for (int i = 0; i < count; ++i) {
     unsigned char* p = bytesOf(out + i);
     const __m128 high = _mm256_extractf128_ps(head[i], 1);

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "Vec3Lanes.hpp"
+#include "LaneTranspose.hpp"
 #include "phongdiff/scene/Float8.hpp"
 
 namespace phongdiff::software {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "Vec3Lanes.hpp"
+#include "LaneTranspose.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 
 namespace phongdiff::software {

@@ -1,7 +1,8 @@
 #pragma once
-// Eight consecutive vec3 (24 floats) to and from lanes of x, y and z, in loads, stores and
-// shuffles (no gathers or scalar stores). For files compiled with -mavx2 only; the unnamed
-// namespace gives each its own copy, so that no baseline code can end up calling it.
+// Transposes between memory rows and AVX2 lanes, in loads, stores and shuffles (no gathers
+// or scalar stores): eight vec3 to and from lanes of x, y and z, and an 8 x 8 block of
+// floats. For files compiled with -mavx2 only; the unnamed namespace gives each its own
+// copy, so that no baseline code can end up calling it.
 #include <immintrin.h>
 
 namespace phongdiff::software {
@@ -38,6 +39,31 @@ inline void storeVec3x8(float* f, __m256 x, __m256 y, __m256 z) {
   _mm_storeu_ps(f + 12, _mm256_extractf128_ps(a, 1));
   _mm_storeu_ps(f + 16, _mm256_extractf128_ps(b, 1));
   _mm_storeu_ps(f + 20, _mm256_extractf128_ps(c, 1));
+}
+
+// Rows r[0..7] into columns: c[j] holds r[i][j] in lane i (an 8 x 8 transpose).
+inline void transpose8x8(const __m256* r, __m256 (&c)[8]) {
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+  // Columns j (low half) and j + 4 (high half), of rows 0..3 and 4..7.
+  const __m256 q0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 q1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 q2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 q3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 q4 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 q5 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 q6 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 q7 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(3, 2, 3, 2));
+  c[0] = _mm256_permute2f128_ps(q0, q4, 0x20);
+  c[1] = _mm256_permute2f128_ps(q1, q5, 0x20);
+  c[2] = _mm256_permute2f128_ps(q2, q6, 0x20);
+  c[3] = _mm256_permute2f128_ps(q3, q7, 0x20);
+  c[4] = _mm256_permute2f128_ps(q0, q4, 0x31);
+  c[5] = _mm256_permute2f128_ps(q1, q5, 0x31);
+  c[6] = _mm256_permute2f128_ps(q2, q6, 0x31);
+  c[7] = _mm256_permute2f128_ps(q3, q7, 0x31);
 }
 
 }  // namespace
