@@ -37,6 +37,9 @@ std::vector<RowSpec> matrixRows(const BenchOptions& o, scene::Shading shading) {
   std::vector<RowSpec> rows = {row("oracle", "llvmpipe", n, o, shading),
                                row("gl", "llvmpipe", n, o, shading),
                                row("software", "llvmpipe", n, o, shading)};
+  // The independent GL program right after the software rows it is the measure of, so
+  // that the two are timed seconds apart on a machine whose speed drifts over minutes.
+  if (!o.glFrameTimer.empty()) rows.push_back(row("gl_frame_timer", "llvmpipe", n, o, shading));
   if (!o.quick) {
     rows.push_back(row("software", "llvmpipe", 1, o, shading));
     RowSpec precise = row("software", "llvmpipe", n, o, shading);
@@ -54,7 +57,6 @@ std::vector<RowSpec> matrixRows(const BenchOptions& o, scene::Shading shading) {
     rows.push_back(affine);
     rows.push_back(row("gl", "softpipe", 1, o, shading));
   }
-  if (!o.glFrameTimer.empty()) rows.push_back(row("gl_frame_timer", "llvmpipe", n, o, shading));
   return rows;
 }
 
