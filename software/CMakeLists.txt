@@ -6,6 +6,7 @@ add_library(phongdiff_software
   src/Clipper.cpp
   src/MemoryNeed.cpp
   src/Pipeline.cpp
+  src/PipelineBand.cpp
   src/PipelineTrace.cpp
   src/PlaneSetupAvx2.cpp
   src/ShadingKernel.cpp
