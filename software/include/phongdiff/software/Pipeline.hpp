@@ -107,8 +107,8 @@ class Pipeline final : public PipelineBase {
 
   // Binning: per triangle the bands [first, last] its pixel rows reach, as
   // first | last << 16, with kClippedSpan set for one that needs clipping; first > last
-  // when it draws nothing. A band reads, in draw order, the spans of the chunks whose
-  // range reaches it: no sort, and nothing per band is written.
+  // when it draws nothing. A band reads, in draw order, the spans of the blocks of kBlock
+  // triangles whose range (blockBands_) reaches it: no sort, nothing per band written.
   static constexpr std::uint32_t kClippedSpan = 1u << 31;
   static constexpr std::uint32_t kNoSpan = 1;  // first 1 > last 0
   static_assert(scene::limits::kMaxImageSide / kBandRows < (1 << 15));
@@ -151,6 +151,7 @@ class Pipeline final : public PipelineBase {
     std::vector<std::int32_t> winner;
     std::vector<std::int32_t> ids;
   };
+  // The band pass (PipelineBand.cpp).
   void rasterizeBand(int band, BandBuffers& out) const;
   void shadeBand(int band, BandBuffers& in, scene::Image& image) const;
   // explain's pieces (PipelineTrace.cpp).
