@@ -6,10 +6,13 @@ namespace phongdiff::gl_reference {
 
 namespace {
 
-std::vector<float> toFloat(const std::vector<glm::dvec3>& v) {
+// v[i] - offset in double, then cast to float: what the frame's scene::moveOrigin and a
+// float cast would give, without a moved copy of the mesh.
+std::vector<float> toFloat(const std::vector<glm::dvec3>& v, glm::dvec3 offset = glm::dvec3(0.0)) {
   std::vector<float> out;
   out.reserve(v.size() * 3);
-  for (const glm::dvec3& p : v) {
+  for (const glm::dvec3& a : v) {
+    const glm::dvec3 p = a - offset;
     out.push_back(static_cast<float>(p.x));
     out.push_back(static_cast<float>(p.y));
     out.push_back(static_cast<float>(p.z));
@@ -39,10 +42,11 @@ GLuint makeIndexBuffer(const std::vector<std::uint32_t>& indices) {
 
 }  // namespace
 
-GlMesh::GlMesh(const scene::Mesh& mesh) : triangleCount_(mesh.triangles.size()) {
-  const std::vector<glm::dvec3> white(mesh.positions.size(), glm::dvec3(1.0));
-  const std::vector<float> attributes[3] = {toFloat(mesh.positions), toFloat(mesh.normals),
-                                            toFloat(mesh.colors.empty() ? white : mesh.colors)};
+GlMesh::GlMesh(const scene::Mesh& mesh, glm::dvec3 origin) : triangleCount_(mesh.triangles.size()) {
+  const std::vector<float> attributes[3] = {
+      toFloat(mesh.positions, origin), toFloat(mesh.normals),
+      mesh.colors.empty() ? std::vector<float>(3 * mesh.positions.size(), 1.0f)
+                          : toFloat(mesh.colors)};
   glGenVertexArrays(1, &vertexArray_);
   glBindVertexArray(vertexArray_);
   glGenBuffers(3, buffers_);

@@ -14,7 +14,9 @@ namespace phongdiff::gl_reference {
 
 class GlMesh {
  public:
-  explicit GlMesh(const scene::Mesh& mesh);  // needs the context current
+  // The mesh moved by -origin (the frame's, scene::frameOrigin) as it is uploaded; needs
+  // the context current.
+  GlMesh(const scene::Mesh& mesh, glm::dvec3 origin);
   ~GlMesh();
   GlMesh(const GlMesh&) = delete;
   GlMesh& operator=(const GlMesh&) = delete;

@@ -56,14 +56,14 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
     throw GlError("the GL reference draws the model only, not the mistakes of ModelRules");
   context_->makeCurrent();
   state_.reset();
-  std::optional<scene::Scene> moved;
-  if (options.coordinates != scene::Coordinates::World)
-    moved = scene::inFrame(world, options.coordinates);
-  const scene::Scene& scene = moved ? *moved : world;
+  // The frame's camera and lights (docs/accuracy-stability.md); each mesh is moved as it
+  // is uploaded, so that the scene is not copied.
+  const glm::dvec3 origin = scene::frameOrigin(world, options.coordinates);
+  const scene::Scene scene = scene::movedShell(world, origin);
   auto state = std::make_unique<State>();
   std::int64_t nextId = 0;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    checkMesh(scene.objects[o], o);
+    checkMesh(world.objects[o], o);
     state->terms.push_back(
         scene::makePhongTerms<float>(scene.objects[o].material, scene, options.terms));
     if (state->terms.back().lights.size() > static_cast<std::size_t>(maxLights())) {
@@ -72,9 +72,9 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
                     std::to_string(state->terms.back().lights.size()) + " lights that contribute");
     }
     state->idOffsets.push_back(static_cast<int>(nextId));
-    nextId += static_cast<std::int64_t>(scene.objects[o].mesh.triangles.size());
+    nextId += static_cast<std::int64_t>(world.objects[o].mesh.triangles.size());
     if (nextId > INT32_MAX) throw GlError("more than 2^31 - 1 triangles");
-    state->meshes.push_back(std::make_unique<GlMesh>(scene.objects[o].mesh));
+    state->meshes.push_back(std::make_unique<GlMesh>(world.objects[o].mesh, origin));
   }
   // MVP in double, cast to float once (as the software renderer does).
   state->mvp = glm::mat4(scene.camera.projection() * scene.camera.view());
@@ -82,7 +82,7 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
   state->background = glm::vec3(scene.image.background);
   state->visibility = options.visibility;
   state->options = options;
-  state->frameOrigin = scene::frameOrigin(world, options.coordinates);
+  state->frameOrigin = origin;
   state->framebuffer.emplace(scene.image.width, scene.image.height);
   state->program.emplace(options.shading, options.interpolation, options.glslPow,
                          context_->needsPrimitiveIdStage());
