@@ -6,8 +6,8 @@ namespace phongdiff::gl_reference {
 
 namespace {
 
-// v[i] - offset in double, then cast to float: what the frame's scene::moveOrigin and a
-// float cast would give, without a moved copy of the mesh.
+// v[i] - offset in double, then cast to float: the frame's rule (scene::movedShell), as the
+// software renderer converts its vertices, without a moved copy of the mesh.
 std::vector<float> toFloat(const std::vector<glm::dvec3>& v, glm::dvec3 offset = glm::dvec3(0.0)) {
   std::vector<float> out;
   out.reserve(v.size() * 3);

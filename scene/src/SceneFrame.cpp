@@ -29,13 +29,4 @@ Scene movedShell(const Scene& world, glm::dvec3 origin) {
   return s;
 }
 
-Scene moveOrigin(const Scene& world, glm::dvec3 origin) {
-  Scene s = movedShell(world, origin);
-  for (std::size_t i = 0; i < s.objects.size(); ++i) {
-    s.objects[i].mesh = world.objects[i].mesh;
-    for (glm::dvec3& p : s.objects[i].mesh.positions) p -= origin;
-  }
-  return s;
-}
-
 }  // namespace phongdiff::scene

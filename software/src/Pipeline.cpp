@@ -26,8 +26,8 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
       background_(world.image.background) {
   if (width_ <= 0 || height_ <= 0)
     throw scene::InputError(world.sourcePath, "/image", "a positive width and height");
-  // The frame's camera and lights; each vertex is moved as it is converted, as
-  // scene::moveOrigin moves it, so that the scene is not copied.
+  // The frame's camera and lights; each vertex is moved as it is converted, p - origin in
+  // double (scene::movedShell), so that the scene is not copied.
   frameOrigin_ = scene::frameOrigin(world, options.coordinates);
   const scene::Scene s = scene::movedShell(world, frameOrigin_);
   const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
