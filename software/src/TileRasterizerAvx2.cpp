@@ -259,7 +259,7 @@ void rasterizeAvx2(std::span<const RasterTriangle> tris, std::span<const std::in
 }
 
 void drawSmallTrianglesAvx2(const SmallTriangles8& small, unsigned lanes,
-                            const std::int32_t (&ids)[8], bool depthTest, const BandTarget& b) {
+                            const std::int32_t (&local)[8], bool depthTest, const BandTarget& b) {
   // Lane i's 16 sample bits at bits 16 (i & 3) of word i >> 2.
   std::uint64_t words[2] = {0, 0};
   for (int i = 0; i < 8; ++i)
@@ -274,7 +274,7 @@ void drawSmallTrianglesAvx2(const SmallTriangles8& small, unsigned lanes,
       const float old = b.depth[at];
       const bool pass = !depthTest || z < old;
       b.depth[at] = pass ? z : old;
-      b.winner[at] = pass ? ids[lane] : b.winner[at];
+      b.winner[at] = pass ? local[lane] : b.winner[at];
     }
 }
 

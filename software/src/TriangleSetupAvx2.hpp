@@ -22,7 +22,7 @@ struct WindowTriangles8 {
 unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, int height,
                              RasterTriangle* out, unsigned* swapped);
 
-// The small triangles of a group, drawn without their RasterTriangle (drawSmallTriangles):
+// The small triangles of a group, drawn without their RasterTriangle (drawSmallTrianglesAvx2):
 // accepted lanes whose values fit in int32 (int32Edges) and whose box, within band rows
 // [y0, y1), is at most 4 x 4 pixels. Sample j = dx + 4 dy is pixel (minX + dx, ys + dy),
 // ys = max(minY, y0), at index pixel + dy * width + dx of the band's buffers: bit j of mask
