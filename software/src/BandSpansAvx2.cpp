@@ -24,7 +24,7 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
   const __m128i bandShift = _mm_cvtsi32_si128(in.bandShift);
   std::size_t scalar = 0;
   // Vertex k of triangle i is word 3 i + k of the index list: three loads of its 24 words,
-  // two blends and one permute per k (no gathers).
+  // two blends and one permute per k; each vertex's fixedY by a scalar load.
   const __m256i pick[3] = {_mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5),
                            _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6),
                            _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)};
@@ -49,9 +49,17 @@ std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uin
         _mm256_blend_epi32(_mm256_blend_epi32(word[0], word[1], 0x24), word[2], 0x49), pick[1]);
     const __m256i v2 = _mm256_permutevar8x32_epi32(
         _mm256_blend_epi32(_mm256_blend_epi32(word[0], word[1], 0x49), word[2], 0x92), pick[2]);
-    const __m256i y0 = _mm256_i32gather_epi32(in.fixedY, v0, 4);
-    const __m256i y1 = _mm256_i32gather_epi32(in.fixedY, v1, 4);
-    const __m256i y2 = _mm256_i32gather_epi32(in.fixedY, v2, 4);
+    // Scalar loads rather than gathers: eight loads and inserts cost less than a gather here.
+    alignas(32) std::uint32_t idx[3][8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(idx[0]), v0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(idx[1]), v1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(idx[2]), v2);
+    const std::int32_t* fy = in.fixedY;
+    auto rowOf = [&](const std::uint32_t* i) {
+      return _mm256_setr_epi32(fy[i[0]], fy[i[1]], fy[i[2]], fy[i[3]], fy[i[4]], fy[i[5]], fy[i[6]],
+                               fy[i[7]]);
+    };
+    const __m256i y0 = rowOf(idx[0]), y1 = rowOf(idx[1]), y2 = rowOf(idx[2]);
     const __m256i minY = _mm256_min_epi32(_mm256_min_epi32(y0, y1), y2);
     const __m256i maxY = _mm256_max_epi32(_mm256_max_epi32(y0, y1), y2);
     const __m256i first =
