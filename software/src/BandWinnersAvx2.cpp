@@ -1,29 +1,14 @@
-#include "BandWinnersAvx2.hpp"
+#include "BandWinners.hpp"
 
 #include <immintrin.h>
 
 namespace phongdiff::software {
 
-namespace {
-
-// One pixel as the scalar pass does it.
-inline std::int32_t place(std::int32_t w, std::int32_t* slot, const std::int32_t* ids,
-                          std::int32_t* list, std::size_t& listed) {
-  std::int32_t& s = slot[w + 1];
-  if (s == kUnseenWinner) {
-    s = static_cast<std::int32_t>(listed);
-    list[listed++] = ids[w];
-  }
-  return s;
-}
-
-}  // namespace
-
 std::size_t listWinnersAvx2(std::int32_t* winner, std::size_t pixels, std::int32_t* slot,
                             const std::int32_t* ids, std::int32_t* list, std::size_t listed) {
   // Eight pixels whose winners all have a place already take theirs with one gather (none
-  // where all eight are uncovered); a group with an unseen one goes pixel by pixel, so
-  // places follow first sight exactly.
+  // where all eight are uncovered); a group with an unseen one, and the tail, go through
+  // listWinners pixel by pixel, so places follow first sight exactly.
   const __m256i one = _mm256_set1_epi32(1), unseen = _mm256_set1_epi32(kUnseenWinner);
   std::size_t i = 0;
   for (; i + 8 <= pixels; i += 8) {
@@ -36,10 +21,9 @@ std::size_t listWinnersAvx2(std::int32_t* winner, std::size_t pixels, std::int32
       _mm256_storeu_si256(p, at);
       continue;
     }
-    for (std::size_t j = i; j < i + 8; ++j) winner[j] = place(winner[j], slot, ids, list, listed);
+    listed = listWinners(winner + i, 8, slot, ids, list, listed);
   }
-  for (; i < pixels; ++i) winner[i] = place(winner[i], slot, ids, list, listed);
-  return listed;
+  return listWinners(winner + i, pixels - i, slot, ids, list, listed);
 }
 
 }  // namespace phongdiff::software

@@ -7,7 +7,7 @@
 #include <type_traits>
 
 #include "BandSpansAvx2.hpp"
-#include "BandWinnersAvx2.hpp"
+#include "BandWinners.hpp"
 #include "PipelinePieces.hpp"
 #include "PlaneSetupAvx2.hpp"
 #include "TileRasterizerAvx2.hpp"
@@ -241,21 +241,9 @@ void Pipeline<T>::shadeBand(int band, BandBuffers& in, scene::Image& image) cons
   scratch.slot.assign(ids.size() + 1, kUnseenWinner);
   scratch.slot[0] = -1;
   scratch.winners.resize(ids.size());
-  std::size_t listed = 0;
-  if (shadingKernel() == ShadingKernel::Avx2) {
-    listed =
-        listWinnersAvx2(winner, pixels, scratch.slot.data(), ids.data(), scratch.winners.data(), 0);
-  } else {
-    for (std::size_t i = 0; i < pixels; ++i) {
-      const auto k = static_cast<std::size_t>(winner[i] + 1);
-      std::int32_t at = scratch.slot[k];
-      if (at == kUnseenWinner) {
-        at = scratch.slot[k] = static_cast<std::int32_t>(listed);
-        scratch.winners[listed++] = ids[k - 1];
-      }
-      winner[i] = at;
-    }
-  }
+  const auto list = shadingKernel() == ShadingKernel::Avx2 ? listWinnersAvx2 : listWinners;
+  const std::size_t listed =
+      list(winner, pixels, scratch.slot.data(), ids.data(), scratch.winners.data(), 0);
   scratch.winners.resize(listed);
   ids.swap(scratch.winners);
   const std::size_t won = ids.size();

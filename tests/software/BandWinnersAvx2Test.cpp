@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "BandWinnersAvx2.hpp"
+#include "BandWinners.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
