@@ -125,12 +125,12 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
         setupTriangles8Avx2(group, g, width_, height_, &tris[n], &swapped, y0, y1, small);
     const int base = n;
     // Lanes in order: a run of small ones is drawn at once, after the triangles before it.
-    std::int32_t local[8];
+    std::int32_t runLocal[8];  // the small lanes' places among the band's triangles
     unsigned run = 0;
     auto drawRun = [&] {
       if (run == 0) return;
       if (n > 0) flush();
-      drawSmallTrianglesAvx2(small, run, local, depthTest, target);
+      drawSmallTrianglesAvx2(small, run, runLocal, depthTest, target);
       run = 0;
     };
     const unsigned all = (1u << g) - 1u;
@@ -139,7 +139,7 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
       const std::size_t first = ids.size();
       ids.resize(first + static_cast<std::size_t>(g));
       for (int i = 0; i < g; ++i) {
-        local[i] = static_cast<std::int32_t>(first) + i;
+        runLocal[i] = static_cast<std::int32_t>(first) + i;
         ids[first + static_cast<std::size_t>(i)] =
             pieceId(groupDraw[static_cast<std::size_t>(i)], 0, (swapped >> i & 1u) != 0);
       }
@@ -153,7 +153,7 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
       const std::int32_t id =
           pieceId(groupDraw[static_cast<std::size_t>(i)], 0, (swapped >> i & 1u) != 0);
       if ((small.lanes >> i & 1u) != 0) {
-        local[i] = static_cast<std::int32_t>(ids.size());
+        runLocal[i] = static_cast<std::int32_t>(ids.size());
         ids.push_back(id);
         run |= 1u << i;
         continue;
