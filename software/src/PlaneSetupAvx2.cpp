@@ -85,6 +85,14 @@ inline void attributePlane(const Setup& s, const PlaneInputs8& in, const __m256 
                   _mm256_mul_ps(_mm256_load_ps(in.value[a][c][2]), oow[2]), row);
 }
 
+// The first five floats of a ShadeTriangle<float>, in rows: oow's plane, then the origin.
+template <bool Relative>
+inline void head(const Setup& s, const __m256 (&oow)[3], const __m256 origin[2], __m256* row) {
+  plane<Relative>(s, oow[0], oow[1], oow[2], row);
+  row[3] = origin[0];
+  row[4] = origin[1];
+}
+
 inline unsigned char* bytesOf(ShadeTriangle<float>* t) {
   return reinterpret_cast<unsigned char*>(t);
 }
@@ -94,9 +102,7 @@ template <bool Relative>
 void phongPlanes(const Setup& s, const PlaneInputs8& in, const __m256 (&oow)[3], __m256 origin[2],
                  int count, ShadeTriangle<float>* out) {
   __m256 row[32];
-  plane<Relative>(s, oow[0], oow[1], oow[2], row);
-  row[3] = origin[0];
-  row[4] = origin[1];
+  head<Relative>(s, oow, origin, row);
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < 3; ++c)
       attributePlane<Relative>(s, in, oow, a, c, row + 5 + 3 * (3 * a + c));
@@ -116,9 +122,7 @@ void gouraudPlanes(const Setup& s, const PlaneInputs8& in, const __m256 (&oow)[3
   // Block 0: oow's plane, the origin, the last colour float (attr[2][2].dady), two unused.
   // Block 1: the colour planes' other eight floats.
   __m256 row[16];
-  plane<Relative>(s, oow[0], oow[1], oow[2], row);
-  row[3] = origin[0];
-  row[4] = origin[1];
+  head<Relative>(s, oow, origin, row);
   __m256 colour[9];
   for (int c = 0; c < 3; ++c) attributePlane<Relative>(s, in, oow, kColour, c, colour + 3 * c);
   row[5] = colour[8];
