@@ -46,7 +46,8 @@ static_assert(kOow == 0 && kOriginX == 3 && kOriginY == 4 && kAttr == 5);
 static_assert(kAttr + 9 * kPlaneFloats == kFields && kRowFloats >= kFields);
 
 // Columns j of the 8x8 block whose row i is rows[i]: out[j] holds rows[i][j] in lane i.
-void transpose8(const __m256 (&r)[8], Float8* out) {
+// Inlined: as a call its 16 vectors went through memory.
+[[gnu::always_inline]] inline void transpose8(const __m256 (&r)[8], Float8* out) {
   __m256 c[8];
   transpose8x8(r, c);
   for (int j = 0; j < 8; ++j) out[j] = Float8(c[j]);
