@@ -147,8 +147,9 @@ std::unique_ptr<StageData> prepare(scene::Scene s) {
       inside = inside && clip[k].w > 0.0f && software::outcode(clip[k]) == 0;
       const float iw = 1.0f / clip[k].w;
       win[k] = {clip[k].x * iw * hw + hw, clip[k].y * iw * sy + hh, clip[k].z * iw * 0.5f + 0.5f};
-      attr[k] = {scene::Vec3<float>(m.positions[v]), scene::Vec3<float>(m.normals[v]),
-                 scene::Vec3<float>(1.0f)};
+      attr[k][software::kPosition] = scene::Vec3<float>(m.positions[v]);
+      attr[k][software::kNormal] = scene::Vec3<float>(m.normals[v]);
+      attr[k][software::kColour] = scene::Vec3<float>(1.0f);
     }
     if (!inside) continue;
     d->windows.push_back(win);

@@ -58,9 +58,9 @@ static_assert(kAttr + 9 * kPlaneFloats == kFields && kRowFloats >= kFields);
 // in Blocks; when all eight lanes are of one triangle (Uniform), that triangle's field
 // broadcast.
 constexpr unsigned kAllBlocks = 0xf;
-// 1/w and the origin (block 0), the colour planes (blocks 2 and 3): what gouraud reads.
-constexpr unsigned kGouraudBlocks = 0xd;
-static_assert(kAttr + kColour * 3 * kPlaneFloats >= 16);
+// 1/w, the origin and the colour planes (blocks 0 and 1): what gouraud reads.
+constexpr unsigned kGouraudBlocks = 0x3;
+static_assert(kAttr + (kColour + 1) * 3 * kPlaneFloats <= 16);
 
 template <bool Uniform, unsigned Blocks = kAllBlocks>
 class Rows {

@@ -276,8 +276,9 @@ void Pipeline<T>::planes(const std::array<SetupVertex, 3>& v, const std::array<i
     s.originX = setup.origin()[0];
     s.originY = setup.origin()[1];
     s.oow = setup(oow[0], oow[1], oow[2]);
-    const int first = options_.shading == scene::Shading::Gouraud ? kColour : 0;
-    for (int a = first; a < 3; ++a)
+    const int varyings =
+        options_.shading == scene::Shading::Gouraud ? kGouraudVaryings : kPhongVaryings;
+    for (int a = 0; a < varyings; ++a)
       for (int c = 0; c < 3; ++c) {
         std::array<T, 3> val;
         for (int k = 0; k < 3; ++k) val[k] = (*v[order[k]].attr[a])[c] * oow[k];

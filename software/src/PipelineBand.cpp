@@ -27,7 +27,7 @@ void Pipeline<T>::shadeWinners(std::span<const std::int32_t> ids, ShadeTriangle<
       // Unclipped winners eight at a time in lanes (PlaneSetupAvx2.hpp, the same bits); their
       // setup vertices are their own, in the order setup chose. Clipped ones (rare) as below.
       const bool gouraud = shading == scene::Shading::Gouraud;
-      const int firstVarying = gouraud ? kColour : 0;
+      const int varyings = gouraud ? kGouraudVaryings : kPhongVaryings;
       const bool perspective = options_.interpolation == scene::Interpolation::Perspective;
       const bool relative = options_.planes == scene::Planes::Precise;
       const ScreenVertex* screen[3][8];
@@ -37,8 +37,8 @@ void Pipeline<T>::shadeWinners(std::span<const std::int32_t> ids, ShadeTriangle<
       int g = 0;
       auto planesOfGroup = [&] {
         if (g == 0) return;
-        packPlaneInputs8Avx2(screen, attr, g, firstVarying, perspective, in);
-        planes8Avx2(in, g, firstVarying, relative, out + start);
+        packPlaneInputs8Avx2(screen, attr, g, varyings, perspective, in);
+        planes8Avx2(in, g, varyings, relative, out + start);
         g = 0;
       };
       for (std::size_t k = 0; k < ids.size(); ++k) {

@@ -25,8 +25,14 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
     for (int k = 0; k < 3; ++k) {
       const unsigned i = idx[k];
       v[k].screen = o.screen[i];
-      v[k].attr = gouraud ? std::array<const V3*, 3>{nullptr, nullptr, &o.lit[i]}
-                          : std::array<const V3*, 3>{&o.positions[i], &o.normals[i], &o.colour(i)};
+      v[k].attr = {};
+      if (gouraud) {
+        v[k].attr[kColour] = &o.lit[i];
+      } else {
+        v[k].attr[kPosition] = &o.positions[i];
+        v[k].attr[kNormal] = &o.normals[i];
+        v[k].attr[kColour] = &o.colour(i);
+      }
     }
     f(v, false);
     return;

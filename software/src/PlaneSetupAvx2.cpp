@@ -3,7 +3,6 @@
 #include <immintrin.h>
 
 #include <cstddef>
-#include <cstring>
 
 #include "LaneTranspose.hpp"
 
@@ -31,7 +30,7 @@ static_assert(offsetof(ShadeTriangle<float>, oow) == 0 &&
 static_assert(offsetof(ScreenVertex<float>, x) == 12 && offsetof(ScreenVertex<float>, y) == 16 &&
               offsetof(ScreenVertex<float>, iw) == 20 && sizeof(ScreenVertex<float>) == 24);
 static_assert(sizeof(scene::Vec3<float>) == 3 * sizeof(float));
-constexpr std::size_t kColourOffset = 20 + kColour * 3 * sizeof(Plane<float>);  // 92
+static_assert(kColour == 0 && kGouraudVaryings == 1);  // gouraud's planes: floats 5 to 13
 
 // PlaneSetup's per-triangle terms, eight lanes. degenerate is all ones where ooa is not
 // finite.
@@ -114,36 +113,28 @@ void phongPlanes(const Setup& s, const PlaneInputs8& in, const __m256 (&oow)[3],
   }
 }
 
-// Gouraud: oow and the origin (offset 0, 20 bytes) and the colour planes (offset 92, 36
-// bytes); the position and normal planes between them are left alone.
+// Gouraud: oow, the origin and the colour planes, the first 14 floats (56 bytes); the
+// position and normal planes after them are left alone.
 template <bool Relative>
 void gouraudPlanes(const Setup& s, const PlaneInputs8& in, const __m256 (&oow)[3], __m256 origin[2],
                    int count, ShadeTriangle<float>* out) {
-  // Block 0: oow's plane, the origin, the last colour float (attr[2][2].dady), two unused.
-  // Block 1: the colour planes' other eight floats.
   __m256 row[16];
   head<Relative>(s, oow, origin, row);
-  __m256 colour[9];
-  for (int c = 0; c < 3; ++c) attributePlane<Relative>(s, in, oow, kColour, c, colour + 3 * c);
-  row[5] = colour[8];
-  row[6] = row[7] = _mm256_setzero_ps();
-  for (int j = 0; j < 8; ++j) row[8 + j] = colour[j];
+  for (int c = 0; c < 3; ++c) attributePlane<Relative>(s, in, oow, kColour, c, row + 5 + 3 * c);
+  row[14] = row[15] = _mm256_setzero_ps();  // not stored
   __m256 head[8], tail[8];
   transpose8x8(row, head);
   transpose8x8(row + 8, tail);
   for (int i = 0; i < count; ++i) {
-    unsigned char* p = bytesOf(out + i);
-    const __m128 high = _mm256_extractf128_ps(head[i], 1);
-    _mm_storeu_ps(reinterpret_cast<float*>(p), _mm256_castps256_ps128(head[i]));
-    _mm_store_ss(reinterpret_cast<float*>(p + 16), high);
-    _mm256_storeu_ps(reinterpret_cast<float*>(p + kColourOffset), tail[i]);
-    const int last = _mm_extract_ps(high, 1);
-    std::memcpy(p + kColourOffset + 32, &last, sizeof last);
+    float* p = reinterpret_cast<float*>(bytesOf(out + i));
+    _mm256_storeu_ps(p, head[i]);
+    _mm_storeu_ps(p + 8, _mm256_castps256_ps128(tail[i]));
+    _mm_storel_pi(reinterpret_cast<__m64*>(p + 12), _mm256_extractf128_ps(tail[i], 1));
   }
 }
 
 template <bool Relative>
-void planes8(const PlaneInputs8& in, int count, int firstVarying, ShadeTriangle<float>* out) {
+void planes8(const PlaneInputs8& in, int count, int varyings, ShadeTriangle<float>* out) {
   const Setup s = makeSetup(in);
   const __m256 oow[3] = {_mm256_load_ps(in.oow[0]), _mm256_load_ps(in.oow[1]),
                          _mm256_load_ps(in.oow[2])};
@@ -152,7 +143,7 @@ void planes8(const PlaneInputs8& in, int count, int firstVarying, ShadeTriangle<
     origin[0] = s.x0c;
     origin[1] = s.y0c;
   }
-  if (firstVarying == kColour)
+  if (varyings == kGouraudVaryings)
     gouraudPlanes<Relative>(s, in, oow, origin, count, out);
   else
     phongPlanes<Relative>(s, in, oow, origin, count, out);
@@ -180,7 +171,7 @@ inline Quads8 transposeQuads(const __m128 (&v)[8]) {
 
 void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
                           const scene::Vec3<float>* const (&attr)[3][3][8], int count,
-                          int firstVarying, bool perspective, PlaneInputs8& out) {
+                          int varyings, bool perspective, PlaneInputs8& out) {
   const __m256 one = _mm256_set1_ps(1.0f);
   // x, y, z: the first three floats only (a varying may end its allocation).
   const __m128i xyz = _mm_setr_epi32(-1, -1, -1, 0);
@@ -193,7 +184,7 @@ void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
     _mm256_store_ps(out.y[k], q.f[2]);
     _mm256_store_ps(out.oow[k], perspective ? q.f[3] : one);
   }
-  for (int a = firstVarying; a < 3; ++a)
+  for (int a = 0; a < varyings; ++a)
     for (int k = 0; k < 3; ++k) {
       __m128 v[8];
       for (int i = 0; i < 8; ++i)
@@ -203,14 +194,14 @@ void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
     }
 }
 
-void planes8Avx2(const PlaneInputs8& in, int count, int firstVarying, bool relative,
+void planes8Avx2(const PlaneInputs8& in, int count, int varyings, bool relative,
                  ShadeTriangle<float>* out) {
   if (count <= 0) return;
   if (count > 8) count = 8;
   if (relative)
-    planes8<true>(in, count, firstVarying, out);
+    planes8<true>(in, count, varyings, out);
   else
-    planes8<false>(in, count, firstVarying, out);
+    planes8<false>(in, count, varyings, out);
 }
 
 }  // namespace phongdiff::software

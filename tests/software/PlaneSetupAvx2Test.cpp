@@ -48,7 +48,7 @@ std::uint32_t bitsOf(float f) {
 }
 
 // Pipeline<float>::planes' plane branch, for lane i of `in`.
-void referencePlanes(const PlaneInputs8& in, int i, int firstVarying, bool relative, Shade& s) {
+void referencePlanes(const PlaneInputs8& in, int i, int varyings, bool relative, Shade& s) {
   std::array<float, 3> x, y, oow;
   for (int k = 0; k < 3; ++k) {
     x[k] = in.x[k][i];
@@ -59,7 +59,7 @@ void referencePlanes(const PlaneInputs8& in, int i, int firstVarying, bool relat
   s.originX = setup.origin()[0];
   s.originY = setup.origin()[1];
   s.oow = setup(oow[0], oow[1], oow[2]);
-  for (int a = firstVarying; a < 3; ++a)
+  for (int a = 0; a < varyings; ++a)
     for (int c = 0; c < 3; ++c) {
       std::array<float, 3> val;
       for (int k = 0; k < 3; ++k) val[k] = in.value[a][c][k][i] * oow[k];
@@ -258,7 +258,7 @@ class Generator {
 
 // What the inputs reached, per lane below count.
 struct Tally {
-  long batchesOf[2][2] = {};  // [firstVarying is 0][relative]
+  long batchesOf[2][2] = {};  // [phong][relative]
   long lanes = 0, mismatches = 0, payloadsDiffer = 0;
   long ooaInf = 0, ooaNaN = 0, ooaZero = 0, ooaHuge = 0;  // huge: above 2^64, finite
   long nonFiniteCoordinate = 0, hugeCoordinate = 0, tinyCoordinate = 0;
@@ -267,7 +267,7 @@ struct Tally {
   long outNaN = 0, outInf = 0, outNegativeZero = 0, outDenormal = 0;  // non-degenerate lanes
 };
 
-void tallyLane(const PlaneInputs8& in, int i, int firstVarying, const Shade& ref, Tally& t) {
+void tallyLane(const PlaneInputs8& in, int i, int varyings, const Shade& ref, Tally& t) {
   ++t.lanes;
   // PlaneSetup's ooa, for the tally only.
   const float dx01 = in.x[0][i] - in.x[1][i], dy01 = in.y[0][i] - in.y[1][i];
@@ -291,7 +291,7 @@ void tallyLane(const PlaneInputs8& in, int i, int firstVarying, const Shade& ref
     t.oowOne += in.oow[k][i] == 1.0f;
     t.oowNonFinite += !std::isfinite(in.oow[k][i]);
   }
-  for (int a = firstVarying; a < 3; ++a)
+  for (int a = 0; a < varyings; ++a)
     for (int c = 0; c < 3; ++c)
       for (int k = 0; k < 3; ++k) {
         const float v = in.value[a][c][k][i];
@@ -310,7 +310,7 @@ void tallyLane(const PlaneInputs8& in, int i, int firstVarying, const Shade& ref
     t.outNegativeZero += bitsOf(f) == 0x80000000u;
     t.outDenormal += std::fpclassify(f) == FP_SUBNORMAL;
   }
-  for (int a = firstVarying; a < 3; ++a)
+  for (int a = 0; a < varyings; ++a)
     for (int c = 0; c < 3; ++c)
       for (const float f : {ref.attr[a][c].a0, ref.attr[a][c].dadx, ref.attr[a][c].dady}) {
         t.outNaN += std::isnan(f);
@@ -335,20 +335,20 @@ void fillUnusedLanes(PlaneInputs8& in, int count, Generator& gen) {
 // Lanes 0..count-1 against the reference, the triangles at and past count against the
 // sentinel. out[8] is one past the largest batch. With anyNaN, two NaNs count as the same
 // (payloadsDiffer counts the floats where they were not).
-void compareBatch(const PlaneInputs8& in, int count, int firstVarying, bool relative, bool anyNaN,
+void compareBatch(const PlaneInputs8& in, int count, int varyings, bool relative, bool anyNaN,
                   Tally& t) {
   Shade lanes[9], scalar[9];
   std::memset(lanes, kSentinel, sizeof lanes);
   std::memset(scalar, kSentinel, sizeof scalar);
-  planes8Avx2(in, count, firstVarying, relative, lanes);
+  planes8Avx2(in, count, varyings, relative, lanes);
   for (int i = 0; i < count; ++i) {
-    referencePlanes(in, i, firstVarying, relative, scalar[i]);
-    tallyLane(in, i, firstVarying, scalar[i], t);
+    referencePlanes(in, i, varyings, relative, scalar[i]);
+    tallyLane(in, i, varyings, scalar[i], t);
   }
   for (int i = 0; i < 9; ++i) {
     const std::string diff = difference(lanes[i], scalar[i], anyNaN);
     if (!diff.empty() && ++t.mismatches <= 10)
-      ADD_FAILURE() << "lane " << i << " of " << count << ", firstVarying " << firstVarying
+      ADD_FAILURE() << "lane " << i << " of " << count << ", varyings " << varyings
                     << (relative ? ", relative" : ", llvmpipe") << ": " << diff << " (x "
                     << in.x[0][i % 8] << " " << in.x[1][i % 8] << " " << in.x[2][i % 8] << ", y "
                     << in.y[0][i % 8] << " " << in.y[1][i % 8] << " " << in.y[2][i % 8] << ")";
@@ -362,9 +362,9 @@ Tally compareRandomBatches(std::uint64_t seed, bool anyPayload, int batches) {
   Tally tally;
   for (int batch = 0; batch < batches; ++batch) {
     const int count = gen.chance(70) ? 8 : 1 + gen.pick(8);
-    const int firstVarying = gen.chance(50) ? 0 : kColour;
+    const int varyings = gen.chance(50) ? kPhongVaryings : kGouraudVaryings;
     const bool relative = gen.chance(50);
-    ++tally.batchesOf[firstVarying == 0][relative];
+    ++tally.batchesOf[varyings == kPhongVaryings][relative];
     PlaneInputs8 in;
     for (int i = 0; i < count; ++i) {
       float x[3], y[3];
@@ -383,7 +383,7 @@ Tally compareRandomBatches(std::uint64_t seed, bool anyPayload, int batches) {
         }
     }
     fillUnusedLanes(in, count, gen);
-    compareBatch(in, count, firstVarying, relative, anyPayload, tally);
+    compareBatch(in, count, varyings, relative, anyPayload, tally);
   }
   return tally;
 }
@@ -465,13 +465,13 @@ TEST(PlaneSetupAvx2, WorkedPlanesAndDegenerateLanes) {
   }
   Shade out[8];
   std::memset(out, kSentinel, sizeof out);
-  planes8Avx2(in, 0, 0, true, out);
+  planes8Avx2(in, 0, kPhongVaryings, true, out);
   for (const Shade& s : out) {
     unsigned char bytes[sizeof(Shade)];
     std::memcpy(bytes, &s, sizeof bytes);
     for (const unsigned char b : bytes) ASSERT_EQ(b, kSentinel);
   }
-  planes8Avx2(in, 8, 0, false, out);
+  planes8Avx2(in, 8, kPhongVaryings, false, out);
   // llvmpipe: a0 at pixel (0, 0), whose sample is (0.5, 0.5): 1 + 1 + 1.5 = 3.5.
   EXPECT_EQ(out[0].attr[0][0].a0, 3.5f);
   EXPECT_EQ(out[0].attr[0][0].dadx, 2.0f);
@@ -483,7 +483,7 @@ TEST(PlaneSetupAvx2, WorkedPlanesAndDegenerateLanes) {
   EXPECT_EQ(out[1].attr[2][2].a0, -(1.0f + 20.0f + 60.0f));
   EXPECT_EQ(bitsOf(out[1].attr[2][2].dadx), 0u);
   EXPECT_EQ(bitsOf(out[1].attr[2][2].dady), 0u);
-  planes8Avx2(in, 8, 0, true, out);
+  planes8Avx2(in, 8, kPhongVaryings, true, out);
   // Relative: a0 at vertex 0, origin (9.5, 19.5).
   EXPECT_EQ(out[0].attr[1][1].a0, 1.0f + 20.0f + 60.0f);
   EXPECT_EQ(out[0].originX, 9.5f);
@@ -524,7 +524,7 @@ class GuardedBuffer {
 };
 
 // The packing against the fields read one by one: every row bit for bit, lanes at and past
-// count lane 0's, value rows below firstVarying not written, and no byte read past a
+// count lane 0's, value rows at and past varyings not written, and no byte read past a
 // varying (the arrays end at an inaccessible page, and their last elements are often used;
 // the pointers of lanes at and past count are null).
 TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
@@ -547,7 +547,7 @@ TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
       attrs[j] = {gen.anyFloat(), gen.anyFloat(), gen.anyFloat()};
     }
     const int count = 1 + gen.pick(8);
-    const int firstVarying = gen.chance(50) ? 0 : kColour;
+    const int varyings = gen.chance(50) ? kPhongVaryings : kGouraudVaryings;
     const bool perspective = gen.chance(50);
     auto index = [&] {
       return gen.chance(20) ? kVertices - 1 : static_cast<std::size_t>(gen.pick(64));
@@ -559,7 +559,7 @@ TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
         const std::size_t j = index();
         lastUsed += j == kVertices - 1;
         screen[k][i] = screens + j;
-        for (int a = firstVarying; a < 3; ++a) attr[a][k][i] = attrs + index();
+        for (int a = 0; a < varyings; ++a) attr[a][k][i] = attrs + index();
       }
     PlaneInputs8 expected, packed;
     std::memset(&expected, kSentinel, sizeof expected);
@@ -570,14 +570,14 @@ TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
         expected.x[k][i] = screen[k][from]->x;
         expected.y[k][i] = screen[k][from]->y;
         expected.oow[k][i] = perspective ? screen[k][from]->iw : 1.0f;
-        for (int a = firstVarying; a < 3; ++a)
+        for (int a = 0; a < varyings; ++a)
           for (int c = 0; c < 3; ++c) expected.value[a][c][k][i] = (*attr[a][k][from])[c];
       }
     }
-    packPlaneInputs8Avx2(screen, attr, count, firstVarying, perspective, packed);
+    packPlaneInputs8Avx2(screen, attr, count, varyings, perspective, packed);
     ++batches;
     ASSERT_EQ(std::memcmp(&expected, &packed, sizeof expected), 0)
-        << "batch " << batch << ": count " << count << ", firstVarying " << firstVarying
+        << "batch " << batch << ": count " << count << ", varyings " << varyings
         << (perspective ? ", perspective" : ", affine");
   }
   EXPECT_EQ(batches, 20'000);

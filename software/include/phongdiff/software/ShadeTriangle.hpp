@@ -20,10 +20,15 @@ struct ShadeTriangle {
   std::int32_t primitive;  // scene-wide triangle id
 };
 
-// Varying slots: gouraud uses kColour only (the lit colour), phong all three.
-inline constexpr int kPosition = 0;
-inline constexpr int kNormal = 1;
-inline constexpr int kColour = 2;
+// Varying slots: gouraud uses kColour only (the lit colour), phong all three. The colour
+// comes first, so that gouraud's planes are the first floats after the origin (its pass
+// reads two 32-byte blocks of a triangle, not three).
+inline constexpr int kColour = 0;
+inline constexpr int kPosition = 1;
+inline constexpr int kNormal = 2;
+// How many slots, from slot 0, a shading's planes fill.
+inline constexpr int kGouraudVaryings = kColour + 1;
+inline constexpr int kPhongVaryings = 3;
 
 // Where pixel (px, py) is on triangle s: the plane arguments and, when perspective-correct,
 // w = 1 / (1/w interpolated).
