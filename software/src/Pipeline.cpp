@@ -268,8 +268,8 @@ void Pipeline<T>::planes(const std::array<SetupVertex, 3>& v, const std::array<i
     const bool persp = options_.interpolation == scene::Interpolation::Perspective;
     for (int k = 0; k < 3; ++k) {
       const ScreenVertex& p = v[order[k]].screen;
-      x[k] = p.x;
-      y[k] = p.y;
+      x[k] = p.x();
+      y[k] = p.y();
       oow[k] = persp ? p.iw : T(1);
     }
     const PlaneSetup<T> setup(x, y, options_.planes == scene::Planes::Precise);

@@ -109,7 +109,7 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
   const bool lanes = shadingKernel() == ShadingKernel::Avx2;
   WindowTriangles8 group;
   SmallTriangles8 small;
-  // Each vertex window is followed by ScreenVertex's x: the 16 bytes packWindows8Avx2 reads.
+  // Each vertex window is followed by ScreenVertex's iw: the 16 bytes packWindows8Avx2 reads.
   static_assert(sizeof(ScreenVertex) >= sizeof(WindowVertex) + sizeof(float));
   const WindowVertex* corners[3][8];
   std::array<std::uint32_t, 8> groupDraw;

@@ -190,8 +190,8 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
   for (int k = 0; k < 3; ++k) {
     const ClipVertex<T>& c = *v[order[k]];
     const ScreenVertex p = screenVertexOf(c.clip, c.clipT, width_, height_);
-    x[k] = p.x;
-    y[k] = p.y;
+    x[k] = p.x();
+    y[k] = p.y();
     oow[k] = persp ? p.iw : T(1);
   }
   // Referred to the piece's first vertex (the precise planes): llvmpipe's, referred to

@@ -25,10 +25,10 @@ static_assert(offsetof(ShadeTriangle<float>, oow) == 0 &&
               offsetof(ShadeTriangle<float>, attr) == 20 &&
               sizeof(ShadeTriangle<float>::attr) == 9 * sizeof(Plane<float>) &&
               offsetof(ShadeTriangle<float>, flat) == 128);
-// packPlaneInputs8Avx2 reads ScreenVertex<float>'s window.z, x, y, iw as one 16-byte piece
-// and a varying as three floats.
-static_assert(offsetof(ScreenVertex<float>, x) == 12 && offsetof(ScreenVertex<float>, y) == 16 &&
-              offsetof(ScreenVertex<float>, iw) == 20 && sizeof(ScreenVertex<float>) == 24);
+// packPlaneInputs8Avx2 reads ScreenVertex<float>'s window x, y, z and iw as one 16-byte
+// piece and a varying as three floats.
+static_assert(offsetof(ScreenVertex<float>, window) == 0 &&
+              offsetof(ScreenVertex<float>, iw) == 12 && sizeof(ScreenVertex<float>) == 16);
 static_assert(sizeof(scene::Vec3<float>) == 3 * sizeof(float));
 static_assert(kColour == 0 && kGouraudVaryings == 1);  // gouraud's planes: floats 5 to 13
 
@@ -178,10 +178,10 @@ void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
   for (int k = 0; k < 3; ++k) {
     __m128 v[8];
     for (int i = 0; i < 8; ++i)
-      v[i] = _mm_loadu_ps(reinterpret_cast<const float*>(screen[k][i < count ? i : 0]) + 2);
-    const Quads8 q = transposeQuads(v);  // window.z, x, y, iw
-    _mm256_store_ps(out.x[k], q.f[1]);
-    _mm256_store_ps(out.y[k], q.f[2]);
+      v[i] = _mm_loadu_ps(reinterpret_cast<const float*>(screen[k][i < count ? i : 0]));
+    const Quads8 q = transposeQuads(v);  // window x, y, z, iw
+    _mm256_store_ps(out.x[k], q.f[0]);
+    _mm256_store_ps(out.y[k], q.f[1]);
     _mm256_store_ps(out.oow[k], perspective ? q.f[3] : one);
   }
   for (int a = 0; a < varyings; ++a)

@@ -12,7 +12,7 @@ namespace phongdiff::software {
 // any bits, but finite normal values (a copy of lane 0, say) keep denormal and NaN operands,
 // which some CPUs handle in microcode, out of the lanes.
 struct PlaneInputs8 {
-  alignas(32) float x[3][8], y[3][8];  // ScreenVertex<float>::x, y of setup vertex k
+  alignas(32) float x[3][8], y[3][8];  // ScreenVertex<float>::x(), y() of setup vertex k
   alignas(32) float oow[3][8];         // 1/w (perspective) or 1 (affine), per vertex
   // [varying a][component c][vertex k][lane]: the varying itself, not yet times oow. Only
   // a < varyings is read.
@@ -32,7 +32,7 @@ void planes8Avx2(const PlaneInputs8& in, int count, int varyings, bool relative,
                  ShadeTriangle<float>* out);
 
 // Fills `out` from the set-up vertices of count triangles (1 <= count <= 8): screen[k][i] is
-// setup vertex k of triangle i (x, y and iw are read, 16 bytes from its window.z) and
+// setup vertex k of triangle i (its 16 bytes: window x, y, z and iw) and
 // attr[a][k][i] its varying a, for a < varyings (12 bytes read, none past them). oow is
 // iw where perspective, else 1. Lanes at and past count get lane 0's inputs; their pointers
 // are not read. Transposed in registers and written with full-width stores, so that

@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -17,7 +18,8 @@ namespace {
 // code, so the matrix and the vertices are read as floats and nothing of glm is called.
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
 static_assert(sizeof(glm::mat4) == 16 * sizeof(float));
-static_assert(sizeof(ScreenVertex<float>) == 6 * sizeof(float));
+static_assert(sizeof(ScreenVertex<float>) == 4 * sizeof(float) &&
+              offsetof(ScreenVertex<float>, iw) == 3 * sizeof(float));
 
 // The matrix's sixteen floats broadcast, column j's row r at [4 * j + r], and the viewport's
 // constants. Built per call (no vector constant at namespace scope: its initialiser would
@@ -74,7 +76,7 @@ inline __m256i snap8(const Constants& k, __m256 window) {
   return _mm256_blendv_epi8(large, small, isSmall);
 }
 
-// Eight vertices from f (24 floats) to screen (48 floats), code and fixedY (eight each).
+// Eight vertices from f (24 floats) to screen (32 floats), code and fixedY (eight each).
 inline void transform8(const Constants& k, const float* f, float* screen, std::uint32_t* code,
                        std::int32_t* fixedY) {
   __m256 px, py, pz;
@@ -101,29 +103,16 @@ inline void transform8(const Constants& k, const float* f, float* screen, std::u
                        _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
                        _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)),
                        _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))};
-  // A pair of vertices (a, b) is 12 floats: wx wy wz wx | wy iw wx wy | wz wx wy iw.
-  __m256 o[6];
-  for (int pair = 0; pair < 2; ++pair) {
-    const __m256 a = q[2 * pair], b = q[2 * pair + 1];
-    o[3 * pair] = _mm256_shuffle_ps(a, a, _MM_SHUFFLE(0, 2, 1, 0));
-    o[3 * pair + 1] = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 3, 1));
-    o[3 * pair + 2] = _mm256_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
-  }
-  // o's low halves are vertices 0-3 (floats 0-23), the high halves vertices 4-7.
   if ((reinterpret_cast<std::uintptr_t>(screen) & 15u) == 0) {
-    for (int i = 0; i < 3; ++i) {
-      const __m256 lo = _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x20);
-      const __m256 hi = _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x31);
-      _mm_stream_ps(screen + 8 * i, _mm256_castps256_ps128(lo));
-      _mm_stream_ps(screen + 8 * i + 4, _mm256_extractf128_ps(lo, 1));
-      _mm_stream_ps(screen + 24 + 8 * i, _mm256_castps256_ps128(hi));
-      _mm_stream_ps(screen + 24 + 8 * i + 4, _mm256_extractf128_ps(hi, 1));
+    for (int i = 0; i < 4; ++i) {
+      _mm_stream_ps(screen + 4 * i, _mm256_castps256_ps128(q[i]));
+      _mm_stream_ps(screen + 16 + 4 * i, _mm256_extractf128_ps(q[i], 1));
     }
     return;
   }
-  for (int i = 0; i < 3; ++i) {
-    _mm256_storeu_ps(screen + 8 * i, _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x20));
-    _mm256_storeu_ps(screen + 24 + 8 * i, _mm256_permute2f128_ps(o[2 * i], o[2 * i + 1], 0x31));
+  for (int i = 0; i < 4; ++i) {
+    _mm_storeu_ps(screen + 4 * i, _mm256_castps256_ps128(q[i]));
+    _mm_storeu_ps(screen + 16 + 4 * i, _mm256_extractf128_ps(q[i], 1));
   }
 }
 
@@ -149,17 +138,17 @@ void transformVerticesAvx2(const glm::mat4& mvp, const glm::vec3* positions, std
   const float* in = reinterpret_cast<const float*>(positions);
   float* out = reinterpret_cast<float*>(screen);
   std::size_t v = 0;
-  for (; v + 8 <= count; v += 8) transform8(k, in + 3 * v, out + 6 * v, code + v, fixedY + v);
+  for (; v + 8 <= count; v += 8) transform8(k, in + 3 * v, out + 4 * v, code + v, fixedY + v);
   if (v == count) return _mm_sfence();
   // The last 1-7 vertices through the same lanes, padded with zeros whose results are dropped.
   const std::size_t n = count - v;
   float padded[24] = {};
-  float screenTail[48];
+  float screenTail[32];
   std::uint32_t codeTail[8];
   std::int32_t fixedYTail[8];
   std::memcpy(padded, in + 3 * v, n * 3 * sizeof(float));
   transform8(k, padded, screenTail, codeTail, fixedYTail);
-  std::memcpy(out + 6 * v, screenTail, n * 6 * sizeof(float));
+  std::memcpy(out + 4 * v, screenTail, n * 4 * sizeof(float));
   std::memcpy(code + v, codeTail, n * sizeof(std::uint32_t));
   std::memcpy(fixedY + v, fixedYTail, n * sizeof(std::int32_t));
   _mm_sfence();

@@ -540,10 +540,7 @@ TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
   long lastUsed = 0, batches = 0;
   for (int batch = 0; batch < 20'000; ++batch) {
     for (std::size_t j = 0; j < kVertices; ++j) {
-      screens[j] = {{gen.anyFloat(), gen.anyFloat(), gen.anyFloat()},
-                    gen.anyFloat(),
-                    gen.anyFloat(),
-                    gen.anyFloat()};
+      screens[j] = {{gen.anyFloat(), gen.anyFloat(), gen.anyFloat()}, gen.anyFloat()};
       attrs[j] = {gen.anyFloat(), gen.anyFloat(), gen.anyFloat()};
     }
     const int count = 1 + gen.pick(8);
@@ -567,8 +564,8 @@ TEST(PlaneSetupAvx2, PacksTheInputsOfTheSetUpVertices) {
     for (int i = 0; i < 8; ++i) {
       const int from = i < count ? i : 0;
       for (int k = 0; k < 3; ++k) {
-        expected.x[k][i] = screen[k][from]->x;
-        expected.y[k][i] = screen[k][from]->y;
+        expected.x[k][i] = screen[k][from]->x();
+        expected.y[k][i] = screen[k][from]->y();
         expected.oow[k][i] = perspective ? screen[k][from]->iw : 1.0f;
         for (int a = 0; a < varyings; ++a)
           for (int c = 0; c < 3; ++c) expected.value[a][c][k][i] = (*attr[a][k][from])[c];

@@ -58,17 +58,17 @@ std::size_t compare(const glm::mat4& mvp, const std::vector<glm::vec3>& position
   for (std::size_t v = 0; v < n; ++v) {
     const ScreenVertex<float>& s = screen[v];
     const ScreenVertex<float>& a = screenAvx2[v];
-    const float fs[6] = {s.window.x, s.window.y, s.window.z, s.x, s.y, s.iw};
-    const float fa[6] = {a.window.x, a.window.y, a.window.z, a.x, a.y, a.iw};
+    const float fs[4] = {s.window.x, s.window.y, s.window.z, s.iw};
+    const float fa[4] = {a.window.x, a.window.y, a.window.z, a.iw};
     bool same = code[v] == codeAvx2[v] && fixedY[v] == fixedYAvx2[v];
-    for (int i = 0; i < 6; ++i) same = same && sameFloat(fs[i], fa[i], code[v] != kNotFinite);
+    for (int i = 0; i < 4; ++i) same = same && sameFloat(fs[i], fa[i], code[v] != kNotFinite);
     if (!same && ++bad <= 5) {
       ADD_FAILURE() << "vertex " << v << " of " << n << " (" << positions[v].x << ", "
                     << positions[v].y << ", " << positions[v].z << ") " << width << "x" << height
                     << ": code " << code[v] << " vs " << codeAvx2[v] << ", fixedY " << fixedY[v]
                     << " vs " << fixedYAvx2[v] << ", window " << fs[0] << " " << fs[1] << " "
-                    << fs[2] << " vs " << fa[0] << " " << fa[1] << " " << fa[2] << ", iw " << fs[5]
-                    << " vs " << fa[5];
+                    << fs[2] << " vs " << fa[0] << " " << fa[1] << " " << fa[2] << ", iw " << fs[3]
+                    << " vs " << fa[3];
     }
     ++counts.vertices;
     counts.notFinite += code[v] == kNotFinite;
@@ -141,7 +141,7 @@ TEST(VertexTransformAvx2, ScalarReferenceGivesTheWorkedOutValues) {
   EXPECT_EQ(code[0], 0u);
   EXPECT_EQ(fixedY[0], (25 * 256) - 128);
   EXPECT_EQ(s[1].window.x, 100.0f);
-  EXPECT_EQ(s[1].y, 50.0f);
+  EXPECT_EQ(s[1].y(), 50.0f);
   EXPECT_EQ(code[1], 0u);  // on the planes is inside
   EXPECT_EQ(code[2], 1u);  // w - x < 0
   m[3][3] = -1.0f;         // w = -1
@@ -258,7 +258,7 @@ TEST(VertexTransformAvx2, MatchesScalarForEveryTailLength) {
   }
   // Nothing past count is written: a guard after the outputs stays as it was.
   const std::vector<glm::vec3> positions(13, glm::vec3(0.1f));
-  std::vector<ScreenVertex<float>> screen(14, ScreenVertex<float>{{7, 7, 7}, 7, 7, 7});
+  std::vector<ScreenVertex<float>> screen(14, ScreenVertex<float>{{7, 7, 7}, 7});
   std::vector<std::uint32_t> code(14, 77);
   std::vector<std::int32_t> fixedY(14, 77);
   transformVerticesAvx2(mvp, positions.data(), 13, 640, 480, kNotFinite, screen.data(), code.data(),

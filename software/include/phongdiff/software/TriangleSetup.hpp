@@ -19,12 +19,24 @@ struct WindowVertex {
 };
 
 // Where setup needs a vertex: its window position (coverage and depth) and, in the
-// shading arithmetic T, its position for the planes and 1/w (for float, x and y equal
-// the window's: the same operations).
+// shading arithmetic T, 1/w and its position for the planes, x() and y().
 template <typename T>
 struct ScreenVertex {
   WindowVertex window;
-  T x, y, iw;
+  T iw;
+  T planeX, planeY;
+  T x() const { return planeX; }
+  T y() const { return planeY; }
+};
+
+// In float the planes' position is the window's own x and y (the same operations), so it
+// is not stored twice: 16 bytes a vertex, one aligned load for setup and the planes.
+template <>
+struct ScreenVertex<float> {
+  WindowVertex window;
+  float iw;
+  float x() const { return window.x; }
+  float y() const { return window.y; }
 };
 
 // The viewport transform of llvmpipe's draw module: multiply by 1/w, then scale and
