@@ -10,7 +10,7 @@ std::uint64_t memoryNeed(const scene::Scene& scene, Precision precision) {
   // Per pixel: the returned RGBA float image with its triangle ids (20 B), and room for
   // the band buffers (depth, winner and ids, 12 B per pixel of a band), which each thread
   // that draws a band holds once: at most one frame's worth however many threads.
-  // Per vertex: the converted attributes and the per-frame window position, codes and
+  // Per vertex: the converted attributes and the per-frame window position, binning row and
   // gouraud colour (80 B in float, 160 B in double). Per triangle: its band span (4 B).
   // Set-up triangles are not stored (a frame of 1M triangles in 525k vertices peaked at
   // 97 MiB for the whole process, scene included).

@@ -1,6 +1,8 @@
 #include "phongdiff/software/Pipeline.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -112,23 +114,26 @@ scene::TriangleRef Pipeline<T>::refOf(std::uint32_t draw) const {
 template <typename T>
 void Pipeline<T>::vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                               std::size_t end) {
-  // Once per vertex what setup would otherwise compute for every triangle using it.
+  // Once per vertex what setup would otherwise compute for every triangle using it. The
+  // outcodes stay in this range's scratch: fixedY keeps whether they are 0.
+  std::array<std::uint32_t, kChunkSize> code;
+  assert(end - begin <= kChunkSize);
   if constexpr (std::is_same_v<T, float>) {
     const auto transform =
         shadingKernel() != ShadingKernel::Scalar ? transformVerticesAvx2 : transformVertices;
     transform(mvpF_, &o.positions[begin], end - begin, width_, height_, kNotFinite,
-              &o.screen[begin], &o.code[begin], &o.fixedY[begin]);
+              &o.screen[begin], code.data(), &o.fixedY[begin]);
   } else {
     for (std::size_t v = begin; v < end; ++v) {
       const ClipPositions p = clipPositions(o, v);
       o.screen[v] = screenVertexOf(p.clip, p.clipT, width_, height_);
-      o.code[v] = finiteClip(p.clip) && finiteClip(p.clipT) ? outcode(p.clip) : kNotFinite;
+      code[v - begin] = finiteClip(p.clip) && finiteClip(p.clipT) ? outcode(p.clip) : kNotFinite;
       o.fixedY[v] = snapToFixed(o.screen[v].window.y);
     }
   }
   // Binning tells a triangle that needs clipping from its rows alone.
   for (std::size_t v = begin; v < end; ++v)
-    o.fixedY[v] = o.code[v] == 0 ? o.fixedY[v] : kOutsideFixedY;
+    o.fixedY[v] = code[v - begin] == 0 ? o.fixedY[v] : kOutsideFixedY;
   if (options_.shading == scene::Shading::Gouraud) {
     if constexpr (std::is_same_v<T, float>) {
       if (shadingKernel() == ShadingKernel::Avx2)
@@ -149,6 +154,13 @@ typename Pipeline<T>::ClipPositions Pipeline<T>::clipPositions(const ObjectData&
     return {clip, clip};
   else
     return {clip, clipPosition(mvpT_, o.positions[v])};
+}
+
+template <typename T>
+std::uint32_t Pipeline<T>::outcodeOf(const ObjectData& o, std::size_t v) const {
+  if (o.fixedY[v] != kOutsideFixedY) return 0;
+  const ClipPositions p = clipPositions(o, v);
+  return finiteClip(p.clip) && finiteClip(p.clipT) ? outcode(p.clip) : kNotFinite;
 }
 
 template <typename T>
@@ -176,7 +188,8 @@ std::uint32_t Pipeline<T>::bandSpan(std::uint32_t draw) const {
   const scene::TriangleRef ref = refOf(draw);
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
-  const std::uint32_t c0 = o.code[idx.x], c1 = o.code[idx.y], c2 = o.code[idx.z];
+  const std::uint32_t c0 = outcodeOf(o, idx.x), c1 = outcodeOf(o, idx.y),
+                      c2 = outcodeOf(o, idx.z);
   int first = 0, last = -1;
   std::uint32_t clipped = 0;
   if ((c0 | c1 | c2) == 0) {
@@ -309,7 +322,6 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
     const std::size_t n = o.positions.size();
     if (options_.shading == scene::Shading::Gouraud) o.lit.resize(n);
     o.screen.resize(n);
-    o.code.resize(n);
     o.fixedY.resize(n);
   }
   pool.run(static_cast<int>(vertexRanges_.size()), [&](int i) {

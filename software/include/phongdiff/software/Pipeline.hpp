@@ -71,8 +71,8 @@ class Pipeline final : public PipelineBase {
     // Per frame:
     std::vector<V3> lit;  // gouraud vertex colours
     std::vector<ScreenVertex> screen;
-    std::vector<std::uint32_t> code;  // outcode, or kNotFinite
-    // Binning's rows: snapToFixed(window y) where code is 0, else kOutsideFixedY.
+    // Binning's rows: snapToFixed(window y) where the outcode is 0, else kOutsideFixedY
+    // (which no vertex inside the frustum snaps to).
     std::vector<std::int32_t> fixedY;
     const glm::vec3& coveragePosition(std::size_t v) const {
       if constexpr (std::is_same_v<T, float>) return positions[v];
@@ -86,6 +86,9 @@ class Pipeline final : public PipelineBase {
     V4 clipT;
   };
   ClipPositions clipPositions(const ObjectData& o, std::size_t v) const;
+  // Vertex v's outcode, or kNotFinite where a clip coordinate is not finite: 0 where its
+  // fixedY says so, else computed again (only vertices outside the frustum: not stored).
+  std::uint32_t outcodeOf(const ObjectData& o, std::size_t v) const;
 
   // A triangle's winner id says where it came from: its place in the draw order, its
   // place in its clipped polygon's fan (0 when unclipped) and whether setup reversed its
