@@ -1,27 +1,24 @@
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 
-#include "phongdiff/scene/SceneFrame.hpp"
+#include "phongdiff/scene/PreparedFrame.hpp"
 
 #include <algorithm>
 #include <optional>
 
 #include "GlContext.hpp"
 #include "GlRendererState.hpp"
-#include "phongdiff/scene/PainterOrder.hpp"
 
 namespace phongdiff::gl_reference {
 
 namespace {
 
+// prepareFrame checked the indices and that normals and colours are absent or one per
+// vertex; the shaders need the normals (the software renderer computes missing ones).
 void checkMesh(const scene::Object& object, std::size_t index) {
   const scene::Mesh& m = object.mesh;
-  const std::string where = "object " + std::to_string(index) + " (" + object.name + ")";
   if (m.normals.size() != m.positions.size()) {
-    throw GlError(where + ": " + std::to_string(m.normals.size()) + " normals for " +
-                  std::to_string(m.positions.size()) + " positions");
-  }
-  if (!m.colors.empty() && m.colors.size() != m.positions.size()) {
-    throw GlError(where + ": " + std::to_string(m.colors.size()) + " colours for " +
+    throw GlError("object " + std::to_string(index) + " (" + object.name +
+                  "): " + std::to_string(m.normals.size()) + " normals for " +
                   std::to_string(m.positions.size()) + " positions");
   }
 }
@@ -56,43 +53,41 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
     throw GlError("the GL reference draws the model only, not the mistakes of ModelRules");
   context_->makeCurrent();
   state_.reset();
-  // The frame's camera and lights (docs/accuracy-stability.md); each mesh is moved as it
-  // is uploaded, so that the scene is not copied.
-  const glm::dvec3 origin = scene::frameOrigin(world, options.coordinates);
-  const scene::Scene scene = scene::movedShell(world, origin);
+  // The frame's camera, lights, terms, ids and order, and the meshes checked
+  // (scene::prepareFrame, docs/accuracy-stability.md); each mesh is moved as it is
+  // uploaded, so that the scene is not copied.
+  const scene::PreparedFrame frame = scene::prepareFrame(world, options);
+  const scene::Scene& scene = frame.shell;
   auto state = std::make_unique<State>();
-  std::int64_t nextId = 0;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     checkMesh(world.objects[o], o);
-    state->terms.push_back(
-        scene::makePhongTerms<float>(scene.objects[o].material, scene, options.terms));
+    state->terms.push_back(frame.termsOf<float>(o));
     if (state->terms.back().lights.size() > static_cast<std::size_t>(maxLights())) {
       throw GlError("the GL reference holds at most " + std::to_string(maxLights()) +
                     " lights in its shaders; this scene has " +
                     std::to_string(state->terms.back().lights.size()) + " lights that contribute");
     }
-    state->idOffsets.push_back(static_cast<int>(nextId));
-    nextId += static_cast<std::int64_t>(world.objects[o].mesh.triangles.size());
-    if (nextId > INT32_MAX) throw GlError("more than 2^31 - 1 triangles");
-    state->meshes.push_back(std::make_unique<GlMesh>(world.objects[o].mesh, origin));
+    state->idOffsets.push_back(frame.firstPrimitive[o]);
+    state->meshes.push_back(std::make_unique<GlMesh>(world.objects[o].mesh, frame.origin));
   }
   // MVP in double, cast to float once (as the software renderer does).
-  state->mvp = glm::mat4(scene.camera.projection() * scene.camera.view());
+  state->mvp = glm::mat4(frame.mvp);
   state->eye = glm::vec3(scene.camera.eye);
   state->background = glm::vec3(scene.image.background);
   state->visibility = options.visibility;
   state->options = options;
-  state->frameOrigin = origin;
+  state->frameOrigin = frame.origin;
   state->framebuffer.emplace(scene.image.width, scene.image.height);
   state->program.emplace(options.shading, options.interpolation, options.glslPow,
                          context_->needsPrimitiveIdStage());
-  if (options.visibility == scene::Visibility::Painter) state->preparePainter(world);
+  if (options.visibility == scene::Visibility::Painter)
+    state->preparePainter(world, frame.painterOrder);
   checkGl("GlRenderer::prepare");
   state_ = std::move(state);
 }
 
-void GlRenderer::State::preparePainter(const scene::Scene& scene) {
-  const std::vector<scene::TriangleRef> order = scene::painterOrder(scene);
+void GlRenderer::State::preparePainter(const scene::Scene& scene,
+                                       const std::vector<scene::TriangleRef>& order) {
   std::vector<std::vector<std::uint32_t>> perObject(scene.objects.size());
   std::vector<std::int32_t> idMap;
   idMap.reserve(order.size());

@@ -10,6 +10,7 @@
 #include "GlMesh.hpp"
 #include "ShadingProgram.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
+#include "phongdiff/scene/PainterOrder.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 
@@ -54,7 +55,7 @@ struct GlRenderer::State {
   void draw(const ShadingProgram& p, bool depthTest) const;
 
   // The painter order: per-object index buffers, the runs and the id map.
-  void preparePainter(const scene::Scene& scene);
+  void preparePainter(const scene::Scene& scene, const std::vector<scene::TriangleRef>& order);
 };
 
 }  // namespace phongdiff::gl_reference

@@ -13,7 +13,7 @@
 #include "VertexLightingAvx2.hpp"
 #include "VertexTransform.hpp"
 #include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/SceneFrame.hpp"
+#include "phongdiff/scene/PreparedFrame.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 #include "phongdiff/software/FillConvention.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
@@ -28,26 +28,20 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
       background_(world.image.background) {
   if (width_ <= 0 || height_ <= 0)
     throw scene::InputError(world.sourcePath, "/image", "a positive width and height");
-  // The frame's camera and lights; each vertex is moved as it is converted, p - origin in
-  // double (scene::movedShell), so that the scene is not copied.
-  frameOrigin_ = scene::frameOrigin(world, options.coordinates);
-  const scene::Scene s = scene::movedShell(world, frameOrigin_);
-  const glm::dmat4 mvp = s.camera.projection() * s.camera.view();
-  mvpF_ = glm::mat4(mvp);
+  // The frame's camera, lights, terms, ids and order, and the meshes checked
+  // (scene::prepareFrame); each vertex is moved as it is converted, p - origin in double.
+  scene::PreparedFrame frame = scene::prepareFrame(world, options);
+  frameOrigin_ = frame.origin;
+  mvpF_ = glm::mat4(frame.mvp);
   if constexpr (std::is_same_v<T, float>)
     mvpT_ = mvpF_;
   else
-    mvpT_ = mvp;
-  eye_ = V3(s.camera.eye);
+    mvpT_ = frame.mvp;
+  eye_ = V3(frame.shell.camera.eye);
 
-  std::int32_t first = 0;
   for (std::size_t oi = 0; oi < world.objects.size(); ++oi) {
     const scene::Mesh& mesh = world.objects[oi].mesh;
     const std::size_t nv = mesh.positions.size();
-    for (const glm::uvec3& t : mesh.triangles)
-      if (t.x >= nv || t.y >= nv || t.z >= nv)
-        throw scene::InputError(s.sourcePath, "/objects/" + std::to_string(oi) + "/mesh",
-                                "triangle indices within the vertex list");
     auto moved = [&](std::size_t v) { return mesh.positions[v] - frameOrigin_; };
     std::vector<glm::dvec3> computedNormals;  // only for a mesh without normals
     if (mesh.normals.size() != nv) {
@@ -61,7 +55,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
     const std::vector<glm::dvec3>& normals =
         computedNormals.empty() ? mesh.normals : computedNormals;
     ObjectData o;
-    const bool hasColours = mesh.colors.size() == nv;
+    const bool hasColours = !mesh.colors.empty();  // then one per vertex (prepareFrame)
     if constexpr (!std::is_same_v<T, float>) o.positionsF.reserve(nv);
     o.positions.reserve(nv);
     o.normals.reserve(nv);
@@ -73,18 +67,15 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
       if (hasColours) o.colours.push_back(V3(mesh.colors[v]));
     }
     o.triangles = mesh.triangles;  // a view: see ObjectData
-    o.firstPrimitive = first;
-    first += static_cast<std::int32_t>(mesh.triangles.size());
+    o.firstPrimitive = frame.firstPrimitive[oi];
     if (!hasColours && whiteRange_.empty()) whiteRange_.assign(kChunkSize, V3(T(1)));
     objects_.push_back(std::move(o));
-    objectNames_.push_back(s.objects[oi].name);
-    terms_.push_back(
-        scene::makePhongTerms<T>(s.objects[oi].material, s, options.terms, options.model));
+    objectNames_.push_back(world.objects[oi].name);
+    terms_.push_back(frame.termsOf<T>(oi));
   }
   // The z-buffer draws the objects' triangles in their own order: refOf computes it.
-  if (options.visibility == scene::Visibility::Painter)
-    drawOrder_ = scene::painterOrder(world);  // the same order in either frame
-  drawCount_ = static_cast<std::size_t>(first);
+  drawOrder_ = std::move(frame.painterOrder);
+  drawCount_ = frame.triangleCount;
   bands_ = (height_ + kBandRows - 1) / kBandRows;
   for (std::size_t oi = 0; oi < objects_.size(); ++oi) {
     const std::size_t n = objects_[oi].positions.size();
@@ -188,8 +179,7 @@ std::uint32_t Pipeline<T>::bandSpan(std::uint32_t draw) const {
   const scene::TriangleRef ref = refOf(draw);
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
-  const std::uint32_t c0 = outcodeOf(o, idx.x), c1 = outcodeOf(o, idx.y),
-                      c2 = outcodeOf(o, idx.z);
+  const std::uint32_t c0 = outcodeOf(o, idx.x), c1 = outcodeOf(o, idx.y), c2 = outcodeOf(o, idx.z);
   int first = 0, last = -1;
   std::uint32_t clipped = 0;
   if ((c0 | c1 | c2) == 0) {

@@ -15,8 +15,7 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
   const scene::TriangleRef ref = refOf(draw);
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
-  const std::uint32_t c0 = outcodeOf(o, idx.x), c1 = outcodeOf(o, idx.y),
-                      c2 = outcodeOf(o, idx.z);
+  const std::uint32_t c0 = outcodeOf(o, idx.x), c1 = outcodeOf(o, idx.y), c2 = outcodeOf(o, idx.z);
   if ((c0 | c1 | c2) & kNotFinite) return;  // no defined position: draw nothing
   // Entirely outside one frustum plane: nothing of it can be seen (draw's clip_tri).
   if (c0 & c1 & c2) return;

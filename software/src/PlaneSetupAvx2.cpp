@@ -170,8 +170,8 @@ inline Quads8 transposeQuads(const __m128 (&v)[8]) {
 }  // namespace
 
 void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
-                          const scene::Vec3<float>* const (&attr)[3][3][8], int count,
-                          int varyings, bool perspective, PlaneInputs8& out) {
+                          const scene::Vec3<float>* const (&attr)[3][3][8], int count, int varyings,
+                          bool perspective, PlaneInputs8& out) {
   const __m256 one = _mm256_set1_ps(1.0f);
   // x, y, z: the first three floats only (a varying may end its allocation).
   const __m128i xyz = _mm_setr_epi32(-1, -1, -1, 0);

@@ -39,7 +39,7 @@ void planes8Avx2(const PlaneInputs8& in, int count, int varyings, bool relative,
 // planes8Avx2's loads of `out` are forwarded from the stores (scalar stores of the same
 // floats make those loads wait until the stores retire).
 void packPlaneInputs8Avx2(const ScreenVertex<float>* const (&screen)[3][8],
-                          const scene::Vec3<float>* const (&attr)[3][3][8], int count,
-                          int varyings, bool perspective, PlaneInputs8& out);
+                          const scene::Vec3<float>* const (&attr)[3][3][8], int count, int varyings,
+                          bool perspective, PlaneInputs8& out);
 
 }  // namespace phongdiff::software

@@ -8,6 +8,7 @@ phongdiff_test(scene_tests
   PhongModelLanesTest.cpp
   PhongModelTest.cpp
   PlyReaderTest.cpp
+  PreparedFrameTest.cpp
   PrimitivesTest.cpp
   SceneLoaderErrorsTest.cpp
   SceneLoaderJsonTextTest.cpp
