@@ -328,16 +328,21 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
   if (image.primitive.size() != pixels) image.primitive.resize(pixels);
   // The bands with the most triangles first (longest first), so that the threads end
   // together: each chunk's triangles counted evenly over the bands its range reaches.
-  std::vector<double> load(static_cast<std::size_t>(bands_), 0.0);
+  std::vector<double>& load = bandLoad_;
+  load.assign(static_cast<std::size_t>(bands_), 0.0);
   for (std::size_t c = 0; c < chunkBands_.size(); ++c) {
     const auto [lo, hi] = chunkBands_[c];
     for (int b = lo; b <= hi; ++b) load[static_cast<std::size_t>(b)] += 1.0 / (hi - lo + 1);
   }
-  std::vector<int> order(static_cast<std::size_t>(bands_));
+  std::vector<int>& order = bandOrder_;
+  order.resize(static_cast<std::size_t>(bands_));
   for (int b = 0; b < bands_; ++b) order[static_cast<std::size_t>(b)] = b;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return load[static_cast<std::size_t>(a)] > load[static_cast<std::size_t>(b)];
-  });
+  // Insertion sort, stable and in place (std::stable_sort takes a buffer each frame).
+  for (std::size_t i = 1; i < order.size(); ++i)
+    for (std::size_t j = i; j > 0 && load[static_cast<std::size_t>(order[j])] >
+                                         load[static_cast<std::size_t>(order[j - 1])];
+         --j)
+      std::swap(order[j], order[j - 1]);
   pool.run(bands_, [&](int task) {
     // A band's buffers stay in its thread's cache for the next band; explain makes its own.
     thread_local BandBuffers buffers;

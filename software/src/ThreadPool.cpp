@@ -34,16 +34,16 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::drain() {
-  for (int i = next_.fetch_add(1); i < tasks_; i = next_.fetch_add(1)) (*task_)(i);
+  for (int i = next_.fetch_add(1); i < tasks_; i = next_.fetch_add(1)) task_(i);
 }
 
-void ThreadPool::run(int tasks, const std::function<void(int)>& task) {
+void ThreadPool::runTasks(int tasks, TaskRef task) {
   if (workers_.empty()) {
     for (int i = 0; i < tasks; ++i) task(i);
     return;
   }
   // Published by the release of generation_; a worker reads them after acquiring it.
-  task_ = &task;
+  task_ = task;
   tasks_ = tasks;
   next_.store(0, std::memory_order_relaxed);
   busy_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);

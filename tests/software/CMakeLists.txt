@@ -23,3 +23,6 @@ target_link_libraries(software_tests PRIVATE phongdiff::software)
 # TriangleSetupAvx2Test, PlaneSetupAvx2Test and VertexTransformAvx2Test call the library's
 # private eight-lane kernels directly.
 target_include_directories(software_tests PRIVATE ${CMAKE_SOURCE_DIR}/software/src)
+# Its own binary: it replaces the global operator new to count allocations.
+phongdiff_test(software_allocation_tests FrameAllocationTest.cpp)
+target_link_libraries(software_allocation_tests PRIVATE phongdiff::software)

@@ -171,9 +171,11 @@ class Pipeline final : public PipelineBase {
   std::vector<V3> whiteRange_;  // kChunkSize white colours: the lighting of a colourless range
   std::vector<scene::PhongTerms<T>> terms_;
   std::vector<scene::TriangleRef> drawOrder_;  // painter's order only
-  std::size_t drawCount_ = 0;                  // triangles in the draw order
-  glm::dvec3 frameOrigin_{0.0};                // explain reports positions in world space
-  std::vector<std::string> objectNames_;       // for explain
+  std::vector<double> bandLoad_;               // per frame, kept: no allocation per frame
+  std::vector<int> bandOrder_;
+  std::size_t drawCount_ = 0;             // triangles in the draw order
+  glm::dvec3 frameOrigin_{0.0};           // explain reports positions in world space
+  std::vector<std::string> objectNames_;  // for explain
 
   struct VertexRange {
     std::size_t object, begin, end;

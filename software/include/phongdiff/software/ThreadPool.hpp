@@ -4,7 +4,6 @@
 // returns when all are done; which thread runs which task never affects a result.
 #include <atomic>
 #include <condition_variable>
-#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -19,12 +18,23 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
-  void run(int tasks, const std::function<void(int)>& task);
+  // task(i) for i in 0..tasks-1. The task is referred to, not copied (a std::function
+  // would allocate, every frame, for a lambda capturing more than two pointers).
+  template <typename Task>
+  void run(int tasks, const Task& task) {
+    runTasks(tasks, {&task, [](const void* t, int i) { (*static_cast<const Task*>(t))(i); }});
+  }
 
   // Pauses a thread spins for work (or the caller for the workers) before it sleeps.
   static constexpr int kSpinIterations = 4000;
 
  private:
+  struct TaskRef {
+    const void* object = nullptr;
+    void (*call)(const void*, int) = nullptr;
+    void operator()(int i) const { call(object, i); }
+  };
+  void runTasks(int tasks, TaskRef task);
   void workerLoop();
   void drain();
 
@@ -32,7 +42,7 @@ class ThreadPool {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable done_;
-  const std::function<void(int)>* task_ = nullptr;
+  TaskRef task_;
   int tasks_ = 0;
   std::atomic<int> next_{0};
   std::atomic<int> busy_{0};                  // workers still inside the current job
