@@ -179,12 +179,12 @@ std::uint32_t Pipeline<T>::bandSpan(std::uint32_t draw) const {
   const scene::TriangleRef ref = refOf(draw);
   const ObjectData& o = objects_[ref.object];
   const glm::uvec3 idx = o.triangles[ref.triangle];
-  const std::uint32_t c0 = outcodeOf(o, idx.x), c1 = outcodeOf(o, idx.y), c2 = outcodeOf(o, idx.z);
+  const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
   int first = 0, last = -1;
   std::uint32_t clipped = 0;
-  if ((c0 | c1 | c2) == 0) {
-    // Unclipped: the rows setupTriangle will find (it may still drop the triangle).
-    const std::int32_t y0 = o.fixedY[idx.x], y1 = o.fixedY[idx.y], y2 = o.fixedY[idx.z];
+  if (y0 != kOutsideFixedY && y1 != kOutsideFixedY && y2 != kOutsideFixedY) {
+    // Unclipped (every outcode 0): the rows setupTriangle will find (it may still drop the
+    // triangle).
     const PixelRows rows = pixelRows(std::min({y0, y1, y2}), std::max({y0, y1, y2}), height_);
     first = rows.first;
     last = rows.last;
@@ -337,12 +337,11 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
   std::vector<int>& order = bandOrder_;
   order.resize(static_cast<std::size_t>(bands_));
   for (int b = 0; b < bands_; ++b) order[static_cast<std::size_t>(b)] = b;
-  // Insertion sort, stable and in place (std::stable_sort takes a buffer each frame).
-  for (std::size_t i = 1; i < order.size(); ++i)
-    for (std::size_t j = i; j > 0 && load[static_cast<std::size_t>(order[j])] >
-                                         load[static_cast<std::size_t>(order[j - 1])];
-         --j)
-      std::swap(order[j], order[j - 1]);
+  // Ties in band order; std::sort works in place (std::stable_sort takes a buffer).
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double la = load[static_cast<std::size_t>(a)], lb = load[static_cast<std::size_t>(b)];
+    return la > lb || (la == lb && a < b);
+  });
   pool.run(bands_, [&](int task) {
     // A band's buffers stay in its thread's cache for the next band; explain makes its own.
     thread_local BandBuffers buffers;
