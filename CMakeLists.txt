@@ -59,6 +59,7 @@ macro(phongdiff_subdir dir)
   endif()
 endmacro()
 
+phongdiff_subdir(core)
 phongdiff_subdir(scene)
 phongdiff_subdir(software)
 phongdiff_subdir(gl_reference)

@@ -108,7 +108,7 @@ void rasterize(StageData& d) {
   }
 }
 
-void shade(StageData& d, scene::Image& image) {
+void shade(StageData& d, core::Image& image) {
   // One array read in the shading pass's blocks: block c's first triangle is c << kChunkIdBits.
   std::vector<const ShadeTriangle<float>*> chunks;
   for (std::size_t i = 0; i < d.shade.size(); i += std::size_t{1} << software::kChunkIdBits)
@@ -275,7 +275,7 @@ void BM_Rasterize(benchmark::State& state) {
 
 void BM_Shade(benchmark::State& state) {
   if (StageData* d = dataOrSkip(state)) {
-    scene::Image image(d->width, d->height);
+    core::Image image(d->width, d->height);
     image.primitive.assign(image.rgba.size() / 4, -1);  // as the pipeline hands it over
     for (auto _ : state) shade(*d, image);
   }

@@ -294,7 +294,7 @@ int run(const Args& a) {
   }
   if (glGetError() != GL_NO_ERROR) throw std::runtime_error("a GL call failed");
   if (!a.image.empty()) {  // GL's rows run bottom-up, an Image's top-down
-    scene::Image out(width, height);
+    core::Image out(width, height);
     const std::size_t row = static_cast<std::size_t>(width) * 4;
     for (int y = 0; y < height; ++y)
       std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(row * (height - 1 - y)), row,

@@ -1,13 +1,9 @@
 add_library(phongdiff_compare
-  src/AtomicWrite.cpp
-  src/CleanupOnSignal.cpp
   src/Colormap.cpp
   src/Comparison.cpp
   src/ComparisonPictures.cpp
   src/ComparisonSummary.cpp
   src/ComparisonMemory.cpp
-  src/FaultPoint.cpp
-  src/OutputDirectory.cpp
   src/CvImage.cpp
   src/DifferenceClasses.cpp
   src/EdgeMask.cpp

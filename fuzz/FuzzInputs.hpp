@@ -2,7 +2,7 @@
 // One input of each fuzz target, shared by the libFuzzer entry points (fuzz/*Fuzzer.cpp)
 // and by the regression test that replays the seed corpora and the saved crashes
 // (tests/fuzz). Each function feeds the bytes to one input surface and returns whether
-// it was accepted or refused with scene::InputError; any other exception escapes, and a
+// it was accepted or refused with core::InputError; any other exception escapes, and a
 // broken promise about an accepted input (a bad index, a non-finite pixel) throws
 // BrokenPromise, so that libFuzzer reports it as a crash and the test as a failure.
 #include <cstdint>

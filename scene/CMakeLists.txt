@@ -18,7 +18,6 @@ add_library(phongdiff_scene
   src/JsonNode.cpp
   src/JsonText.cpp
   src/MeshImport.cpp
-  src/MemoryBudget.cpp
   src/MeshSpec.cpp
   src/ObjReader.cpp
   src/OffReader.cpp
@@ -36,7 +35,7 @@ add_library(phongdiff_scene
 )
 add_library(phongdiff::scene ALIAS phongdiff_scene)
 target_include_directories(phongdiff_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(phongdiff_scene PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE PkgConfig::ASSIMP)
+target_link_libraries(phongdiff_scene PUBLIC phongdiff::core glm::glm nlohmann_json::nlohmann_json PRIVATE PkgConfig::ASSIMP)
 # The illumination model is header code: every float operation rounded as written (no
 # FMA contraction) wherever it is compiled, so the result does not depend on -march.
 target_compile_options(phongdiff_scene PUBLIC -ffp-contract=off)

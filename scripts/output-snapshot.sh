@@ -57,8 +57,9 @@ run regress regress "$root/data/regress/suite.json" --out "$out/regress"
 # Text outputs name the snapshot's own folder, and carry timings.
 find "$out" -type f \( -name '*.json' -o -name '*.xml' -o -name '*.stdout' -o -name '*.stderr' \
   -o -name '*.html' -o -name '*.md' \) -print0 |
-  xargs -0 -r sed -i -E -e "s#$out#OUT#g" \
+  xargs -0 -r sed -i -E -e "s#$out#OUT#g" -e "s#$bin#PHONGDIFF#g" \
     -e 's/("(frame_ms_median|frame_ms_min|seconds)": )[-0-9.e+]+/\1T/g' \
     -e 's/(frame_ms median=)[0-9.]+ min=[0-9.]+/\1T/g' -e 's/ time="[0-9.]+"/ time="T"/g' \
-    -e 's#/tmp/phongdiff-regress-[A-Za-z0-9]+#TMP#g'
+    -e 's#/tmp/phongdiff-regress-[A-Za-z0-9]+#TMP#g' -e 's/\(([0-9]+\.[0-9]+) s\)/(T s)/g' \
+    -e 's/"seconds">[0-9.]+ s</"seconds">T s</g'
 echo "output-snapshot: $(find "$out" -type f | wc -l) files in $out"

@@ -11,7 +11,6 @@ add_library(phongdiff_software
   src/PlaneSetupAvx2.cpp
   src/ShadingKernel.cpp
   src/SoftwareRenderer.cpp
-  src/ThreadPool.cpp
   src/TileRasterizer.cpp
   src/TileRasterizerAvx2.cpp
   src/TriangleSetup.cpp

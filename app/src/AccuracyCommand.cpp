@@ -11,13 +11,13 @@
 
 #include "OptionParsing.hpp"
 #include "RendererFactory.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/compare/NonFinite.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/report/AccuracyTable.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
@@ -28,11 +28,11 @@ using nlohmann::json;
 
 json readJsonFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw scene::InputError(path, "", "cannot read");
+  if (!in) throw core::InputError(path, "", "cannot read");
   try {
     return json::parse(in);
   } catch (const json::parse_error& e) {
-    throw scene::InputError(path, "", std::string("malformed JSON: ") + e.what());
+    throw core::InputError(path, "", std::string("malformed JSON: ") + e.what());
   }
 }
 
@@ -66,7 +66,7 @@ int runAccuracy(const AccuracyArgs& args) {
     r.triangles = s.triangleCount();
     const json doc = readJsonFile(path);
     r.description = doc.value("description", "");
-    const scene::Image a = draw(*software, s), b = draw(*gl, s), o = draw(*oracle, s);
+    const core::Image a = draw(*software, s), b = draw(*gl, s), o = draw(*oracle, s);
     r.nonFinite[0] = compare::countNonFinitePixels(a);
     r.nonFinite[1] = compare::countNonFinitePixels(b);
     r.nonFinite[2] = compare::countNonFinitePixels(o);
@@ -89,8 +89,8 @@ int runAccuracy(const AccuracyArgs& args) {
   }
   const std::string table = report::accuracyMarkdownTable(rows);
   std::printf("\n%s", table.c_str());
-  if (!args.markdown.empty()) compare::writeTextFileAtomic(args.markdown, table);
-  if (!args.json.empty()) compare::writeTextFileAtomic(args.json, all.dump(2) + "\n");
+  if (!args.markdown.empty()) core::writeTextFileAtomic(args.markdown, table);
+  if (!args.json.empty()) core::writeTextFileAtomic(args.json, all.dump(2) + "\n");
   for (const report::AccuracyRow& r : rows)
     if (!r.failures.empty()) return 1;
   return 0;

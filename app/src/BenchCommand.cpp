@@ -8,12 +8,12 @@
 #include "ExitCode.hpp"
 #include "OptionParsing.hpp"
 #include "RendererFactory.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/perf/BenchReport.hpp"
 #include "phongdiff/perf/BenchRun.hpp"
 #include "phongdiff/report/ShellCommand.hpp"
-#include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::app {
 
@@ -37,12 +37,12 @@ std::vector<scene::Shading> parseShaders(const std::string& text) {
         known = true;
       }
     if (!known)
-      throw scene::InputError(
+      throw core::InputError(
           "--shaders: expected a comma-separated list of gouraud, phong, "
           "flat, got '" +
           shortText(text) + "'");
   }
-  if (out.empty()) throw scene::InputError("--shaders: expected at least one shading, got ''");
+  if (out.empty()) throw core::InputError("--shaders: expected at least one shading, got ''");
   return out;
 }
 
@@ -69,7 +69,8 @@ std::vector<std::string> drawPlots(const std::string& script, const std::string&
       report::shellQuote((fs::path(dir) / kJson).string()) + " " + report::shellQuote(dir);
   const report::CommandOutcome o = report::runShellCommand(command, dir, 600.0);
   if (!o.ok()) {
-    std::fprintf(stderr, "phongdiff bench: plots skipped: %s\n", oneLine(o.describe()).c_str());
+    std::fprintf(stderr, "phongdiff bench: plots skipped: %s\n",
+                 core::oneLine(o.describe()).c_str());
     return {};
   }
   std::vector<std::string> made;
@@ -83,30 +84,30 @@ std::vector<std::string> drawPlots(const std::string& script, const std::string&
 int runBench(BenchArgs args) {
   perf::BenchOptions& o = args.options;
   if (o.scenes.empty() && !o.scaling)
-    throw scene::InputError("bench: expected at least one scene file (or 'default'), or --scaling");
+    throw core::InputError("bench: expected at least one scene file (or 'default'), or --scaling");
   o.shadings = parseShaders(args.shaders);
   if (args.glTimer.empty()) {
     const fs::path built = executableDir() / ".." / "bench" / "gl_frame_timer";
     if (fs::exists(built)) o.glFrameTimer = built.lexically_normal().string();
   } else if (args.glTimer != "none") {
     if (!fs::exists(args.glTimer))
-      throw scene::InputError(args.glTimer, "", "cannot find the GL frame timer program");
+      throw core::InputError(args.glTimer, "", "cannot find the GL frame timer program");
     o.glFrameTimer = args.glTimer;
   }
   const std::string script = args.plotScript.empty() ? PHONGDIFF_PLOT_SCRIPT : args.plotScript;
-  if (!fs::exists(script)) throw scene::InputError(script, "", "cannot find the plot script");
+  if (!fs::exists(script)) throw core::InputError(script, "", "cannot find the plot script");
   std::vector<std::string> names = {kJson, "bench.csv", "bench.md"};
   names.insert(names.end(), kPlots.begin(), kPlots.end());
   for (const std::string& name : names)
     checkNotAnInput((fs::path(args.out) / name).string(), o.scenes);
-  compare::OutputDirectory out(args.out, names);  // refused now, not after the run
+  core::OutputDirectory out(args.out, names);  // refused now, not after the run
 
   perf::BenchResult result = perf::runBench(
       o, [](const std::string& r, const std::string& b) { return makeRenderer(r, b); },
       [](const std::string& line) { std::fprintf(stderr, "bench %s\n", line.c_str()); });
   const auto writeJson = [&] {
     out.write(kJson, [&](const std::string& path) {
-      compare::writeTextFileAtomic(path, perf::benchJson(result).dump(2) + "\n");
+      core::writeTextFileAtomic(path, perf::benchJson(result).dump(2) + "\n");
     });
   };
   writeJson();
@@ -115,14 +116,13 @@ int runBench(BenchArgs args) {
                            fs::absolute(out.file(kJson)).parent_path().string());
   writeJson();  // now with the plots' names
   out.write("bench.csv", [&](const std::string& path) {
-    compare::writeTextFileAtomic(path, perf::benchCsv(result));
+    core::writeTextFileAtomic(path, perf::benchCsv(result));
   });
   const std::string table = perf::benchMarkdown(result);
-  out.write("bench.md",
-            [&](const std::string& path) { compare::writeTextFileAtomic(path, table); });
+  out.write("bench.md", [&](const std::string& path) { core::writeTextFileAtomic(path, table); });
   out.commit();
   std::printf("%s\nphongdiff bench -> %s\n", table.c_str(), args.out.c_str());
-  return result.anyRowFailed() ? kExitRendererUnavailable : kExitOk;
+  return result.anyRowFailed() ? core::kExitRendererUnavailable : core::kExitOk;
 }
 
 }  // namespace phongdiff::app

@@ -15,7 +15,6 @@
 #include "OptionParsing.hpp"
 #include "ReferenceRender.hpp"
 #include "RendererFactory.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ComparisonPictures.hpp"
@@ -24,14 +23,16 @@
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/compare/NonFinite.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/compare/Triptych.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/CompareReport.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
 #include "phongdiff/report/Verdict.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
@@ -45,7 +46,7 @@ scene::Scene loadFor(const RenderArgs& args) {
 }
 
 struct TimedRender {
-  scene::Image image;
+  core::Image image;
   FrameTimes times;
   std::string description;
 };
@@ -66,7 +67,7 @@ TimedRender renderWith(const std::string& name, const scene::Scene& s, const Ren
 }
 
 std::string sizeText(const scene::Scene& s) {
-  return scene::sizeText(s.image.width, s.image.height);
+  return core::sizeText(s.image.width, s.image.height);
 }
 
 // compare --out's figures, with the verdict (the same JSON as --json).
@@ -93,7 +94,7 @@ int runRender(const RenderArgs& args) {
   checkImageOutputPath(args.output);
   const scene::Scene s = loadFor(args);
   auto renderer = makeRenderer(args.renderer, args.backend);
-  scene::MemoryBudget::require(
+  core::MemoryBudget::require(
       rendererMemoryNeed(args.renderer, s) + compare::imageWriteNeed(s.image.width, s.image.height),
       "a " + sizeText(s) + " render of " + std::to_string(s.triangleCount()) + " triangles (" +
           args.renderer + ")");
@@ -126,7 +127,7 @@ int runCompare(const CompareArgs& args) {
   const std::string sceneFile = args.reference ? args.reference->scene : "";
   for (const std::string& out : {args.heatmap, args.json})
     if (!out.empty()) checkNotAnInput(out, {args.a, args.b, sceneFile, args.mask});
-  std::optional<compare::OutputDirectory> outDir;
+  std::optional<core::OutputDirectory> outDir;
   if (!args.outDir.empty()) {
     // The set replaces the directory: it must not take an input with it.
     std::vector<std::string> names = compare::comparisonPictureNames();
@@ -138,20 +139,20 @@ int runCompare(const CompareArgs& args) {
   }
   // Two files are read at the same time: each read's serial parts (header, allocation)
   // overlap the other's decoding. A reference is rendered after A, at A's size.
-  std::future<scene::Image> readB;
+  std::future<core::Image> readB;
   if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
-  const scene::Image a = compare::readImage(args.a);
-  const scene::Image b =
+  const core::Image a = compare::readImage(args.a);
+  const core::Image b =
       args.reference ? renderReference(*args.reference, a.width, a.height, args.a) : readB.get();
   const std::string bName = args.reference ? referenceName(*args.reference) : args.b;
-  scene::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
-                                   compare::imageNeed(b.width, b.height) +
-                                   compare::comparisonNeed(a.width, a.height),
-                               "comparing two " + scene::sizeText(a.width, a.height) + " images");
+  core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
+                                  compare::imageNeed(b.width, b.height) +
+                                  compare::comparisonNeed(a.width, a.height),
+                              "comparing two " + core::sizeText(a.width, a.height) + " images");
   // A crop outside the image is refused before any output is written.
   if (!args.heatmap.empty() || outDir)
     (void)compare::heatmapLayout(a.width, a.height, args.pictures);
-  std::optional<scene::Image> mask;
+  std::optional<core::Image> mask;
   if (!args.mask.empty()) mask = compare::readImage(args.mask);
   const compare::Comparison c =
       compare::compare(a, b,
@@ -179,13 +180,13 @@ int runCompare(const CompareArgs& args) {
     j["reference"] = {{"scene", args.reference->scene.empty() ? "default" : args.reference->scene},
                       {"renderer", args.reference->renderer},
                       {"shading", shadingName(args.reference->options.shading)}};
-  if (!args.json.empty()) compare::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
   if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, c.errors, args.pictures);
   if (outDir) {
     const auto labels = pictureLabels(args.a, bName);
     compare::writeComparisonPictures(*outDir, a, b, c, {args.pictures, labels});
     outDir->write(kComparisonJson, [&j](const std::string& path) {
-      compare::writeTextFileAtomic(path, j.dump(2) + "\n");
+      core::writeTextFileAtomic(path, j.dump(2) + "\n");
     });
     report::writeCompareReport(*outDir, "compare: " + args.a + " vs " + bName,
                                labels[0] + " vs " + labels[1], c, v, args.tolerance, labels[0],
@@ -196,7 +197,7 @@ int runCompare(const CompareArgs& args) {
 }
 
 int runCheck(const CheckArgs& args) {
-  compare::OutputDirectory out(args.outDir, kCheckOutputs);
+  core::OutputDirectory out(args.outDir, kCheckOutputs);
   const scene::Scene s = loadFor(args.render);
   (void)compare::heatmapLayout(s.image.width, s.image.height, args.pictures);  // --crop, --zoom
   // The renderers run one after the other; their three images stay for the comparison.
@@ -213,7 +214,7 @@ int runCheck(const CheckArgs& args) {
   const compare::Metrics glExact =
       compare::compare(ref.image, exact.image, {.ssim = false}).metrics;
 
-  const auto image = [&out](const char* name, const scene::Image& im) {
+  const auto image = [&out](const char* name, const core::Image& im) {
     out.write(name, [&im](const std::string& path) { compare::writeImage(path, im); });
   };
   image("software.exr", sw.image);
@@ -274,9 +275,8 @@ int runCheck(const CheckArgs& args) {
   j["tolerance"] = args.tolerance.toJson();
   j["verdict"] = v.toJson();
   j["pass"] = code == 0;
-  out.write("metrics.json", [&j](const std::string& path) {
-    compare::writeTextFileAtomic(path, j.dump(2) + "\n");
-  });
+  out.write("metrics.json",
+            [&j](const std::string& path) { core::writeTextFileAtomic(path, j.dump(2) + "\n"); });
   // Last: the report looks up the pictures above (docs/report.md); its verdict is v.
   out.write("report.html", [&](const std::string& path) {
     const std::string gl = "GL (" + args.render.backend + ")";

@@ -1,6 +1,6 @@
 #pragma once
 // The subcommands (docs/cli.md). Each returns the process exit code
-// (0 ok / within thresholds, 1 outside thresholds); bad input throws scene::InputError.
+// (0 ok / within thresholds, 1 outside thresholds); bad input throws core::InputError.
 #include <optional>
 #include <string>
 

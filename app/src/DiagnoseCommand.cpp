@@ -8,16 +8,17 @@
 #include "ExitCode.hpp"
 #include "OptionParsing.hpp"
 #include "ReferenceRender.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
 #include "phongdiff/compare/Triptych.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/diagnose/Diagnosis.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
@@ -90,29 +91,28 @@ int runDiagnose(const DiagnoseArgs& args) {
     checkOutputFile(args.json, {".json"});
     checkNotAnInput(args.json, {args.image, args.render.scene});
   }
-  std::optional<compare::OutputDirectory> out;
+  std::optional<core::OutputDirectory> out;
   if (!args.outDir.empty()) {
     for (const std::string& name : kDiagnoseOutputs)
       checkNotAnInput((std::filesystem::path(args.outDir) / name).string(),
                       {args.image, args.render.scene});
     out.emplace(args.outDir, kDiagnoseOutputs);
   }
-  const scene::Image user = compare::readImage(args.image);
+  const core::Image user = compare::readImage(args.image);
   if (args.render.size &&
       (args.render.size->first != user.width || args.render.size->second != user.height))
-    throw scene::InputError("--size " +
-                            scene::sizeText(args.render.size->first, args.render.size->second) +
-                            ": differs from the size of " + args.image + ", " +
-                            scene::sizeText(user.width, user.height) +
-                            "; expected the scene rendered at the size of the image");
+    throw core::InputError("--size " +
+                           core::sizeText(args.render.size->first, args.render.size->second) +
+                           ": differs from the size of " + args.image + ", " +
+                           core::sizeText(user.width, user.height) +
+                           "; expected the scene rendered at the size of the image");
   scene::Scene s =
       args.render.scene.empty() ? scene::defaultScene() : scene::loadScene(args.render.scene);
   scene::setImageSize(s, user.width, user.height);
   // The renders are kept until the end: every distinct one, beside the comparisons.
-  scene::MemoryBudget::require(
-      20 * compare::imageNeed(user.width, user.height) +
-          2 * compare::comparisonNeed(user.width, user.height),
-      "diagnosing a " + scene::sizeText(user.width, user.height) + " image");
+  core::MemoryBudget::require(20 * compare::imageNeed(user.width, user.height) +
+                                  2 * compare::comparisonNeed(user.width, user.height),
+                              "diagnosing a " + core::sizeText(user.width, user.height) + " image");
 
   diagnose::DiagnoseOptions options;
   options.render = args.render.options;
@@ -138,9 +138,9 @@ int runDiagnose(const DiagnoseArgs& args) {
   j["image"] = args.image;
   j["scene"] = sceneName;
   j["shading"] = shadingName(args.render.options.shading);
-  if (!args.json.empty()) compare::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
   if (out) {
-    const auto image = [&out](const char* name, const scene::Image& im) {
+    const auto image = [&out](const char* name, const core::Image& im) {
       out->write(name, [&im](const std::string& path) { compare::writeImage(path, im); });
     };
     image("user.png", d.user);
@@ -156,11 +156,11 @@ int runDiagnose(const DiagnoseArgs& args) {
                              {"your image", d.best().variant.name(), "residual"});
     });
     out->write("diagnosis.json", [&j](const std::string& path) {
-      compare::writeTextFileAtomic(path, j.dump(2) + "\n");
+      core::writeTextFileAtomic(path, j.dump(2) + "\n");
     });
     out->commit();
   }
-  return d.finding == diagnose::Finding::Correct ? kExitOk : kExitOutsideThresholds;
+  return d.finding == diagnose::Finding::Correct ? core::kExitOk : core::kExitOutsideThresholds;
 }
 
 }  // namespace phongdiff::app

@@ -7,13 +7,14 @@
 
 #include "OptionParsing.hpp"
 #include "RendererFactory.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/report/ExplainReport.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
 
@@ -30,8 +31,8 @@ std::pair<int, int> parsePixel(const std::string& text) {
                   std::from_chars(text.data() + comma + 1, end, y).ptr == end && comma > 0 &&
                   comma + 1 < text.size();
   if (!ok)
-    throw scene::InputError("--pixel: expected X,Y (two integers, row 0 at the top), got '" +
-                            shortText(text) + "'");
+    throw core::InputError("--pixel: expected X,Y (two integers, row 0 at the top), got '" +
+                           shortText(text) + "'");
   return {x, y};
 }
 
@@ -99,7 +100,7 @@ std::string explainCommand(const RenderArgs& r, int x, int y, const std::string&
     option("--coordinates", wordOf(kCoordinatesWords, o.coordinates));
   if (o.glslPow != d.glslPow) option("--glsl-pow", wordOf(kGlslPowWords, o.glslPow));
   if (r.backend != "llvmpipe") option("--backend", r.backend);
-  if (r.size) option("--size", scene::sizeText(r.size->first, r.size->second));
+  if (r.size) option("--size", core::sizeText(r.size->first, r.size->second));
   if (!image.empty()) option("--image", image);
   return cmd;
 }
@@ -110,7 +111,7 @@ int runExplain(const ExplainArgs& args) {
     checkNotAnInput(args.json, {args.render.scene, args.image});
   }
   const auto [x, y] = parsePixel(args.pixel);
-  std::optional<scene::Image> user;
+  std::optional<core::Image> user;
   if (!args.image.empty()) user = compare::readImage(args.image);
   scene::Scene s =
       args.render.scene.empty() ? scene::defaultScene() : scene::loadScene(args.render.scene);
@@ -120,22 +121,21 @@ int runExplain(const ExplainArgs& args) {
     scene::setImageSize(s, user->width, user->height);
   }
   if (user && (user->width != s.image.width || user->height != s.image.height))
-    throw scene::InputError(args.image + ": " + scene::sizeText(user->width, user->height) +
-                            ", but the render is " +
-                            scene::sizeText(s.image.width, s.image.height) +
-                            "; expected the image at the size of the render");
+    throw core::InputError(args.image + ": " + core::sizeText(user->width, user->height) +
+                           ", but the render is " + core::sizeText(s.image.width, s.image.height) +
+                           "; expected the image at the size of the render");
   if (x < 0 || y < 0 || x >= s.image.width || y >= s.image.height)
-    throw scene::InputError("--pixel " + args.pixel + ": outside the " +
-                            scene::sizeText(s.image.width, s.image.height) + " image (x in 0.." +
-                            std::to_string(s.image.width - 1) + ", y in 0.." +
-                            std::to_string(s.image.height - 1) + ", row 0 at the top)");
+    throw core::InputError("--pixel " + args.pixel + ": outside the " +
+                           core::sizeText(s.image.width, s.image.height) + " image (x in 0.." +
+                           std::to_string(s.image.width - 1) + ", y in 0.." +
+                           std::to_string(s.image.height - 1) + ", row 0 at the top)");
 
   // One renderer at a time; GL's explain target adds four RGBA32F attachments.
   const std::uint64_t pixels = static_cast<std::uint64_t>(s.image.width) * s.image.height;
-  scene::MemoryBudget::require(
+  core::MemoryBudget::require(
       std::max({rendererMemoryNeed("software", s), rendererMemoryNeed("oracle", s),
                 rendererMemoryNeed("gl", s) + 4 * 16 * pixels}),
-      "explaining a pixel of a " + scene::sizeText(s.image.width, s.image.height) + " render of " +
+      "explaining a pixel of a " + core::sizeText(s.image.width, s.image.height) + " render of " +
           std::to_string(s.triangleCount()) + " triangles");
 
   report::ExplainReport r;
@@ -168,7 +168,7 @@ int runExplain(const ExplainArgs& args) {
   }
   std::fputs(report::explainText(r).c_str(), stdout);
   if (!args.json.empty())
-    compare::writeTextFileAtomic(args.json, report::explainJson(r).dump(2) + "\n");
+    core::writeTextFileAtomic(args.json, report::explainJson(r).dump(2) + "\n");
   return 0;
 }
 

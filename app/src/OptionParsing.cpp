@@ -10,13 +10,13 @@
 
 #include <unistd.h>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::app {
 
 namespace fs = std::filesystem;
-using scene::InputError;
+using core::InputError;
 
 const EnumWords<scene::Shading> kShadingWords = {{"gouraud", scene::Shading::Gouraud},
                                                  {"phong", scene::Shading::Phong},

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "OptionParsing.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::app {
 
@@ -32,8 +32,8 @@ compare::Crop parseCrop(const std::string& s) {
     ++p;
   }
   if (p != end || v.size() != 4 || v[0] < 0 || v[1] < 0 || v[2] < 1 || v[3] < 1)
-    throw scene::InputError("--crop: expected X,Y,W,H (X, Y >= 0; W, H >= 1), got '" +
-                            shortText(s) + "'");
+    throw core::InputError("--crop: expected X,Y,W,H (X, Y >= 0; W, H >= 1), got '" + shortText(s) +
+                           "'");
   return {v[0], v[1], v[2], v[3]};
 }
 
@@ -41,11 +41,11 @@ compare::HeatmapOptions applyPictureWords(const PictureWords& w) {
   compare::HeatmapOptions o;
   const auto map = compare::colormapFromName(w.colormap);
   if (!map)
-    throw scene::InputError("--colormap: expected magma, viridis or turbo, got '" +
-                            shortText(w.colormap) + "'");
+    throw core::InputError("--colormap: expected magma, viridis or turbo, got '" +
+                           shortText(w.colormap) + "'");
   o.colormap = *map;
   if (w.scale != "log" && w.scale != "linear")
-    throw scene::InputError("--scale: expected log or linear, got '" + shortText(w.scale) + "'");
+    throw core::InputError("--scale: expected log or linear, got '" + shortText(w.scale) + "'");
   o.log = w.scale == "log";
   if (w.cropOption && w.cropOption->count() > 0) o.crop = parseCrop(w.crop);
   if (w.zoomOption && w.zoomOption->count() > 0) o.zoom = w.zoom;

@@ -18,7 +18,7 @@ struct PictureWords {
 
 void addPictureOptions(CLI::App& cmd, PictureWords& w);
 
-// Throws scene::InputError naming the option. Whether the crop lies inside the image
+// Throws core::InputError naming the option. Whether the crop lies inside the image
 // is known only with the image: compare::pictureRegion checks it.
 compare::HeatmapOptions applyPictureWords(const PictureWords& w);
 

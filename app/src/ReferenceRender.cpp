@@ -5,32 +5,33 @@
 #include "RendererFactory.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/NonFinite.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
 
-scene::Image renderReference(const RenderArgs& args, int width, int height,
-                             const std::string& imagePath) {
+core::Image renderReference(const RenderArgs& args, int width, int height,
+                            const std::string& imagePath) {
   // Before the scene is loaded: a wrong --size is the user's to fix whatever the scene.
   if (args.size && (args.size->first != width || args.size->second != height))
-    throw scene::InputError("--size " + scene::sizeText(args.size->first, args.size->second) +
-                            ": differs from the size of " + imagePath + ", " +
-                            scene::sizeText(width, height) +
-                            "; expected the reference at the size of the image it is compared "
-                            "with");
+    throw core::InputError("--size " + core::sizeText(args.size->first, args.size->second) +
+                           ": differs from the size of " + imagePath + ", " +
+                           core::sizeText(width, height) +
+                           "; expected the reference at the size of the image it is compared "
+                           "with");
   scene::Scene s = args.scene.empty() ? scene::defaultScene() : scene::loadScene(args.scene);
   scene::setImageSize(s, width, height);
   auto renderer = makeRenderer(args.renderer, args.backend);
-  scene::MemoryBudget::require(
+  core::MemoryBudget::require(
       rendererMemoryNeed(args.renderer, s) + 2 * compare::imageNeed(width, height),
-      "a " + scene::sizeText(width, height) + " reference render of " +
+      "a " + core::sizeText(width, height) + " reference render of " +
           std::to_string(s.triangleCount()) + " triangles (" + args.renderer +
           ") beside the image it is compared with");
   renderer->prepare(s, args.options);
-  scene::Image image = renderer->render();
+  core::Image image = renderer->render();
   // As for render: a non-finite pixel of a scene the loader accepted is our bug, and a
   // reference that carries one would pass it off as the user's error.
   if (const long bad = compare::countNonFinitePixels(image); bad > 0)

@@ -4,17 +4,17 @@
 #include <string>
 
 #include "Commands.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::app {
 
 // Renders `args.scene` ("" for the built-in default scene) with `args.renderer` and
 // `args.options` at width x height, the size of the image `imagePath` it is compared
-// with. `args.size`, when given, must be that size: otherwise scene::InputError naming
+// with. `args.size`, when given, must be that size: otherwise core::InputError naming
 // both. The render's memory is checked against --max-memory first (with the image
 // already held).
-scene::Image renderReference(const RenderArgs& args, int width, int height,
-                             const std::string& imagePath);
+core::Image renderReference(const RenderArgs& args, int width, int height,
+                            const std::string& imagePath);
 
 // How compare names the reference in its output: "gl render of default" or of the file.
 std::string referenceName(const RenderArgs& args);

@@ -2,16 +2,16 @@
 
 #include "RendererFactory.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/RegressRun.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 
 namespace phongdiff::app {
 
 int runRegress(const RegressArgs& args, const std::string& program) {
   if (args.update && args.updateMissing)
-    throw scene::InputError("--update and --update-missing: give one of them");
+    throw core::InputError("--update and --update-missing: give one of them");
   report::RegressOptions o;
   o.suite = args.suite;
   o.out = args.out;
@@ -28,11 +28,11 @@ int runRegress(const RegressArgs& args, const std::string& program) {
   // One renderer at a time; the tested image, the golden, their comparison and outputs.
   const auto requireMemory = [](const std::string& name, const scene::Scene& s) {
     const int w = s.image.width, h = s.image.height;
-    scene::MemoryBudget::require(rendererMemoryNeed(name, s) + 2 * compare::imageNeed(w, h) +
-                                     compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
-                                 "a " + scene::sizeText(w, h) + " regress case of " +
-                                     std::to_string(s.triangleCount()) + " triangles (" + name +
-                                     ")");
+    core::MemoryBudget::require(rendererMemoryNeed(name, s) + 2 * compare::imageNeed(w, h) +
+                                    compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
+                                "a " + core::sizeText(w, h) + " regress case of " +
+                                    std::to_string(s.triangleCount()) + " triangles (" + name +
+                                    ")");
   };
   return report::runRegress(o, make, requireMemory);
 }

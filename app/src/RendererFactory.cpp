@@ -3,11 +3,11 @@
 #include <algorithm>
 
 #include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/gl_reference/GlMemoryNeed.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/software/MemoryNeed.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
 
@@ -22,7 +22,7 @@ std::unique_ptr<scene::Renderer> makeRenderer(const std::string& name, const std
                                          : gl_reference::GlBackend::Llvmpipe;
     return std::make_unique<gl_reference::GlRenderer>(b);
   }
-  throw scene::InputError("--renderer: expected software, gl or oracle, got '" + name + "'");
+  throw core::InputError("--renderer: expected software, gl or oracle, got '" + name + "'");
 }
 
 std::uint64_t rendererMemoryNeed(const std::string& name, const scene::Scene& scene) {
@@ -38,11 +38,11 @@ void requireThreeRendererRun(const scene::Scene& scene, const std::string& what,
   const std::uint64_t oracle = rendererMemoryNeed("oracle", scene);
   const std::uint64_t renderers = renderersKept ? sw + gl + oracle : std::max({sw, gl, oracle});
   const int w = scene.image.width, h = scene.image.height;
-  scene::MemoryBudget::require(renderers + 3 * compare::imageNeed(w, h) +
-                                   compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
-                               "a " + scene::sizeText(w, h) + " " + what + " of " +
-                                   std::to_string(scene.triangleCount()) +
-                                   " triangles (three renders, their comparison and outputs)");
+  core::MemoryBudget::require(renderers + 3 * compare::imageNeed(w, h) +
+                                  compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
+                              "a " + core::sizeText(w, h) + " " + what + " of " +
+                                  std::to_string(scene.triangleCount()) +
+                                  " triangles (three renders, their comparison and outputs)");
 }
 
 }  // namespace phongdiff::app

@@ -19,10 +19,10 @@
 #include "OptionParsing.hpp"
 #include "PictureOptionParsing.hpp"
 #include "RegressCommand.hpp"
-#include "phongdiff/compare/CleanupOnSignal.hpp"
+#include "phongdiff/core/CleanupOnSignal.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/report/Tolerance.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 
 namespace {
 
@@ -51,11 +51,11 @@ void addCommonOptions(CLI::App& cmd, CommonWords& w) {
 
 void applyCommonWords(const CommonWords& w) {
   if (w.maxMemoryOption->count() == 0) return;
-  const std::uint64_t bytes = scene::parseBytes(w.maxMemory);
+  const std::uint64_t bytes = core::parseBytes(w.maxMemory);
   if (bytes == 0)
-    throw scene::InputError("--max-memory: expected a size such as 512M, 4G or 1.5GiB, got '" +
-                            app::shortText(w.maxMemory) + "'");
-  scene::MemoryBudget::setLimit(bytes);
+    throw core::InputError("--max-memory: expected a size such as 512M, 4G or 1.5GiB, got '" +
+                           app::shortText(w.maxMemory) + "'");
+  core::MemoryBudget::setLimit(bytes);
 }
 
 void addRenderOptions(CLI::App& cmd, app::RenderArgs& r, RenderWords& w) {
@@ -92,8 +92,8 @@ void applyRenderWords(app::RenderArgs& r, const RenderWords& w) {
   r.options.terms = app::parseTerms(w.terms);
   if (w.sizeOption->count() > 0) r.size = app::parseSize(w.size);  // "" is refused there
   if (r.backend != "llvmpipe" && r.backend != "softpipe")
-    throw scene::InputError("--backend: expected llvmpipe or softpipe, got '" +
-                            app::shortText(r.backend) + "'");
+    throw core::InputError("--backend: expected llvmpipe or softpipe, got '" +
+                           app::shortText(r.backend) + "'");
 }
 
 // compare's second image: a file B, or with --scene a render (docs/cli.md). The render
@@ -123,18 +123,18 @@ void applyCompareReferenceWords(CompareReferenceWords& w, app::CompareArgs& comp
   if (w.sceneOption->count() == 0) {
     for (const CLI::Option* option : w.renderOptions)
       if (option->count() > 0)
-        throw scene::InputError(option->get_name() +
-                                ": a render option of compare --scene; expected --scene SCENE "
-                                "with it");
+        throw core::InputError(option->get_name() +
+                               ": a render option of compare --scene; expected --scene SCENE "
+                               "with it");
     if (compare.b.empty())
-      throw scene::InputError("compare: expected two images A B, or A --scene SCENE");
+      throw core::InputError("compare: expected two images A B, or A --scene SCENE");
     return;
   }
   if (!compare.b.empty())
-    throw scene::InputError("compare: expected a second image or --scene, not both (got '" +
-                            app::shortText(compare.b) + "' and --scene)");
+    throw core::InputError("compare: expected a second image or --scene, not both (got '" +
+                           app::shortText(compare.b) + "' and --scene)");
   if (w.scene.empty())
-    throw scene::InputError(
+    throw core::InputError(
         "--scene: expected a scene file or 'default' (the built-in default scene), got ''");
   applyRenderWords(w.render, w.words);
   w.render.scene = w.scene == "default" ? "" : w.scene;
@@ -253,7 +253,7 @@ bool knownCommand(int argc, char** argv) {
   for (const std::string& c : kCommands)
     if (first == c) return true;
   std::fprintf(stderr, "phongdiff: unknown command '%s' (expected %s; see phongdiff --help)\n",
-               app::oneLine(app::shortText(first)).c_str(), app::wordList(kCommands).c_str());
+               core::oneLine(app::shortText(first)).c_str(), app::wordList(kCommands).c_str());
   return false;
 }
 
@@ -414,7 +414,7 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--plot-script", bench.plotScript, "scripts/plot-bench.py to draw with");
   addCommonOptions(*benchCmd, benchCommon);
 
-  if (!knownCommand(argc, argv)) return app::kExitBadInput;
+  if (!knownCommand(argc, argv)) return core::kExitBadInput;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -422,8 +422,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "phongdiff: %s (see phongdiff --help)\n", app::oneLine(e.what()).c_str());
-    return app::kExitBadInput;
+    std::fprintf(stderr, "phongdiff: %s (see phongdiff --help)\n", core::oneLine(e.what()).c_str());
+    return core::kExitBadInput;
   }
 
   if (*renderCmd) {
@@ -478,7 +478,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   // First, before any thread exists: an interrupted run removes its temporary outputs.
-  compare::CleanupOnSignal::install();
+  core::CleanupOnSignal::install();
   try {
     return run(argc, argv);
   } catch (...) {

@@ -1,4 +1,5 @@
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +8,10 @@
 #include "ErrorHistogram.hpp"
 #include "FigureAccumulator.hpp"
 #include "HugePages.hpp"
-#include "ParallelBands.hpp"
 #include "PixelError.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
 #include "phongdiff/compare/StructuralSimilarity.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 
@@ -32,8 +32,8 @@ struct BandSums {
 };
 
 struct Walk {
-  const scene::Image& a;
-  const scene::Image& b;
+  const core::Image& a;
+  const core::Image& b;
   const CompareOptions& options;
   bool ids;
   const std::vector<std::uint8_t>& excluded;  // empty when the edge tolerance is off
@@ -104,27 +104,27 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
   }
 }
 
-void validate(const scene::Image& a, const scene::Image& b, const CompareOptions& options) {
+void validate(const core::Image& a, const core::Image& b, const CompareOptions& options) {
   requireSameSize(a, b);
   if (options.edge_tolerance_px < 0)
-    throw scene::InputError("edge tolerance: expected a pixel count >= 0, got " +
-                            std::to_string(options.edge_tolerance_px));
+    throw core::InputError("edge tolerance: expected a pixel count >= 0, got " +
+                           std::to_string(options.edge_tolerance_px));
   if (!std::isfinite(options.over_threshold) || options.over_threshold < 0.0)
-    throw scene::InputError("over-threshold: expected a finite error >= 0, got " +
-                            std::to_string(options.over_threshold));
-  if (const scene::Image* m = options.mask) {
+    throw core::InputError("over-threshold: expected a finite error >= 0, got " +
+                           std::to_string(options.over_threshold));
+  if (const core::Image* m = options.mask) {
     if (m->width < 0 || m->height < 0 ||
         m->rgba.size() != static_cast<std::size_t>(m->width) * m->height * 4)
       throw std::invalid_argument("mask: rgba size does not match width x height x 4");
     if (m->width != a.width || m->height != a.height)
-      throw scene::InputError("mask size differs: " + scene::sizeText(m->width, m->height) +
-                              " vs the images' " + scene::sizeText(a.width, a.height));
+      throw core::InputError("mask size differs: " + core::sizeText(m->width, m->height) +
+                             " vs the images' " + core::sizeText(a.width, a.height));
   }
 }
 
 }  // namespace
 
-Comparison compare(const scene::Image& a, const scene::Image& b, const CompareOptions& options) {
+Comparison compare(const core::Image& a, const core::Image& b, const CompareOptions& options) {
   validate(a, b, options);
   const int px = options.edge_tolerance_px;
   const std::vector<std::uint8_t> excluded =
@@ -141,11 +141,11 @@ Comparison compare(const scene::Image& a, const scene::Image& b, const CompareOp
   resizeWithHugePages(map.flags, n);
 
   const int bands = (a.height + kBandRows - 1) / kBandRows;
-  const int threads = bandThreads(bands, options.threads);
+  const int threads = core::bandThreads(bands, options.threads);
   std::vector<BandSums> sums(static_cast<std::size_t>(bands));
   std::vector<ErrorHistogram> histograms(static_cast<std::size_t>(threads));
   const Walk walk{a, b, options, map.ids, excluded, map};
-  forEachBand(
+  core::forEachBand(
       bands,
       [&](int band, int worker) {
         walkBand(walk, band, sums[static_cast<std::size_t>(band)],

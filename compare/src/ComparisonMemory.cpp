@@ -1,14 +1,14 @@
 #include "phongdiff/compare/ComparisonMemory.hpp"
 
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::compare {
 
 namespace {
 
 std::uint64_t perPixel(int width, int height, std::uint64_t bytes) {
-  return scene::MemoryBudget::product(static_cast<std::uint64_t>(width),
-                                      static_cast<std::uint64_t>(height), bytes);
+  return core::MemoryBudget::product(static_cast<std::uint64_t>(width),
+                                     static_cast<std::uint64_t>(height), bytes);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "phongdiff/compare/ComparisonPictures.hpp"
 
 #include "PixelError.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/compare/Triptych.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
 
 namespace phongdiff::compare {
 
@@ -14,13 +14,13 @@ const std::vector<std::string>& comparisonPictureNames() {
   return names;
 }
 
-void writeComparisonPictures(const OutputDirectory& out, const scene::Image& a,
-                             const scene::Image& b, const Comparison& c,
+void writeComparisonPictures(const core::OutputDirectory& out, const core::Image& a,
+                             const core::Image& b, const Comparison& c,
                              const PictureOptions& options) {
   requireSameSize(a, b);
   // A bad crop or zoom fails here, before the first file.
   (void)heatmapLayout(a.width, a.height, options.heatmap);
-  const auto image = [&out](const char* name, const scene::Image& im) {
+  const auto image = [&out](const char* name, const core::Image& im) {
     out.write(name, [&im](const std::string& path) { writeImage(path, im); });
   };
   image("a.png", a);

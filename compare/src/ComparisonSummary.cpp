@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "phongdiff/scene/TextFormat.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::compare {
 
 namespace {
 
-using scene::formatText;
+using core::formatText;
 
 std::string percent(long part, long whole) {
   return formatText("%.4g%%", whole > 0 ? 100.0 * static_cast<double>(part) / whole : 0.0);

@@ -14,7 +14,7 @@ unsigned char toByte(float v) {
 
 }  // namespace
 
-cv::Mat toBgr8(const scene::Image& image) {
+cv::Mat toBgr8(const core::Image& image) {
   cv::Mat bgr(image.height, image.width, CV_8UC3);
   for (int y = 0; y < image.height; ++y) {
     auto* row = bgr.ptr<cv::Vec3b>(y);
@@ -26,8 +26,8 @@ cv::Mat toBgr8(const scene::Image& image) {
   return bgr;
 }
 
-scene::Image fromBgr8(const cv::Mat& bgr) {
-  scene::Image image(bgr.cols, bgr.rows);
+core::Image fromBgr8(const cv::Mat& bgr) {
+  core::Image image(bgr.cols, bgr.rows);
   for (int y = 0; y < bgr.rows; ++y) {
     const auto* row = bgr.ptr<cv::Vec3b>(y);
     for (int x = 0; x < bgr.cols; ++x) {

@@ -5,14 +5,14 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
-// scene::Image (RGBA float) -> CV_8UC3 BGR, round(clamp(v, 0, 1) * 255), NaN -> 0.
-cv::Mat toBgr8(const scene::Image& image);
-// CV_8UC3 BGR -> scene::Image with values k / 255 and alpha 1.
-scene::Image fromBgr8(const cv::Mat& bgr);
+// core::Image (RGBA float) -> CV_8UC3 BGR, round(clamp(v, 0, 1) * 255), NaN -> 0.
+cv::Mat toBgr8(const core::Image& image);
+// CV_8UC3 BGR -> core::Image with values k / 255 and alpha 1.
+core::Image fromBgr8(const cv::Mat& bgr);
 
 // Writes a CV_8UC3 BGR picture as an 8-bit RGB PNG, atomically (as writeImage does): the
 // pictures are drawn in 8 bits, so they are encoded as they are, without a float copy.

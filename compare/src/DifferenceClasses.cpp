@@ -4,15 +4,15 @@
 
 namespace phongdiff::compare {
 
-bool hasTriangleIds(const scene::Image& a, const scene::Image& b) {
-  for (const scene::Image* image : {&a, &b})
+bool hasTriangleIds(const core::Image& a, const core::Image& b) {
+  for (const core::Image* image : {&a, &b})
     if (image->primitive.empty() ||
         image->primitive.size() != static_cast<std::size_t>(image->width) * image->height)
       return false;
   return true;
 }
 
-PixelClass classifyPixel(const scene::Image& a, const scene::Image& b, int x, int y, bool ids) {
+PixelClass classifyPixel(const core::Image& a, const core::Image& b, int x, int y, bool ids) {
   const std::size_t i = static_cast<std::size_t>(y) * a.width + x;
   return classify(covered(a, x, y), covered(b, x, y), ids && a.primitive[i] != b.primitive[i],
                   pixelError(a.pixel(x, y), b.pixel(x, y)));

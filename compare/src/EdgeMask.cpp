@@ -25,7 +25,7 @@ std::vector<std::uint8_t> dilate1d(const std::vector<std::uint8_t>& in, int w, i
 
 }  // namespace
 
-std::vector<std::uint8_t> edgeExclusionMask(const scene::Image& a, const scene::Image& b, int px) {
+std::vector<std::uint8_t> edgeExclusionMask(const core::Image& a, const core::Image& b, int px) {
   requireSameSize(a, b);
   const int w = a.width;
   const int h = a.height;

@@ -10,7 +10,7 @@ float ErrorMap::maxError() const {
   return error.empty() ? 0.0f : *std::max_element(error.begin(), error.end());
 }
 
-ErrorMap errorMap(const scene::Image& a, const scene::Image& b) {
+ErrorMap errorMap(const core::Image& a, const core::Image& b) {
   return compare(a, b, {.ssim = false}).errors;
 }
 

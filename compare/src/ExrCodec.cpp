@@ -21,12 +21,12 @@
 #include "HugePages.hpp"
 #include "Printable.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::compare {
 
-using scene::MemoryBudget;
+using core::MemoryBudget;
 
 namespace {
 
@@ -94,12 +94,12 @@ struct ExrLayout {
 // rather than read as ids that might be something else.
 void checkTriangleChannel(const ExrChannel& ch, const std::string& path) {
   if (ch.pixelType != 0)
-    throw scene::InputError(path, "channel " + std::string(kTriangleIdChannel),
-                            std::string("is ") + (ch.pixelType == 1 ? "HALF" : "FLOAT") +
-                                "; expected UINT (triangle id + 1, 0 for none)");
+    throw core::InputError(path, "channel " + std::string(kTriangleIdChannel),
+                           std::string("is ") + (ch.pixelType == 1 ? "HALF" : "FLOAT") +
+                               "; expected UINT (triangle id + 1, 0 for none)");
   if (ch.xSampling != 1 || ch.ySampling != 1)
-    throw scene::InputError(path, "channel " + std::string(kTriangleIdChannel),
-                            "is subsampled; expected one sample per pixel");
+    throw core::InputError(path, "channel " + std::string(kTriangleIdChannel),
+                           "is subsampled; expected one sample per pixel");
 }
 
 ExrLayout checkChannels(const ExrHeader& header, const std::string& path) {
@@ -109,28 +109,28 @@ ExrLayout checkChannels(const ExrHeader& header, const std::string& path) {
   layout.ids = has(header, kTriangleIdChannel);
   const std::size_t expected = (rgb ? 3 : 1) + (has(header, "A") ? 1 : 0) + (layout.ids ? 1 : 0);
   if ((!rgb && !layout.grey) || header.channels.size() != expected)
-    throw scene::InputError(path, "channels",
-                            "found " + channelList(header) +
-                                "; expected R, G, B [, A] or Y [, A], and optionally " +
-                                kTriangleIdChannel);
+    throw core::InputError(path, "channels",
+                           "found " + channelList(header) +
+                               "; expected R, G, B [, A] or Y [, A], and optionally " +
+                               kTriangleIdChannel);
   for (const ExrChannel& ch : header.channels) {
     if (ch.name == kTriangleIdChannel) {
       checkTriangleChannel(ch, path);
       continue;
     }
     if (ch.pixelType == 0)
-      throw scene::InputError(path, "channel " + printable(ch.name),
-                              "is 32-bit unsigned integer (UINT); expected HALF or FLOAT");
+      throw core::InputError(path, "channel " + printable(ch.name),
+                             "is 32-bit unsigned integer (UINT); expected HALF or FLOAT");
     if (ch.xSampling != 1 || ch.ySampling != 1)
-      throw scene::InputError(path, "channel " + printable(ch.name),
-                              "is subsampled; expected one sample per pixel");
+      throw core::InputError(path, "channel " + printable(ch.name),
+                             "is subsampled; expected one sample per pixel");
   }
   return layout;
 }
 
 // OpenEXR decodes the UINT values straight into Image::primitive (int32 and uint32 may
 // alias); decodeTriangleIds then turns them into ids in place.
-void insertTriangleSlice(Imf::FrameBuffer& frame, scene::Image& image, const Imath::Box2i& window) {
+void insertTriangleSlice(Imf::FrameBuffer& frame, core::Image& image, const Imath::Box2i& window) {
   image.primitive.assign(static_cast<std::size_t>(image.width) * image.height, 0);
   char* base = reinterpret_cast<char*>(image.primitive.data());
   const std::size_t xStride = sizeof(std::uint32_t);
@@ -140,23 +140,23 @@ void insertTriangleSlice(Imf::FrameBuffer& frame, scene::Image& image, const Ima
 }
 
 // File value v is id + 1 (0: no triangle), so v - 1 must fit Image::primitive's int32.
-void decodeTriangleIds(scene::Image& image, const std::string& path) {
+void decodeTriangleIds(core::Image& image, const std::string& path) {
   constexpr std::uint32_t kMax = std::uint32_t(std::numeric_limits<std::int32_t>::max()) + 1;
   for (std::size_t i = 0; i < image.primitive.size(); ++i) {
     const auto v = static_cast<std::uint32_t>(image.primitive[i]);
     if (v > kMax)
-      throw scene::InputError(
-          path, "channel " + std::string(kTriangleIdChannel),
-          "pixel (" + std::to_string(i % static_cast<std::size_t>(image.width)) + ", " +
-              std::to_string(i / static_cast<std::size_t>(image.width)) + ") holds " +
-              std::to_string(v) + "; expected a triangle id + 1 of at most " +
-              std::to_string(kMax) + " (0: no triangle)");
+      throw core::InputError(path, "channel " + std::string(kTriangleIdChannel),
+                             "pixel (" + std::to_string(i % static_cast<std::size_t>(image.width)) +
+                                 ", " + std::to_string(i / static_cast<std::size_t>(image.width)) +
+                                 ") holds " + std::to_string(v) +
+                                 "; expected a triangle id + 1 of at most " + std::to_string(kMax) +
+                                 " (0: no triangle)");
     image.primitive[i] = static_cast<std::int32_t>(v - 1u);  // 0 -> -1, 2^31 -> INT32_MAX
   }
 }
 
 // The ids as the file holds them: id + 1, 0 for background (-1).
-std::vector<std::uint32_t> encodeTriangleIds(const scene::Image& image) {
+std::vector<std::uint32_t> encodeTriangleIds(const core::Image& image) {
   std::vector<std::uint32_t> values(image.primitive.size());
   std::transform(image.primitive.begin(), image.primitive.end(), values.begin(),
                  [](std::int32_t id) { return static_cast<std::uint32_t>(id) + 1u; });
@@ -165,7 +165,7 @@ std::vector<std::uint32_t> encodeTriangleIds(const scene::Image& image) {
 
 }  // namespace
 
-scene::Image decodeExr(std::string_view bytes, const std::string& path) {
+core::Image decodeExr(std::string_view bytes, const std::string& path) {
   const ExrHeader header = parseExrHeader(bytes, path);
   const ExrLayout layout = checkChannels(header, path);
   const bool grey = layout.grey;
@@ -197,9 +197,9 @@ scene::Image decodeExr(std::string_view bytes, const std::string& path) {
                         path);
   if (header.width > std::numeric_limits<int>::max() ||
       header.height > std::numeric_limits<int>::max())
-    throw scene::InputError(path, "dataWindow", "expected a width and height below 2^31");
+    throw core::InputError(path, "dataWindow", "expected a width and height below 2^31");
   checkUncompressedChunks(bytes, header, path);
-  scene::Image image;
+  core::Image image;
   image.width = static_cast<int>(header.width);
   image.height = static_cast<int>(header.height);
   resizeWithHugePages(image.rgba, static_cast<std::size_t>(width * height * 4));
@@ -229,11 +229,11 @@ scene::Image decodeExr(std::string_view bytes, const std::string& path) {
     if (layout.ids) insertTriangleSlice(frame, image, window);
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
-  } catch (const scene::InputError&) {
+  } catch (const core::InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw scene::InputError(path, "",
-                            "cannot decode image (OpenEXR: " + printable(e.what(), 200) + ")");
+    throw core::InputError(path, "",
+                           "cannot decode image (OpenEXR: " + printable(e.what(), 200) + ")");
   }
   if (grey)
     for (std::size_t i = 0; i < image.rgba.size(); i += 4)
@@ -242,7 +242,7 @@ scene::Image decodeExr(std::string_view bytes, const std::string& path) {
   return image;
 }
 
-void encodeExr(const scene::Image& image, const std::string& path, const std::string& messageName) {
+void encodeExr(const core::Image& image, const std::string& path, const std::string& messageName) {
   try {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -267,7 +267,7 @@ void encodeExr(const scene::Image& image, const std::string& path, const std::st
     file.setFrameBuffer(frame);
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    throw scene::InputError(messageName, "", "cannot write: " + printable(e.what(), 200));
+    throw core::InputError(messageName, "", "cannot write: " + printable(e.what(), 200));
   }
 }
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -14,12 +14,12 @@ namespace phongdiff::compare {
 // read as they are; Y with an optional A (luminance) is read as grey; a missing A is 1.
 // An optional kTriangleIdChannel (UINT, id + 1) becomes Image::primitive. Other UINT
 // channels, subsampled channels and any other channel set are refused naming the
-// channels found. Throws scene::InputError("path: place: what").
-scene::Image decodeExr(std::string_view bytes, const std::string& path);
+// channels found. Throws core::InputError("path: place: what").
+core::Image decodeExr(std::string_view bytes, const std::string& path);
 
 // 32-bit float R, G, B, A (and kTriangleIdChannel when the image has ids),
 // ZIP-compressed, into the file `path` (a temp file of writeAtomic). Throws
-// scene::InputError(messageName: "cannot write: ...").
-void encodeExr(const scene::Image& image, const std::string& path, const std::string& messageName);
+// core::InputError(messageName: "cannot write: ...").
+void encodeExr(const core::Image& image, const std::string& path, const std::string& messageName);
 
 }  // namespace phongdiff::compare

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "Printable.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::compare {
 
@@ -24,7 +24,7 @@ class Cursor {
 
   std::size_t offset() const { return pos_; }
   [[noreturn]] void fail(const std::string& what) const {
-    throw scene::InputError(path_, "byte " + std::to_string(pos_), what);
+    throw core::InputError(path_, "byte " + std::to_string(pos_), what);
   }
   std::int32_t int32() {
     need(4, "a 32-bit integer");
@@ -166,12 +166,12 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
   c.skip(4);  // magic, checked by the caller
   const auto version = static_cast<std::uint32_t>(c.int32());
   if ((version & 0xff) != 2)
-    throw scene::InputError(
+    throw core::InputError(
         path, "byte 4", "file format version " + std::to_string(version & 0xff) + "; expected 2");
   if ((version & (kDeepFlag | kMultiPartFlag)) != 0)
-    throw scene::InputError(path, "byte 4",
-                            "deep or multi-part file; expected a single-part scan-line or "
-                            "tiled image");
+    throw core::InputError(path, "byte 4",
+                           "deep or multi-part file; expected a single-part scan-line or "
+                           "tiled image");
   const std::size_t maxName = (version & kLongNamesFlag) != 0 ? 255 : 31;
   ExrHeader header;
   header.tiled = (version & kTiledFlag) != 0;
@@ -188,32 +188,32 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
     const std::size_t end = c.offset() + static_cast<std::size_t>(size);
     if (name == "dataWindow") {
       if (type != "box2i" || size != 16)
-        throw scene::InputError(path, "byte " + std::to_string(at),
-                                "expected dataWindow to be a box2i of 16 bytes");
+        throw core::InputError(path, "byte " + std::to_string(at),
+                               "expected dataWindow to be a box2i of 16 bytes");
       const std::int64_t xMin = c.int32(), yMin = c.int32(), xMax = c.int32(), yMax = c.int32();
       header.width = xMax - xMin + 1;
       header.height = yMax - yMin + 1;
       header.yMin = yMin;
       if (header.width < 1 || header.height < 1)
-        throw scene::InputError(path, "byte " + std::to_string(at),
-                                "data window is empty; expected max >= min");
+        throw core::InputError(path, "byte " + std::to_string(at),
+                               "data window is empty; expected max >= min");
       haveWindow = true;
     } else if (name == "channels" && type != "chlist") {
-      throw scene::InputError(path, "byte " + std::to_string(at),
-                              "expected channels to be a chlist");
+      throw core::InputError(path, "byte " + std::to_string(at),
+                             "expected channels to be a chlist");
     } else if (type == "chlist") {
       // OpenEXR reads every chlist to its null name, whatever its size says.
       std::vector<ExrChannel> channels = readChannels(c, end, maxName);
       if (name == "channels") header.channels = std::move(channels);
     } else if (name == "compression" && type == "compression") {
       if (size != 1)
-        throw scene::InputError(path, "byte " + std::to_string(at),
-                                "expected compression to be 1 byte");
+        throw core::InputError(path, "byte " + std::to_string(at),
+                               "expected compression to be 1 byte");
       header.compression = c.byte();
     } else if (name == "tiles" && type == "tiledesc") {
       if (size != 9)
-        throw scene::InputError(path, "byte " + std::to_string(at),
-                                "expected tiles to be a tiledesc of 9 bytes");
+        throw core::InputError(path, "byte " + std::to_string(at),
+                               "expected tiles to be a tiledesc of 9 bytes");
       header.tileWidth = static_cast<std::uint32_t>(c.int32());
       header.tileHeight = static_cast<std::uint32_t>(c.int32());
     }
@@ -221,11 +221,11 @@ ExrHeader parseExrHeader(std::string_view bytes, const std::string& path) {
   }
   header.headerEnd = c.offset();
   if (!haveWindow || header.channels.empty())
-    throw scene::InputError(path, "byte " + std::to_string(c.offset()),
-                            "expected a header with dataWindow and channels");
+    throw core::InputError(path, "byte " + std::to_string(c.offset()),
+                           "expected a header with dataWindow and channels");
   if (header.tiled && (header.tileWidth < 1 || header.tileHeight < 1))
-    throw scene::InputError(path, "byte " + std::to_string(c.offset()),
-                            "tiled file without a valid tiles attribute");
+    throw core::InputError(path, "byte " + std::to_string(c.offset()),
+                           "tiled file without a valid tiles attribute");
   return header;
 }
 
@@ -233,8 +233,8 @@ void checkUncompressedChunks(std::string_view bytes, const ExrHeader& header,
                              const std::string& path) {
   if (header.compression != 0) return;
   if (header.tiled)
-    throw scene::InputError(path, "compression",
-                            "uncompressed tiled file; expected a compressed or scan-line one");
+    throw core::InputError(path, "compression",
+                           "uncompressed tiled file; expected a compressed or scan-line one");
   std::uint64_t bytesPerLine = 0;
   for (const ExrChannel& ch : header.channels)
     bytesPerLine += static_cast<std::uint64_t>(header.width) * (ch.pixelType == 1 ? 2 : 4);
@@ -247,18 +247,18 @@ void checkUncompressedChunks(std::string_view bytes, const ExrHeader& header,
     const std::uint64_t high = static_cast<std::uint32_t>(c.int32());
     const std::uint64_t offset = high << 32 | low;
     if (offset > bytes.size() || bytes.size() - offset < 8)
-      throw scene::InputError(path, "byte " + std::to_string(c.offset() - 8),
-                              "chunk " + std::to_string(i) + " offset " + std::to_string(offset) +
-                                  " is beyond the file's " + std::to_string(bytes.size()) +
-                                  " bytes");
+      throw core::InputError(path, "byte " + std::to_string(c.offset() - 8),
+                             "chunk " + std::to_string(i) + " offset " + std::to_string(offset) +
+                                 " is beyond the file's " + std::to_string(bytes.size()) +
+                                 " bytes");
     Cursor chunk(bytes, path);
     chunk.skip(offset + 4);  // after its y
     const auto declared = static_cast<std::uint32_t>(chunk.int32());
     if (declared != bytesPerLine)
-      throw scene::InputError(path, "byte " + std::to_string(offset + 4),
-                              "uncompressed chunk " + std::to_string(i) + " declares " +
-                                  std::to_string(declared) + " bytes; expected " +
-                                  std::to_string(bytesPerLine) + " for a line of the data window");
+      throw core::InputError(path, "byte " + std::to_string(offset + 4),
+                             "uncompressed chunk " + std::to_string(i) + " declares " +
+                                 std::to_string(declared) + " bytes; expected " +
+                                 std::to_string(bytesPerLine) + " for a line of the data window");
   }
 }
 

@@ -29,14 +29,14 @@ struct ExrHeader {
 };
 
 // Walks the attributes of a single-part scan-line or tiled file, checking that each
-// fits in the file. Throws scene::InputError(path, "byte N", what was expected).
+// fits in the file. Throws core::InputError(path, "byte N", what was expected).
 ExrHeader parseExrHeader(std::string_view bytes, const std::string& path);
 
 // OpenEXR 3.1 copies an uncompressed chunk into the frame buffer by the size the header
 // implies, not the size the chunk declares: a data window widened in the header makes it
 // read past the chunk (a SIGSEGV, found by ImageMutation). So each chunk of an
 // uncompressed file must declare exactly its lines' bytes. Uncompressed tiled files are
-// refused (their chunks are not checked). Throws scene::InputError.
+// refused (their chunks are not checked). Throws core::InputError.
 void checkUncompressedChunks(std::string_view bytes, const ExrHeader& header,
                              const std::string& path);
 

@@ -16,9 +16,9 @@
 #include <mutex>
 #include <vector>
 
-#include "ParallelBands.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 
@@ -57,7 +57,7 @@ struct Chunk {
 
 class ExrScanlineDecoder {
  public:
-  ExrScanlineDecoder(std::string_view bytes, const ExrHeader& header, scene::Image& image,
+  ExrScanlineDecoder(std::string_view bytes, const ExrHeader& header, core::Image& image,
                      const std::string& path)
       : bytes_(reinterpret_cast<const unsigned char*>(bytes.data())),
         size_(bytes.size()),
@@ -89,8 +89,8 @@ class ExrScanlineDecoder {
   void run() {
     readOffsetTable();
     const int chunks = static_cast<int>(chunks_.size());  // at most the height's lines
-    std::vector<Buffers> buffers(static_cast<std::size_t>(bandThreads(chunks)));
-    forEachBand(chunks, [&](int chunk, int worker) {
+    std::vector<Buffers> buffers(static_cast<std::size_t>(core::bandThreads(chunks)));
+    core::forEachBand(chunks, [&](int chunk, int worker) {
       decode(static_cast<std::size_t>(chunk), buffers[static_cast<std::size_t>(worker)]);
     });
     if (failure_) std::rethrow_exception(failure_);
@@ -98,7 +98,7 @@ class ExrScanlineDecoder {
 
  private:
   [[noreturn]] void fail(std::size_t at, const std::string& what) const {
-    throw scene::InputError(path_, "byte " + std::to_string(at), what);
+    throw core::InputError(path_, "byte " + std::to_string(at), what);
   }
 
   // Every chunk where the table says, for the lines it must hold, within the file. OpenEXR
@@ -274,11 +274,11 @@ class ExrScanlineDecoder {
     for (std::size_t x = 0; x < width_; ++x, p += 4) {
       const std::uint32_t v = load32(p);
       if (v > kMax)
-        throw scene::InputError(path_, "channel " + std::string(kTriangleIdChannel),
-                                "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                    ") holds " + std::to_string(v) +
-                                    "; expected a triangle id + 1 of at most " +
-                                    std::to_string(kMax) + " (0: no triangle)");
+        throw core::InputError(path_, "channel " + std::string(kTriangleIdChannel),
+                               "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                   ") holds " + std::to_string(v) +
+                                   "; expected a triangle id + 1 of at most " +
+                                   std::to_string(kMax) + " (0: no triangle)");
       ids[x] = static_cast<std::int32_t>(v - 1u);  // 0 -> -1, 2^31 -> INT32_MAX
     }
   }
@@ -286,7 +286,7 @@ class ExrScanlineDecoder {
   const unsigned char* bytes_;
   std::size_t size_;
   const ExrHeader& header_;
-  scene::Image& image_;
+  core::Image& image_;
   const std::string& path_;
   std::size_t width_;
   std::uint64_t lines_;
@@ -307,7 +307,7 @@ bool decodesExrScanlines(const ExrHeader& header) {
           header.compression == kZipCompression);
 }
 
-void decodeExrScanlines(std::string_view bytes, const ExrHeader& header, scene::Image& image,
+void decodeExrScanlines(std::string_view bytes, const ExrHeader& header, core::Image& image,
                         const std::string& path) {
   ExrScanlineDecoder(bytes, header, image, path).run();
 }

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "ExrHeader.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -18,8 +18,8 @@ bool decodesExrScanlines(const ExrHeader& header);
 // Fills image.rgba (width x height x 4, sized by the caller) from the channels R, G, B, A
 // or Y, A (grey: Y into R, G and B; a missing A is 1) and, when image.primitive is sized,
 // image.primitive from kTriangleIdChannel (file value id + 1, 0 for none). The channels are
-// those ExrCodec checked. Throws scene::InputError(path, "byte N" or "chunk N", what).
-void decodeExrScanlines(std::string_view bytes, const ExrHeader& header, scene::Image& image,
+// those ExrCodec checked. Throws core::InputError(path, "byte N" or "chunk N", what).
+void decodeExrScanlines(std::string_view bytes, const ExrHeader& header, core::Image& image,
                         const std::string& path);
 
 }  // namespace phongdiff::compare

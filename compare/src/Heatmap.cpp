@@ -10,11 +10,11 @@
 #include "CvImage.hpp"
 #include "ErrorScale.hpp"
 #include "HugePages.hpp"
-#include "ParallelBands.hpp"
 #include "PictureDrawing.hpp"
 #include "ScaleIndex.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/ScaleBar.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 
@@ -58,7 +58,7 @@ Scale makeScale(const ErrorMap& map, const HeatmapOptions& o, int bandRows) {
     double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
   };
   std::vector<Range> ranges(static_cast<std::size_t>(bands));
-  forEachBand(bands, [&](int band) {
+  core::forEachBand(bands, [&](int band) {
     Range& r = ranges[static_cast<std::size_t>(band)];
     const std::size_t end =
         static_cast<std::size_t>(std::min(map.height, (band + 1) * bandRows)) * map.width;
@@ -215,7 +215,7 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
                               : cv::Mat(r.height, r.width, CV_8UC3);
   const int bands = (map.height + kBandRows - 1) / kBandRows;
   std::vector<std::array<long, kRows>> bandCounts(static_cast<std::size_t>(bands));
-  forEachBand(bands, [&](int band) {
+  core::forEachBand(bands, [&](int band) {
     std::array<long, kRows>& counts = bandCounts[static_cast<std::size_t>(band)];
     counts.fill(0);
     const int y1 = std::min(map.height, (band + 1) * kBandRows);
@@ -270,7 +270,7 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
 
 }  // namespace
 
-scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options) {
+core::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options) {
   return fromBgr8(heatmapPicture(map, options));
 }
 

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "ParallelBands.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 
@@ -43,7 +43,7 @@ inline void populateInParallel(void* data, std::size_t bytes) {
     const std::uintptr_t to = begin + pages * (t + 1) / threads * kHuge;
     if (to > from) ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE);
   };
-  forEachBand(static_cast<int>(threads), [&](int t) { piece(static_cast<unsigned>(t)); });
+  core::forEachBand(static_cast<int>(threads), [&](int t) { piece(static_cast<unsigned>(t)); });
 #else
   (void)data, (void)bytes, (void)kHuge, (void)kWorthIt;
 #endif

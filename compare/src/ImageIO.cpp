@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "AtomicWrite.hpp"
 #include "CvImage.hpp"
 #include "ExrCodec.hpp"
 #include "MappedFile.hpp"
 #include "PngCodec.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::compare {
 
@@ -29,7 +29,7 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-void checkImage(const scene::Image& image) {
+void checkImage(const core::Image& image) {
   if (image.width <= 0 || image.height <= 0) throw std::invalid_argument("writeImage: empty image");
   if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     throw std::invalid_argument("writeImage: rgba size does not match width x height x 4");
@@ -42,11 +42,11 @@ void checkImage(const scene::Image& image) {
 }
 
 // OpenEXR writes only to files, so it writes the temp file directly.
-void writeExr(const std::string& path, const scene::Image& image) {
-  writeAtomic(path, [&](const std::string& temp) { encodeExr(image, temp, path); });
+void writeExr(const std::string& path, const core::Image& image) {
+  core::writeAtomic(path, [&](const std::string& temp) { encodeExr(image, temp, path); });
 }
 
-void writePng(const std::string& path, const scene::Image& image) {
+void writePng(const std::string& path, const core::Image& image) {
   writeBgr8Png(path, toBgr8(image));
 }
 
@@ -54,13 +54,13 @@ void writePng(const std::string& path, const scene::Image& image) {
 
 void writeBgr8Png(const std::string& path, const cv::Mat& bgr) {
   if (bgr.type() != CV_8UC3) throw std::invalid_argument(path + ": expected a CV_8UC3 picture");
-  writeFileAtomic(path, encodeBgr8Png(bgr.data, bgr.cols, bgr.rows, bgr.step[0], path));
+  core::writeFileAtomic(path, encodeBgr8Png(bgr.data, bgr.cols, bgr.rows, bgr.step[0], path));
 }
 
-scene::Image readImage(const std::string& path) {
+core::Image readImage(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw scene::InputError(path, "", "is a directory, expected a PNG or EXR file");
+    throw core::InputError(path, "", "is a directory, expected a PNG or EXR file");
   // The file mapped, not copied (MappedFile.hpp); the decoders read it as memory.
   const MappedFile file(path);
   const std::string_view bytes = file.bytes();
@@ -68,14 +68,14 @@ scene::Image readImage(const std::string& path) {
   static constexpr unsigned char kExr[4] = {0x76, 0x2f, 0x31, 0x01};
   if (startsWith(bytes, kPng, sizeof kPng)) return decodePng(std::string(bytes), path);
   if (startsWith(bytes, kExr, sizeof kExr)) return decodeExr(bytes, path);
-  throw scene::InputError(path, "", "not a PNG or EXR image");
+  throw core::InputError(path, "", "not a PNG or EXR image");
 }
 
-void writeImage(const std::string& path, const scene::Image& image) {
+void writeImage(const std::string& path, const core::Image& image) {
   const std::string ext = lowerExtension(path);
   if (ext != ".png" && ext != ".exr")
-    throw scene::InputError(path, "",
-                            "unknown image extension '" + ext + "' (expected .png or .exr)");
+    throw core::InputError(path, "",
+                           "unknown image extension '" + ext + "' (expected .png or .exr)");
   checkImage(image);
   if (ext == ".exr") {
     writeExr(path, image);

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <cstring>
 
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::compare {
@@ -18,8 +18,7 @@ namespace phongdiff::compare {
 MappedFile::MappedFile(const std::string& path) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below anyway.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0)
-    throw scene::InputError(path, "", "cannot read: " + std::string(std::strerror(errno)));
+  if (fd < 0) throw core::InputError(path, "", "cannot read: " + std::string(std::strerror(errno)));
   struct stat st {};
   std::string error;
   if (::fstat(fd, &st) != 0)
@@ -28,8 +27,7 @@ MappedFile::MappedFile(const std::string& path) {
     error = "not a regular file";
   if (error.empty() && st.st_size > 0) {
     try {
-      scene::MemoryBudget::require(static_cast<std::uint64_t>(st.st_size), "reading the file",
-                                   path);
+      core::MemoryBudget::require(static_cast<std::uint64_t>(st.st_size), "reading the file", path);
     } catch (...) {
       ::close(fd);
       throw;
@@ -49,7 +47,7 @@ MappedFile::MappedFile(const std::string& path) {
     mapped_ = true;
   }
   ::close(fd);  // the mapping keeps the file
-  if (!error.empty()) throw scene::InputError(path, "", "cannot read: " + error);
+  if (!error.empty()) throw core::InputError(path, "", "cannot read: " + error);
 }
 
 MappedFile::~MappedFile() {

@@ -13,7 +13,7 @@ namespace phongdiff::compare {
 class MappedFile {
  public:
   // Opens and maps a regular file; its size counts in the memory budget like a read would.
-  // Throws scene::InputError(path, "", "cannot read: ...").
+  // Throws core::InputError(path, "", "cannot read: ...").
   explicit MappedFile(const std::string& path);
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;

@@ -4,7 +4,7 @@
 
 namespace phongdiff::compare {
 
-long countNonFinitePixels(const scene::Image& image) {
+long countNonFinitePixels(const core::Image& image) {
   long n = 0;
   for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4)
     if (!std::isfinite(image.rgba[i]) || !std::isfinite(image.rgba[i + 1]) ||

@@ -4,7 +4,7 @@
 
 #include "CvImage.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::compare {
 
@@ -24,7 +24,7 @@ cv::Mat enlarge(const cv::Mat& small, int zoom) {
   return out;
 }
 
-cv::Mat regionPicture(const scene::Image& image, const PictureRegion& r) {
+cv::Mat regionPicture(const core::Image& image, const PictureRegion& r) {
   const cv::Mat whole = toBgr8(image);
   return enlarge(whole(cv::Rect(r.x, r.y, r.width, r.height)), r.zoom);
 }
@@ -58,7 +58,7 @@ std::string fitText(const std::string& text, int width, double scale) {
 
 std::string cropCaption(const PictureRegion& r) {
   return "crop " + std::to_string(r.x) + "," + std::to_string(r.y) + " " +
-         scene::sizeText(r.width, r.height) + " x" + std::to_string(r.zoom);
+         core::sizeText(r.width, r.height) + " x" + std::to_string(r.zoom);
 }
 
 }  // namespace phongdiff::compare

@@ -8,7 +8,7 @@
 #include "phongdiff/compare/ErrorMap.hpp"
 #include "phongdiff/compare/PictureRegion.hpp"
 #include "phongdiff/compare/WorstPixels.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -29,7 +29,7 @@ inline std::uint8_t flagsAt(const ErrorMap& map, std::size_t i) {
 cv::Mat enlarge(const cv::Mat& small, int zoom);
 
 // The region of `image` as an 8-bit BGR picture (as its PNG would look), enlarged.
-cv::Mat regionPicture(const scene::Image& image, const PictureRegion& r);
+cv::Mat regionPicture(const core::Image& image, const PictureRegion& r);
 
 // Rings around the marked pixels that lie in the region, numbered 1.. in order (the
 // first, the largest error, drawn on top). White with a dark outline, to be seen on

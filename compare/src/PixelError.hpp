@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "phongdiff/scene/Image.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/Image.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::compare {
 
@@ -52,7 +52,7 @@ inline bool covered(const float* p) {
   return p[3] > 0.5f;
 }
 
-inline bool covered(const scene::Image& image, int x, int y) {
+inline bool covered(const core::Image& image, int x, int y) {
   return covered(image.pixel(x, y));
 }
 
@@ -60,18 +60,18 @@ inline bool pixelFinite(const float* p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
 }
 
-inline void requireSameSize(const scene::Image& a, const scene::Image& b) {
-  for (const scene::Image* image : {&a, &b})
+inline void requireSameSize(const core::Image& a, const core::Image& b) {
+  for (const core::Image* image : {&a, &b})
     if (image->width < 0 || image->height < 0 ||
         image->rgba.size() != static_cast<std::size_t>(image->width) * image->height * 4)
       throw std::invalid_argument("image: rgba size does not match width x height x 4");
-  for (const scene::Image* image : {&a, &b})
+  for (const core::Image* image : {&a, &b})
     if (!image->primitive.empty() &&
         image->primitive.size() != static_cast<std::size_t>(image->width) * image->height)
       throw std::invalid_argument("image: primitive size is neither 0 nor width x height");
   if (a.width != b.width || a.height != b.height)
-    throw scene::InputError("image sizes differ: " + scene::sizeText(a.width, a.height) + " vs " +
-                            scene::sizeText(b.width, b.height));
+    throw core::InputError("image sizes differ: " + core::sizeText(a.width, a.height) + " vs " +
+                           core::sizeText(b.width, b.height));
 }
 
 }  // namespace phongdiff::compare

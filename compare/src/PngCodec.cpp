@@ -13,8 +13,8 @@
 
 #include "HugePages.hpp"
 #include "Printable.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::compare {
 
@@ -99,10 +99,10 @@ void checkChunkLengths(const std::string& bytes, const std::string& path) {
     if (type == "IEND") return;
     if (length + 4 > left) {
       if (type == "IDAT") return;
-      throw scene::InputError(path, "byte " + std::to_string(at),
-                              "cannot decode image (chunk '" + printable(type, 8) + "' declares " +
-                                  std::to_string(length) + " bytes; the file has " +
-                                  std::to_string(left) + " left)");
+      throw core::InputError(path, "byte " + std::to_string(at),
+                             "cannot decode image (chunk '" + printable(type, 8) + "' declares " +
+                                 std::to_string(length) + " bytes; the file has " +
+                                 std::to_string(left) + " left)");
     }
     at += 12 + static_cast<std::size_t>(length);
   }
@@ -191,7 +191,7 @@ std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, in
   return bytes;
 }
 
-scene::Image decodePng(const std::string& bytes, const std::string& path) {
+core::Image decodePng(const std::string& bytes, const std::string& path) {
   checkChunkLengths(bytes, path);
   PngState state;
   state.data = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -208,16 +208,16 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
 
   Layout layout;
   if (!readHeader(reader.png, reader.info, &layout))
-    throw scene::InputError(
+    throw core::InputError(
         path, "",
         std::string("cannot decode image (libpng: ") + printable(state.message, 200) + ")");
   const std::uint64_t bytesPerPixel = layout.bitDepth == 16 ? 8 : 4;
   if ((layout.bitDepth != 8 && layout.bitDepth != 16) ||
       layout.rowBytes != layout.width * bytesPerPixel)
-    throw scene::InputError(path, "", "cannot decode image (unexpected layout after expansion)");
+    throw core::InputError(path, "", "cannot decode image (unexpected layout after expansion)");
   // The decoded RGBA rows and our float RGBA image, before either is allocated.
-  scene::MemoryBudget::require(
-      scene::MemoryBudget::product(layout.width, layout.height, bytesPerPixel + 16),
+  core::MemoryBudget::require(
+      core::MemoryBudget::product(layout.width, layout.height, bytesPerPixel + 16),
       "decoding " + std::to_string(layout.width) + "x" + std::to_string(layout.height) +
           " pixels (" + std::to_string(bytesPerPixel + 16) + " bytes each)",
       path);
@@ -225,11 +225,11 @@ scene::Image decodePng(const std::string& bytes, const std::string& path) {
   std::vector<png_bytep> rows(layout.height);
   for (png_uint_32 y = 0; y < layout.height; ++y) rows[y] = pixels.data() + y * layout.rowBytes;
   if (!readRows(reader.png, rows.data()))
-    throw scene::InputError(
+    throw core::InputError(
         path, "",
         std::string("cannot decode image (libpng: ") + printable(state.message, 200) + ")");
 
-  scene::Image image(static_cast<int>(layout.width), static_cast<int>(layout.height));
+  core::Image image(static_cast<int>(layout.width), static_cast<int>(layout.height));
   const std::size_t values = image.rgba.size();
   if (layout.bitDepth == 8) {
     for (std::size_t i = 0; i < values; ++i) image.rgba[i] = static_cast<float>(pixels[i] / 255.0);

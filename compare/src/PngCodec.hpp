@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
 // `bytes` is the whole file. Every colour type and bit depth: grey becomes R = G = B,
 // a palette its colours, tRNS an alpha channel; values are divided by 255 or 65535 (no
-// gamma applied); alpha is 1 when the file has none. Throws scene::InputError.
-scene::Image decodePng(const std::string& bytes, const std::string& path);
+// gamma applied); alpha is 1 when the file has none. Throws core::InputError.
+core::Image decodePng(const std::string& bytes, const std::string& path);
 
 // An 8-bit RGB PNG of `height` rows of `width` BGR pixels, row y at bgr + y * stride, with
 // the settings of OpenCV's encoder (filter Sub, zlib level 1, the RLE strategy): the same

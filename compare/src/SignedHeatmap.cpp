@@ -178,8 +178,8 @@ cv::Mat signedHeatmapPicture(const ErrorMap& map, const HeatmapOptions& options,
 
 }  // namespace
 
-scene::Image renderSignedHeatmap(const ErrorMap& map, const HeatmapOptions& options,
-                                 const std::array<std::string, 2>& labels) {
+core::Image renderSignedHeatmap(const ErrorMap& map, const HeatmapOptions& options,
+                                const std::array<std::string, 2>& labels) {
   return fromBgr8(signedHeatmapPicture(map, options, labels));
 }
 

@@ -1,5 +1,5 @@
 #include "phongdiff/compare/StructuralSimilarity.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <string>
 #include <thread>
 
-#include "ParallelBands.hpp"
 #include "PixelError.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 namespace {
@@ -117,13 +117,13 @@ struct Workspace {
 };
 
 struct Job {
-  const scene::Image* a;
-  const scene::Image* b;
+  const core::Image* a;
+  const core::Image* b;
   Weights g;
   std::vector<double>* row_sums;  // [channel][y]: sum of S over the cropped columns of row y
   std::vector<long>* row_counts;  // [y]: the pixels of row y in those sums
   float* map;                     // nullptr, or width x height
-  const scene::Image* mask;       // nullptr, or pixels with R > 0.5 left out of the sums
+  const core::Image* mask;        // nullptr, or pixels with R > 0.5 left out of the sums
 };
 
 // Columns [x0, x0 + n) of one strip.
@@ -232,13 +232,13 @@ int threadCount(int requested, int height) {
 
 }  // namespace
 
-SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Image& b,
+SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image& b,
                                         const SsimOptions& options) {
   requireSameSize(a, b);
   if (a.width < kSsimMinSide || a.height < kSsimMinSide)
-    throw scene::InputError(
-        "SSIM needs images of at least " + scene::sizeText(kSsimMinSide, kSsimMinSide) +
-        " pixels (its Gaussian window), got " + scene::sizeText(a.width, a.height));
+    throw core::InputError(
+        "SSIM needs images of at least " + core::sizeText(kSsimMinSide, kSsimMinSide) +
+        " pixels (its Gaussian window), got " + core::sizeText(a.width, a.height));
   const int w = a.width;
   const int h = a.height;
   SsimResult result;
@@ -247,9 +247,9 @@ SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Imag
   for (auto& r : row_sums) r.assign(static_cast<std::size_t>(h), 0.0);
   if (options.mask && (options.mask->width != w || options.mask->height != h ||
                        options.mask->rgba.size() != static_cast<std::size_t>(w) * h * 4))
-    throw scene::InputError(
-        "mask size differs: " + scene::sizeText(options.mask->width, options.mask->height) +
-        " vs the images' " + scene::sizeText(w, h));
+    throw core::InputError(
+        "mask size differs: " + core::sizeText(options.mask->width, options.mask->height) +
+        " vs the images' " + core::sizeText(w, h));
   std::vector<long> row_counts(static_cast<std::size_t>(h), 0);
   const Job job{&a,          &b,          gaussianWeights(),
                 row_sums,    &row_counts, options.map ? result.map.data() : nullptr,
@@ -265,7 +265,7 @@ SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Imag
     ws.ssim.resize(static_cast<std::size_t>(strip));
   }
   const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / n); };
-  forEachBand(
+  core::forEachBand(
       n,
       [&](int i) {
         runBand(job, workspaces[static_cast<std::size_t>(i)], bandStart(i), bandStart(i + 1));
@@ -286,7 +286,7 @@ SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Imag
   return result;
 }
 
-double structuralSimilarity(const scene::Image& a, const scene::Image& b,
+double structuralSimilarity(const core::Image& a, const core::Image& b,
                             const SsimOptions& options) {
   return structuralSimilarityDetailed(a, b, options).ssim;
 }

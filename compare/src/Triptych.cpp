@@ -1,4 +1,5 @@
 #include "phongdiff/compare/Triptych.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
@@ -7,7 +8,6 @@
 #include "PictureDrawing.hpp"
 #include "PixelError.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
 
 namespace phongdiff::compare {
 
@@ -31,12 +31,12 @@ void caption(cv::Mat& out, const std::string& s, int x, int width) {
 
 namespace {
 
-cv::Mat triptychPicture(const scene::Image& a, const scene::Image& b, const ErrorMap& map,
+cv::Mat triptychPicture(const core::Image& a, const core::Image& b, const ErrorMap& map,
                         const std::array<std::string, 3>& labels, const HeatmapOptions& options) {
   requireSameSize(a, b);
   if (map.width != a.width || map.height != a.height)
-    throw scene::InputError("image sizes differ: " + scene::sizeText(a.width, a.height) + " vs " +
-                            scene::sizeText(map.width, map.height) + " (error map)");
+    throw core::InputError("image sizes differ: " + core::sizeText(a.width, a.height) + " vs " +
+                           core::sizeText(map.width, map.height) + " (error map)");
   const HeatmapLayout l = heatmapLayout(a.width, a.height, options);
   const cv::Mat heat = toBgr8(renderHeatmap(map, options));
   const int panel_w = l.map_width, panel_h = l.map_height;
@@ -44,7 +44,7 @@ cv::Mat triptychPicture(const scene::Image& a, const scene::Image& b, const Erro
   const int height = kCaption + std::max(panel_h, l.height) + kMargin;
   cv::Mat out(height, width, CV_8UC3, kBackground);
   const int xs[3] = {kMargin, kMargin * 2 + panel_w, kMargin * 3 + panel_w * 2};
-  const scene::Image* images[2] = {&a, &b};
+  const core::Image* images[2] = {&a, &b};
   // The heatmap's marks on A and B too: where to look in the renders themselves.
   const std::vector<MarkedPixel> marks = worstPixels(map, options.marks);
   for (int i = 0; i < 2; ++i) {
@@ -59,13 +59,13 @@ cv::Mat triptychPicture(const scene::Image& a, const scene::Image& b, const Erro
 
 }  // namespace
 
-scene::Image renderTriptych(const scene::Image& a, const scene::Image& b, const ErrorMap& map,
-                            const std::array<std::string, 3>& labels,
-                            const HeatmapOptions& options) {
+core::Image renderTriptych(const core::Image& a, const core::Image& b, const ErrorMap& map,
+                           const std::array<std::string, 3>& labels,
+                           const HeatmapOptions& options) {
   return fromBgr8(triptychPicture(a, b, map, labels, options));
 }
 
-void writeTriptych(const std::string& path, const scene::Image& a, const scene::Image& b,
+void writeTriptych(const std::string& path, const core::Image& a, const core::Image& b,
                    const ErrorMap& map, const std::array<std::string, 3>& labels,
                    const HeatmapOptions& options) {
   writeBgr8Png(path, triptychPicture(a, b, map, labels, options));

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "ParallelBands.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 
@@ -20,7 +20,7 @@ std::vector<MarkedPixel> worstPixels(const ErrorMap& map, int n, int spacing) {
   const int bands = (map.height + kBandRows - 1) / kBandRows;
   std::vector<MarkedPixel> bandBest(static_cast<std::size_t>(bands));
   for (int k = 0; k < n; ++k) {
-    forEachBand(bands, [&](int band) {
+    core::forEachBand(bands, [&](int band) {
       MarkedPixel best;
       const int y1 = std::min(map.height, (band + 1) * kBandRows);
       for (int y = band * kBandRows; y < y1; ++y) {

@@ -1,11 +1,11 @@
 #include "phongdiff/diagnose/Diagnosis.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <cmath>
 #include <cstdio>
 
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/diagnose/VariantRenderer.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::diagnose {
 
@@ -21,11 +21,11 @@ bool nearColour(const float* p, const float* q) {
 // has the variant's background colour; one of that colour takes the variant's coverage
 // where the variant shows the same colour there (they agree). So the coverage class holds
 // the pixels drawn in one image and background in the other, as with two renders.
-scene::Image withCoverage(const scene::Image& user, const scene::Image& variant,
-                          const float* variantBackground) {
+core::Image withCoverage(const core::Image& user, const core::Image& variant,
+                         const float* variantBackground) {
   for (std::size_t i = 3; i < user.rgba.size(); i += 4)
     if (user.rgba[i] <= 0.5f) return user;  // it has its own coverage
-  scene::Image out = user;
+  core::Image out = user;
   for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
     const float* u = &out.rgba[i];
     if (!nearColour(u, variantBackground)) continue;  // drawn: covered (alpha 1)
@@ -36,8 +36,8 @@ scene::Image withCoverage(const scene::Image& user, const scene::Image& variant,
 }
 
 // The scene's background as the variant's image shows it (its value mistakes applied).
-scene::Image backgroundOf(const Variant& v, const scene::Scene& scene) {
-  scene::Image background(1, 1);
+core::Image backgroundOf(const Variant& v, const scene::Scene& scene) {
+  core::Image background(1, 1);
   for (int k = 0; k < 3; ++k) background.rgba[k] = static_cast<float>(scene.image.background[k]);
   v.applyImageMistakes(background);
   return background;
@@ -45,7 +45,7 @@ scene::Image backgroundOf(const Variant& v, const scene::Scene& scene) {
 
 // The comparison of the user's image with a variant: over_threshold_pixels counts, in
 // every set of figures, the pixels that do not match.
-compare::Comparison compareWith(const scene::Image& user, const scene::Image& variant) {
+compare::Comparison compareWith(const core::Image& user, const core::Image& variant) {
   return compare::compare(user, variant, {.over_threshold = kMatchedError, .ssim = false});
 }
 
@@ -147,12 +147,12 @@ nlohmann::json Diagnosis::toJson() const {
           {"residual", residual.toJson()}};
 }
 
-Diagnosis diagnose(const scene::Scene& scene, const scene::Image& user,
+Diagnosis diagnose(const scene::Scene& scene, const core::Image& user,
                    const DiagnoseOptions& options) {
   if (scene.image.width != user.width || scene.image.height != user.height)
-    throw scene::InputError(
-        "diagnose: the scene is " + scene::sizeText(scene.image.width, scene.image.height) +
-        " and the image " + scene::sizeText(user.width, user.height) + "; expected the same size");
+    throw core::InputError(
+        "diagnose: the scene is " + core::sizeText(scene.image.width, scene.image.height) +
+        " and the image " + core::sizeText(user.width, user.height) + "; expected the same size");
   const auto say = [&options](const std::string& line) {
     if (options.progress) options.progress(line);
   };
@@ -162,8 +162,8 @@ Diagnosis diagnose(const scene::Scene& scene, const scene::Image& user,
   const std::vector<Variant>& variants = options.variants.variants();
   say("rendering and comparing " + std::to_string(variants.size()) + " variants");
   for (const Variant& v : variants) {
-    const scene::Image image = renderer.render(v);
-    const scene::Image seen = withCoverage(user, image, backgroundOf(v, scene).rgba.data());
+    const core::Image image = renderer.render(v);
+    const core::Image seen = withCoverage(user, image, backgroundOf(v, scene).rgba.data());
     const compare::Comparison c = compareWith(seen, image);
     VariantResult r{v, c.metrics, c.metrics.all.pixels - c.metrics.all.over_threshold_pixels, {}};
     const double pixels = double(user.width) * user.height;

@@ -93,7 +93,7 @@ std::string Variant::renderKey() const {
   return Variant(renderMistakes).name();
 }
 
-void Variant::applyImageMistakes(scene::Image& render) const {
+void Variant::applyImageMistakes(core::Image& render) const {
   // The writer first (it works on the shaded values), then the encoding, the channel
   // order and last where the pixels land.
   if (has(Mistake::Wrap))

@@ -22,7 +22,7 @@ scene::Scene withFlippedNormals(const scene::Scene& scene) {
 VariantRenderer::VariantRenderer(const scene::Scene& scene, const scene::RenderOptions& correct)
     : scene_(scene), correct_(correct) {}
 
-scene::Image VariantRenderer::render(const Variant& variant) {
+core::Image VariantRenderer::render(const Variant& variant) {
   const std::string key = variant.renderKey();
   auto it = cache_.find(key);
   if (it == cache_.end()) {
@@ -32,7 +32,7 @@ scene::Image VariantRenderer::render(const Variant& variant) {
     renderer.prepare(flipped ? *flipped : scene_, variant.renderOptions(correct_));
     it = cache_.emplace(key, renderer.render()).first;
   }
-  scene::Image image = it->second;
+  core::Image image = it->second;
   variant.applyImageMistakes(image);
   return image;
 }

@@ -5,7 +5,7 @@
 #include "Promises.hpp"
 #include "Scratch.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::fuzz {
 
@@ -14,10 +14,10 @@ namespace {
 Outcome readImageFile(Bytes data, const std::string& name, bool unitRange) {
   const std::string path = writeScratchFile(
       name, std::string_view(reinterpret_cast<const char*>(data.data()), data.size()));
-  scene::Image image;
+  core::Image image;
   try {
     image = compare::readImage(path);
-  } catch (const scene::InputError&) {
+  } catch (const core::InputError&) {
     return Outcome::kRefused;
   }
   checkImage(image, name, unitRange);

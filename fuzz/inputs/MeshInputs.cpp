@@ -4,7 +4,7 @@
 #include "FuzzInputs.hpp"
 #include "Promises.hpp"
 #include "Scratch.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::fuzz {
@@ -27,7 +27,7 @@ Outcome checked(const scene::Mesh& mesh, const std::string& where) {
 Outcome objReaderInput(Bytes data) {
   try {
     return checked(scene::parseObj(asText(data), "fuzz.obj"), "fuzz.obj");
-  } catch (const scene::InputError&) {
+  } catch (const core::InputError&) {
     return Outcome::kRefused;
   }
 }
@@ -35,7 +35,7 @@ Outcome objReaderInput(Bytes data) {
 Outcome offReaderInput(Bytes data) {
   try {
     return checked(scene::parseOff(asText(data), "fuzz.off"), "fuzz.off");
-  } catch (const scene::InputError&) {
+  } catch (const core::InputError&) {
     return Outcome::kRefused;
   }
 }
@@ -46,7 +46,7 @@ Outcome meshImportInput(Bytes data) {
   const std::string path = writeScratchFile(name, asText(data.subspan(1)));
   try {
     return checked(scene::importMesh(path), name);
-  } catch (const scene::InputError&) {
+  } catch (const core::InputError&) {
     return Outcome::kRefused;
   }
 }

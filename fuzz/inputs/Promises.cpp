@@ -52,7 +52,7 @@ void checkScene(const scene::Scene& scene) {
   if (!frustum) broken(scene.sourcePath, "the frustum is empty or not finite");
 }
 
-void checkImage(const scene::Image& image, const std::string& where, bool unitRange) {
+void checkImage(const core::Image& image, const std::string& where, bool unitRange) {
   if (image.width <= 0 || image.height <= 0) broken(where, "the image is empty");
   if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     broken(where, "rgba does not have 4 floats per pixel");

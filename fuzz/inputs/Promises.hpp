@@ -4,7 +4,7 @@
 // throws BrokenPromise naming the input and what is wrong.
 #include <string>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
 namespace phongdiff::fuzz {
@@ -19,6 +19,6 @@ void checkScene(const scene::Scene& scene);
 // width x height > 0, 4 floats per pixel, triangle ids absent or one per pixel and
 // >= -1; `unitRange`: each in [0, 1] (PNG). An EXR may hold NaN and Inf: compare
 // classifies them as a difference of their own.
-void checkImage(const scene::Image& image, const std::string& where, bool unitRange);
+void checkImage(const core::Image& image, const std::string& where, bool unitRange);
 
 }  // namespace phongdiff::fuzz

@@ -6,8 +6,8 @@
 #include "FuzzInputs.hpp"
 #include "Promises.hpp"
 #include "Scratch.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
 
@@ -41,11 +41,11 @@ void renderFinite(const scene::Scene& s, software::Precision precision,
   static software::SoftwareRenderer doubleRenderer(software::Precision::Double);
   software::SoftwareRenderer& r =
       precision == software::Precision::Float ? floatRenderer : doubleRenderer;
-  scene::Image image;
+  core::Image image;
   try {
     r.prepare(s, options);
     image = r.render();
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     throw BrokenPromise(std::string("the loader accepted a scene the renderer refused: ") +
                         e.what());
   }
@@ -60,7 +60,7 @@ Outcome sceneLoaderInput(Bytes data) {
   scene::Scene s;
   try {
     s = scene::loadScene(path);
-  } catch (const scene::InputError&) {
+  } catch (const core::InputError&) {
     return Outcome::kRefused;
   }
   checkScene(s);

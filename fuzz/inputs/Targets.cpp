@@ -5,12 +5,12 @@
 
 #include "FuzzInputs.hpp"
 #include "Scratch.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::fuzz {
 
 void setUpFuzzing() {
-  scene::MemoryBudget::setLimit(kFuzzMemoryBudget);
+  core::MemoryBudget::setLimit(kFuzzMemoryBudget);
   // Scenes in the corpus name these mesh files; they sit beside scene.json.
   const std::filesystem::path meshes = PHONGDIFF_FUZZ_SCENE_MESHES;
   std::error_code ec;

@@ -1,11 +1,11 @@
 #include "phongdiff/gl_reference/GlMemoryNeed.hpp"
 
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::gl_reference {
 
 std::uint64_t glMemoryNeed(const scene::Scene& scene) {
-  using scene::MemoryBudget;
+  using core::MemoryBudget;
   // The context, llvmpipe and its JIT: about 100 MiB before the first draw.
   const std::uint64_t context = std::uint64_t(128) << 20;
   // FBO 24 B, readback 20 B and the returned image 20 B per pixel (measured 47 B in all).

@@ -142,7 +142,7 @@ void GlRenderer::State::draw(const ShadingProgram& p, bool depthTest) const {
   }
 }
 
-scene::Image GlRenderer::render() {
+core::Image GlRenderer::render() {
   if (!state_) throw GlError("GlRenderer::render() called before prepare()");
   context_->makeCurrent();
   State& s = *state_;
@@ -157,7 +157,7 @@ scene::Image GlRenderer::render() {
   const int h = fb.height();
   const std::vector<float> rgba = fb.readColor();
   const std::vector<std::int32_t> ids = fb.readTriangleIds();
-  scene::Image image(w, h);
+  core::Image image(w, h);
   image.primitive.resize(static_cast<std::size_t>(w) * h);
   // GL row 0 is the bottom; the image's row 0 is the top.
   for (int y = 0; y < h; ++y) {

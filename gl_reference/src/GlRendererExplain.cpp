@@ -4,8 +4,8 @@
 // PHONGDIFF_PEEL peel the pixel history one fragment per pass in draw order.
 #include "GlContext.hpp"
 #include "GlRendererState.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/scene/TermRecorder.hpp"
 
 namespace phongdiff::gl_reference {
@@ -27,8 +27,8 @@ scene::RendererExplanation GlRenderer::explain(const scene::Scene& world, int x,
   State& s = *state_;
   const int w = s.framebuffer->width(), h = s.framebuffer->height();
   if (x < 0 || y < 0 || x >= w || y >= h)
-    throw scene::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
-                            ": outside the " + scene::sizeText(w, h) + " image");
+    throw core::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
+                           ": outside the " + core::sizeText(w, h) + " image");
   context_->makeCurrent();
   if (!s.explainFramebuffer) {
     s.explainFramebuffer.emplace(w, h, kExplainAttachments);

@@ -1,4 +1,5 @@
 #include "phongdiff/perf/BenchMatrix.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <thread>
 
@@ -155,7 +156,7 @@ std::vector<BenchCase> benchCases(const BenchOptions& o) {
   for (int side = o.quick ? 64 : 256; side <= lastSide; side *= 2) {
     BenchCase c;
     c.group = "pixels";
-    c.name = "sphere 16384 triangles at " + scene::sizeText(side, side);
+    c.name = "sphere 16384 triangles at " + core::sizeText(side, side);
     c.load = [side] { return sweepSphere(65, 128, side, side); };
     c.rows = sweepRows();
     cases.push_back(std::move(c));

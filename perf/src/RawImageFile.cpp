@@ -26,7 +26,7 @@ void get(std::ifstream& in, std::vector<T>& v, std::uint64_t limit) {
 
 }  // namespace
 
-void writeRawImage(const std::string& path, const scene::Image& image) {
+void writeRawImage(const std::string& path, const core::Image& image) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   const std::int32_t size[2] = {image.width, image.height};
   out.write(reinterpret_cast<const char*>(size), sizeof size);
@@ -35,12 +35,12 @@ void writeRawImage(const std::string& path, const scene::Image& image) {
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
-scene::Image readRawImage(const std::string& path) {
+core::Image readRawImage(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::int32_t size[2] = {0, 0};
   in.read(reinterpret_cast<char*>(size), sizeof size);
   if (!in || size[0] <= 0 || size[1] <= 0) throw std::runtime_error(path + ": not a raw image");
-  scene::Image image;
+  core::Image image;
   image.width = size[0];
   image.height = size[1];
   const std::uint64_t pixels = static_cast<std::uint64_t>(size[0]) * size[1];

@@ -26,7 +26,7 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// The parent blocks these for its cleanup thread (compare::CleanupOnSignal); a row's
+// The parent blocks these for its cleanup thread (core::CleanupOnSignal); a row's
 // process dies of them as any program would.
 void defaultSignals() {
   sigset_t set;
@@ -45,7 +45,7 @@ json measure(const scene::Scene& s, const RowSpec& row, const RowContext& ctx) {
   const auto prepareStart = Clock::now();
   renderer->prepare(s, row.options);
   const double prepareMs = msSince(prepareStart);
-  scene::Image image;
+  core::Image image;
   for (int i = 0; i < ctx.warmup; ++i) renderer->renderInto(image);
   std::vector<double> ms;
   const auto rowStart = Clock::now();
@@ -66,7 +66,7 @@ json measure(const scene::Scene& s, const RowSpec& row, const RowContext& ctx) {
   if (row.isLlvmpipe()) writeRawImage(ctx.llvmpipeImage, image);
   const auto against = [&image](const std::string& path) -> json {
     if (!std::filesystem::exists(path)) return nullptr;
-    const scene::Image reference = readRawImage(path);
+    const core::Image reference = readRawImage(path);
     return errorFigures(compare::compare(image, reference, {.ssim = false}).metrics).toJson();
   };
   out["vs_oracle"] = row.isOracle() ? json() : against(ctx.oracleImage);

@@ -4,7 +4,7 @@
 #include <set>
 #include <sstream>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::report {
 
@@ -32,13 +32,13 @@ void validateAccuracyBounds(const json& bounds, const std::string& file) {
   static const std::set<std::string> keys = {"why", "max_coverage_px_vs_gl",
                                              "max_visibility_px_vs_gl", "min_psnr_vs_gl_db",
                                              "min_psnr_vs_oracle_db"};
-  if (!bounds.is_object()) throw scene::InputError(file, "/", "expected an object of scene names");
+  if (!bounds.is_object()) throw core::InputError(file, "/", "expected an object of scene names");
   for (const auto& [name, entry] : bounds.items()) {
-    if (!entry.is_object()) throw scene::InputError(file, "/" + name, "expected an object");
+    if (!entry.is_object()) throw core::InputError(file, "/" + name, "expected an object");
     for (const auto& [key, value] : entry.items()) {
-      if (!keys.count(key)) throw scene::InputError(file, "/" + name + "/" + key, "unknown bound");
+      if (!keys.count(key)) throw core::InputError(file, "/" + name + "/" + key, "unknown bound");
       if (key != "why" && !value.is_number())
-        throw scene::InputError(file, "/" + name + "/" + key, "expected a number");
+        throw core::InputError(file, "/" + name + "/" + key, "expected a number");
     }
   }
 }

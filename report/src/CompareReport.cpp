@@ -4,7 +4,7 @@
 
 namespace phongdiff::report {
 
-void writeCompareReport(const compare::OutputDirectory& out, const std::string& title,
+void writeCompareReport(const core::OutputDirectory& out, const std::string& title,
                         const std::string& caseName, const compare::Comparison& comparison,
                         const Verdict& verdict, const Tolerance& tolerance,
                         const std::string& labelA, const std::string& labelB) {

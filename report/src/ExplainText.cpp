@@ -2,14 +2,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/ExplainReport.hpp"
-#include "phongdiff/scene/TextFormat.hpp"
 
 namespace phongdiff::report {
 
 namespace {
 
-using scene::formatText;
+using core::formatText;
 
 // One RGB row of the terms table: three aligned columns.
 std::string rgb(const glm::dvec3& v) {

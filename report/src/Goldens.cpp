@@ -1,4 +1,5 @@
 #include "phongdiff/report/Goldens.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -6,10 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::report {
 
@@ -59,7 +59,7 @@ nlohmann::json Goldens::optionsJson(const SuiteCase& c) {
 
 std::string Goldens::fileHash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw scene::InputError(path, "", "cannot read the file");
+  if (!in) throw core::InputError(path, "", "cannot read the file");
   std::uint64_t h = 0xcbf29ce484222325ull;
   char buf[65536];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
@@ -85,18 +85,18 @@ nlohmann::json Goldens::metadata(const SuiteCase& c, const std::string& descript
                       {"options", optionsJson(c)},
                       {"phongdiff_version", version}};
   j["size"] =
-      c.size ? nlohmann::json(scene::sizeText(c.size->first, c.size->second)) : nlohmann::json();
+      c.size ? nlohmann::json(core::sizeText(c.size->first, c.size->second)) : nlohmann::json();
   return j;
 }
 
-void Goldens::write(const SuiteCase& c, const scene::Image& image, const nlohmann::json& metadata) {
+void Goldens::write(const SuiteCase& c, const core::Image& image, const nlohmann::json& metadata) {
   std::error_code ec;
   fs::create_directories(fs::path(c.golden).parent_path(), ec);
   if (ec)
-    throw scene::InputError(fs::path(c.golden).parent_path().string(), "",
-                            "cannot create the goldens directory: " + ec.message());
+    throw core::InputError(fs::path(c.golden).parent_path().string(), "",
+                           "cannot create the goldens directory: " + ec.message());
   compare::writeImage(c.golden, image);
-  compare::writeTextFileAtomic(metadataPath(c), metadata.dump(2) + "\n");
+  core::writeTextFileAtomic(metadataPath(c), metadata.dump(2) + "\n");
 }
 
 }  // namespace phongdiff::report

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "HtmlText.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
 
 namespace phongdiff::report {
 
@@ -499,7 +499,7 @@ void writeHtmlReport(const std::string& path, const std::string& title,
                      const std::vector<CaseResult>& cases, const HtmlOptions& options) {
   HtmlOptions o = options;
   if (o.image_dir.empty()) o.image_dir = std::filesystem::path(path).parent_path().string();
-  compare::writeTextFileAtomic(path, htmlReport(title, cases, o));
+  core::writeTextFileAtomic(path, htmlReport(title, cases, o));
 }
 
 CaseResult caseResultFrom(const std::string& name, const nlohmann::json& metrics,
@@ -520,7 +520,7 @@ CaseResult caseResultFrom(const std::string& name, const nlohmann::json& metrics
 }
 
 CaseResult comparisonCase(const std::string& name, const compare::Comparison& comparison,
-                          const scene::Image& a, const scene::Image& b, const Tolerance& tolerance,
+                          const core::Image& a, const core::Image& b, const Tolerance& tolerance,
                           const CaseImages& images, double seconds) {
   CaseResult c = caseResultFrom(name, comparison.toJson(), judge(comparison, a, b, tolerance),
                                 tolerance, images);

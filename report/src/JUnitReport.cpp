@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "HtmlText.hpp"
-#include "phongdiff/compare/AtomicFile.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
 
 namespace phongdiff::report {
 
@@ -96,7 +96,7 @@ std::string junitXml(const std::string& suiteName, const std::vector<CaseResult>
 
 void writeJUnit(const std::string& path, const std::string& suiteName,
                 const std::vector<CaseResult>& cases) {
-  compare::writeTextFileAtomic(path, junitXml(suiteName, cases));
+  core::writeTextFileAtomic(path, junitXml(suiteName, cases));
 }
 
 }  // namespace phongdiff::report

@@ -15,7 +15,7 @@ bool matches(const float* p, const float* q, double threshold) {
 }
 
 // Whether `from`'s pixel (x, y) has a match in `in` within the radius.
-bool hasMatch(const scene::Image& from, const scene::Image& in, int x, int y, int radius,
+bool hasMatch(const core::Image& from, const core::Image& in, int x, int y, int radius,
               double threshold) {
   const float* p = from.pixel(x, y);
   if (matches(p, in.pixel(x, y), threshold)) return true;  // the common case, first
@@ -29,7 +29,7 @@ bool hasMatch(const scene::Image& from, const scene::Image& in, int x, int y, in
 
 }  // namespace
 
-long countPositionDeviationFailures(const scene::Image& a, const scene::Image& b, int radius,
+long countPositionDeviationFailures(const core::Image& a, const core::Image& b, int radius,
                                     double threshold, const std::vector<std::uint8_t>& excluded) {
   long failures = 0;
   for (int y = 0; y < a.height; ++y) {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::report {
 
@@ -11,7 +11,7 @@ namespace phongdiff::report {
 // the image border) whose R, G and B are each within `threshold` of it, or b's pixel none
 // of a's: dEQP's intThresholdPositionDeviationCompare, both ways. A NaN/Inf value matches
 // nothing. Pixels with `excluded[i] != 0` are not counted (an empty mask excludes none).
-long countPositionDeviationFailures(const scene::Image& a, const scene::Image& b, int radius,
+long countPositionDeviationFailures(const core::Image& a, const core::Image& b, int radius,
                                     double threshold, const std::vector<std::uint8_t>& excluded);
 
 }  // namespace phongdiff::report

@@ -1,4 +1,5 @@
 #include "phongdiff/report/RegressRun.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -8,12 +9,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "phongdiff/compare/AtomicFile.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/report/Goldens.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
 #include "phongdiff/report/JUnitReport.hpp"
@@ -23,7 +25,6 @@
 #include "phongdiff/report/Suite.hpp"
 #include "phongdiff/report/Verdict.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::report {
@@ -33,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Rendered {
-  scene::Image image;
+  core::Image image;
   std::string description;
 };
 
@@ -77,8 +78,8 @@ struct CommandDir {
 
 // The tested image of a command case: runs the command and reads its {out}. A failing
 // command or an unreadable output is the case's error, not the suite's.
-std::optional<scene::Image> runCommandCase(const SuiteCase& c, const scene::Scene& s,
-                                           const Suite& suite, RegressRecord& rec) {
+std::optional<core::Image> runCommandCase(const SuiteCase& c, const scene::Scene& s,
+                                          const Suite& suite, RegressRecord& rec) {
   CommandDir dir;
   const std::string out = (dir.path / (c.name + c.outExtension)).string();
   rec.command = substitutePlaceholders(c.command, {{"scene", fs::absolute(c.scene).string()},
@@ -99,7 +100,7 @@ std::optional<scene::Image> runCommandCase(const SuiteCase& c, const scene::Scen
   }
   try {
     return compare::readImage(out);
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     rec.result.error = std::string("the command's {out} image is unreadable: ") + e.what();
     return std::nullopt;
   }
@@ -140,13 +141,13 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     for (const SuiteCase& c : suite.cases) names += (names.empty() ? "" : ", ") + c.name;
     bool exists = false;
     for (const SuiteCase& c : suite.cases) exists = exists || c.name == o.caseName;
-    throw scene::InputError("--case: " +
-                            (exists ? "case '" + o.caseName + "' is not in shard " + o.shard->text()
-                                    : "no case '" + o.caseName.substr(0, 40) + "' in " + o.suite +
-                                          " (its cases: " + names + ")"));
+    throw core::InputError("--case: " +
+                           (exists ? "case '" + o.caseName + "' is not in shard " + o.shard->text()
+                                   : "no case '" + o.caseName.substr(0, 40) + "' in " + o.suite +
+                                         " (its cases: " + names + ")"));
   }
 
-  compare::OutputDirectory out(o.out, outputNames(suite));
+  core::OutputDirectory out(o.out, outputNames(suite));
   // Every scene is loaded before anything is rendered or written: a bad scene is the
   // suite's fault (exit 2) and must not leave some goldens rewritten.
   std::vector<scene::Scene> scenes;
@@ -176,7 +177,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     r.label_a = "golden (" + c.goldenMaker() + ")";
     r.label_b = c.command.empty() ? "rendered (" + c.renderer + ")" : "outside command";
 
-    std::optional<scene::Image> tested;
+    std::optional<core::Image> tested;
     if (c.command.empty()) {
       Rendered rendered = renderCase(c, s, c.renderer, make);
       rec.description = rendered.description;
@@ -198,7 +199,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     if (!Goldens::exists(c) && o.update != GoldenUpdate::kNone) storeGolden("written");
 
     // Compares the tested image with the golden as it is now on disk.
-    std::optional<scene::Image> golden;
+    std::optional<core::Image> golden;
     const auto judgeNow = [&]() {
       golden.reset();
       r.metrics = nullptr;
@@ -211,13 +212,13 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       }
       try {
         golden = compare::readImage(c.golden);
-      } catch (const scene::InputError& e) {
+      } catch (const core::InputError& e) {
         r.error = std::string("the golden is unreadable: ") + e.what();
         return;
       }
       if (golden->width != tested->width || golden->height != tested->height) {
-        r.error = "image sizes differ: golden " + scene::sizeText(golden->width, golden->height) +
-                  " vs " + scene::sizeText(tested->width, tested->height);
+        r.error = "image sizes differ: golden " + core::sizeText(golden->width, golden->height) +
+                  " vs " + core::sizeText(tested->width, tested->height);
         return;
       }
       const compare::Comparison cmp =
@@ -264,7 +265,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
   for (const RegressRecord& rec : records) results.push_back(rec.result);
   out.write("junit.xml", [&](const std::string& p) { writeJUnit(p, suite.name, results); });
   out.write("results.json", [&](const std::string& p) {
-    compare::writeTextFileAtomic(p, resultsJson(suite, o, records).dump(2) + "\n");
+    core::writeTextFileAtomic(p, resultsJson(suite, o, records).dump(2) + "\n");
   });
   // The images are in place: the report looks them up as it is made.
   out.write("report.html", [&](const std::string& p) {

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::report {
@@ -25,7 +25,7 @@ struct Node {
   const std::string& file;
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw scene::InputError(file, pointer.empty() ? "/" : pointer, what);
+    throw core::InputError(file, pointer.empty() ? "/" : pointer, what);
   }
   Node at(const std::string& key) const { return {value.at(key), pointer + "/" + key, file}; }
   Node operator[](std::size_t i) const {
@@ -79,15 +79,15 @@ json parseRefusingDuplicates(const std::string& text, const std::string& file) {
     if (event == json::parse_event_t::object_end) open.pop_back();
     if (event == json::parse_event_t::key && !open.empty() &&
         !open.back().insert(parsed.get<std::string>()).second)
-      throw scene::InputError(file, "key \"" + parsed.get<std::string>().substr(0, 40) + "\"",
-                              "duplicate key (given twice in one object)");
+      throw core::InputError(file, "key \"" + parsed.get<std::string>().substr(0, 40) + "\"",
+                             "duplicate key (given twice in one object)");
     return true;
   };
   try {
     return json::parse(text, cb);
   } catch (const json::parse_error& e) {
-    throw scene::InputError(file, "byte " + std::to_string(e.byte),
-                            "malformed JSON (" + std::string(e.what()) + ")");
+    throw core::InputError(file, "byte " + std::to_string(e.byte),
+                           "malformed JSON (" + std::string(e.what()) + ")");
   }
 }
 
@@ -241,7 +241,7 @@ Suite Suite::fromJson(const json& doc, const std::string& file, const std::strin
 
 Suite Suite::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw scene::InputError(path, "", "cannot read the suite file");
+  if (!in) throw core::InputError(path, "", "cannot read the suite file");
   std::stringstream text;
   text << in.rdbuf();
   const json doc = parseRefusingDuplicates(text.str(), path);

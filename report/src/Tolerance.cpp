@@ -4,14 +4,14 @@
 #include <functional>
 #include <map>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::report {
 
 namespace {
 
+using core::InputError;
 using nlohmann::json;
-using scene::InputError;
 
 template <typename T>
 json optionalJson(const std::optional<T>& v) {

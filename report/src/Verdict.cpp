@@ -81,7 +81,7 @@ const char* outcomeName(Outcome o) {
   return "?";
 }
 
-Verdict judge(const compare::Comparison& c, const scene::Image& a, const scene::Image& b,
+Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Image& b,
               const Tolerance& t) {
   const compare::Metrics& m = c.metrics;
   const std::size_t n = static_cast<std::size_t>(a.width) * a.height;

@@ -15,8 +15,8 @@
 #include <filesystem>
 
 #include "PlyHeader.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -41,10 +41,10 @@ bool startsWithSolid(const std::string& bytes) {
 detail::PlyCounts checkStlSize(const std::string& bytes, const std::string& path) {
   if (bytes.size() < 84) {
     if (startsWithSolid(bytes)) return {};  // ASCII: assimp's parser is bounded by the file
-    throw InputError(path, "",
-                     "file has " + std::to_string(bytes.size()) +
-                         " bytes; expected an ASCII STL starting with 'solid' or a binary "
-                         "STL of at least 84 bytes");
+    throw core::InputError(path, "",
+                           "file has " + std::to_string(bytes.size()) +
+                               " bytes; expected an ASCII STL starting with 'solid' or a binary "
+                               "STL of at least 84 bytes");
   }
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, sizeof count);
@@ -52,10 +52,10 @@ detail::PlyCounts checkStlSize(const std::string& bytes, const std::string& path
   const bool assimpSeesBinary = static_cast<std::uint32_t>(binarySize) == bytes.size();
   if (binarySize == bytes.size()) return {3 * std::uint64_t(count), count};
   if (startsWithSolid(bytes) && !assimpSeesBinary) return {};  // ASCII
-  throw InputError(path, "byte 80",
-                   "binary STL declares " + std::to_string(count) + " triangles, " +
-                       std::to_string(binarySize) + " bytes; expected 84 + 50 x count = " +
-                       "the file's " + std::to_string(bytes.size()) + " bytes");
+  throw core::InputError(path, "byte 80",
+                         "binary STL declares " + std::to_string(count) + " triangles, " +
+                             std::to_string(binarySize) + " bytes; expected 84 + 50 x count = " +
+                             "the file's " + std::to_string(bytes.size()) + " bytes");
 }
 
 bool finite(const aiVector3D& v) {
@@ -70,28 +70,30 @@ void validate(const aiScene& s, const std::string& path) {
     const std::string mesh = s.mNumMeshes > 1 ? "mesh " + std::to_string(mi) + ", " : "";
     if (am == nullptr || (am->mNumVertices > 0 && am->mVertices == nullptr) ||
         (am->mNumFaces > 0 && am->mFaces == nullptr))
-      throw InputError(path, "mesh " + std::to_string(mi), "expected vertex and face arrays");
+      throw core::InputError(path, "mesh " + std::to_string(mi), "expected vertex and face arrays");
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       if (!finite(am->mVertices[v]))
-        throw InputError(path, mesh + "vertex " + std::to_string(v), "expected a finite position");
+        throw core::InputError(path, mesh + "vertex " + std::to_string(v),
+                               "expected a finite position");
       if (am->HasVertexColors(0)) {
         const aiColor4D& c = am->mColors[0][v];
         if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) ||
             !std::isfinite(c.a))
-          throw InputError(path, mesh + "vertex " + std::to_string(v), "expected a finite colour");
+          throw core::InputError(path, mesh + "vertex " + std::to_string(v),
+                                 "expected a finite colour");
       }
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices == 0 || face.mIndices == nullptr)
-        throw InputError(path, mesh + "face " + std::to_string(f),
-                         "expected at least one vertex index");
+        throw core::InputError(path, mesh + "face " + std::to_string(f),
+                               "expected at least one vertex index");
       for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= am->mNumVertices)
-          throw InputError(path, mesh + "face " + std::to_string(f),
-                           "vertex index " + std::to_string(face.mIndices[k]) +
-                               " out of range (expected below the vertex count " +
-                               std::to_string(am->mNumVertices) + ")");
+          throw core::InputError(path, mesh + "face " + std::to_string(f),
+                                 "vertex index " + std::to_string(face.mIndices[k]) +
+                                     " out of range (expected below the vertex count " +
+                                     std::to_string(am->mNumVertices) + ")");
     }
   }
 }
@@ -105,11 +107,11 @@ Mesh importWithAssimp(const std::string& path) {
   detail::PlyLayout ply;
   if (ext == ".ply") ply = detail::checkPlyHeader(bytes, path);
   const detail::PlyCounts counts = ext == ".stl" ? checkStlSize(bytes, path) : ply.counts;
-  MemoryBudget::require(MemoryBudget::product(counts.vertices, kImportBytesPerVertex) +
-                            MemoryBudget::product(counts.faces, kImportBytesPerFace),
-                        "importing " + std::to_string(counts.vertices) + " vertices and " +
-                            std::to_string(counts.faces) + " faces",
-                        path);
+  core::MemoryBudget::require(core::MemoryBudget::product(counts.vertices, kImportBytesPerVertex) +
+                                  core::MemoryBudget::product(counts.faces, kImportBytesPerFace),
+                              "importing " + std::to_string(counts.vertices) + " vertices and " +
+                                  std::to_string(counts.faces) + " faces",
+                              path);
   if (ext == ".ply") return detail::readPlyBody(ply, bytes, path);
 
   Assimp::Importer importer;
@@ -119,11 +121,13 @@ Mesh importWithAssimp(const std::string& path) {
   // From memory: the bytes checked above are the bytes assimp reads.
   const aiScene* s =
       importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, ext.substr(1).c_str());
-  if (s == nullptr) throw InputError(path, "", std::string("assimp: ") + importer.GetErrorString());
+  if (s == nullptr)
+    throw core::InputError(path, "", std::string("assimp: ") + importer.GetErrorString());
   validate(*s, path);
   s = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                    aiProcess_SortByPType);
-  if (s == nullptr) throw InputError(path, "", std::string("assimp: ") + importer.GetErrorString());
+  if (s == nullptr)
+    throw core::InputError(path, "", std::string("assimp: ") + importer.GetErrorString());
 
   Mesh mesh;
   bool anyColor = false;
@@ -147,7 +151,7 @@ Mesh importWithAssimp(const std::string& path) {
       if (face.mNumIndices != 3) continue;
       // Post-processing keeps indices in range; checked again as it costs nothing.
       if (std::max({face.mIndices[0], face.mIndices[1], face.mIndices[2]}) >= am->mNumVertices)
-        throw InputError(path, "face " + std::to_string(f), "vertex index out of range");
+        throw core::InputError(path, "face " + std::to_string(f), "vertex index out of range");
       mesh.triangles.emplace_back(first + face.mIndices[0], first + face.mIndices[1],
                                   first + face.mIndices[2]);
     }
@@ -158,7 +162,7 @@ Mesh importWithAssimp(const std::string& path) {
   if (!anyColor) mergeIdenticalPositions(mesh);
   for (const glm::dvec3& p : mesh.positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw InputError(path, "", "expected finite vertex positions");
+      throw core::InputError(path, "", "expected finite vertex positions");
   if (anyColor) mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
   return mesh;
 }

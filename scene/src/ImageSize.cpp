@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::scene {
@@ -10,8 +10,8 @@ namespace phongdiff::scene {
 void setImageSize(Scene& scene, int width, int height) {
   constexpr int side = limits::kMaxImageSide;
   if (width < 1 || height < 1 || width > side || height > side)
-    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                     ": expected 1.." + std::to_string(side) + " pixels each way");
+    throw core::InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                           ": expected 1.." + std::to_string(side) + " pixels each way");
   scene.image.width = width;
   scene.image.height = height;
   Camera& c = scene.camera;
@@ -20,10 +20,6 @@ void setImageSize(Scene& scene, int width, int height) {
     c.left = -halfWidth;
     c.right = halfWidth;
   }
-}
-
-std::string sizeText(int width, int height) {
-  return std::to_string(width) + "x" + std::to_string(height);
 }
 
 }  // namespace phongdiff::scene

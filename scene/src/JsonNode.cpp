@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::scene::detail {
@@ -29,7 +29,7 @@ std::string fmt(double x) {
 }  // namespace
 
 void JsonNode::fail(const std::string& what) const {
-  throw InputError(file(), place(), what);
+  throw core::InputError(file(), place(), what);
 }
 
 void JsonNode::expectObject(std::initializer_list<const char*> allowed) const {
@@ -42,7 +42,8 @@ void JsonNode::expectObject(std::initializer_list<const char*> allowed) const {
       list += (list.empty() ? "" : ", ") + std::string(a);
     }
     if (!known)
-      throw InputError(file(), path_ + "/" + key, "unknown key (expected one of: " + list + ")");
+      throw core::InputError(file(), path_ + "/" + key,
+                             "unknown key (expected one of: " + list + ")");
   }
 }
 

@@ -4,7 +4,7 @@
 #include <set>
 #include <vector>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::scene::detail {
@@ -48,7 +48,8 @@ void checkTextDepth(const std::string& text, const std::string& file) {
     } else if (c == '"') {
       inString = true;
     } else if (c == '[' || c == '{') {
-      if (++depth > limits::kMaxJsonDepth) throw InputError(file, lineColumn(text, i), tooDeep());
+      if (++depth > limits::kMaxJsonDepth)
+        throw core::InputError(file, lineColumn(text, i), tooDeep());
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }
@@ -77,8 +78,8 @@ class KeyTracker {
         Open& top = open_.back();
         top.key = parsed.get<std::string>();
         if (!top.keys.insert(top.key).second)
-          throw InputError(file_, top.path + "/" + top.key,
-                           "duplicate key (given twice in one object)");
+          throw core::InputError(file_, top.path + "/" + top.key,
+                                 "duplicate key (given twice in one object)");
         break;
       }
       case json::parse_event_t::value:
@@ -122,8 +123,8 @@ json parseSceneText(const std::string& text, const std::string& file) {
     std::string detail = e.what();
     if (const std::size_t p = detail.find("syntax error"); p != std::string::npos)
       detail = detail.substr(p);
-    throw InputError(file, lineColumn(text, e.byte == 0 ? 0 : e.byte - 1),
-                     "malformed JSON (" + detail + ")");
+    throw core::InputError(file, lineColumn(text, e.byte == 0 ? 0 : e.byte - 1),
+                           "malformed JSON (" + detail + ")");
   } catch (const json::exception& e) {
     // Number overflow ("1e400"): nlohmann names the token but not where it is.
     const std::string what = e.what();
@@ -134,8 +135,8 @@ json parseSceneText(const std::string& text, const std::string& file) {
       const std::size_t at = text.find(what.substr(q + 1, q2 - q - 1));
       if (at != std::string::npos) place = lineColumn(text, at);
     }
-    throw InputError(file, place,
-                     "expected a finite number (" + what.substr(what.find(']') + 2) + ")");
+    throw core::InputError(file, place,
+                           "expected a finite number (" + what.substr(what.find(']') + 2) + ")");
   }
 }
 
@@ -162,7 +163,7 @@ void checkJsonDepth(const json& doc, const std::string& file) {
                            ? at.key()
                            : std::to_string(std::distance(f.container->cbegin(), at)));
       }
-      throw InputError(file, path, tooDeep());
+      throw core::InputError(file, path, tooDeep());
     }
     frames.push_back({&child, child.cbegin()});
   }

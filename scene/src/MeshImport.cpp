@@ -13,8 +13,8 @@
 #include <tuple>
 #include <vector>
 
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::scene {
 
@@ -44,13 +44,14 @@ std::string errnoText(int error) {
 std::string readTextFile(const std::string& path) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below anyway.
   const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
-  if (fd.get() < 0) throw InputError(path, "", "cannot read: " + errnoText(errno));
+  if (fd.get() < 0) throw core::InputError(path, "", "cannot read: " + errnoText(errno));
   struct stat st {};
-  if (::fstat(fd.get(), &st) != 0) throw InputError(path, "", "cannot read: " + errnoText(errno));
+  if (::fstat(fd.get(), &st) != 0)
+    throw core::InputError(path, "", "cannot read: " + errnoText(errno));
   // A directory, FIFO or device (/dev/zero) has no size to check and may never end.
-  if (!S_ISREG(st.st_mode)) throw InputError(path, "", "cannot read: not a regular file");
+  if (!S_ISREG(st.st_mode)) throw core::InputError(path, "", "cannot read: not a regular file");
   const auto size = static_cast<std::uint64_t>(st.st_size);
-  MemoryBudget::require(size, "reading the file", path);
+  core::MemoryBudget::require(size, "reading the file", path);
   std::string bytes(static_cast<std::size_t>(size), '\0');
   // One read of the whole file: the readers then work on memory. A file that shrinks
   // meanwhile is read as far as it goes; one that grows is read up to its size at open.
@@ -58,7 +59,7 @@ std::string readTextFile(const std::string& path) {
   while (got < bytes.size()) {
     const ssize_t n = ::read(fd.get(), bytes.data() + got, bytes.size() - got);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(path, "", "cannot read: " + errnoText(errno));
+    if (n < 0) throw core::InputError(path, "", "cannot read: " + errnoText(errno));
     if (n == 0) break;
     got += static_cast<std::size_t>(n);
   }
@@ -93,11 +94,11 @@ Mesh importMesh(const std::string& path) {
   } else if (ext == ".ply" || ext == ".stl") {
     mesh = importWithAssimp(path);
   } else {
-    throw InputError(path, "",
-                     "unknown mesh format '" + ext + "' (expected .obj, .off, .ply or .stl)");
+    throw core::InputError(path, "",
+                           "unknown mesh format '" + ext + "' (expected .obj, .off, .ply or .stl)");
   }
   if (mesh.triangles.empty())
-    throw InputError(path, "", "expected at least one triangle, found none");
+    throw core::InputError(path, "", "expected at least one triangle, found none");
   return mesh;
 }
 

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "TextLines.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -32,21 +32,21 @@ unsigned cornerIndex(std::string_view corner, std::size_t vertexCount, const std
     const bool ok = (t.empty() || parseInt(t)) &&
                     (slash2 == std::string_view::npos ? !t.empty() : parseInt(n).has_value());
     if (!ok)
-      throw InputError(file, lines.place(),
-                       "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
+      throw core::InputError(file, lines.place(),
+                             "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
   }
   const auto i = parseInt(head);
   if (!i)
-    throw InputError(file, lines.place(),
-                     "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
+    throw core::InputError(file, lines.place(),
+                           "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
   // Negative indices count back from the last vertex defined so far.
   const std::int64_t n = static_cast<std::int64_t>(vertexCount);
   const std::int64_t index = *i > 0 ? *i - 1 : n + *i;
   if (*i == 0 || index < 0 || index >= n)
-    throw InputError(file, lines.place(),
-                     "vertex index " + std::string(head) + " out of range (" + std::to_string(n) +
-                         " vertices defined so far; expected 1.." + std::to_string(n) +
-                         " or -1..-" + std::to_string(n) + ")");
+    throw core::InputError(file, lines.place(),
+                           "vertex index " + std::string(head) + " out of range (" +
+                               std::to_string(n) + " vertices defined so far; expected 1.." +
+                               std::to_string(n) + " or -1..-" + std::to_string(n) + ")");
   return static_cast<unsigned>(index);
 }
 
@@ -59,10 +59,10 @@ constexpr std::uint64_t kMeshBytesPerFileByte = 12;
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& file) {
-  MemoryBudget::require(MemoryBudget::product(text.size(), kMeshBytesPerFileByte),
-                        "the mesh of a " + std::to_string(text.size()) +
-                            "-byte OBJ (at most 12 bytes per byte of file)",
-                        file);
+  core::MemoryBudget::require(core::MemoryBudget::product(text.size(), kMeshBytesPerFileByte),
+                              "the mesh of a " + std::to_string(text.size()) +
+                                  "-byte OBJ (at most 12 bytes per byte of file)",
+                              file);
   Mesh mesh;
   bool anyColor = false;
   detail::TextLines lines(text);
@@ -76,8 +76,8 @@ Mesh parseObj(std::string_view text, const std::string& file) {
       for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line)) {
         const auto x = parseDouble(tok);
         if (!x)
-          throw InputError(file, lines.place(),
-                           "expected a finite number after 'v', got " + quoted(tok));
+          throw core::InputError(file, lines.place(),
+                                 "expected a finite number after 'v', got " + quoted(tok));
         if (count == 6) {
           count = 7;
           break;
@@ -85,12 +85,13 @@ Mesh parseObj(std::string_view text, const std::string& file) {
         v[static_cast<std::size_t>(count++)] = *x;
       }
       if (count != 3 && count != 6)
-        throw InputError(file, lines.place(), "expected 3 or 6 numbers after 'v'");
+        throw core::InputError(file, lines.place(), "expected 3 or 6 numbers after 'v'");
       mesh.positions.emplace_back(v[0], v[1], v[2]);
       if (count == 6) {
         for (int k = 3; k < 6; ++k)
           if (v[k] < 0.0 || v[k] > 1.0)
-            throw InputError(file, lines.place(), "expected vertex colour components in [0, 1]");
+            throw core::InputError(file, lines.place(),
+                                   "expected vertex colour components in [0, 1]");
         mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
         mesh.colors.back() = glm::dvec3(v[3], v[4], v[5]);
         anyColor = true;
@@ -100,7 +101,7 @@ Mesh parseObj(std::string_view text, const std::string& file) {
       for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line))
         corners.push_back(cornerIndex(tok, mesh.positions.size(), file, lines));
       if (corners.size() < 3)
-        throw InputError(
+        throw core::InputError(
             file, lines.place(),
             "expected at least 3 vertices after 'f', got " + std::to_string(corners.size()));
       for (std::size_t k = 1; k + 1 < corners.size(); ++k)  // fan around the first corner

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "TextLines.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -49,27 +49,28 @@ constexpr std::uint64_t kBytesPerTriangle = sizeof(glm::uvec3);
 void checkHeaderCounts(std::int64_t nv, std::int64_t nf, std::size_t fileBytes,
                        const std::string& file, const std::string& place) {
   if (nv > kMaxCount)
-    throw InputError(file, place,
-                     "header declares " + std::to_string(nv) + " vertices, expected at most " +
-                         std::to_string(kMaxCount) + " vertices");
+    throw core::InputError(file, place,
+                           "header declares " + std::to_string(nv) +
+                               " vertices, expected at most " + std::to_string(kMaxCount) +
+                               " vertices");
   if (nf > kMaxCount)
-    throw InputError(file, place,
-                     "header declares " + std::to_string(nf) + " faces, expected at most " +
-                         std::to_string(kMaxCount) + " faces");
+    throw core::InputError(file, place,
+                           "header declares " + std::to_string(nf) + " faces, expected at most " +
+                               std::to_string(kMaxCount) + " faces");
   // +1: the last line may lack its newline.
   const std::uint64_t need = static_cast<std::uint64_t>(nv) * kMinVertexLineBytes +
                              static_cast<std::uint64_t>(nf) * kMinFaceLineBytes;
   if (need > fileBytes + 1)
-    throw InputError(file, place,
-                     "header declares " + std::to_string(nv) + " vertices and " +
-                         std::to_string(nf) + " faces, at least " + std::to_string(need) +
-                         " bytes; expected counts that fit the file's " +
-                         std::to_string(fileBytes) +
-                         " bytes (a vertex line takes at least 6, a face line 8)");
+    throw core::InputError(file, place,
+                           "header declares " + std::to_string(nv) + " vertices and " +
+                               std::to_string(nf) + " faces, at least " + std::to_string(need) +
+                               " bytes; expected counts that fit the file's " +
+                               std::to_string(fileBytes) +
+                               " bytes (a vertex line takes at least 6, a face line 8)");
   // One triangle per face: polygons add more, but at most one per 2 bytes of the file.
-  MemoryBudget::require(
-      MemoryBudget::product(static_cast<std::uint64_t>(nv), kBytesPerVertex) +
-          MemoryBudget::product(static_cast<std::uint64_t>(nf), kBytesPerTriangle),
+  core::MemoryBudget::require(
+      core::MemoryBudget::product(static_cast<std::uint64_t>(nv), kBytesPerVertex) +
+          core::MemoryBudget::product(static_cast<std::uint64_t>(nf), kBytesPerTriangle),
       "the mesh (" + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)", file,
       place);
 }
@@ -80,22 +81,22 @@ Mesh parseOff(std::string_view text, const std::string& file) {
   detail::TextLines lines(text);
   std::string_view line;
   if (!nextContentLine(lines, line))
-    throw InputError(file, "line 1", "expected the header 'OFF' or 'COFF'");
+    throw core::InputError(file, "line 1", "expected the header 'OFF' or 'COFF'");
   std::vector<std::string_view> header = tokens(line);
   const bool coff = header[0] == "COFF";
   if (!coff && header[0] != "OFF")
-    throw InputError(file, lines.place(),
-                     "expected the header 'OFF' or 'COFF', got " + quoted(header[0]));
+    throw core::InputError(file, lines.place(),
+                           "expected the header 'OFF' or 'COFF', got " + quoted(header[0]));
   header.erase(header.begin());
   if (header.empty()) {  // the counts are usually on their own line
     if (!nextContentLine(lines, line))
-      throw InputError(file, lines.place(), "expected 'vertices faces edges' counts");
+      throw core::InputError(file, lines.place(), "expected 'vertices faces edges' counts");
     header = tokens(line);
   }
   const auto nv = header.size() >= 2 ? parseInt(header[0]) : std::nullopt;
   const auto nf = header.size() >= 2 ? parseInt(header[1]) : std::nullopt;
   if (!nv || !nf || *nv < 0 || *nf < 0 || header.size() > 3)
-    throw InputError(file, lines.place(), "expected 'vertices faces [edges]' counts");
+    throw core::InputError(file, lines.place(), "expected 'vertices faces [edges]' counts");
   checkHeaderCounts(*nv, *nf, text.size(), file, lines.place());
 
   Mesh mesh;
@@ -103,7 +104,7 @@ Mesh parseOff(std::string_view text, const std::string& file) {
   bool anyColor = false;
   for (std::int64_t i = 0; i < *nv; ++i) {
     if (!nextContentLine(lines, line))
-      throw InputError(
+      throw core::InputError(
           file, lines.place(),
           "expected " + std::to_string(*nv) + " vertices, file ends after " + std::to_string(i));
     const std::vector<std::string_view> t = tokens(line);
@@ -111,14 +112,15 @@ Mesh parseOff(std::string_view text, const std::string& file) {
     const bool sizeOk =
         coff ? (t.size() == 6 || t.size() == 7) : (t.size() == 3 || t.size() == 6 || t.size() == 7);
     if (!sizeOk)
-      throw InputError(file, lines.place(),
-                       coff ? "expected x y z r g b [a]" : "expected x y z [r g b [a]]");
+      throw core::InputError(file, lines.place(),
+                             coff ? "expected x y z r g b [a]" : "expected x y z [r g b [a]]");
     double v[7] = {};
     bool integral = true;  // colours written as integers are 0..255, as floats 0..1
     for (std::size_t k = 0; k < t.size(); ++k) {
       const auto x = parseDouble(t[k]);
       if (!x)
-        throw InputError(file, lines.place(), "expected a finite number, got " + quoted(t[k]));
+        throw core::InputError(file, lines.place(),
+                               "expected a finite number, got " + quoted(t[k]));
       v[k] = *x;
       if (k >= 3 && !parseInt(t[k])) integral = false;
     }
@@ -128,8 +130,9 @@ Mesh parseOff(std::string_view text, const std::string& file) {
       const glm::dvec3 c = glm::dvec3(v[3], v[4], v[5]) * scale;
       if (glm::any(glm::lessThan(c, glm::dvec3(0.0))) ||
           glm::any(glm::greaterThan(c, glm::dvec3(1.0))))
-        throw InputError(file, lines.place(),
-                         "expected colour components as integers 0..255 or numbers in [0, 1]");
+        throw core::InputError(
+            file, lines.place(),
+            "expected colour components as integers 0..255 or numbers in [0, 1]");
       mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
       mesh.colors.back() = c;
       anyColor = true;
@@ -138,24 +141,24 @@ Mesh parseOff(std::string_view text, const std::string& file) {
   std::vector<unsigned> idx;
   for (std::int64_t i = 0; i < *nf; ++i) {
     if (!nextContentLine(lines, line))
-      throw InputError(
+      throw core::InputError(
           file, lines.place(),
           "expected " + std::to_string(*nf) + " faces, file ends after " + std::to_string(i));
     std::string_view rest = line;
     const auto k = parseInt(nextToken(rest));
     // An index takes at least 2 bytes ("0 "): k is held to the line before idx grows.
     if (!k || *k < 3 || static_cast<std::uint64_t>(*k) > (rest.size() + 1) / 2)
-      throw InputError(file, lines.place(), "expected a face 'k i1 .. ik' with k >= 3");
+      throw core::InputError(file, lines.place(), "expected a face 'k i1 .. ik' with k >= 3");
     idx.clear();
     for (std::int64_t c = 1; c <= *k; ++c) {
       const std::string_view token = nextToken(rest);
       if (token.empty())
-        throw InputError(file, lines.place(), "expected a face 'k i1 .. ik' with k >= 3");
+        throw core::InputError(file, lines.place(), "expected a face 'k i1 .. ik' with k >= 3");
       const auto j = parseInt(token);
       if (!j || *j < 0 || *j >= *nv)
-        throw InputError(file, lines.place(),
-                         "vertex index " + std::string(token.substr(0, 40)) +
-                             " out of range (expected 0.." + std::to_string(*nv - 1) + ")");
+        throw core::InputError(file, lines.place(),
+                               "vertex index " + std::string(token.substr(0, 40)) +
+                                   " out of range (expected 0.." + std::to_string(*nv - 1) + ")");
       idx.push_back(static_cast<unsigned>(*j));
     }
     // Anything after the indices is a face colour, which we do not use.

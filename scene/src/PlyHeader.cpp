@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "TextLines.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::scene::detail {
 
@@ -78,12 +78,12 @@ void checkBinaryLists(const std::vector<Element>& elements, std::string_view byt
           continue;
         }
         if (p.count.isFloat)
-          throw InputError(path, "byte " + std::to_string(pos),
-                           "expected an integer list count type in element '" + e.name + "'");
+          throw core::InputError(path, "byte " + std::to_string(pos),
+                                 "expected an integer list count type in element '" + e.name + "'");
         if (p.count.bytes > bytes.size() - std::min(pos, bytes.size()))
-          throw InputError(path, "byte " + std::to_string(pos),
-                           "element '" + e.name + "' " + std::to_string(i) +
-                               ": expected a list count, file ends");
+          throw core::InputError(path, "byte " + std::to_string(pos),
+                                 "element '" + e.name + "' " + std::to_string(i) +
+                                     ": expected a list count, file ends");
         std::uint64_t count = 0;
         for (std::uint64_t k = 0; k < p.count.bytes; ++k) {
           const auto b =
@@ -91,16 +91,16 @@ void checkBinaryLists(const std::vector<Element>& elements, std::string_view byt
           count = count << 8 | b;
         }
         if (p.count.isSigned && (count >> (8 * p.count.bytes - 1)) != 0)
-          throw InputError(path, "byte " + std::to_string(pos),
-                           "element '" + e.name + "' " + std::to_string(i) +
-                               " has a negative list count; expected 0 or more");
+          throw core::InputError(path, "byte " + std::to_string(pos),
+                                 "element '" + e.name + "' " + std::to_string(i) +
+                                     " has a negative list count; expected 0 or more");
         pos += static_cast<std::size_t>(p.count.bytes);
         const std::uint64_t left = bytes.size() - std::min(pos, bytes.size());
         if (count * p.item.bytes > left)
-          throw InputError(path, "byte " + std::to_string(pos - p.count.bytes),
-                           listFault(e, i, count,
-                                     "expected at most the " + std::to_string(left) +
-                                         " bytes left in the file"));
+          throw core::InputError(path, "byte " + std::to_string(pos - p.count.bytes),
+                                 listFault(e, i, count,
+                                           "expected at most the " + std::to_string(left) +
+                                               " bytes left in the file"));
         pos += static_cast<std::size_t>(count * p.item.bytes);
       }
   }
@@ -120,26 +120,26 @@ void checkAsciiLists(const std::vector<Element>& elements, std::string_view byte
       for (const Property& p : e.properties) {
         const std::string_view token = nextToken(line);
         if (token.empty())
-          throw InputError(path, place,
-                           "expected " + std::to_string(e.properties.size()) +
-                               " values for element '" + e.name + "' " + std::to_string(i));
+          throw core::InputError(path, place,
+                                 "expected " + std::to_string(e.properties.size()) +
+                                     " values for element '" + e.name + "' " + std::to_string(i));
         if (!p.list) continue;
         const auto count = parseInt(token);
         const std::uint64_t maxCount =
             p.count.bytes >= 4 ? 0x7fffffffu : (std::uint64_t(1) << (8 * p.count.bytes)) - 1;
         if (!count || *count < 0)
-          throw InputError(path, place,
-                           "element '" + e.name + "' " + std::to_string(i) +
-                               ": expected a list count, got " + quoted(token));
+          throw core::InputError(path, place,
+                                 "element '" + e.name + "' " + std::to_string(i) +
+                                     ": expected a list count, got " + quoted(token));
         const auto n = static_cast<std::uint64_t>(*count);
         if (n > maxCount)
-          throw InputError(
+          throw core::InputError(
               path, place,
               listFault(e, i, n,
                         "expected at most " + std::to_string(maxCount) + " for its count type"));
         for (std::uint64_t k = 0; k < n; ++k)
           if (nextToken(line).empty())
-            throw InputError(
+            throw core::InputError(
                 path, place,
                 listFault(e, i, n, "expected its items on the line, found " + std::to_string(k)));
       }
@@ -150,17 +150,17 @@ void checkAsciiLists(const std::vector<Element>& elements, std::string_view byte
 
 PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
   if (bytes.substr(0, 3) != "ply" || (bytes.size() > 3 && bytes[3] != '\n' && bytes[3] != '\r'))
-    throw InputError(path, "line 1", "expected the PLY magic 'ply'");
+    throw core::InputError(path, "line 1", "expected the PLY magic 'ply'");
   const std::size_t end = bytes.substr(0, kMaxHeaderBytes).find("\nend_header");
   if (end == std::string_view::npos)
-    throw InputError(path, "", "expected a PLY header closed by 'end_header'");
+    throw core::InputError(path, "", "expected a PLY header closed by 'end_header'");
   // Assimp 5.2 also loops forever when anything but blanks and a line end follows it.
   std::size_t bodyStart = end + std::strlen("\nend_header");
   while (bodyStart < bytes.size() &&
          (bytes[bodyStart] == ' ' || bytes[bodyStart] == '\t' || bytes[bodyStart] == '\r'))
     ++bodyStart;
   if (bodyStart >= bytes.size() || bytes[bodyStart] != '\n')
-    throw InputError(path, "", "expected a line end after 'end_header'");
+    throw core::InputError(path, "", "expected a line end after 'end_header'");
   ++bodyStart;
   const std::uint64_t bodyBytes = bytes.size() - bodyStart;
 
@@ -176,8 +176,8 @@ PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
     if (keyword == "format") {
       const std::string_view format = nextToken(line);
       if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        throw InputError(path, lines.place(),
-                         "expected format ascii, binary_little_endian or binary_big_endian");
+        throw core::InputError(path, lines.place(),
+                               "expected format ascii, binary_little_endian or binary_big_endian");
       binary = format != "ascii";
       bigEndian = format == "binary_big_endian";
       haveFormat = true;
@@ -187,15 +187,15 @@ PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
       const auto count = parseInt(nextToken(line));
       if (!isName(e.name) || !count || *count < 0 || *count > 0xffffffffLL ||
           !nextToken(line).empty())
-        throw InputError(path, lines.place(),
-                         "expected 'element NAME COUNT' with a NAME of letters, digits and _ "
-                         "and 0 <= COUNT < 2^32");
+        throw core::InputError(path, lines.place(),
+                               "expected 'element NAME COUNT' with a NAME of letters, digits and _ "
+                               "and 0 <= COUNT < 2^32");
       e.count = static_cast<std::uint64_t>(*count);
       e.line = lines.number();
       elements.push_back(e);
     } else if (keyword == "property") {
       if (elements.empty())
-        throw InputError(path, lines.place(), "expected 'element' before 'property'");
+        throw core::InputError(path, lines.place(), "expected 'element' before 'property'");
       std::string_view type = nextToken(line);
       Property property;
       if (type == "list") {
@@ -203,21 +203,23 @@ PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
         type = nextToken(line);
         const auto item = scalarType(nextToken(line));
         if (!scalarType(type) || !item)
-          throw InputError(path, lines.place(), "expected 'property list COUNTTYPE ITEMTYPE NAME'");
+          throw core::InputError(path, lines.place(),
+                                 "expected 'property list COUNTTYPE ITEMTYPE NAME'");
         property.list = true;
         property.count = *scalarType(type);
         property.item = *item;
       }
       const auto scalar = scalarType(type);
       if (!scalar)
-        throw InputError(path, lines.place(),
-                         "expected a property type (char, uchar, short, ushort, int, uint, "
-                         "float, double), got " +
-                             quoted(type));
+        throw core::InputError(path, lines.place(),
+                               "expected a property type (char, uchar, short, ushort, int, uint, "
+                               "float, double), got " +
+                                   quoted(type));
       property.name = std::string(nextToken(line));
       if (!isName(property.name) || !nextToken(line).empty())
-        throw InputError(path, lines.place(),
-                         "expected 'property TYPE NAME' with a NAME of letters, digits and _");
+        throw core::InputError(
+            path, lines.place(),
+            "expected 'property TYPE NAME' with a NAME of letters, digits and _");
       if (!property.list) property.item = *scalar;
       const std::uint64_t size = scalar->bytes;
       elements.back().properties.push_back(property);
@@ -225,28 +227,29 @@ PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
     }
     // comment, obj_info: nothing to check.
   }
-  if (!haveFormat) throw InputError(path, "line 2", "expected a 'format' line in the PLY header");
+  if (!haveFormat)
+    throw core::InputError(path, "line 2", "expected a 'format' line in the PLY header");
 
   // Assimp 5.2 takes numbers of an unknown first element for sizes (a runaway
   // allocation, found by MeshMutation); it wants the vertices before the faces anyway.
   if (elements.empty() || elements.front().name != "vertex")
-    throw InputError(path, elements.empty() ? "" : place(elements.front().line),
-                     "expected the first element to be 'vertex'");
+    throw core::InputError(path, elements.empty() ? "" : place(elements.front().line),
+                           "expected the first element to be 'vertex'");
   PlyLayout layout;
   PlyCounts& counts = layout.counts;
   std::uint64_t need = 0;
   for (const Element& e : elements) {
     if (e.count > 0 && e.properties.empty())
-      throw InputError(path, place(e.line),
-                       "element '" + e.name + "' has no properties; expected at least one");
+      throw core::InputError(path, place(e.line),
+                             "element '" + e.name + "' has no properties; expected at least one");
     const std::uint64_t each = binary ? e.minBytes : 2;
     need += e.count * each;                   // < 2^32 * 2^16 * 8 per element: no overflow
     if (need > bodyBytes + (binary ? 0 : 1))  // ASCII: the last line may lack its newline
-      throw InputError(path, place(e.line),
-                       "element '" + e.name + "' declares " + std::to_string(e.count) +
-                           " instances of at least " + std::to_string(each) +
-                           " bytes each; expected counts that fit the file's " +
-                           std::to_string(bodyBytes) + " bytes after the header");
+      throw core::InputError(path, place(e.line),
+                             "element '" + e.name + "' declares " + std::to_string(e.count) +
+                                 " instances of at least " + std::to_string(each) +
+                                 " bytes each; expected counts that fit the file's " +
+                                 std::to_string(bodyBytes) + " bytes after the header");
     if (e.name == "vertex") counts.vertices += e.count;
     if (e.name == "face") counts.faces += e.count;
   }

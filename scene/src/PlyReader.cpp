@@ -10,7 +10,7 @@
 
 #include "PlyHeader.hpp"
 #include "TextLines.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene::detail {
@@ -70,9 +70,9 @@ class BinaryBody {
  private:
   double scalar(const PlyScalar& type, const PlyElement& e, std::uint64_t i) {
     if (type.bytes > bytes_.size() - std::min(pos_, bytes_.size()))
-      throw InputError(path_, "byte " + std::to_string(pos_),
-                       "element '" + e.name + "' " + std::to_string(i) + ": expected " +
-                           std::to_string(type.bytes) + " more bytes, file ends");
+      throw core::InputError(path_, "byte " + std::to_string(pos_),
+                             "element '" + e.name + "' " + std::to_string(i) + ": expected " +
+                                 std::to_string(type.bytes) + " more bytes, file ends");
     unsigned char b[8] = {};
     for (std::uint64_t k = 0; k < type.bytes; ++k)
       b[k] = static_cast<unsigned char>(bytes_[pos_ + (bigEndian_ ? type.bytes - 1 - k : k)]);
@@ -112,9 +112,9 @@ class AsciiBody {
     std::string_view line;
     do {
       if (!lines_.next(line))
-        throw InputError(path_, "line " + std::to_string(firstLine_ + lines_.number()),
-                         "element '" + e.name + "' " + std::to_string(i) +
-                             ": expected a line of values, file ends");
+        throw core::InputError(path_, "line " + std::to_string(firstLine_ + lines_.number()),
+                               "element '" + e.name + "' " + std::to_string(i) +
+                                   ": expected a line of values, file ends");
     } while (line.find_first_not_of(" \t\r") == std::string_view::npos);
     for (std::size_t p = 0; p < e.properties.size(); ++p) {
       const PlyProperty& prop = e.properties[p];
@@ -137,9 +137,10 @@ class AsciiBody {
                 const PlyProperty& prop) const {
     const auto v = parseDouble(token);
     if (!v)
-      throw InputError(path_, place(),
-                       "element '" + e.name + "' " + std::to_string(i) +
-                           ": expected a number for '" + prop.name + "', got " + quoted(token));
+      throw core::InputError(path_, place(),
+                             "element '" + e.name + "' " + std::to_string(i) +
+                                 ": expected a number for '" + prop.name + "', got " +
+                                 quoted(token));
     return *v;
   }
 
@@ -152,17 +153,17 @@ void addVertex(Mesh& mesh, const Roles& r, const PlyElement& e, const Instance& 
                const std::string& path) {
   const glm::dvec3 p(in.values[r.xyz[0]], in.values[r.xyz[1]], in.values[r.xyz[2]]);
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-    throw InputError(path, "vertex " + std::to_string(i), "expected a finite position");
+    throw core::InputError(path, "vertex " + std::to_string(i), "expected a finite position");
   mesh.positions.push_back(p);
   if (r.rgb[0] < 0) return;
   glm::dvec3 c;
   for (int k = 0; k < 3; ++k) {
     const auto v = colour(in.values[r.rgb[k]], e.properties[r.rgb[k]].item);
     if (!v)
-      throw InputError(path, "vertex " + std::to_string(i),
-                       "expected colour '" + e.properties[r.rgb[k]].name +
-                           "' from 0 to its type's maximum, got " +
-                           std::to_string(in.values[r.rgb[k]]));
+      throw core::InputError(path, "vertex " + std::to_string(i),
+                             "expected colour '" + e.properties[r.rgb[k]].name +
+                                 "' from 0 to its type's maximum, got " +
+                                 std::to_string(in.values[r.rgb[k]]));
     c[k] = *v;
   }
   mesh.colors.push_back(c);
@@ -177,10 +178,10 @@ void addFace(Mesh& mesh, const std::vector<double>& items, std::uint64_t f, std:
     const auto v = static_cast<std::int64_t>(items[k]);
     const std::uint64_t u = v < 0 ? static_cast<std::uint32_t>(v) : static_cast<std::uint64_t>(v);
     if (u >= vertices || items[k] != std::floor(items[k]))
-      throw InputError(path, "face " + std::to_string(f),
-                       "vertex index " + std::to_string(u) +
-                           " out of range (expected below the vertex count " +
-                           std::to_string(vertices) + ")");
+      throw core::InputError(path, "face " + std::to_string(f),
+                             "vertex index " + std::to_string(u) +
+                                 " out of range (expected below the vertex count " +
+                                 std::to_string(vertices) + ")");
     idx[k] = static_cast<unsigned>(u);
   }
   for (std::size_t c = 1; c + 1 < idx.size(); ++c)
@@ -195,8 +196,8 @@ Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::str
   for (int k = 0; k < 3; ++k) {
     r.xyz[k] = find(vertex, std::string(1, "xyz"[k]));
     if (r.xyz[k] < 0 || vertex.properties[r.xyz[k]].list)
-      throw InputError(path, "line " + std::to_string(vertex.line),
-                       "expected vertex properties x, y and z");
+      throw core::InputError(path, "line " + std::to_string(vertex.line),
+                             "expected vertex properties x, y and z");
   }
   const char* const rgb[3] = {"red", "green", "blue"};
   for (int k = 0; k < 3; ++k) r.rgb[k] = find(vertex, rgb[k]);

@@ -41,7 +41,7 @@ Vec3<T> shadePixel(const ShadeInputs<T>& in, std::int32_t i, int px, int py) {
 
 template <Shading S, bool Perspective, typename T>
 void shadeRows(const ShadeInputs<T>& in, int y0, int y1, const std::int32_t* winner,
-               scene::Image& image) {
+               core::Image& image) {
   const int w = image.width;
   for (int py = y0; py < y1; ++py) {
     const int row = imageRow(py, image.height);
@@ -73,7 +73,7 @@ void shadeRows(const ShadeInputs<T>& in, int y0, int y1, const std::int32_t* win
 template <typename T>
 void BandShader<T>::shade(const ShadeInputs<T>& in, Shading shading,
                           scene::Interpolation interpolation, int y0, int y1,
-                          const std::int32_t* winner, scene::Image& image) {
+                          const std::int32_t* winner, core::Image& image) {
   if constexpr (std::is_same_v<T, float>) {
     if (shadingKernel() == ShadingKernel::Avx2) {
       if (shading == Shading::Phong)

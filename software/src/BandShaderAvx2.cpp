@@ -156,7 +156,7 @@ void shadeBatch(const ShadeInputs<float>& in, Batch& b, int py, float* rowOut,
 
 template <bool Perspective>
 void shadeRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t* winner,
-               scene::Image& image) {
+               core::Image& image) {
   const int w = image.width;
   const __m128 background = _mm_setr_ps(in.background.r, in.background.g, in.background.b, 0.0f);
   constexpr int kAhead = 8;
@@ -243,7 +243,7 @@ Vec3x8 gouraudLanes(const Rows& rows, Float8 px, Float8 py) {
 // its triangle's. Background lanes are blended in afterwards.
 template <bool Perspective>
 void shadeGouraudRows(const ShadeInputs<float>& in, int y0, int y1, const std::int32_t* winner,
-                      scene::Image& image) {
+                      core::Image& image) {
   const int w = image.width;
   const Vec3x8 background(in.background);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -315,14 +315,14 @@ void shadeGouraudRows(const ShadeInputs<float>& in, int y0, int y1, const std::i
 }  // namespace
 
 void shadePhongRowsAvx2(const ShadeInputs<float>& in, scene::Interpolation interpolation, int y0,
-                        int y1, const std::int32_t* winner, scene::Image& image) {
+                        int y1, const std::int32_t* winner, core::Image& image) {
   return interpolation == scene::Interpolation::Perspective
              ? shadeRows<true>(in, y0, y1, winner, image)
              : shadeRows<false>(in, y0, y1, winner, image);
 }
 
 void shadeGouraudRowsAvx2(const ShadeInputs<float>& in, scene::Interpolation interpolation, int y0,
-                          int y1, const std::int32_t* winner, scene::Image& image) {
+                          int y1, const std::int32_t* winner, core::Image& image) {
   return interpolation == scene::Interpolation::Perspective
              ? shadeGouraudRows<true>(in, y0, y1, winner, image)
              : shadeGouraudRows<false>(in, y0, y1, winner, image);

@@ -4,15 +4,15 @@
 // only where avx2Supported().
 #include <cstdint>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/software/BandShader.hpp"
 
 namespace phongdiff::software {
 
 void shadePhongRowsAvx2(const ShadeInputs<float>& in, scene::Interpolation interpolation, int y0,
-                        int y1, const std::int32_t* winner, scene::Image& image);
+                        int y1, const std::int32_t* winner, core::Image& image);
 void shadeGouraudRowsAvx2(const ShadeInputs<float>& in, scene::Interpolation interpolation, int y0,
-                          int y1, const std::int32_t* winner, scene::Image& image);
+                          int y1, const std::int32_t* winner, core::Image& image);
 
 }  // namespace phongdiff::software

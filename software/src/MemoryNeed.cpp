@@ -1,11 +1,11 @@
 #include "phongdiff/software/MemoryNeed.hpp"
 
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::software {
 
 std::uint64_t memoryNeed(const scene::Scene& scene, Precision precision) {
-  using scene::MemoryBudget;
+  using core::MemoryBudget;
   const bool isFloat = precision == Precision::Float;
   // Per pixel: the returned RGBA float image with its triangle ids (20 B), and room for
   // the band buffers (depth, winner and ids, 12 B per pixel of a band), which each thread

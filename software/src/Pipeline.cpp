@@ -12,7 +12,7 @@
 #include "PipelinePieces.hpp"
 #include "VertexLightingAvx2.hpp"
 #include "VertexTransform.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/PreparedFrame.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 #include "phongdiff/software/FillConvention.hpp"
@@ -27,7 +27,7 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
       height_(world.image.height),
       background_(world.image.background) {
   if (width_ <= 0 || height_ <= 0)
-    throw scene::InputError(world.sourcePath, "/image", "a positive width and height");
+    throw core::InputError(world.sourcePath, "/image", "a positive width and height");
   // The frame's camera, lights, terms, ids and order, and the meshes checked
   // (scene::prepareFrame); each vertex is moved as it is converted, p - origin in double.
   scene::PreparedFrame frame = scene::prepareFrame(world, options);
@@ -85,8 +85,8 @@ Pipeline<T>::Pipeline(const scene::Scene& world, const scene::RenderOptions& opt
   // A winner id holds the draw index in its 27 high bits (pieceId).
   constexpr std::size_t kMaxTriangles = std::size_t{1} << (31 - kIdDrawShift);
   if (drawCount_ > kMaxTriangles)
-    throw scene::InputError(world.sourcePath, "/objects",
-                            "at most " + std::to_string(kMaxTriangles) + " triangles in all");
+    throw core::InputError(world.sourcePath, "/objects",
+                           "at most " + std::to_string(kMaxTriangles) + " triangles in all");
   spans_.resize(drawCount_);
   chunkBands_.resize((drawCount_ + kChunkSize - 1) / kChunkSize);
   blockBands_.resize((drawCount_ + kBlock - 1) / kBlock);
@@ -304,7 +304,7 @@ void Pipeline<T>::shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const {
 }
 
 template <typename T>
-void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
+void Pipeline<T>::render(core::ThreadPool& pool, core::Image& image) {
   // Vertex stage, binning, then per band setup, rasterization and shading, in parallel
   // over fixed ranges; a triangle's id is its place in the draw order, so the result does
   // not depend on the threads.
@@ -324,7 +324,7 @@ void Pipeline<T>::render(ThreadPool& pool, scene::Image& image) {
   // Every pixel is written by the shading pass: the storage is reused as it is.
   const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
   if (image.width != width_ || image.height != height_ || image.rgba.size() != 4 * pixels)
-    image = scene::Image(width_, height_);
+    image = core::Image(width_, height_);
   if (image.primitive.size() != pixels) image.primitive.resize(pixels);
   // The bands with the most triangles first (longest first), so that the threads end
   // together: each chunk's triangles counted evenly over the bands its range reaches.

@@ -223,7 +223,7 @@ void Pipeline<T>::rasterizeBand(int band, BandBuffers& out) const {
 }
 
 template <typename T>
-void Pipeline<T>::shadeBand(int band, BandBuffers& in, scene::Image& image) const {
+void Pipeline<T>::shadeBand(int band, BandBuffers& in, core::Image& image) const {
   // The planes of the band's winners only (a triangle crossing bands is set up once per
   // band), in the order the band's pixels first show them; the pixels are renumbered to
   // that list in the same pass.
@@ -259,7 +259,7 @@ void Pipeline<T>::shadeBand(int band, BandBuffers& in, scene::Image& image) cons
 // This file's members only: the class itself is instantiated in Pipeline.cpp.
 template void Pipeline<float>::rasterizeBand(int, BandBuffers&) const;
 template void Pipeline<double>::rasterizeBand(int, BandBuffers&) const;
-template void Pipeline<float>::shadeBand(int, BandBuffers&, scene::Image&) const;
-template void Pipeline<double>::shadeBand(int, BandBuffers&, scene::Image&) const;
+template void Pipeline<float>::shadeBand(int, BandBuffers&, core::Image&) const;
+template void Pipeline<double>::shadeBand(int, BandBuffers&, core::Image&) const;
 
 }  // namespace phongdiff::software

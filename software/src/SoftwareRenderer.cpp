@@ -1,14 +1,14 @@
 #include "phongdiff/software/SoftwareRenderer.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <thread>
 
-#include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/ThreadPool.hpp"
 #include "phongdiff/software/Pipeline.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
-#include "phongdiff/software/ThreadPool.hpp"
 
 namespace phongdiff::software {
 
@@ -24,7 +24,7 @@ SoftwareRenderer::~SoftwareRenderer() = default;
 
 void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& options) {
   if (options.threads < 0)
-    throw scene::InputError("options", "threads", "a thread count >= 0 (0: all hardware threads)");
+    throw core::InputError("options", "threads", "a thread count >= 0 (0: all hardware threads)");
   int threads = options.threads;
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, kMaxThreads);
@@ -38,18 +38,18 @@ void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOpt
     pipeline_ = std::make_unique<Pipeline<double>>(scene, options);
   if (!pool_ || pool_->size() != threads) {
     pool_.reset();
-    pool_ = std::make_unique<ThreadPool>(threads);
+    pool_ = std::make_unique<core::ThreadPool>(threads);
   }
   threads_ = threads;
 }
 
-scene::Image SoftwareRenderer::render() {
-  scene::Image image;
+core::Image SoftwareRenderer::render() {
+  core::Image image;
   renderInto(image);
   return image;
 }
 
-void SoftwareRenderer::renderInto(scene::Image& out) {
+void SoftwareRenderer::renderInto(core::Image& out) {
   if (!pipeline_) throw std::logic_error("SoftwareRenderer::render() called before prepare()");
   pipeline_->render(*pool_, out);
   rendered_ = true;
@@ -59,8 +59,8 @@ scene::RendererExplanation SoftwareRenderer::explain(int x, int y) const {
   if (!pipeline_ || !rendered_)
     throw std::logic_error("SoftwareRenderer::explain() called before render()");
   if (x < 0 || y < 0 || x >= width_ || y >= height_)
-    throw scene::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
-                            ": outside the " + scene::sizeText(width_, height_) + " image");
+    throw core::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
+                           ": outside the " + core::sizeText(width_, height_) + " image");
   scene::RendererExplanation e = pipeline_->explain(x, y);
   e.renderer = precision_ == Precision::Float ? "software" : "oracle";
   return e;

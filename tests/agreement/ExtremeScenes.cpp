@@ -182,7 +182,7 @@ gl_reference::GlRenderer& gl() {
   return renderer;
 }
 
-long nonFinite(const scene::Image& im) {
+long nonFinite(const core::Image& im) {
   long bad = 0;
   for (float v : im.rgba) bad += std::isfinite(v) ? 0 : 1;
   return bad;
@@ -202,12 +202,12 @@ TEST_P(ExtremeScenes, RenderFiniteInAllThreeRenderers) {
     options.threads = 1;
     software::SoftwareRenderer product(software::Precision::Float);
     product.prepare(s, options);
-    const scene::Image f = product.render();
+    const core::Image f = product.render();
     software::SoftwareRenderer oracleRenderer(software::Precision::Double);
     oracleRenderer.prepare(s, options);
-    const scene::Image oracle = oracleRenderer.render();
+    const core::Image oracle = oracleRenderer.render();
     gl().prepare(s, options);
-    const scene::Image g = gl().render();
+    const core::Image g = gl().render();
     const int sh = static_cast<int>(shading);
     EXPECT_EQ(nonFinite(f), 0) << "software float, shading " << sh;
     EXPECT_EQ(nonFinite(oracle), 0) << "oracle, shading " << sh;

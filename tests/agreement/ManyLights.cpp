@@ -9,8 +9,8 @@
 
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
@@ -42,7 +42,7 @@ json manyLights(int count) {
   return d;
 }
 
-scene::Image renderGl(const scene::Scene& s, const scene::RenderOptions& options) {
+core::Image renderGl(const scene::Scene& s, const scene::RenderOptions& options) {
   static gl_reference::GlRenderer gl(gl_reference::GlBackend::Llvmpipe);
   gl.prepare(s, options);
   return gl.render();
@@ -56,8 +56,8 @@ TEST(ManyLights, GlRenders1024LightsAndAgreesWithSoftware) {
     options.shading = shading;
     software::SoftwareRenderer sw;
     sw.prepare(s, options);
-    const scene::Image a = sw.render();
-    const scene::Image b = renderGl(s, options);
+    const core::Image a = sw.render();
+    const core::Image b = renderGl(s, options);
     const compare::Metrics m = compare::compare(a, b).metrics;
     EXPECT_EQ(m.all.non_finite, 0);
     EXPECT_EQ(m.all.coverage_mismatch, 0);
@@ -75,9 +75,9 @@ TEST(ManyLights, GlRenders1024LightsAndAgreesWithSoftware) {
 // GL does not stop at some smaller count: the last lights change the picture.
 TEST(ManyLights, GlUsesTheLastOfThe1024Lights) {
   json doc = manyLights(scene::limits::kMaxLights);
-  const scene::Image all = renderGl(scene::loadScene(doc, "", "1024.json"), {});
+  const core::Image all = renderGl(scene::loadScene(doc, "", "1024.json"), {});
   for (std::size_t i = 16; i < doc["lights"].size(); ++i) doc["lights"][i]["intensity"] = {0, 0, 0};
-  const scene::Image first16 = renderGl(scene::loadScene(doc, "", "16.json"), {});
+  const core::Image first16 = renderGl(scene::loadScene(doc, "", "16.json"), {});
   const compare::Metrics m = compare::compare(all, first16).metrics;
   EXPECT_GT(m.all.max_abs_error, 0.1);
 }
@@ -86,7 +86,7 @@ TEST(ManyLights, OneLightMoreThanTheLimitIsRefusedByTheLoader) {
   try {
     scene::loadScene(manyLights(scene::limits::kMaxLights + 1), "", "1025.json");
     FAIL() << "1025 lights must be refused";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "1025.json: /lights: expected at most 1024 lights, got 1025 (the GL reference "
                  "carries them in one uniform block)");

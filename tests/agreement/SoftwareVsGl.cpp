@@ -48,9 +48,9 @@ TEST_P(SoftwareVsGl, CoverageAndColourAgreeWithinBounds) {
 
   software::SoftwareRenderer sw;
   sw.prepare(s, options);
-  const scene::Image a = sw.render();
+  const core::Image a = sw.render();
   gl().prepare(s, options);
-  const scene::Image b = gl().render();
+  const core::Image b = gl().render();
 
   const compare::Metrics m = compare::compare(a, b).metrics;
   const long covered = std::max(m.covered_a, m.covered_b);
@@ -84,7 +84,7 @@ TEST(SoftwareVsGl, AccurateGlslPowRemovesTheHighExponentResidual) {
   scene::RenderOptions options;
   software::SoftwareRenderer sw;
   sw.prepare(s, options);
-  const scene::Image a = sw.render();
+  const core::Image a = sw.render();
   gl().prepare(s, options);
   const compare::Metrics builtin = compare::compare(a, gl().render()).metrics;
   options.glslPow = scene::GlslPow::Accurate;

@@ -37,7 +37,7 @@ class CliExplainValues : public testing::TestWithParam<const char*> {};
 TEST_P(CliExplainValues, EqualTheRenderedImagesBitForBit) {
   TempDir dir;
   const std::string common = std::string("--size 64x48 ") + GetParam();
-  std::map<std::string, scene::Image> images;
+  std::map<std::string, core::Image> images;
   for (const char* renderer : {"software", "gl", "oracle"}) {
     const std::string file = dir.file(std::string(renderer) + ".exr");
     const CliResult r =

@@ -17,8 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-scene::Image filled(int w, int h, float v) {
-  scene::Image image(w, h);
+core::Image filled(int w, int h, float v) {
+  core::Image image(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float* p = image.pixel(x, y);
@@ -35,8 +35,8 @@ struct Pair {
   TempDir dir;
   std::string a, b;
   Pair() {
-    const scene::Image ia = filled(20, 16, 0.5f);
-    scene::Image ib = ia;
+    const core::Image ia = filled(20, 16, 0.5f);
+    core::Image ib = ia;
     float* p = ib.pixel(3, 4);
     p[0] = p[1] = p[2] = 1.0f;
     p[3] = 0.0f;
@@ -59,7 +59,7 @@ std::vector<std::string> entries(const fs::path& dir) {
   return names;
 }
 
-bool whiteAt(const scene::Image& im, int x, int y) {
+bool whiteAt(const core::Image& im, int x, int y) {
   const float* p = im.pixel(x, y);
   return p[0] > 0.95f && p[1] > 0.95f && p[2] > 0.95f;
 }
@@ -79,14 +79,14 @@ TEST(CliPictures, CompareOutWritesExactlyThePictureSet) {
   // The same JSON as --json: the figures with the verdict.
   EXPECT_EQ(j.at("verdict").at("outcome"), "PASS");
   // a.png is A in 8 bits: 0.5 -> 128.
-  const scene::Image a = compare::readImage(out + "/a.png");
+  const core::Image a = compare::readImage(out + "/a.png");
   ASSERT_EQ(a.width, 20);
   EXPECT_FLOAT_EQ(a.pixel(0, 0)[0], 128.0f / 255.0f);
   const compare::HeatmapLayout l = compare::heatmapLayout(20, 16);
-  const scene::Image heat = compare::readImage(out + "/heatmap.png");
+  const core::Image heat = compare::readImage(out + "/heatmap.png");
   EXPECT_EQ(heat.width, l.width);
   EXPECT_EQ(heat.height, l.height);
-  const scene::Image sign = compare::readImage(out + "/signed.png");
+  const core::Image sign = compare::readImage(out + "/signed.png");
   EXPECT_EQ(sign.width, l.width);
   // An earlier set is replaced as a whole.
   EXPECT_EQ(runPhongdiff(p.args("--out '" + out + "' --scale linear")).exitCode, 0);
@@ -117,15 +117,15 @@ TEST(CliPictures, ZoomedCropIsWTimesKByHTimesK) {
   const CliResult r = runPhongdiff(p.args("--out '" + out + "' --crop 12,9,6,5 --zoom 10"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* name : {"heatmap.png", "signed.png"}) {
-    const scene::Image im = compare::readImage(out + "/" + name);
+    const core::Image im = compare::readImage(out + "/" + name);
     EXPECT_EQ(im.width, 60 + compare::kHeatmapPanelWidth) << name;
     EXPECT_EQ(im.height, compare::kHeatmapMinHeight) << name;
   }
-  const scene::Image strip = compare::readImage(out + "/summary.png");
+  const core::Image strip = compare::readImage(out + "/summary.png");
   EXPECT_EQ(strip.width, 10 * 4 + 60 * 2 + 60 + compare::kHeatmapPanelWidth);
   EXPECT_EQ(strip.height, 34 + compare::kHeatmapMinHeight + 10);
   // The crop holds the worst pixel (15, 12): its ring is at (3, 3) of the crop.
-  const scene::Image heat = compare::readImage(out + "/heatmap.png");
+  const core::Image heat = compare::readImage(out + "/heatmap.png");
   const int rad = compare::markRadius(10), cx = 3 * 10 + 5, cy = 3 * 10 + 5;
   EXPECT_TRUE(whiteAt(heat, cx + rad, cy) && whiteAt(heat, cx, cy - rad));
   // a.png and b.png stay whole.
@@ -142,7 +142,7 @@ TEST(CliPictures, MarkedWorstPixelIsTheShadingErrorNotTheCoverageMismatch) {
   EXPECT_NE(r.out.find("covered in both): max 0.25 at (15, 12)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("all pixels (320 px): max 0.5 at (3, 4)"), std::string::npos) << r.out;
   // ... and the ring marks the headline's pixel.
-  const scene::Image im = compare::readImage(heat);
+  const core::Image im = compare::readImage(heat);
   const compare::HeatmapLayout l = compare::heatmapLayout(20, 16);
   const int rad = compare::markRadius(l.zoom);
   const auto ringed = [&](int x, int y) {
@@ -159,7 +159,7 @@ TEST(CliPictures, ColormapOptionChoosesTheColours) {
   Pair p;
   const std::string heat = p.dir.file("h.png");
   ASSERT_EQ(runPhongdiff(p.args("--heatmap '" + heat + "' --colormap viridis")).exitCode, 0);
-  const scene::Image im = compare::readImage(heat);
+  const core::Image im = compare::readImage(heat);
   const compare::HeatmapLayout l = compare::heatmapLayout(20, 16);
   const float* px = im.pixel(15 * l.zoom + l.zoom / 2, 12 * l.zoom + l.zoom / 2);
   const compare::Rgb8 top = compare::colormapTable(compare::Colormap::kViridis)[255];

@@ -14,9 +14,9 @@
 
 #include "CliRun.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/gl_reference/GlMemoryNeed.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/MemoryNeed.hpp"
 
@@ -92,8 +92,8 @@ TEST_P(RenderPeak, StaysBelowTheUpFrontEstimate) {
               std::to_string(size) + "x" + std::to_string(size) + " -o '" + d.file("o.exr") + "'");
   ASSERT_EQ(p.exitCode, 0);
   std::printf("%s %zu triangles %dx%d: peak %s, estimate %s, %.2f s\n", renderer.c_str(),
-              s.triangleCount(), size, size, scene::formatBytes(p.residentBytes).c_str(),
-              scene::formatBytes(need).c_str(), p.seconds);
+              s.triangleCount(), size, size, core::formatBytes(p.residentBytes).c_str(),
+              core::formatBytes(need).c_str(), p.seconds);
   EXPECT_LE(p.residentBytes, need) << "the estimate is not an upper bound";
   // And not a wild one either: a budget far above the need refuses runs that would fit.
   EXPECT_GE(p.residentBytes * 3, need) << "the estimate is more than 3x the peak";

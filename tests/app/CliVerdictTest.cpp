@@ -18,8 +18,8 @@ std::string q(const std::string& path) {
   return "'" + path + "' ";
 }
 
-scene::Image grey(int w, int h, int level) {
-  scene::Image im(w, h);
+core::Image grey(int w, int h, int level) {
+  core::Image im(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float* p = im.pixel(x, y);
@@ -35,8 +35,8 @@ struct TwoPngs {
   TempDir dir;
   std::string a = dir.file("a.png"), off = dir.file("off.png");
   explicit TwoPngs(int count = 3, int steps = 127) {
-    const scene::Image base = grey(10, 10, 64);
-    scene::Image b = base;
+    const core::Image base = grey(10, 10, 64);
+    core::Image b = base;
     for (int x = 0; x < count; ++x) b.pixel(x, 0)[0] = (64 + steps) / 255.0f;
     compare::writeImage(a, base);
     compare::writeImage(off, b);
@@ -98,7 +98,7 @@ TEST(CliVerdict, MaxBadPixelsCountsPixelsAboveTheBadThreshold) {
 
 TEST(CliVerdict, PositionRadiusAcceptsAOnePixelShift) {
   TempDir d;
-  scene::Image a = grey(10, 10, 0), b = grey(10, 10, 0);
+  core::Image a = grey(10, 10, 0), b = grey(10, 10, 0);
   for (int y = 0; y < 10; ++y)
     for (int x = 0; x < 10; ++x)
       for (int c = 0; c < 3; ++c) {
@@ -215,7 +215,7 @@ TEST(CliEnumOptions, EveryWordSelectsItsValue) {
 
 TEST(CliCompareOptions, MaskedPixelsPassAFailingComparison) {
   const TwoPngs p;  // the 3 differing pixels are (0..2, 0)
-  scene::Image mask = grey(10, 10, 0);
+  core::Image mask = grey(10, 10, 0);
   for (int x = 0; x < 3; ++x) mask.pixel(x, 0)[0] = 1.0f;
   const std::string m = p.dir.file("mask.png");
   compare::writeImage(m, mask);

@@ -26,7 +26,7 @@ std::unique_ptr<scene::Renderer> rendererNamed(const std::string& name) {
 }
 
 // The default scene at kWidth x kHeight, as `render --size` renders it.
-scene::Image renderDefault(const std::string& name) {
+core::Image renderDefault(const std::string& name) {
   scene::Scene s = scene::defaultScene();
   scene::setImageSize(s, kWidth, kHeight);
   auto renderer = rendererNamed(name);
@@ -34,7 +34,7 @@ scene::Image renderDefault(const std::string& name) {
   return renderer->render();
 }
 
-void expectSameImage(const scene::Image& back, const scene::Image& image) {
+void expectSameImage(const core::Image& back, const core::Image& image) {
   ASSERT_EQ(back.width, image.width);
   ASSERT_EQ(back.height, image.height);
   EXPECT_EQ(back.primitive, image.primitive);
@@ -45,7 +45,7 @@ void expectSameImage(const scene::Image& back, const scene::Image& image) {
 class ExrTriangleIds : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExrTriangleIds, RendersIdsSurviveAnExrRoundTripBitExact) {
-  const scene::Image image = renderDefault(GetParam());
+  const core::Image image = renderDefault(GetParam());
   ASSERT_EQ(image.primitive.size(), static_cast<std::size_t>(kWidth) * kHeight);
   // Both background and several triangles, so the test sees the encoding of each.
   EXPECT_GT(std::count(image.primitive.begin(), image.primitive.end(), -1), 0);

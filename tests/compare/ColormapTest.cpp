@@ -107,7 +107,7 @@ TEST(Colormap, HeatmapDrawsWithTheChosenColormap) {
   o.marks = 0;
   for (Colormap m : {Colormap::kMagma, Colormap::kViridis, Colormap::kTurbo}) {
     o.colormap = m;
-    const scene::Image heat = renderHeatmap(map, o);
+    const core::Image heat = renderHeatmap(map, o);
     const HeatmapLayout l = heatmapLayout(4, 1);
     for (int x = 0; x < 4; ++x) {
       EXPECT_EQ(test::mapColour(heat, l, x, 0), colormapColour(m, map.error[x]))

@@ -29,8 +29,8 @@ TEST(ComparisonAgreement, EveryFigureMatchesNumpyAndScikitImageOnPhotographPairs
   double worst_ssim = 0.0, worst_psnr = 0.0, worst_mse = 0.0, worst_max = 0.0;
   for (const nlohmann::json& pair : ref["pairs"]) {
     SCOPED_TRACE(pair["b"].get<std::string>());
-    const scene::Image a = readImage(kPairs + pair["a"].get<std::string>());
-    const scene::Image b = readImage(kPairs + pair["b"].get<std::string>());
+    const core::Image a = readImage(kPairs + pair["a"].get<std::string>());
+    const core::Image b = readImage(kPairs + pair["b"].get<std::string>());
     const Metrics m = compare(a, b).metrics;
     EXPECT_NEAR(m.all.mse, pair["mse"].get<double>(), 1e-9);
     ASSERT_TRUE(m.all.psnr_db.has_value());

@@ -16,7 +16,7 @@ bool contains(const std::string& line, const std::string& part) {
 
 TEST(ComparisonSummary, HeadlineIsTheLargestErrorAmongPixelsCoveredInBoth) {
   // (0, 0) covered in A only with error 1: the all-pixel maximum, but not the headline.
-  scene::Image a = filled(4, 2, 0.5f, 0.5f, 0.5f), b = a;
+  core::Image a = filled(4, 2, 0.5f, 0.5f, 0.5f), b = a;
   b.pixel(0, 0)[3] = 0.0f;
   b.pixel(0, 0)[0] = 1.5f;
   b.pixel(1, 0)[1] = 0.75f;  // covered in both: error 0.25 in G
@@ -33,7 +33,7 @@ TEST(ComparisonSummary, HeadlineIsTheLargestErrorAmongPixelsCoveredInBoth) {
 }
 
 TEST(ComparisonSummary, SignedLineGivesTheShareWhereAIsBrighter) {
-  scene::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
+  core::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
   for (int c = 0; c < 3; ++c) a.pixel(0, 0)[c] = 0.625f;
   a.pixel(1, 0)[0] = 0.75f;
   b.pixel(2, 0)[0] = 0.75f;
@@ -47,7 +47,7 @@ TEST(ComparisonSummary, SignedLineGivesTheShareWhereAIsBrighter) {
 }
 
 TEST(ComparisonSummary, IdenticalImagesSayItFirstAndHaveNoSignedShare) {
-  const scene::Image a = filled(12, 12, 0.25f, 0.5f, 0.75f);
+  const core::Image a = filled(12, 12, 0.25f, 0.5f, 0.75f);
   const std::vector<std::string> lines = summaryLines(compare(a, a));
   EXPECT_EQ(lines[0], "identical images (144 px compared)");
   bool none = false;

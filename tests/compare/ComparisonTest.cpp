@@ -11,7 +11,7 @@
 
 #include "TestImages.hpp"
 #include "phongdiff/compare/StructuralSimilarity.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::compare {
 namespace {
@@ -20,10 +20,10 @@ using test::filled;
 
 // A render-like pair: random colours, a covered disc in each (offset by a pixel, so there are
 // coverage edges), triangle ids by quadrant with a few swapped, small and large errors.
-std::pair<scene::Image, scene::Image> randomPair(int w, int h, unsigned seed) {
+std::pair<core::Image, core::Image> randomPair(int w, int h, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> colour(0.0f, 1.0f), small(-1e-3f, 1e-3f);
-  scene::Image a(w, h), b(w, h);
+  core::Image a(w, h), b(w, h);
   a.primitive.assign(static_cast<std::size_t>(w) * h, -1);
   b.primitive = a.primitive;
   for (int y = 0; y < h; ++y)
@@ -48,7 +48,7 @@ std::pair<scene::Image, scene::Image> randomPair(int w, int h, unsigned seed) {
 
 TEST(Comparison, FiguresAndErrorMapAreBitIdenticalForEveryThreadCount) {
   const auto [a, b] = randomPair(97, 131, 7);
-  scene::Image mask = filled(97, 131, 0, 0, 0);
+  core::Image mask = filled(97, 131, 0, 0, 0);
   for (int x = 10; x < 30; ++x) mask.pixel(x, 40)[0] = 1.0f;
   CompareOptions options{.edge_tolerance_px = 2, .mask = &mask, .threads = 1};
   const Comparison one = compare(a, b, options);
@@ -95,7 +95,7 @@ TEST(Comparison, ClassesAddUpToAllAndCoveredBothIsTheirCoveredPart) {
 TEST(Comparison, PercentilesAreTheNearestRankOfThePixelErrors) {
   // Pixel k (k = 0 .. 99) has error k / 128 in R (exact in float): the p-th percentile is
   // the ceil(p / 100 * 100)-th smallest, i.e. (ceil(p) - 1) / 128.
-  scene::Image a = filled(10, 10, 0, 0, 0), b = a;
+  core::Image a = filled(10, 10, 0, 0, 0), b = a;
   for (int k = 0; k < 100; ++k) b.pixel(k % 10, k / 10)[0] = k / 128.0f;
   const Metrics m = compare(a, b).metrics;
   ASSERT_TRUE(m.percentiles.has_value());
@@ -122,7 +122,7 @@ TEST(Comparison, PercentilesAgreeWithSortingThePixelErrors) {
 }
 
 TEST(Comparison, OverThresholdCountsPixelsStrictlyAboveIt) {
-  scene::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
+  core::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
   b.pixel(0, 0)[1] = 0.5f + 1.0f / 512;  // 0.5 of a 256th: below half an 8-bit step
   b.pixel(1, 0)[2] = 0.5f + 1.0f / 255;  // a whole step: above
   b.pixel(2, 0)[0] = 0.5f - 0.25f;       // above
@@ -132,14 +132,14 @@ TEST(Comparison, OverThresholdCountsPixelsStrictlyAboveIt) {
   EXPECT_DOUBLE_EQ(m.toJson()["over_threshold_percent"].get<double>(), 50.0);
   m = compare(a, b, {.over_threshold = 0.1}).metrics;
   EXPECT_EQ(m.all.over_threshold_pixels, 1);
-  EXPECT_THROW(compare(a, b, {.over_threshold = -1.0}), scene::InputError);
+  EXPECT_THROW(compare(a, b, {.over_threshold = -1.0}), core::InputError);
   EXPECT_THROW(compare(a, b, {.over_threshold = std::numeric_limits<double>::quiet_NaN()}),
-               scene::InputError);
+               core::InputError);
 }
 
 TEST(Comparison, SignedFiguresSayWhichImageIsBrighter) {
   // Dyadic values, so every sum below is exact.
-  scene::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
+  core::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
   for (int c = 0; c < 3; ++c) a.pixel(0, 0)[c] = 0.625f;  // A brighter by 1/8 in R, G, B
   b.pixel(1, 0)[0] = 0.75f;                               // B brighter by 1/4 in R
   a.pixel(3, 0)[1] = 0.875f;                              // A brighter by 3/8 in G
@@ -166,7 +166,7 @@ TEST(Comparison, SignedFiguresSayWhichImageIsBrighter) {
 // The signed error is kept as a sign bit beside |a - b|: +1 where A is non-finite, -1 where
 // only B is, and the sign of the first channel with the largest difference on ties.
 TEST(Comparison, SignedErrorOfNonFiniteAndTiedPixels) {
-  scene::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
+  core::Image a = filled(4, 1, 0.5f, 0.5f, 0.5f), b = a;
   a.pixel(0, 0)[1] = std::numeric_limits<float>::quiet_NaN();
   b.pixel(1, 0)[2] = std::numeric_limits<float>::infinity();
   a.pixel(2, 0)[0] = 0.25f;  // -0.25 in R, +0.25 in G: R comes first
@@ -182,7 +182,7 @@ TEST(Comparison, SignedErrorOfNonFiniteAndTiedPixels) {
 }
 
 TEST(Comparison, PerClassFiguresSayWhereTheirLargestErrorIs) {
-  scene::Image a = test::withIds(filled(5, 3, 0.5f, 0.5f, 0.5f), 1), b = a;
+  core::Image a = test::withIds(filled(5, 3, 0.5f, 0.5f, 0.5f), 1), b = a;
   b.primitive[1 * 5 + 2] = 2;  // (2, 1): another triangle, error 0.25 in B
   b.pixel(2, 1)[2] = 0.75f;
   b.pixel(4, 2)[1] = 0.625f;  // (4, 2): shading, 0.125 in G
@@ -202,14 +202,14 @@ TEST(Comparison, PerClassFiguresSayWhereTheirLargestErrorIs) {
 
 TEST(Comparison, MaskedPixelsAreLeftOutOfEveryFigure) {
   const auto [a, b0] = randomPair(40, 30, 3);
-  scene::Image b = b0;
-  scene::Image mask = filled(40, 30, 0, 0, 0);
+  core::Image b = b0;
+  core::Image mask = filled(40, 30, 0, 0, 0);
   // A huge error in column 7, masked: no figure may see it.
   for (int y = 0; y < 30; ++y) {
     b.pixel(7, y)[0] = std::numeric_limits<float>::quiet_NaN();
     mask.pixel(7, y)[0] = 0.75f;
   }
-  scene::Image without = b0;  // the same pair with column 7 made equal
+  core::Image without = b0;  // the same pair with column 7 made equal
   for (int y = 0; y < 30; ++y)
     for (int c = 0; c < 4; ++c) without.pixel(7, y)[c] = a.pixel(7, y)[c];
   const Comparison masked = compare(a, b, {.ssim = false, .mask = &mask});
@@ -232,7 +232,7 @@ TEST(Comparison, MaskedPixelsAreLeftOutOfEveryFigure) {
 
 TEST(Comparison, MaskedSsimIsTheMeanOfTheMapOverTheUnmaskedInterior) {
   const auto [a, b] = randomPair(40, 30, 9);
-  scene::Image mask = filled(40, 30, 0, 0, 0);
+  core::Image mask = filled(40, 30, 0, 0, 0);
   for (int x = 0; x < 20; ++x) mask.pixel(x, 12)[0] = 1.0f;
   const SsimResult full = structuralSimilarityDetailed(a, b, {.map = true});
   double sum = 0.0;
@@ -250,12 +250,12 @@ TEST(Comparison, MaskedSsimIsTheMeanOfTheMapOverTheUnmaskedInterior) {
 }
 
 TEST(Comparison, MaskOfAnotherSizeIsAnInputError) {
-  const scene::Image a = filled(8, 8, 0, 0, 0);
-  const scene::Image mask = filled(8, 7, 0, 0, 0);
+  const core::Image a = filled(8, 8, 0, 0, 0);
+  const core::Image mask = filled(8, 7, 0, 0, 0);
   try {
     compare(a, a, {.mask = &mask});
     FAIL() << "no exception";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "mask size differs: 8x7 vs the images' 8x8");
   }
 }

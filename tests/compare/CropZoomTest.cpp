@@ -8,8 +8,8 @@
 #include "phongdiff/compare/PictureRegion.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/compare/Triptych.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 namespace phongdiff::compare {
 namespace {
@@ -59,7 +59,7 @@ TEST(CropZoom, CropOutsideTheImageIsRefusedWithTheImageSize) {
     try {
       (void)pictureRegion(40, 30, c, 2);
       ADD_FAILURE() << c.x << "," << c.y << "," << c.width << "," << c.height;
-    } catch (const scene::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("40x30 image"), std::string::npos) << e.what();
     }
   }
@@ -68,26 +68,26 @@ TEST(CropZoom, CropOutsideTheImageIsRefusedWithTheImageSize) {
 }
 
 TEST(CropZoom, ZoomIsOneToSixtyFourAndThePictureBounded) {
-  EXPECT_THROW((void)pictureRegion(40, 30, std::nullopt, 0), scene::InputError);
-  EXPECT_THROW((void)pictureRegion(40, 30, std::nullopt, kMaxZoom + 1), scene::InputError);
+  EXPECT_THROW((void)pictureRegion(40, 30, std::nullopt, 0), core::InputError);
+  EXPECT_THROW((void)pictureRegion(40, 30, std::nullopt, kMaxZoom + 1), core::InputError);
   EXPECT_NO_THROW((void)pictureRegion(40, 30, std::nullopt, kMaxZoom));
   // 300 x 64 = 19200 pixels a side: refused; the image itself at zoom 1 never is.
-  EXPECT_THROW((void)pictureRegion(300, 10, std::nullopt, 64), scene::InputError);
+  EXPECT_THROW((void)pictureRegion(300, 10, std::nullopt, 64), core::InputError);
   EXPECT_NO_THROW((void)pictureRegion(20000, 10, std::nullopt, 1));
 }
 
 TEST(CropZoom, ZoomedPicturesMustFitTheMemoryLimit) {
-  const std::uint64_t saved = scene::MemoryBudget::limit();
-  scene::MemoryBudget::setLimit(std::uint64_t{64} << 20);
+  const std::uint64_t saved = core::MemoryBudget::limit();
+  core::MemoryBudget::setLimit(std::uint64_t{64} << 20);
   // 200 x 64 = 12800 a side is allowed, but the strip would need about 7.6 GiB.
-  EXPECT_THROW((void)pictureRegion(200, 150, std::nullopt, 64), scene::InputError);
+  EXPECT_THROW((void)pictureRegion(200, 150, std::nullopt, 64), core::InputError);
   EXPECT_NO_THROW((void)pictureRegion(200, 150, Crop{0, 0, 20, 20}, 8));
-  scene::MemoryBudget::setLimit(saved);
+  core::MemoryBudget::setLimit(saved);
 }
 
 TEST(CropZoom, TinyImagesAndCropsAreDrawnAtTheirAutoZoom) {
-  const scene::Image one = test::filled(1, 1, 0.5f, 0.5f, 0.5f);
-  scene::Image other = one;
+  const core::Image one = test::filled(1, 1, 0.5f, 0.5f, 0.5f);
+  core::Image other = one;
   other.pixel(0, 0)[0] = 0.25f;
   const ErrorMap map = errorMap(one, other);
   EXPECT_EQ(renderHeatmap(map).width, 256 + kHeatmapPanelWidth);
@@ -98,13 +98,13 @@ TEST(CropZoom, TinyImagesAndCropsAreDrawnAtTheirAutoZoom) {
 }
 
 TEST(CropZoom, CroppedHeatmapIsWTimesKByHTimesKPlusThePanel) {
-  const scene::Image heat = renderHeatmap(gradient(), cropped(10, 5, 12, 7, 9));
+  const core::Image heat = renderHeatmap(gradient(), cropped(10, 5, 12, 7, 9));
   EXPECT_EQ(heat.width, 12 * 9 + kHeatmapPanelWidth);
   EXPECT_EQ(heat.height, kHeatmapMinHeight);  // 7 x 9 = 63 < 360
-  const scene::Image tall = renderHeatmap(gradient(), cropped(0, 0, 10, 30, 20));
+  const core::Image tall = renderHeatmap(gradient(), cropped(0, 0, 10, 30, 20));
   EXPECT_EQ(tall.width, 10 * 20 + kHeatmapPanelWidth);
   EXPECT_EQ(tall.height, 30 * 20);
-  const scene::Image sign = renderSignedHeatmap(gradient(), cropped(10, 5, 12, 7, 9));
+  const core::Image sign = renderSignedHeatmap(gradient(), cropped(10, 5, 12, 7, 9));
   EXPECT_EQ(sign.width, heat.width);
   EXPECT_EQ(sign.height, heat.height);
 }
@@ -117,8 +117,8 @@ TEST(CropZoom, CropShowsTheSamePixelsEnlargedAsBlocks) {
   HeatmapOptions crop = cropped(10, 5, 12, 7, 9);
   crop.marks = 0;
   const ErrorMap map = gradient();
-  const scene::Image full = renderHeatmap(map, whole);
-  const scene::Image part = renderHeatmap(map, crop);
+  const core::Image full = renderHeatmap(map, whole);
+  const core::Image part = renderHeatmap(map, crop);
   const HeatmapLayout lf = heatmapLayout(40, 30, whole), lp = heatmapLayout(40, 30, crop);
   for (int y = 5; y < 12; ++y)
     for (int x = 10; x < 22; ++x) {
@@ -134,10 +134,10 @@ TEST(CropZoom, CropShowsTheSamePixelsEnlargedAsBlocks) {
 // Strip: margins of 10 around and between, a 34-pixel caption band, the panels
 // W*K x H*K and the heatmap beside them (docs/pictures.md).
 TEST(CropZoom, CroppedStripHasPanelsOfTheCropSize) {
-  const scene::Image a = test::filled(40, 30, 0.5f, 0.5f, 0.5f);
-  scene::Image b = a;
+  const core::Image a = test::filled(40, 30, 0.5f, 0.5f, 0.5f);
+  core::Image b = a;
   b.pixel(20, 10)[0] = 0.25f;
-  const scene::Image strip =
+  const core::Image strip =
       renderTriptych(a, b, errorMap(a, b), {"A", "B", "|A - B|"}, cropped(16, 8, 10, 6, 12));
   const int panel_w = 10 * 12;
   EXPECT_EQ(strip.width, 10 * 4 + panel_w * 2 + panel_w + kHeatmapPanelWidth);
@@ -147,7 +147,7 @@ TEST(CropZoom, CroppedStripHasPanelsOfTheCropSize) {
   const int bx = 20 + panel_w + (20 - 16) * 12, by = 34 + (10 - 8) * 12;
   EXPECT_EQ(test::colourAt(strip, bx + 6, by + 6), (Rgb8{64, 128, 128}));
   EXPECT_THROW(renderTriptych(a, b, errorMap(a, b), {"A", "B", "C"}, cropped(35, 0, 10, 5, 2)),
-               scene::InputError);
+               core::InputError);
 }
 
 }  // namespace

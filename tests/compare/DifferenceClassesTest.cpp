@@ -12,7 +12,7 @@
 namespace phongdiff::compare {
 namespace {
 
-std::int32_t& id(scene::Image& image, int x, int y) {
+std::int32_t& id(core::Image& image, int x, int y) {
   return image.primitive[static_cast<std::size_t>(y) * image.width + x];
 }
 
@@ -27,17 +27,17 @@ std::int32_t& id(scene::Image& image, int x, int y) {
 //   (1,1) visibility with equal colour: b on triangle 8
 //   (2,1), (3,1), (4,1) equal (the last uncovered in both)
 struct Pair {
-  scene::Image a, b;
+  core::Image a, b;
 };
 Pair onePixelOfEachClass() {
-  scene::Image a = test::filled(5, 2, 0.5f, 0.5f, 0.5f, 1.0f);
+  core::Image a = test::filled(5, 2, 0.5f, 0.5f, 0.5f, 1.0f);
   for (int y = 0; y < 2; ++y) {
     float* p = a.pixel(4, y);
     p[0] = p[1] = p[2] = 1.0f;
     p[3] = 0.0f;
   }
   a = test::withIds(a, 7);
-  scene::Image b = a;
+  core::Image b = a;
   float* p = b.pixel(0, 0);
   p[0] = p[1] = p[2] = 1.0f;
   p[3] = 0.0f;
@@ -145,8 +145,8 @@ TEST(DifferenceClasses, WithoutIdsVisibilityFallsIntoColourClasses) {
 }
 
 TEST(DifferenceClasses, HalfAnEightBitStepSeparatesShadingFromQuantization) {
-  scene::Image a = test::withIds(test::filled(2, 1, 0.0f, 0.0f, 0.0f), 0);
-  scene::Image b = a;
+  core::Image a = test::withIds(test::filled(2, 1, 0.0f, 0.0f, 0.0f), 0);
+  core::Image b = a;
   b.pixel(0, 0)[0] = 0.0020f;  // above 0.5 / 255 = 0.00196
   b.pixel(1, 0)[0] = 0.0019f;  // below
   EXPECT_EQ(classifyPixel(a, b, 0, 0, true), PixelClass::kShading);
@@ -155,8 +155,8 @@ TEST(DifferenceClasses, HalfAnEightBitStepSeparatesShadingFromQuantization) {
 
 TEST(DifferenceClasses, SameTrianglePsnrIgnoresCoverageAndVisibility) {
   // 100x100 on one triangle, every pixel's R off by 2^-20 (float rounding size).
-  scene::Image a = test::withIds(test::filled(100, 100, 0.5f, 0.5f, 0.5f), 3);
-  scene::Image b = a;
+  core::Image a = test::withIds(test::filled(100, 100, 0.5f, 0.5f, 0.5f), 3);
+  core::Image b = a;
   for (int y = 0; y < 100; ++y)
     for (int x = 0; x < 100; ++x) b.pixel(x, y)[0] = 0.5f + std::ldexp(1.0f, -20);
   id(b, 10, 10) = 4;  // one visibility pixel with a large error
@@ -199,8 +199,8 @@ TEST(DifferenceClasses, MetricsJsonCarriesTheClasses) {
 }
 
 TEST(DifferenceClasses, IdBufferOfTheWrongSizeIsRejected) {
-  scene::Image a = test::withIds(test::filled(3, 3, 0, 0, 0), 0);
-  scene::Image b = a;
+  core::Image a = test::withIds(test::filled(3, 3, 0, 0, 0), 0);
+  core::Image b = a;
   b.primitive.pop_back();
   EXPECT_THROW(compare(a, b), std::invalid_argument);
 }

@@ -15,20 +15,20 @@ long count(const std::vector<std::uint8_t>& mask) {
 }
 
 // Covered 5x5 square at x, y in [2, 6] of a 10x10 image.
-scene::Image square() {
-  scene::Image image = test::filled(10, 10, 1, 1, 1, 0);
+core::Image square() {
+  core::Image image = test::filled(10, 10, 1, 1, 1, 0);
   for (int y = 2; y <= 6; ++y)
     for (int x = 2; x <= 6; ++x) image.pixel(x, y)[3] = 1.0f;
   return image;
 }
 
 TEST(EdgeMask, ZeroToleranceExcludesNothing) {
-  const scene::Image s = square();
+  const core::Image s = square();
   EXPECT_EQ(count(edgeExclusionMask(s, s, 0)), 0);
 }
 
 TEST(EdgeMask, OnePixelIsBothSidesOfTheSilhouette) {
-  const scene::Image s = square();
+  const core::Image s = square();
   const auto mask = edgeExclusionMask(s, s, 1);
   // Inner border ring 16 + 5 outside pixels along each side (no diagonal corners) = 36.
   EXPECT_EQ(count(mask), 36);
@@ -39,7 +39,7 @@ TEST(EdgeMask, OnePixelIsBothSidesOfTheSilhouette) {
 }
 
 TEST(EdgeMask, TwoPixelsGrowByOneChebyshevRing) {
-  const scene::Image s = square();
+  const core::Image s = square();
   const auto mask = edgeExclusionMask(s, s, 2);
   // Inside: 25 minus the centre = 24. Outside: [1,7]x[0,8] u [0,8]x[1,7] (77) minus 25 = 52.
   EXPECT_EQ(count(mask), 76);
@@ -58,9 +58,9 @@ TEST(EdgeMask, EdgesOfEitherImageCount) {
 }
 
 TEST(Metrics, EdgeToleranceReportsBothAllAndTolerantFigures) {
-  const scene::Image a = test::leftCovered(10, 10, 5);
-  scene::Image b = test::leftCovered(10, 10, 6);  // column 5: shaded 0.5 vs background 1
-  b.pixel(1, 1)[0] = 0.5f + 0.125f;               // an interior error, away from the edge
+  const core::Image a = test::leftCovered(10, 10, 5);
+  core::Image b = test::leftCovered(10, 10, 6);  // column 5: shaded 0.5 vs background 1
+  b.pixel(1, 1)[0] = 0.5f + 0.125f;              // an interior error, away from the edge
   const Metrics m = compare(a, b, {.edge_tolerance_px = 1}).metrics;
   EXPECT_EQ(m.edge_tolerance_px, 1);
   EXPECT_EQ(m.excluded_pixels, 30);
@@ -84,8 +84,8 @@ TEST(Metrics, EdgeToleranceReportsBothAllAndTolerantFigures) {
 }
 
 TEST(Metrics, WithoutToleranceTolerantEqualsAll) {
-  const scene::Image a = test::leftCovered(10, 10, 5);
-  const scene::Image b = test::leftCovered(10, 10, 6);
+  const core::Image a = test::leftCovered(10, 10, 5);
+  const core::Image b = test::leftCovered(10, 10, 6);
   const Metrics m = compare(a, b).metrics;
   EXPECT_EQ(m.excluded_pixels, 0);
   EXPECT_EQ(m.tolerant.pixels, 100);
@@ -96,8 +96,8 @@ TEST(Metrics, WithoutToleranceTolerantEqualsAll) {
 
 TEST(Metrics, LargeCoverageDifferenceIsNotExcusedByTolerance) {
   // b misses a 4x4 block well inside a's coverage: only its rim is an edge.
-  const scene::Image a = test::filled(12, 12, 0.5f, 0.5f, 0.5f, 1.0f);
-  scene::Image b = a;
+  const core::Image a = test::filled(12, 12, 0.5f, 0.5f, 0.5f, 1.0f);
+  core::Image b = a;
   for (int y = 4; y < 8; ++y)
     for (int x = 4; x < 8; ++x) b.pixel(x, y)[3] = 0.0f;
   const Metrics m = compare(a, b, {.edge_tolerance_px = 1}).metrics;

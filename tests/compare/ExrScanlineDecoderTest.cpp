@@ -19,7 +19,7 @@
 
 #include "TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -36,7 +36,7 @@ std::string fileBytes(const std::string& path) {
 std::string readError(const std::string& path) {
   try {
     readImage(path);
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "no InputError";
@@ -86,11 +86,11 @@ void writeRandomExr(const std::string& path, const ExrCase& c, unsigned seed) {
 }
 
 // The file as OpenEXR reads it into our layout, the way ExrCodec asks it to.
-scene::Image readWithOpenExr(const std::string& path) {
+core::Image readWithOpenExr(const std::string& path) {
   Imf::InputFile file(path.c_str());
   const Imath::Box2i window = file.header().dataWindow();
   const bool grey = file.header().channels().findChannel("Y") != nullptr;
-  scene::Image image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+  core::Image image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
   Imf::FrameBuffer frame;
   const std::size_t xStride = 4 * sizeof(float);
   const std::size_t yStride = xStride * static_cast<std::size_t>(image.width);
@@ -116,8 +116,7 @@ scene::Image readWithOpenExr(const std::string& path) {
   return image;
 }
 
-void expectSameBits(const scene::Image& ours, const scene::Image& openexr,
-                    const std::string& what) {
+void expectSameBits(const core::Image& ours, const core::Image& openexr, const std::string& what) {
   ASSERT_EQ(ours.width, openexr.width) << what;
   ASSERT_EQ(ours.height, openexr.height) << what;
   ASSERT_EQ(ours.rgba.size(), openexr.rgba.size()) << what;
@@ -147,15 +146,15 @@ TEST(ExrScanlineDecoder, EveryLayoutAndCompressionReadsTheBitsOpenExrReads) {
 
 TEST(ExrScanlineDecoder, PhongdiffsOwnFilesReadBackBitForBit) {
   const phongdiff::test::TempDir dir;
-  scene::Image image = test::withIds(test::leftCovered(33, 50, 20), 7);
+  core::Image image = test::withIds(test::leftCovered(33, 50, 20), 7);
   image.pixel(3, 4)[1] = -0.0f;
   image.pixel(30, 49)[2] = 1e-42f;  // subnormal
   for (const bool ids : {false, true}) {
-    scene::Image written = image;
+    core::Image written = image;
     if (!ids) written.primitive.clear();
     const std::string path = dir.file(ids ? "ids.exr" : "plain.exr");
     writeImage(path, written);
-    const scene::Image ours = readImage(path);
+    const core::Image ours = readImage(path);
     expectSameBits(ours, readWithOpenExr(path), path);
     EXPECT_EQ(std::memcmp(ours.rgba.data(), written.rgba.data(), 4 * ours.rgba.size()), 0);
     EXPECT_EQ(ours.primitive, written.primitive);

@@ -9,7 +9,7 @@
 #include "TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Triptych.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -24,7 +24,7 @@ cv::Vec3b magma(int level) {
 }
 
 // The output colour at the centre of map pixel (x, y).
-cv::Vec3b at(const scene::Image& heat, const HeatmapLayout& l, int x, int y) {
+cv::Vec3b at(const core::Image& heat, const HeatmapLayout& l, int x, int y) {
   const float* p = heat.pixel(x * l.zoom + l.zoom / 2, y * l.zoom + l.zoom / 2);
   cv::Vec3b c;
   for (int i = 0; i < 3; ++i) c[i] = static_cast<unsigned char>(std::lround(p[i] * 255.0f));
@@ -70,7 +70,7 @@ TEST(Heatmap, WritesPngOfLayoutSizeWithMaxErrorInTopColour) {
   phongdiff::test::TempDir dir;
   const ErrorMap map = ramp();
   writeHeatmap(dir.file("h.png"), map, scale(false));
-  const scene::Image heat = readImage(dir.file("h.png"));
+  const core::Image heat = readImage(dir.file("h.png"));
   const HeatmapLayout l = heatmapLayout(10, 10);
   ASSERT_EQ(heat.width, l.width);
   ASSERT_EQ(heat.height, l.height);
@@ -81,7 +81,7 @@ TEST(Heatmap, WritesPngOfLayoutSizeWithMaxErrorInTopColour) {
 }
 
 TEST(Heatmap, DefaultScaleIsLogFromSmallestToLargestError) {
-  const scene::Image heat = renderHeatmap(ramp());
+  const core::Image heat = renderHeatmap(ramp());
   const HeatmapLayout l = heatmapLayout(10, 10);
   // lo = 0.001 (smallest error > 0), full = 0.08: 0.008 sits at log10(8) / log10(80).
   EXPECT_EQ(at(heat, l, 3, 5), magma(121));
@@ -90,7 +90,7 @@ TEST(Heatmap, DefaultScaleIsLogFromSmallestToLargestError) {
 }
 
 TEST(Heatmap, LargestErrorIsCircledOutsideItsPixel) {
-  const scene::Image heat = renderHeatmap(ramp());
+  const core::Image heat = renderHeatmap(ramp());
   const HeatmapLayout l = heatmapLayout(10, 10);
   const int cx = 7 * l.zoom + l.zoom / 2, cy = 2 * l.zoom + l.zoom / 2;
   const int radius = markRadius(l.zoom);
@@ -109,7 +109,7 @@ TEST(Heatmap, MarksMismatchUncoveredAndNonFinitePixels) {
   map.flags[3] = ErrorMap::kCoveredA | ErrorMap::kCoveredB | ErrorMap::kNonFinite;
   map.error[3] = 1.0f;
   map.flags[4] = 0;  // (4, 0): uncovered in both but the backgrounds differ: still coloured
-  const scene::Image heat = renderHeatmap(map, scale(false));
+  const core::Image heat = renderHeatmap(map, scale(false));
   const HeatmapLayout l = heatmapLayout(10, 10);
   EXPECT_EQ(at(heat, l, 1, 0), rgb(kMismatchColour));
   EXPECT_EQ(at(heat, l, 2, 0), rgb(kUncoveredColour));
@@ -122,13 +122,13 @@ TEST(Heatmap, MarksMismatchUncoveredAndNonFinitePixels) {
 // 5x2 on triangle 7: (0,0) coverage, (1,0) visibility (R + 0.25), (2,0) shading
 // (G + 0.125), (3,0) quantization (B + 2^-10), (4,0) NaN in b, (0,1) equal,
 // (1,1) uncovered in both, the rest equal.
-std::pair<scene::Image, scene::Image> classPair() {
-  scene::Image a = test::filled(5, 2, 0.5f, 0.5f, 0.5f, 1.0f);
+std::pair<core::Image, core::Image> classPair() {
+  core::Image a = test::filled(5, 2, 0.5f, 0.5f, 0.5f, 1.0f);
   float* p = a.pixel(1, 1);
   p[0] = p[1] = p[2] = 1.0f;
   p[3] = 0.0f;
   a = test::withIds(a, 7);
-  scene::Image b = a;
+  core::Image b = a;
   b.pixel(0, 0)[3] = 0.0f;
   b.primitive[0] = -1;
   b.pixel(1, 0)[0] = 0.75f;
@@ -145,7 +145,7 @@ TEST(Heatmap, EachDifferenceClassHasItsColour) {
   EXPECT_TRUE(map.ids);
   EXPECT_TRUE(map.flags[1] & ErrorMap::kVisibility);
   EXPECT_TRUE(map.flags[3] & ErrorMap::kQuantization);
-  const scene::Image heat = renderHeatmap(map);
+  const core::Image heat = renderHeatmap(map);
   const HeatmapLayout l = heatmapLayout(5, 2);
   EXPECT_EQ(at(heat, l, 0, 0), rgb(kMismatchColour));
   EXPECT_EQ(at(heat, l, 1, 0), rgb(kVisibilityColour));
@@ -190,7 +190,7 @@ TEST(Heatmap, WithoutIdsAVisibilityPixelIsColouredByItsError) {
   const ErrorMap map = errorMap(a, b);
   EXPECT_FALSE(map.ids);
   EXPECT_FALSE(map.flags[1] & ErrorMap::kVisibility);
-  const scene::Image heat = renderHeatmap(map);
+  const core::Image heat = renderHeatmap(map);
   const HeatmapLayout l = heatmapLayout(5, 2);
   // Colormapped now: 0.25 at (1,0) is the full scale, 0.125 at (2,0) the log bottom.
   EXPECT_EQ(at(heat, l, 1, 0), magma(255));
@@ -198,11 +198,11 @@ TEST(Heatmap, WithoutIdsAVisibilityPixelIsColouredByItsError) {
 }
 
 TEST(Heatmap, WithOnlyQuantizationTheRingCirclesTheLargestOne) {
-  scene::Image a = test::withIds(test::filled(10, 10, 0.5f, 0.5f, 0.5f), 0);
-  scene::Image b = a;
+  core::Image a = test::withIds(test::filled(10, 10, 0.5f, 0.5f, 0.5f), 0);
+  core::Image b = a;
   b.pixel(2, 3)[0] = 0.5f + std::ldexp(1.0f, -14);
   b.pixel(6, 8)[1] = 0.5f + std::ldexp(1.0f, -10);  // the largest
-  const scene::Image heat = renderHeatmap(errorMap(a, b));
+  const core::Image heat = renderHeatmap(errorMap(a, b));
   const HeatmapLayout l = heatmapLayout(10, 10);
   const int radius = markRadius(l.zoom);
   const float* p = heat.pixel(6 * l.zoom + l.zoom / 2 + radius, 8 * l.zoom + l.zoom / 2);
@@ -213,7 +213,7 @@ TEST(Heatmap, WithOnlyQuantizationTheRingCirclesTheLargestOne) {
 
 TEST(Heatmap, FixedFullScaleSaturatesAboveIt) {
   const ErrorMap map = ramp();
-  const scene::Image heat = renderHeatmap(map, scale(false, 0.01));
+  const core::Image heat = renderHeatmap(map, scale(false, 0.01));
   const HeatmapLayout l = heatmapLayout(10, 10);
   EXPECT_EQ(at(heat, l, 7, 2), magma(255));  // 0.08 > 0.01
   EXPECT_EQ(at(heat, l, 9, 9), magma(255));  // 0.018 > 0.01
@@ -227,7 +227,7 @@ TEST(Heatmap, LogScaleMapsDecadesEvenly) {
   map.error[2] = 1e-3f;  // (2, 0): three decades up
   map.error[3] = 1e-7f;  // (3, 0): below the bottom
   map.error[4] = 1e-2f;  // (4, 0): top
-  const scene::Image heat = renderHeatmap(map, scale(true, 1e-2, 1e-6));
+  const core::Image heat = renderHeatmap(map, scale(true, 1e-2, 1e-6));
   const HeatmapLayout l = heatmapLayout(10, 10);
   EXPECT_EQ(at(heat, l, 0, 0), magma(0));
   EXPECT_EQ(at(heat, l, 1, 0), magma(64));   // 0.25 * 255 = 63.75
@@ -237,8 +237,8 @@ TEST(Heatmap, LogScaleMapsDecadesEvenly) {
 }
 
 TEST(Heatmap, IdenticalImagesGiveABottomColourMap) {
-  const scene::Image a = test::filled(6, 4, 0.3f, 0.3f, 0.3f);
-  const scene::Image heat = renderHeatmap(errorMap(a, a));
+  const core::Image a = test::filled(6, 4, 0.3f, 0.3f, 0.3f);
+  const core::Image heat = renderHeatmap(errorMap(a, a));
   const HeatmapLayout l = heatmapLayout(6, 4);
   EXPECT_EQ(at(heat, l, 5, 3), magma(0));
 }
@@ -246,7 +246,7 @@ TEST(Heatmap, IdenticalImagesGiveABottomColourMap) {
 TEST(Heatmap, MapWithoutFlagsMarksNothing) {
   ErrorMap map = ramp();
   map.flags.clear();
-  const scene::Image heat = renderHeatmap(map);
+  const core::Image heat = renderHeatmap(map);
   const HeatmapLayout l = heatmapLayout(10, 10);
   EXPECT_EQ(at(heat, l, 7, 2), magma(255));
   EXPECT_EQ(at(heat, l, 0, 0), magma(0));
@@ -255,8 +255,8 @@ TEST(Heatmap, MapWithoutFlagsMarksNothing) {
 }
 
 TEST(ErrorMap, IsMaxOverChannelsWithCoverageFlags) {
-  scene::Image a = test::filled(3, 2, 0.5f, 0.5f, 0.5f, 1.0f);
-  scene::Image b = a;
+  core::Image a = test::filled(3, 2, 0.5f, 0.5f, 0.5f, 1.0f);
+  core::Image b = a;
   b.pixel(1, 0)[0] = 0.75f;
   b.pixel(1, 0)[2] = 0.125f;
   b.pixel(2, 1)[3] = 0.0f;
@@ -268,16 +268,16 @@ TEST(ErrorMap, IsMaxOverChannelsWithCoverageFlags) {
   EXPECT_EQ(map.error[3], 1.0f);
   EXPECT_TRUE(map.flags[3] & ErrorMap::kNonFinite);
   EXPECT_EQ(map.maxError(), 1.0f);
-  EXPECT_THROW(errorMap(a, test::filled(2, 3, 0, 0, 0)), scene::InputError);
+  EXPECT_THROW(errorMap(a, test::filled(2, 3, 0, 0, 0)), core::InputError);
 }
 
 TEST(Triptych, ShowsBothImagesAndTheHeatmapSideBySide) {
   phongdiff::test::TempDir dir;
-  const scene::Image a = test::filled(10, 10, 1.0f, 0.0f, 0.0f);
-  const scene::Image b = test::filled(10, 10, 0.0f, 0.0f, 1.0f);
+  const core::Image a = test::filled(10, 10, 1.0f, 0.0f, 0.0f);
+  const core::Image b = test::filled(10, 10, 0.0f, 0.0f, 1.0f);
   const ErrorMap map = errorMap(a, b);
   writeTriptych(dir.file("t.png"), a, b, map, {"software", "gl", "|diff|"});
-  const scene::Image t = readImage(dir.file("t.png"));
+  const core::Image t = readImage(dir.file("t.png"));
   const HeatmapLayout l = heatmapLayout(10, 10);
   EXPECT_GT(t.width, 2 * l.map_width + l.width);
   EXPECT_GT(t.height, l.height);
@@ -294,7 +294,7 @@ TEST(Triptych, ShowsBothImagesAndTheHeatmapSideBySide) {
   EXPECT_FALSE(has(1, 0, 0, l.map_width + 20, t.width));
   EXPECT_TRUE(has(0, 0, 1, l.map_width, 2 * l.map_width + 30));
   EXPECT_THROW(writeTriptych(dir.file("u.png"), a, test::filled(5, 5, 0, 0, 0), map),
-               scene::InputError);
+               core::InputError);
 }
 
 }  // namespace

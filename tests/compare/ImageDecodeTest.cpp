@@ -21,8 +21,8 @@
 
 #include "TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -43,7 +43,7 @@ Outcome readFault(const std::string& path) {
   try {
     readImage(path);
     o.error = "no InputError";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     o.error = e.what();
   }
   o.printed = ::testing::internal::GetCapturedStderr();
@@ -57,8 +57,8 @@ std::string fileBytes(const std::string& path) {
 
 // A limit the messages can name exactly, restored by the destructor.
 struct BudgetOfOneGiB {
-  BudgetOfOneGiB() { scene::MemoryBudget::setLimit(std::uint64_t(1) << 30); }
-  ~BudgetOfOneGiB() { scene::MemoryBudget::setLimit(0); }
+  BudgetOfOneGiB() { core::MemoryBudget::setLimit(std::uint64_t(1) << 30); }
+  ~BudgetOfOneGiB() { core::MemoryBudget::setLimit(0); }
 };
 
 std::uint32_t crc32(const std::string& bytes) {
@@ -144,7 +144,7 @@ TEST(ImageDecode, PalettePngWithTransparencyReadsItsColoursAndAlpha) {
   const std::string path = dir.file("palette.png");
   writeSimplePng(path, PNG_FORMAT_RGBA_COLORMAP, 2, 1, {0, 1},
                  {255, 0, 0, 255, /**/ 0, 51, 102, 0});
-  const scene::Image image = readImage(path);
+  const core::Image image = readImage(path);
   ASSERT_EQ(image.width, 2);
   EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.end()),
             (std::vector<float>{1, 0, 0, 1, 0, 0.2f, 0.4f, 0}));
@@ -154,7 +154,7 @@ TEST(ImageDecode, GreyAlphaPngIsGreyWithItsAlpha) {
   const phongdiff::test::TempDir dir;
   const std::string path = dir.file("ga.png");
   writeSimplePng(path, PNG_FORMAT_GA, 2, 1, {51, 255, 204, 0});
-  const scene::Image image = readImage(path);
+  const core::Image image = readImage(path);
   EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.end()),
             (std::vector<float>{0.2f, 0.2f, 0.2f, 1, 0.8f, 0.8f, 0.8f, 0}));
 }
@@ -163,7 +163,7 @@ TEST(ImageDecode, SixteenBitRgbaPngIsOver65535) {
   const phongdiff::test::TempDir dir;
   cv::Mat bgra(1, 1, CV_16UC4, cv::Scalar(13107, 0, 65535, 26214));  // B G R A
   ASSERT_TRUE(cv::imwrite(dir.file("rgba16.png"), bgra));
-  const scene::Image image = readImage(dir.file("rgba16.png"));
+  const core::Image image = readImage(dir.file("rgba16.png"));
   EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.end()),
             (std::vector<float>{1, 0, 0.2f, 0.4f}));
 }
@@ -197,11 +197,11 @@ void writeExr(const std::string& path, const std::vector<std::string>& names, Im
 TEST(ImageDecode, LuminanceExrIsGreyAndWithoutAlphaCovered) {
   const phongdiff::test::TempDir dir;
   writeExr(dir.file("y.exr"), {"Y"}, Imf::HALF, 0.25f);
-  const scene::Image y = readImage(dir.file("y.exr"));
+  const core::Image y = readImage(dir.file("y.exr"));
   EXPECT_EQ(std::vector<float>(y.rgba.begin(), y.rgba.begin() + 4),
             (std::vector<float>{0.25f, 0.25f, 0.25f, 1}));
   writeExr(dir.file("ya.exr"), {"Y", "A"}, Imf::FLOAT, 0.5f);
-  const scene::Image ya = readImage(dir.file("ya.exr"));
+  const core::Image ya = readImage(dir.file("ya.exr"));
   EXPECT_EQ(std::vector<float>(ya.rgba.begin(), ya.rgba.begin() + 4),
             (std::vector<float>{0.5f, 0.5f, 0.5f, 0.5f}));
 }
@@ -209,7 +209,7 @@ TEST(ImageDecode, LuminanceExrIsGreyAndWithoutAlphaCovered) {
 TEST(ImageDecode, HalfRgbExrIsReadAsIs) {
   const phongdiff::test::TempDir dir;
   writeExr(dir.file("rgb.exr"), {"R", "G", "B"}, Imf::HALF, 0.375f);
-  const scene::Image image = readImage(dir.file("rgb.exr"));
+  const core::Image image = readImage(dir.file("rgb.exr"));
   EXPECT_EQ(std::vector<float>(image.rgba.begin(), image.rgba.begin() + 4),
             (std::vector<float>{0.375f, 0.375f, 0.375f, 1}));
 }
@@ -284,7 +284,7 @@ TEST(ImageDecode, ExrTriangleChannelHoldsIdPlusOneWithZeroForNone) {
   std::vector<ChannelSpec> channels = rgb(0.5f, 4);
   channels.push_back({"phongdiff.triangle", Imf::UINT, {0, 1, 1000, 2147483648.0}});
   writeExrChannels(dir.file("ids.exr"), 2, 2, channels);
-  const scene::Image image = readImage(dir.file("ids.exr"));
+  const core::Image image = readImage(dir.file("ids.exr"));
   EXPECT_EQ(image.primitive, (std::vector<std::int32_t>{-1, 0, 999, 2147483647}));
   EXPECT_EQ(image.pixel(1, 1)[0], 0.5f);
   EXPECT_EQ(image.pixel(1, 1)[3], 1.0f);
@@ -296,14 +296,14 @@ TEST(ImageDecode, LuminanceExrWithTriangleChannelKeepsItsIds) {
                    {{"Y", Imf::HALF, {0.25, 0.75}},
                     {"A", Imf::HALF, {1, 0}},
                     {"phongdiff.triangle", Imf::UINT, {8, 0}}});
-  const scene::Image image = readImage(dir.file("y.exr"));
+  const core::Image image = readImage(dir.file("y.exr"));
   EXPECT_EQ(image.primitive, (std::vector<std::int32_t>{7, -1}));
   EXPECT_EQ(image.pixel(1, 0)[2], 0.75f);
 }
 
 TEST(ImageDecode, ExrWrittenByUsHoldsIdsAsUintIdPlusOne) {
   const phongdiff::test::TempDir dir;
-  scene::Image image = test::filled(3, 1, 0.1f, 0.2f, 0.3f);
+  core::Image image = test::filled(3, 1, 0.1f, 0.2f, 0.3f);
   image.primitive = {-1, 0, 41};
   writeImage(dir.file("ours.exr"), image);
   Imf::InputFile file(dir.file("ours.exr").c_str());
@@ -379,7 +379,7 @@ TEST(ImageDecode, ExrWithAnotherUintChannelBesideTheIdsIsStillRefused) {
 TEST(ImageDecode, ExrIdsCountInTheMemoryBudget) {
   // The ids are 4 more decoded bytes a pixel than float RGBA.
   const phongdiff::test::TempDir dir;
-  scene::Image image = test::filled(1, 1, 1, 0, 0);
+  core::Image image = test::filled(1, 1, 1, 0, 0);
   image.primitive = {0};
   writeImage(dir.file("one.exr"), image);
   std::string bytes = fileBytes(dir.file("one.exr"));
@@ -482,9 +482,9 @@ TEST(ImageDecode, ExrBuffersCountInTheMemoryBudget) {
   const phongdiff::test::TempDir dir;
   writeExr(dir.file("wide.exr"), {"R", "G", "B", "A"}, Imf::FLOAT, 0.5f, 786439, 5,
            Imf::PIZ_COMPRESSION);
-  scene::MemoryBudget::setLimit(std::uint64_t(256) << 20);
+  core::MemoryBudget::setLimit(std::uint64_t(256) << 20);
   const Outcome o = readFault(dir.file("wide.exr"));
-  scene::MemoryBudget::setLimit(0);
+  core::MemoryBudget::setLimit(0);
   EXPECT_THAT(o.error, StartsWith(dir.file("wide.exr") + ": needs "));
   EXPECT_THAT(o.error, HasSubstr(" for decoding 786439x5 pixels (16 bytes each, and OpenEXR's "
                                  "buffers), above the memory limit of 256 MiB (--max-memory)"));
@@ -509,7 +509,7 @@ TEST(ImageDecode, ExrWrittenByUsIsFloatRgbaAsOpenCvReadsIt) {
   // the id channel is one other readers pass over.
   ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 1);
   const phongdiff::test::TempDir dir;
-  scene::Image image = test::filled(1, 1, 0.25f, 0.5f, 2.0f, 0.0f);
+  core::Image image = test::filled(1, 1, 0.25f, 0.5f, 2.0f, 0.0f);
   writeImage(dir.file("ours.exr"), image);
   image.primitive = {-1};
   writeImage(dir.file("ids.exr"), image);

@@ -13,7 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "TestImages.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -23,8 +23,8 @@ bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }
 
-scene::Image varied(int w, int h) {
-  scene::Image image(w, h);
+core::Image varied(int w, int h) {
+  core::Image image(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float* p = image.pixel(x, y);
@@ -39,7 +39,7 @@ scene::Image varied(int w, int h) {
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "no InputError";
@@ -47,9 +47,9 @@ std::string errorOf(const std::function<void()>& f) {
 
 TEST(ImageIO, ExrRoundTripIsBitExactRgba) {
   phongdiff::test::TempDir dir;
-  const scene::Image image = varied(13, 7);
+  const core::Image image = varied(13, 7);
   writeImage(dir.file("x.exr"), image);
-  const scene::Image back = readImage(dir.file("x.exr"));
+  const core::Image back = readImage(dir.file("x.exr"));
   ASSERT_EQ(back.width, 13);
   ASSERT_EQ(back.height, 7);
   ASSERT_EQ(back.rgba.size(), image.rgba.size());
@@ -58,8 +58,8 @@ TEST(ImageIO, ExrRoundTripIsBitExactRgba) {
 
 // `varied` with a triangle id per pixel: background (-1) where alpha is 0, and the
 // extremes of what Image::primitive can hold elsewhere.
-scene::Image variedWithIds(int w, int h) {
-  scene::Image image = varied(w, h);
+core::Image variedWithIds(int w, int h) {
+  core::Image image = varied(w, h);
   image.primitive.resize(static_cast<std::size_t>(w) * h);
   for (std::size_t i = 0; i < image.primitive.size(); ++i)
     image.primitive[i] = image.rgba[i * 4 + 3] == 0.0f ? -1
@@ -70,9 +70,9 @@ scene::Image variedWithIds(int w, int h) {
 
 TEST(ImageIO, ExrRoundTripKeepsTriangleIdsBitExact) {
   phongdiff::test::TempDir dir;
-  const scene::Image image = variedWithIds(13, 7);
+  const core::Image image = variedWithIds(13, 7);
   writeImage(dir.file("ids.exr"), image);
-  const scene::Image back = readImage(dir.file("ids.exr"));
+  const core::Image back = readImage(dir.file("ids.exr"));
   EXPECT_EQ(back.primitive, image.primitive);
   ASSERT_EQ(back.rgba.size(), image.rgba.size());
   EXPECT_EQ(std::memcmp(back.rgba.data(), image.rgba.data(), image.rgba.size() * sizeof(float)), 0);
@@ -94,10 +94,10 @@ TEST(ImageIO, PngDropsTriangleIds) {
 
 TEST(ImageIO, InconsistentTriangleIdsAreRefusedAndWriteNothing) {
   phongdiff::test::TempDir dir;
-  scene::Image shortIds = variedWithIds(4, 4);
+  core::Image shortIds = variedWithIds(4, 4);
   shortIds.primitive.pop_back();
   EXPECT_THROW(writeImage(dir.file("short.exr"), shortIds), std::invalid_argument);
-  scene::Image belowBackground = variedWithIds(4, 4);
+  core::Image belowBackground = variedWithIds(4, 4);
   belowBackground.primitive[3] = -2;
   EXPECT_THROW(writeImage(dir.file("below.exr"), belowBackground), std::invalid_argument);
   EXPECT_TRUE(dir.entries().empty());
@@ -105,9 +105,9 @@ TEST(ImageIO, InconsistentTriangleIdsAreRefusedAndWriteNothing) {
 
 TEST(ImageIO, PngRoundTripIsWithinHalfAQuantisationStep) {
   phongdiff::test::TempDir dir;
-  scene::Image image = varied(9, 5);
+  core::Image image = varied(9, 5);
   writeImage(dir.file("x.png"), image);
-  const scene::Image back = readImage(dir.file("x.png"));
+  const core::Image back = readImage(dir.file("x.png"));
   ASSERT_EQ(back.width, 9);
   ASSERT_EQ(back.height, 5);
   for (int y = 0; y < 5; ++y)
@@ -132,7 +132,7 @@ TEST(ImageIO, PngChannelsAreRgbNotBgr) {
 TEST(ImageIO, PngBytesAreOpenCvsBytes) {
   phongdiff::test::TempDir dir;
   const int w = 301, h = 97;
-  scene::Image image = varied(w, h);
+  core::Image image = varied(w, h);
   for (int y = 40; y < 60; ++y)  // a flat patch: long runs for the RLE strategy
     for (int x = 0; x < w; ++x) std::fill(image.pixel(x, y), image.pixel(x, y) + 3, 0.25f);
   writeImage(dir.file("x.png"), image);
@@ -157,7 +157,7 @@ TEST(ImageIO, ReadsPngAlphaAndTopRowFirst) {
   cv::Mat bgra(2, 3, CV_8UC4, cv::Scalar(0, 0, 0, 255));
   bgra.at<cv::Vec4b>(0, 2) = cv::Vec4b(10, 20, 30, 0);  // top row, right column
   ASSERT_TRUE(cv::imwrite(dir.file("a.png"), bgra));
-  const scene::Image image = readImage(dir.file("a.png"));
+  const core::Image image = readImage(dir.file("a.png"));
   const float* p = image.pixel(2, 0);
   EXPECT_FLOAT_EQ(p[0], 30.0f / 255.0f);
   EXPECT_FLOAT_EQ(p[1], 20.0f / 255.0f);
@@ -172,7 +172,7 @@ TEST(ImageIO, ReadsSixteenBitGreyPngAndRgbExr) {
   grey.at<unsigned short>(0, 0) = 65535;
   grey.at<unsigned short>(0, 1) = 13107;  // 0.2 of 65535
   ASSERT_TRUE(cv::imwrite(dir.file("g.png"), grey));
-  const scene::Image g = readImage(dir.file("g.png"));
+  const core::Image g = readImage(dir.file("g.png"));
   EXPECT_FLOAT_EQ(g.pixel(0, 0)[1], 1.0f);
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(g.pixel(1, 0)[c], 0.2f);
   EXPECT_EQ(g.pixel(1, 0)[3], 1.0f);
@@ -180,7 +180,7 @@ TEST(ImageIO, ReadsSixteenBitGreyPngAndRgbExr) {
   ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 1);  // OpenCV writes EXR only when asked to
   cv::Mat bgr(1, 1, CV_32FC3, cv::Scalar(0.25, 0.5, 2.0));
   ASSERT_TRUE(cv::imwrite(dir.file("rgb.exr"), bgr));
-  const scene::Image e = readImage(dir.file("rgb.exr"));
+  const core::Image e = readImage(dir.file("rgb.exr"));
   EXPECT_EQ(e.pixel(0, 0)[0], 2.0f);
   EXPECT_EQ(e.pixel(0, 0)[1], 0.5f);
   EXPECT_EQ(e.pixel(0, 0)[2], 0.25f);
@@ -217,7 +217,7 @@ TEST(ImageIO, FailedWriteKeepsThePreviousFile) {
   phongdiff::test::TempDir dir;
   const std::string path = dir.file("keep.png");
   writeImage(path, test::filled(3, 3, 1, 0, 0));
-  EXPECT_THROW(writeImage(path, scene::Image()), std::invalid_argument);
+  EXPECT_THROW(writeImage(path, core::Image()), std::invalid_argument);
   EXPECT_EQ(readImage(path).width, 3);
 }
 

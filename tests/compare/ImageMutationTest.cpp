@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -114,7 +114,7 @@ std::string mutate(std::string s, std::mt19937& rng) {
 TEST(ImageMutation, EveryMutatedFileGivesAnImageOrOneQuietInputError) {
   const phongdiff::test::TempDir dir;
   // A run may decode what fits in 256 MiB; a header asking for more is refused up front.
-  scene::MemoryBudget::setLimit(std::uint64_t(256) << 20);
+  core::MemoryBudget::setLimit(std::uint64_t(256) << 20);
   std::mt19937 rng(20261215);
   int refused = 0;
   int read = 0;
@@ -131,10 +131,10 @@ TEST(ImageMutation, EveryMutatedFileGivesAnImageOrOneQuietInputError) {
                    ::testing::PrintToString(bytes));
       ::testing::internal::CaptureStderr();
       try {
-        const scene::Image image = readImage(path);
+        const core::Image image = readImage(path);
         ASSERT_EQ(image.rgba.size(), static_cast<std::size_t>(image.width) * image.height * 4);
         ++read;
-      } catch (const scene::InputError& e) {
+      } catch (const core::InputError& e) {
         const std::string what = e.what();
         ASSERT_EQ(what.rfind(path + ": ", 0), 0u) << what;
         ASSERT_EQ(what.find('\n'), std::string::npos) << what;
@@ -146,7 +146,7 @@ TEST(ImageMutation, EveryMutatedFileGivesAnImageOrOneQuietInputError) {
       ASSERT_EQ(printed, "") << "seed " << k << " mutation " << i;
     }
   }
-  scene::MemoryBudget::setLimit(0);
+  core::MemoryBudget::setLimit(0);
   EXPECT_GT(refused, 0);
   EXPECT_GT(read, 0);
 }

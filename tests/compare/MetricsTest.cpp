@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "TestImages.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::compare {
 namespace {
@@ -15,8 +15,8 @@ namespace {
 using test::filled;
 
 TEST(Metrics, OnePixelOffByATenthInOneChannel) {
-  const scene::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f);
-  scene::Image b = a;
+  const core::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f);
+  core::Image b = a;
   b.pixel(3, 7)[1] = 0.6f;  // G of x = 3, y = 7 (row 7 from the top)
   const Metrics m = compare(a, b).metrics;
   // 300 channel values, one off by 0.1: MSE = 0.01 / 300; 0.6f - 0.5f is 0.1 within 2.4e-8.
@@ -37,8 +37,8 @@ TEST(Metrics, OnePixelOffByATenthInOneChannel) {
 }
 
 TEST(Metrics, PerChannelFiguresAreOverThatChannelOnly) {
-  const scene::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f);
-  scene::Image b = a;
+  const core::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f);
+  core::Image b = a;
   b.pixel(3, 7)[1] = 0.625f;  // exactly representable: error 0.125
   const Metrics m = compare(a, b).metrics;
   EXPECT_DOUBLE_EQ(m.all.mse, 0.015625 / 300.0);
@@ -58,7 +58,7 @@ TEST(Metrics, PerChannelFiguresAreOverThatChannelOnly) {
 }
 
 TEST(Metrics, IdenticalImagesHaveNullPsnr) {
-  const scene::Image a = filled(8, 6, 0.2f, 0.4f, 0.6f);
+  const core::Image a = filled(8, 6, 0.2f, 0.4f, 0.6f);
   const Metrics m = compare(a, a).metrics;
   EXPECT_TRUE(m.identical);
   EXPECT_FALSE(m.all.psnr_db.has_value());
@@ -73,8 +73,8 @@ TEST(Metrics, IdenticalImagesHaveNullPsnr) {
 }
 
 TEST(Metrics, CoverageMismatchIsAlphaAboveHalfInOnlyOne) {
-  const scene::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f, 1.0f);
-  scene::Image b = a;
+  const core::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f, 1.0f);
+  core::Image b = a;
   b.pixel(0, 0)[3] = 0.0f;
   b.pixel(9, 0)[3] = 0.0f;
   b.pixel(0, 9)[3] = 0.0f;
@@ -90,8 +90,8 @@ TEST(Metrics, CoverageMismatchIsAlphaAboveHalfInOnlyOne) {
 }
 
 TEST(Metrics, FirstMaximumInRowMajorOrderIsReported) {
-  const scene::Image a = filled(5, 5, 0.0f, 0.0f, 0.0f);
-  scene::Image b = a;
+  const core::Image a = filled(5, 5, 0.0f, 0.0f, 0.0f);
+  core::Image b = a;
   b.pixel(4, 1)[2] = 0.5f;
   b.pixel(1, 3)[0] = 0.5f;
   b.pixel(2, 1)[2] = 0.25f;
@@ -109,14 +109,14 @@ TEST(Metrics, SizeMismatchThrowsNamingBothSizes) {
   try {
     compare(filled(512, 512, 0, 0, 0), filled(256, 128, 0, 0, 0));
     FAIL() << "no exception";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "image sizes differ: 512x512 vs 256x128");
   }
 }
 
 TEST(Metrics, NonFiniteValuesCountAsMaximalErrorAndNeverNaN) {
-  const scene::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f);
-  scene::Image b = a;
+  const core::Image a = filled(10, 10, 0.5f, 0.5f, 0.5f);
+  core::Image b = a;
   b.pixel(2, 3)[0] = std::numeric_limits<float>::quiet_NaN();
   b.pixel(4, 4)[3] = std::numeric_limits<float>::infinity();  // alpha only: counted, no RGB error
   const Metrics m = compare(a, b).metrics;
@@ -135,12 +135,12 @@ TEST(Metrics, NonFiniteValuesCountAsMaximalErrorAndNeverNaN) {
 }
 
 TEST(Metrics, NegativeEdgeToleranceThrows) {
-  const scene::Image a = filled(4, 4, 0, 0, 0);
-  EXPECT_THROW(compare(a, a, {.edge_tolerance_px = -1}), scene::InputError);
+  const core::Image a = filled(4, 4, 0, 0, 0);
+  EXPECT_THROW(compare(a, a, {.edge_tolerance_px = -1}), core::InputError);
 }
 
 TEST(Metrics, JsonCarriesAllTopLevelKeys) {
-  const scene::Image a = filled(4, 4, 0, 0, 0);
+  const core::Image a = filled(4, 4, 0, 0, 0);
   const nlohmann::json j = compare(a, a).metrics.toJson();
   for (const char* key :
        {"psnr_db", "identical", "mse", "rmse", "max_abs_error", "max_abs_error_at",

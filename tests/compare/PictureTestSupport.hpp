@@ -5,7 +5,7 @@
 
 #include "phongdiff/compare/Colormap.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -16,14 +16,14 @@ inline void PrintTo(const Rgb8& c, std::ostream* os) {
 
 namespace test {
 
-inline Rgb8 colourAt(const scene::Image& picture, int x, int y) {
+inline Rgb8 colourAt(const core::Image& picture, int x, int y) {
   const float* p = picture.pixel(x, y);
   const auto byte = [](float v) { return static_cast<unsigned char>(std::lround(v * 255.0f)); };
   return {byte(p[0]), byte(p[1]), byte(p[2])};
 }
 
 // The colour drawn for image pixel (x, y) (the centre of its zoom x zoom square).
-inline Rgb8 mapColour(const scene::Image& picture, const HeatmapLayout& l, int x, int y) {
+inline Rgb8 mapColour(const core::Image& picture, const HeatmapLayout& l, int x, int y) {
   return colourAt(picture, (x - l.region.x) * l.zoom + l.zoom / 2,
                   (y - l.region.y) * l.zoom + l.zoom / 2);
 }

@@ -50,9 +50,9 @@ TEST(SignedHeatmap, DivergingColoursAreColorBrewerRdBu) {
 
 // 6x1, grey 0.5 everywhere in A; in B: (0) equal, (1) R - 0.2 (A brighter), (2) G + 0.1
 // (B brighter), (3) not covered and white (error 0.5, coverage), (4) NaN, (5) equal.
-std::pair<scene::Image, scene::Image> signedPair() {
-  const scene::Image a = test::filled(6, 1, 0.5f, 0.5f, 0.5f);
-  scene::Image b = a;
+std::pair<core::Image, core::Image> signedPair() {
+  const core::Image a = test::filled(6, 1, 0.5f, 0.5f, 0.5f);
+  core::Image b = a;
   b.pixel(1, 0)[0] = 0.3f;
   b.pixel(2, 0)[1] = 0.6f;
   float* p = b.pixel(3, 0);
@@ -65,7 +65,7 @@ std::pair<scene::Image, scene::Image> signedPair() {
 TEST(SignedHeatmap, RedWhereAIsBrighterBlueWhereBIsWhiteWhereEqual) {
   const auto [a, b] = signedPair();
   const ErrorMap map = errorMap(a, b);
-  const scene::Image heat = renderSignedHeatmap(map, linear());
+  const core::Image heat = renderSignedHeatmap(map, linear());
   const HeatmapLayout l = heatmapLayout(6, 1);
   ASSERT_EQ(heat.width, l.width);
   ASSERT_EQ(heat.height, l.height);
@@ -81,7 +81,7 @@ TEST(SignedHeatmap, RedWhereAIsBrighterBlueWhereBIsWhiteWhereEqual) {
 
 TEST(SignedHeatmap, ScaleBarRunsFromBlueThroughWhiteToRed) {
   const auto [a, b] = signedPair();
-  const scene::Image heat = renderSignedHeatmap(errorMap(a, b), linear());
+  const core::Image heat = renderSignedHeatmap(errorMap(a, b), linear());
   const HeatmapLayout l = heatmapLayout(6, 1);
   // The bar as SignedHeatmap.cpp draws it: x from map_width + 16, 22 wide; top 92 (below
   // the title, range and colour lines), bottom height - 102 (above the legend).
@@ -101,7 +101,7 @@ TEST(SignedHeatmap, LogScaleIsSymmetricWithANeutralFloor) {
   HeatmapOptions o;
   o.marks = 0;
   o.min = 1e-6;  // four decades up to the range 1e-2
-  const scene::Image heat = renderSignedHeatmap(map, o);
+  const core::Image heat = renderSignedHeatmap(map, o);
   const HeatmapLayout l = heatmapLayout(4, 1);
   EXPECT_TRUE(near(mapColour(heat, l, 0, 0), divergingColour(1.0)));
   EXPECT_TRUE(near(mapColour(heat, l, 1, 0), divergingColour(-0.75)));  // 3 decades of 4
@@ -117,7 +117,7 @@ TEST(SignedHeatmap, FixedRangeSaturatesAndUncoveredIsDark) {
   HeatmapOptions o = linear();
   o.max = 0.1;
   const HeatmapLayout l = heatmapLayout(6, 1);
-  const scene::Image heat = renderSignedHeatmap(errorMap(a, b), o);
+  const core::Image heat = renderSignedHeatmap(errorMap(a, b), o);
   EXPECT_TRUE(near(mapColour(heat, l, 1, 0), divergingColour(1.0)));   // +0.2 > 0.1
   EXPECT_TRUE(near(mapColour(heat, l, 2, 0), divergingColour(-1.0)));  // -0.1 = -full
   EXPECT_EQ(mapColour(heat, l, 5, 0), test::rgb8(kUncoveredColour));

@@ -12,16 +12,16 @@
 namespace phongdiff::compare {
 namespace {
 
-scene::Image randomImage(int w, int h, unsigned seed) {
+core::Image randomImage(int w, int h, unsigned seed) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<float> value(0.0f, 1.0f);
-  scene::Image image(w, h);
+  core::Image image(w, h);
   for (float& v : image.rgba) v = value(random);
   return image;
 }
 
-scene::Image crop(const scene::Image& image, int x0, int y0, int side) {
-  scene::Image out(side, side);
+core::Image crop(const core::Image& image, int x0, int y0, int side) {
+  core::Image out(side, side);
   for (int y = 0; y < side; ++y)
     std::memcpy(out.pixel(0, y), image.pixel(x0, y0 + y), sizeof(float) * 4 * side);
   return out;
@@ -29,8 +29,8 @@ scene::Image crop(const scene::Image& image, int x0, int y0, int side) {
 
 TEST(SsimLocality, EveryPixelIsItsOwnWindowsValueAcrossStripsAndBands) {
   const int w = 1100, h = 40;  // three column strips of the filter, the last narrow
-  const scene::Image a = randomImage(w, h, 1);
-  const scene::Image b = randomImage(w, h, 2);
+  const core::Image a = randomImage(w, h, 1);
+  const core::Image b = randomImage(w, h, 2);
   for (const int threads : {1, 2, 3}) {
     const SsimResult whole = structuralSimilarityDetailed(a, b, {.threads = threads, .map = true});
     for (const int x : {5, 506, 510, 511, 512, 513, 517, 1023, 1024, 1094})

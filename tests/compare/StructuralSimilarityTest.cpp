@@ -18,7 +18,7 @@
 
 #include "TestImages.hpp"
 #include "phongdiff/compare/Metrics.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -30,7 +30,7 @@ const std::string kDataDir = std::string(PHONGDIFF_SOURCE_DIR) + "/tests/compare
 
 // The .bin format of tests/compare/ssim_reference.py: "SSIMRGB1", width and height as
 // little-endian uint32, then width x height x 3 little-endian float32. Alpha is set to 1.
-scene::Image readBin(const std::string& path) {
+core::Image readBin(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + path);
   char magic[8];
@@ -39,7 +39,7 @@ scene::Image readBin(const std::string& path) {
   in.read(reinterpret_cast<char*>(size), sizeof size);  // the test hosts are little-endian
   if (!in || std::memcmp(magic, "SSIMRGB1", 8) != 0)
     throw std::runtime_error("not an SSIMRGB1 file: " + path);
-  scene::Image image(static_cast<int>(size[0]), static_cast<int>(size[1]));
+  core::Image image(static_cast<int>(size[0]), static_cast<int>(size[1]));
   std::vector<float> rgb(static_cast<std::size_t>(size[0]) * size[1] * 3);
   in.read(reinterpret_cast<char*>(rgb.data()), static_cast<std::streamsize>(rgb.size() * 4));
   if (!in) throw std::runtime_error("truncated: " + path);
@@ -63,8 +63,8 @@ double checkAgainstReference(const std::string& dir) {
   double max_diff = 0.0;
   for (const nlohmann::json& pair : reference["pairs"]) {
     const std::string name = pair["name"];
-    const scene::Image a = readBin(dir + "/" + pair["a"].get<std::string>());
-    const scene::Image b = readBin(dir + "/" + pair["b"].get<std::string>());
+    const core::Image a = readBin(dir + "/" + pair["a"].get<std::string>());
+    const core::Image b = readBin(dir + "/" + pair["b"].get<std::string>());
     EXPECT_EQ(a.width, pair["width"].get<int>()) << name;
     EXPECT_EQ(a.height, pair["height"].get<int>()) << name;
     const SsimResult ours = structuralSimilarityDetailed(a, b, {.map = true});
@@ -95,17 +95,17 @@ double checkAgainstReference(const std::string& dir) {
   return max_diff;
 }
 
-scene::Image noise(int w, int h, std::uint32_t seed) {
+core::Image noise(int w, int h, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  scene::Image image(w, h);
+  core::Image image(w, h);
   for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = (i % 4 == 3) ? 1.0f : u(rng);
   return image;
 }
 
 // b = 0.6 a + 0.4 noise: correlated with a, so SSIM is well inside (0, 1).
-scene::Image mixedWithNoise(const scene::Image& a, std::uint32_t seed) {
-  scene::Image b = noise(a.width, a.height, seed);
+core::Image mixedWithNoise(const core::Image& a, std::uint32_t seed) {
+  core::Image b = noise(a.width, a.height, seed);
   for (std::size_t i = 0; i < b.rgba.size(); ++i)
     if (i % 4 != 3) b.rgba[i] = 0.6f * a.rgba[i] + 0.4f * b.rgba[i];
   return b;
@@ -132,7 +132,7 @@ TEST(StructuralSimilarity, AgreesWithScikitImageLiveOnAFreshPair) {
 }
 
 TEST(StructuralSimilarity, IdenticalImagesGiveExactlyOne) {
-  const scene::Image a = noise(40, 30, 1);
+  const core::Image a = noise(40, 30, 1);
   const SsimResult r = structuralSimilarityDetailed(a, a, {.map = true});
   EXPECT_EQ(r.ssim, 1.0);
   for (double c : r.per_channel) EXPECT_EQ(c, 1.0);
@@ -140,8 +140,8 @@ TEST(StructuralSimilarity, IdenticalImagesGiveExactlyOne) {
 }
 
 TEST(StructuralSimilarity, IsSymmetric) {
-  const scene::Image a = noise(33, 21, 2);
-  const scene::Image b = mixedWithNoise(a, 3);
+  const core::Image a = noise(33, 21, 2);
+  const core::Image b = mixedWithNoise(a, 3);
   const double ab = structuralSimilarity(a, b);
   EXPECT_GT(ab, 0.1);
   EXPECT_LT(ab, 0.99);
@@ -153,8 +153,8 @@ TEST(StructuralSimilarity, ConstantImagesFollowTheZeroVarianceFormula) {
   // is the luminance factor (2 ma mb + C1) / (ma^2 + mb^2 + C1) per channel.
   const float va[3] = {0.2f, 0.5f, 0.9f};
   const float vb[3] = {0.6f, 0.1f, 0.9f};
-  const scene::Image a = filled(23, 17, va[0], va[1], va[2]);
-  const scene::Image b = filled(23, 17, vb[0], vb[1], vb[2]);
+  const core::Image a = filled(23, 17, va[0], va[1], va[2]);
+  const core::Image b = filled(23, 17, vb[0], vb[1], vb[2]);
   const SsimResult r = structuralSimilarityDetailed(a, b);
   const double c1 = 0.01 * 0.01;
   double mean = 0.0;
@@ -172,16 +172,16 @@ TEST(StructuralSimilarity, ConstantImagesFollowTheZeroVarianceFormula) {
 }
 
 TEST(StructuralSimilarity, AlphaIsIgnored) {
-  const scene::Image a = noise(20, 20, 4);
-  const scene::Image b = mixedWithNoise(a, 5);
-  scene::Image uncovered = b;
+  const core::Image a = noise(20, 20, 4);
+  const core::Image b = mixedWithNoise(a, 5);
+  core::Image uncovered = b;
   for (std::size_t i = 3; i < uncovered.rgba.size(); i += 4) uncovered.rgba[i] = 0.0f;
   EXPECT_EQ(structuralSimilarity(a, b), structuralSimilarity(a, uncovered));
 }
 
 TEST(StructuralSimilarity, ResultAndMapDoNotDependOnThreadCount) {
-  const scene::Image a = noise(97, 131, 6);
-  const scene::Image b = mixedWithNoise(a, 7);
+  const core::Image a = noise(97, 131, 6);
+  const core::Image b = mixedWithNoise(a, 7);
   const SsimResult one = structuralSimilarityDetailed(a, b, {.threads = 1, .map = true});
   for (int threads : {2, 3, 4}) {
     const SsimResult r = structuralSimilarityDetailed(a, b, {.threads = threads, .map = true});
@@ -193,8 +193,8 @@ TEST(StructuralSimilarity, ResultAndMapDoNotDependOnThreadCount) {
 
 TEST(StructuralSimilarity, MapAveragedOverTheCroppedInteriorIsTheSsim) {
   const int w = 30, h = 25;
-  const scene::Image a = noise(w, h, 8);
-  const scene::Image b = mixedWithNoise(a, 9);
+  const core::Image a = noise(w, h, 8);
+  const core::Image b = mixedWithNoise(a, 9);
   const SsimResult r = structuralSimilarityDetailed(a, b, {.map = true});
   ASSERT_EQ(r.map.size(), static_cast<std::size_t>(w) * h);
   double sum = 0.0;
@@ -205,18 +205,18 @@ TEST(StructuralSimilarity, MapAveragedOverTheCroppedInteriorIsTheSsim) {
 }
 
 TEST(StructuralSimilarity, RefusesImagesWithASideBelowEleven) {
-  const scene::Image small = filled(10, 40, 0.5f, 0.5f, 0.5f);
+  const core::Image small = filled(10, 40, 0.5f, 0.5f, 0.5f);
   try {
     structuralSimilarity(small, small);
     FAIL() << "no exception";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "SSIM needs images of at least 11x11 pixels (its Gaussian window), "
                  "got 10x40");
   }
-  const scene::Image flat = filled(40, 10, 0.5f, 0.5f, 0.5f);
-  EXPECT_THROW(structuralSimilarity(flat, flat), scene::InputError);
-  const scene::Image smallest = filled(11, 11, 0.5f, 0.5f, 0.5f);
+  const core::Image flat = filled(40, 10, 0.5f, 0.5f, 0.5f);
+  EXPECT_THROW(structuralSimilarity(flat, flat), core::InputError);
+  const core::Image smallest = filled(11, 11, 0.5f, 0.5f, 0.5f);
   EXPECT_EQ(structuralSimilarity(smallest, smallest), 1.0);
 }
 
@@ -224,21 +224,21 @@ TEST(StructuralSimilarity, SizeMismatchThrowsNamingBothSizes) {
   try {
     structuralSimilarity(filled(20, 20, 0, 0, 0), filled(20, 21, 0, 0, 0));
     FAIL() << "no exception";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "image sizes differ: 20x20 vs 20x21");
   }
 }
 
 TEST(StructuralSimilarity, NonFiniteValueMakesTheResultNaN) {
-  const scene::Image a = noise(20, 20, 10);
-  scene::Image b = a;
+  const core::Image a = noise(20, 20, 10);
+  core::Image b = a;
   b.pixel(10, 10)[1] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_TRUE(std::isnan(structuralSimilarity(a, b)));
 }
 
 TEST(StructuralSimilarity, MetricsCarryItAsTopLevelSsim) {
-  const scene::Image a = noise(24, 19, 13);
-  const scene::Image b = mixedWithNoise(a, 14);
+  const core::Image a = noise(24, 19, 13);
+  const core::Image b = mixedWithNoise(a, 14);
   const Metrics m = compare(a, b).metrics;
   ASSERT_TRUE(m.ssim.has_value());
   EXPECT_EQ(*m.ssim, structuralSimilarity(a, b));
@@ -246,12 +246,12 @@ TEST(StructuralSimilarity, MetricsCarryItAsTopLevelSsim) {
 }
 
 TEST(StructuralSimilarity, MetricsHaveNullSsimBelowElevenOrWithNaN) {
-  const scene::Image small = filled(10, 30, 0.5f, 0.5f, 0.5f);
+  const core::Image small = filled(10, 30, 0.5f, 0.5f, 0.5f);
   const Metrics m = compare(small, small).metrics;
   EXPECT_FALSE(m.ssim.has_value());
   EXPECT_TRUE(m.toJson()["ssim"].is_null());
-  const scene::Image a = noise(20, 20, 15);
-  scene::Image b = a;
+  const core::Image a = noise(20, 20, 15);
+  core::Image b = a;
   b.pixel(3, 4)[2] = std::numeric_limits<float>::infinity();
   EXPECT_TRUE(compare(a, b).metrics.toJson()["ssim"].is_null());
 }
@@ -260,8 +260,8 @@ TEST(StructuralSimilarity, MetricsHaveNullSsimBelowElevenOrWithNaN) {
 // Prints wall time and the process's CPU time (the machine may be shared: CPU time shows the
 // cost, wall time the speed-up).
 TEST(StructuralSimilarity, DISABLED_Speed4096) {
-  const scene::Image a = noise(4096, 4096, 11);
-  const scene::Image b = mixedWithNoise(a, 12);
+  const core::Image a = noise(4096, 4096, 11);
+  const core::Image b = mixedWithNoise(a, 12);
   for (int threads : {1, 2}) {
     double best_wall = 1e30, best_cpu = 1e30, value = 0.0;
     for (int run = 0; run < 5; ++run) {

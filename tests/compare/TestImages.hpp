@@ -2,12 +2,12 @@
 // Small synthetic renders for the compare tests.
 #include <cstdint>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare::test {
 
-inline scene::Image filled(int w, int h, float r, float g, float b, float a = 1.0f) {
-  scene::Image image(w, h);
+inline core::Image filled(int w, int h, float r, float g, float b, float a = 1.0f) {
+  core::Image image(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float* p = image.pixel(x, y);
@@ -20,8 +20,8 @@ inline scene::Image filled(int w, int h, float r, float g, float b, float a = 1.
 }
 
 // Covered (alpha 1, grey 0.5) where x < split, white background elsewhere.
-inline scene::Image leftCovered(int w, int h, int split) {
-  scene::Image image = filled(w, h, 1.0f, 1.0f, 1.0f, 0.0f);
+inline core::Image leftCovered(int w, int h, int split) {
+  core::Image image = filled(w, h, 1.0f, 1.0f, 1.0f, 0.0f);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < split; ++x) {
       float* p = image.pixel(x, y);
@@ -32,7 +32,7 @@ inline scene::Image leftCovered(int w, int h, int split) {
 }
 
 // Every pixel's triangle id set to `id` (-1 where alpha <= 0.5: background).
-inline scene::Image withIds(scene::Image image, std::int32_t id) {
+inline core::Image withIds(core::Image image, std::int32_t id) {
   image.primitive.assign(static_cast<std::size_t>(image.width) * image.height, id);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)

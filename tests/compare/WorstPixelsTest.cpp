@@ -28,9 +28,9 @@ MarkedPixel largestInBoth(const ErrorMap& map) {
 
 // 20x20, all covered in A; B lacks (3, 4) and is white there (error 0.5, coverage); the
 // shading errors: 0.25 at (15, 12), 0.125 at (2, 17), 0.2 at (16, 12) beside the first.
-std::pair<scene::Image, scene::Image> coverageBeatsShading() {
-  const scene::Image a = test::filled(20, 20, 0.5f, 0.5f, 0.5f);
-  scene::Image b = a;
+std::pair<core::Image, core::Image> coverageBeatsShading() {
+  const core::Image a = test::filled(20, 20, 0.5f, 0.5f, 0.5f);
+  core::Image b = a;
   float* p = b.pixel(3, 4);
   p[0] = p[1] = p[2] = 1.0f;
   p[3] = 0.0f;
@@ -90,9 +90,9 @@ TEST(WorstPixels, MarkedPixelEqualsTheMaxErrorCoveredInBothOnRandomMaps) {
 }
 
 TEST(WorstPixels, NothingToMarkWithoutAnErrorCoveredInBoth) {
-  const scene::Image a = test::filled(6, 6, 0.5f, 0.5f, 0.5f);
+  const core::Image a = test::filled(6, 6, 0.5f, 0.5f, 0.5f);
   EXPECT_TRUE(worstPixels(errorMap(a, a)).empty());
-  scene::Image b = a;
+  core::Image b = a;
   b.pixel(1, 1)[3] = 0.0f;  // coverage only
   b.pixel(1, 1)[0] = 1.0f;
   EXPECT_TRUE(worstPixels(errorMap(a, b)).empty());
@@ -106,18 +106,18 @@ TEST(WorstPixels, HeatmapAndStripCircleTheMarkedPixel) {
   const ErrorMap map = errorMap(a, b);
   const HeatmapLayout l = heatmapLayout(20, 20);
   const int r = markRadius(l.zoom);
-  const auto ringAround = [&](const scene::Image& pic, int ox, int oy, int x, int y) {
+  const auto ringAround = [&](const core::Image& pic, int ox, int oy, int x, int y) {
     const int cx = ox + x * l.zoom + l.zoom / 2, cy = oy + y * l.zoom + l.zoom / 2;
     int whites = 0;
     for (auto [dx, dy] : {std::pair{r, 0}, {-r, 0}, {0, r}, {0, -r}})
       whites += test::white(test::colourAt(pic, cx + dx, cy + dy));
     return whites == 4;
   };
-  const scene::Image heat = renderHeatmap(map);
+  const core::Image heat = renderHeatmap(map);
   EXPECT_TRUE(ringAround(heat, 0, 0, 15, 12));
   EXPECT_TRUE(ringAround(heat, 0, 0, 2, 17));
   EXPECT_FALSE(ringAround(heat, 0, 0, 3, 4));
-  const scene::Image strip = renderTriptych(a, b, map);
+  const core::Image strip = renderTriptych(a, b, map);
   for (int ox : {10, 20 + l.map_width, 30 + 2 * l.map_width}) {
     EXPECT_TRUE(ringAround(strip, ox, 34, 15, 12)) << ox;
     EXPECT_FALSE(ringAround(strip, ox, 34, 3, 4)) << ox;

@@ -52,7 +52,7 @@ std::string courseRender(const std::string& scenePath, const Case& c, const std:
 
 Diagnosis diagnoseFile(const std::string& scenePath, const std::string& png,
                        scene::Shading shading) {
-  const scene::Image user = compare::readImage(png);
+  const core::Image user = compare::readImage(png);
   scene::Scene s = scene::loadScene(scenePath);
   scene::setImageSize(s, user.width, user.height);
   DiagnoseOptions options;

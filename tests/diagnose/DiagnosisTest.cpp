@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/diagnose/Diagnosis.hpp"
 #include "phongdiff/diagnose/VariantRenderer.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::diagnose {
@@ -53,7 +53,7 @@ TEST(Diagnosis, OwnMistakeIsNamedWithAClearMargin) {
 
 TEST(Diagnosis, NoiseIsExplainedByNoVariant) {
   const scene::Scene s = courseScene();
-  scene::Image noise(80, 60);
+  core::Image noise(80, 60);
   std::mt19937 gen(3);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (std::size_t i = 0; i < noise.rgba.size(); ++i) noise.rgba[i] = i % 4 == 3 ? 1.0f : u(gen);
@@ -65,7 +65,7 @@ TEST(Diagnosis, NoiseIsExplainedByNoVariant) {
 
 TEST(Diagnosis, RefusesAnImageOfAnotherSize) {
   const scene::Scene s = courseScene();
-  EXPECT_THROW(diagnose(s, scene::Image(81, 60)), scene::InputError);
+  EXPECT_THROW(diagnose(s, core::Image(81, 60)), core::InputError);
 }
 
 TEST(VariantRenderer, FlippedNormalsPointTheOtherWay) {

@@ -8,8 +8,8 @@
 namespace phongdiff::diagnose {
 namespace {
 
-scene::Image twoByTwo() {
-  scene::Image im(2, 2);
+core::Image twoByTwo() {
+  core::Image im(2, 2);
   for (int i = 0; i < 4; ++i) {
     float* p = &im.rgba[i * 4];
     p[0] = 0.1f * i;
@@ -22,19 +22,19 @@ scene::Image twoByTwo() {
 }
 
 TEST(ImageMistakes, MirrorAndFlipMovePixelsCoverageAndIds) {
-  scene::Image m = twoByTwo();
+  core::Image m = twoByTwo();
   mirrorX(m);
   EXPECT_EQ(m.primitive, (std::vector<std::int32_t>{1, -1, 3, 2}));
   EXPECT_FLOAT_EQ(m.pixel(0, 0)[0], 0.1f);
   EXPECT_FLOAT_EQ(m.pixel(1, 0)[3], 0.0f);
-  scene::Image f = twoByTwo();
+  core::Image f = twoByTwo();
   flipY(f);
   EXPECT_EQ(f.primitive, (std::vector<std::int32_t>{2, 3, -1, 1}));
   EXPECT_FLOAT_EQ(f.pixel(0, 1)[3], 0.0f);
 }
 
 TEST(ImageMistakes, SwapRbSwapsTheOuterChannels) {
-  scene::Image im = twoByTwo();
+  core::Image im = twoByTwo();
   swapRb(im);
   EXPECT_FLOAT_EQ(im.pixel(1, 1)[0], 0.7f);
   EXPECT_FLOAT_EQ(im.pixel(1, 1)[2], 0.3f);
@@ -42,21 +42,21 @@ TEST(ImageMistakes, SwapRbSwapsTheOuterChannels) {
 }
 
 TEST(ImageMistakes, WrapTakesTheEightBitValueModulo256) {
-  scene::Image im(1, 1);
+  core::Image im(1, 1);
   im.rgba = {1.2f, 0.5f, -0.3f, 1.0f};
   wrapEightBit(im);
   // 1.2 * 255 = 306 -> 306 - 256 = 50; 0.5 * 255 = 127.5 -> 128; negative -> 0.
   EXPECT_FLOAT_EQ(im.rgba[0], 50.0f / 255.0f);
   EXPECT_FLOAT_EQ(im.rgba[1], 128.0f / 255.0f);
   EXPECT_FLOAT_EQ(im.rgba[2], 0.0f);
-  scene::Image s(1, 1);
+  core::Image s(1, 1);
   s.rgba = {1.2f, 0.5f, -0.3f, 1.0f};
   saturate(s);
   EXPECT_EQ(s.rgba, (std::vector<float>{1.0f, 0.5f, 0.0f, 1.0f}));
 }
 
 TEST(ImageMistakes, GammaIsTheSrgbCurve) {
-  scene::Image im(1, 1);
+  core::Image im(1, 1);
   im.rgba = {0.5f, 0.002f, 1.0f, 1.0f};
   gammaEncode(im);
   EXPECT_NEAR(im.rgba[0], 0.735357, 1e-6);  // 1.055 * 0.5^(1/2.4) - 0.055

@@ -12,7 +12,7 @@
 namespace phongdiff::gl_reference {
 namespace {
 
-long nonFinite(const scene::Image& im) {
+long nonFinite(const core::Image& im) {
   long bad = 0;
   for (float v : im.rgba) bad += std::isfinite(v) ? 0 : 1;
   return bad;
@@ -28,12 +28,12 @@ TEST(GlAffine, TrianglesCrossingTheEyePlaneRenderFinite) {
     options.shading = shading;
     options.interpolation = scene::Interpolation::Affine;
     gl.prepare(s, options);
-    const scene::Image affine = gl.render();
+    const core::Image affine = gl.render();
     EXPECT_EQ(nonFinite(affine), 0) << "shading " << static_cast<int>(shading);
     // The floor covers the lower part of the image in both interpolations.
     options.interpolation = scene::Interpolation::Perspective;
     gl.prepare(s, options);
-    const scene::Image perspective = gl.render();
+    const core::Image perspective = gl.render();
     long coveredBoth = 0;
     for (std::size_t i = 3; i < affine.rgba.size(); i += 4)
       coveredBoth += affine.rgba[i] > 0.5f && perspective.rgba[i] > 0.5f ? 1 : 0;

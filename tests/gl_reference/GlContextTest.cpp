@@ -42,8 +42,8 @@ TEST(GlContext, TwoRenderersInOneProcessKeepTheirOwnScenes) {
   GlRenderer b;
   a.prepare(small, {});
   b.prepare(large, {});
-  const scene::Image ia = a.render();
-  const scene::Image ib = b.render();
+  const core::Image ia = a.render();
+  const core::Image ib = b.render();
   EXPECT_EQ(ia.width, 8);
   EXPECT_EQ(ia.height, 6);
   EXPECT_EQ(ib.width, 16);
@@ -61,7 +61,7 @@ TEST(GlContext, TwoRenderersInOneProcessKeepTheirOwnScenes) {
   scene::RenderOptions options;
   options.terms = {true, false, false};  // ambient only: 0.1 * 0.2 * colour
   r.prepare(s, options);
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   const float* c = test::rgbaAt(image, test::pixelOf(s, {0, 0, 0}));
   // The id needs the pass-through geometry stage on softpipe (docs/gl_reference.md).
   const int id = test::triangleAt(image, test::pixelOf(s, {0, 0, 0}));

@@ -10,9 +10,9 @@
 #include <tuple>
 
 #include "../ExplainChecks.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
 
@@ -34,7 +34,7 @@ GlRenderer& gl() {
 }
 
 // Up to `count` covered pixels spread over the image, and one background pixel.
-std::vector<std::pair<int, int>> samplePixels(const scene::Image& image, int count) {
+std::vector<std::pair<int, int>> samplePixels(const core::Image& image, int count) {
   std::vector<std::pair<int, int>> covered, out;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)
@@ -59,10 +59,10 @@ void checkTerms(const scene::ShadingTerms& t) {
 
 void checkScene(const scene::Scene& s, const scene::RenderOptions& o, int pixels) {
   gl().prepare(s, o);
-  const scene::Image image = gl().render();
+  const core::Image image = gl().render();
   software::SoftwareRenderer sw;
   sw.prepare(s, o);
-  const scene::Image swImage = sw.render();
+  const core::Image swImage = sw.render();
   for (const auto& [x, y] : samplePixels(image, pixels)) {
     SCOPED_TRACE("pixel " + std::to_string(x) + "," + std::to_string(y));
     const scene::RendererExplanation e = gl().explain(s, x, y);
@@ -133,8 +133,8 @@ TEST(GlExplain, PixelOutsideTheImage) {
   scene::Scene s = scene::defaultScene();
   scene::setImageSize(s, 16, 8);
   gl().prepare(s, {});
-  EXPECT_THROW((void)gl().explain(s, 16, 0), scene::InputError);
-  EXPECT_THROW((void)gl().explain(s, 0, -1), scene::InputError);
+  EXPECT_THROW((void)gl().explain(s, 16, 0), core::InputError);
+  EXPECT_THROW((void)gl().explain(s, 0, -1), core::InputError);
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ TEST(GlRenderer, FlatTriangleHasTheModelColourAtItsCentroid) {
   scene::RenderOptions options;
   options.shading = scene::Shading::Flat;
   r.prepare(s, options);
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   int covered = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -69,7 +69,7 @@ TEST(GlRenderer, PhongPixelsHaveTheModelColourOfTheSurfacePoint) {
   const scene::Mesh& m = s.objects[0].mesh;
   GlRenderer r;
   r.prepare(s, {});  // phong, perspective-correct
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   const dvec3 n = m.normals[0];  // flat triangle: all three vertex normals equal
   for (const dvec3 q : {dvec3(0, 0, 0), dvec3(-0.5, -0.5, 0), dvec3(0.5, -0.6, 0)}) {
     const glm::ivec2 px = test::pixelOf(s, q);
@@ -85,7 +85,7 @@ TEST(GlRenderer, BackgroundHasSceneColourAlphaZeroAndNoTriangle) {
   const scene::Scene s = litTriangleScene();
   GlRenderer r;
   r.prepare(s, {});
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   for (const glm::ivec2 px : {glm::ivec2(0, 0), glm::ivec2(31, 0), glm::ivec2(0, 31)}) {
     const float* c = test::rgbaAt(image, px);
     EXPECT_EQ(c[0], 0.25f);
@@ -105,7 +105,7 @@ TEST(GlRenderer, TriangleIdsCountOverObjectsInSceneOrder) {
   test::addObject(s, {{-0.7, 0.5, 0}, {0.7, 0.5, 0}, {0, 1.8, 0}}, dvec3(1));
   GlRenderer r;
   r.prepare(s, {});
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   EXPECT_EQ(test::triangleAt(image, test::pixelOf(s, {-1.2, -1, 0})), 0);
   EXPECT_EQ(test::triangleAt(image, test::pixelOf(s, {1.2, -1, 0})), 1);
   EXPECT_EQ(test::triangleAt(image, test::pixelOf(s, {0, 1, 0})), 2);
@@ -124,7 +124,7 @@ TEST(GlRenderer, BothWindingsAreDrawn) {
                   dvec3(1));
   GlRenderer r;
   r.prepare(s, {});
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   EXPECT_EQ(test::rgbaAt(image, test::pixelOf(s, {-1.2, -0.5, 0}))[3], 1.0f);
   EXPECT_EQ(test::rgbaAt(image, test::pixelOf(s, {1.2, -0.5, 0}))[3], 1.0f);
   EXPECT_EQ(test::triangleAt(image, test::pixelOf(s, {1.2, -0.5, 0})), 1);
@@ -150,13 +150,13 @@ TEST(GlRenderer, GouraudMissesAHighlightThatPhongFinds) {
     r.prepare(s, options);
     return r.render();
   };
-  const scene::Image phong = renderWith(scene::Shading::Phong, {});
-  const scene::Image gouraud = renderWith(scene::Shading::Gouraud, {});
+  const core::Image phong = renderWith(scene::Shading::Phong, {});
+  const core::Image gouraud = renderWith(scene::Shading::Gouraud, {});
   EXPECT_GT(test::rgbaAt(phong, centre)[0], 0.9f);  // specular ~1 right under the light
   EXPECT_LT(test::rgbaAt(gouraud, centre)[0], 0.5f);
   const scene::Terms ambientOnly{true, false, false};
-  const scene::Image pa = renderWith(scene::Shading::Phong, ambientOnly);
-  const scene::Image ga = renderWith(scene::Shading::Gouraud, ambientOnly);
+  const core::Image pa = renderWith(scene::Shading::Phong, ambientOnly);
+  const core::Image ga = renderWith(scene::Shading::Gouraud, ambientOnly);
   for (std::size_t i = 0; i < pa.rgba.size(); ++i) ASSERT_NEAR(pa.rgba[i], ga.rgba[i], 1e-6f) << i;
 }
 
@@ -182,8 +182,8 @@ TEST(GlRenderer, AffineInterpolationDiffersFromPerspectiveOnATiltedTriangle) {
     r.prepare(s, options);
     return r.render();
   };
-  const scene::Image perspective = renderWith(scene::Interpolation::Perspective);
-  const scene::Image affine = renderWith(scene::Interpolation::Affine);
+  const core::Image perspective = renderWith(scene::Interpolation::Perspective);
+  const core::Image affine = renderWith(scene::Interpolation::Affine);
   // Halfway up the screen between the near edge and the far apex.
   const glm::ivec2 bottom = test::pixelOf(s, {0, -1, 2});
   const glm::ivec2 top = test::pixelOf(s, {0, 1.5, -6});

@@ -11,7 +11,7 @@ namespace {
 
 using glm::dvec3;
 
-scene::Image renderScene(const scene::Scene& s, scene::Visibility visibility) {
+core::Image renderScene(const scene::Scene& s, scene::Visibility visibility) {
   GlRenderer r;
   scene::RenderOptions options;
   options.visibility = visibility;
@@ -26,7 +26,7 @@ TEST(GlVisibility, DepthTestKeepsTheNearerTriangleInEitherOrder) {
     scene::Scene s = test::emptyScene(32, 32);
     test::addObject(s, nearFirst ? nearTri : farTri, dvec3(1, 0, 0));
     test::addObject(s, nearFirst ? farTri : nearTri, dvec3(0, 1, 0));
-    const scene::Image image = renderScene(s, scene::Visibility::ZBuffer);
+    const core::Image image = renderScene(s, scene::Visibility::ZBuffer);
     const glm::ivec2 centre = test::pixelOf(s, {0, 0, 0});
     EXPECT_EQ(test::triangleAt(image, centre), nearFirst ? 0 : 1);
     EXPECT_EQ(test::rgbaAt(image, centre)[0] > 0.0f, nearFirst);  // red is the near one
@@ -43,8 +43,8 @@ TEST(GlVisibility, PainterDrawsInPainterOrderWithoutDepthTest) {
   ASSERT_EQ(order.size(), 2u);
   ASSERT_EQ(order.back().object, 0u);  // drawn last
   const glm::ivec2 px = test::pixelOf(s, {0, -0.3, 0});
-  const scene::Image zbuffer = renderScene(s, scene::Visibility::ZBuffer);
-  const scene::Image painter = renderScene(s, scene::Visibility::Painter);
+  const core::Image zbuffer = renderScene(s, scene::Visibility::ZBuffer);
+  const core::Image painter = renderScene(s, scene::Visibility::Painter);
   EXPECT_EQ(test::triangleAt(zbuffer, px), 1);
   EXPECT_EQ(test::triangleAt(painter, px), 0);
   // Where only one triangle covers a pixel both agree, with the original ids.
@@ -80,14 +80,14 @@ TEST(GlVisibility, PainterIdsFollowPainterOrderAcrossObjects) {
     scene::Scene one = s;
     one.objects = {s.objects[ref.object]};
     one.objects[0].mesh.triangles = {s.objects[ref.object].mesh.triangles[ref.triangle]};
-    const scene::Image alone = renderScene(one, scene::Visibility::ZBuffer);
+    const core::Image alone = renderScene(one, scene::Visibility::ZBuffer);
     for (std::size_t i = 0; i < expected.size(); ++i) {
       if (alone.primitive[i] == 0) expected[i] = firstId[ref.object] + int(ref.triangle);
     }
   }
-  const scene::Image painter = renderScene(s, scene::Visibility::Painter);
+  const core::Image painter = renderScene(s, scene::Visibility::Painter);
   EXPECT_EQ(painter.primitive, expected);
-  const scene::Image zbuffer = renderScene(s, scene::Visibility::ZBuffer);
+  const core::Image zbuffer = renderScene(s, scene::Visibility::ZBuffer);
   EXPECT_NE(zbuffer.primitive, expected);  // the scene is built so that they differ
 }
 

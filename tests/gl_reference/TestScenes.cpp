@@ -52,11 +52,11 @@ glm::dvec3 pointUnderPixel(const scene::Scene& s, glm::ivec2 px, glm::dvec3 a, g
   return s.camera.eye + t * dir;
 }
 
-const float* rgbaAt(const scene::Image& image, glm::ivec2 px) {
+const float* rgbaAt(const core::Image& image, glm::ivec2 px) {
   return image.pixel(px.x, px.y);
 }
 
-int triangleAt(const scene::Image& image, glm::ivec2 px) {
+int triangleAt(const core::Image& image, glm::ivec2 px) {
   return image.primitive[static_cast<std::size_t>(px.y) * image.width + px.x];
 }
 

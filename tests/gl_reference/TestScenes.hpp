@@ -3,7 +3,7 @@
 // looking at the origin, and helpers to add triangles and find the pixel of a point.
 #include <glm/glm.hpp>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
 namespace phongdiff::gl_reference::test {
@@ -25,7 +25,7 @@ glm::ivec2 pixelOf(const scene::Scene& s, glm::dvec3 p);
 // image pixel px (double precision ray cast).
 glm::dvec3 pointUnderPixel(const scene::Scene& s, glm::ivec2 px, glm::dvec3 a, glm::dvec3 n);
 
-const float* rgbaAt(const scene::Image& image, glm::ivec2 px);
-int triangleAt(const scene::Image& image, glm::ivec2 px);
+const float* rgbaAt(const core::Image& image, glm::ivec2 px);
+int triangleAt(const core::Image& image, glm::ivec2 px);
 
 }  // namespace phongdiff::gl_reference::test

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/perf/BenchMatrix.hpp"
-#include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::perf {
 namespace {
@@ -55,7 +55,7 @@ TEST(BenchMatrix, MemoryBoundIsMeshPlusTwoFramebuffersPlus64MiB) {
 TEST(BenchMatrix, AMissingSceneFailsBeforeAnyRow) {
   BenchOptions o;
   o.scenes = {"/nonexistent/scene.json"};
-  EXPECT_THROW(benchCases(o), scene::InputError);
+  EXPECT_THROW(benchCases(o), core::InputError);
 }
 
 }  // namespace

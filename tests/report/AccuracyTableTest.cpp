@@ -2,8 +2,8 @@
 // bound failing exactly when its figure is beyond it.
 #include <gtest/gtest.h>
 
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/report/AccuracyTable.hpp"
-#include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::report {
 namespace {
@@ -15,11 +15,11 @@ TEST(AccuracyBounds, UnknownKeyIsRefusedWithItsPointer) {
   try {
     validateAccuracyBounds(bounds, "b.json");
     FAIL() << "accepted";
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "b.json: /sphere/min_psnr_vs_gl: unknown bound");
   }
   EXPECT_THROW(validateAccuracyBounds({{"sphere", {{"min_psnr_vs_gl_db", "60"}}}}, "b.json"),
-               scene::InputError);
+               core::InputError);
 }
 
 TEST(AccuracyBounds, SceneEntryElseDefaultElseNone) {

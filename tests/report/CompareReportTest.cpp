@@ -8,7 +8,7 @@
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/report/CompareReport.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
 #include "support/TempDir.hpp"
@@ -16,8 +16,8 @@
 namespace phongdiff::report {
 namespace {
 
-scene::Image grey(int w, int h, float v) {
-  scene::Image image(w, h);
+core::Image grey(int w, int h, float v) {
+  core::Image image(w, h);
   for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = i % 4 == 3 ? 1.0f : v;
   return image;
 }
@@ -29,15 +29,15 @@ std::string slurp(const std::string& path) {
 
 TEST(CompareReport, WritesTheReportOverThePictureSetBeforeCommit) {
   test::TempDir dir;
-  const scene::Image a = grey(6, 4, 0.2f), b = grey(6, 4, 0.6f);
+  const core::Image a = grey(6, 4, 0.2f), b = grey(6, 4, 0.6f);
   const compare::Comparison c = compare::compare(a, b);
   Tolerance t;
   t.min_psnr_db = 50.0;
   const Verdict v = judge(c, a, b, t);
   ASSERT_EQ(v.outcome, Outcome::kFail);
   {
-    compare::OutputDirectory out(dir.file("o"),
-                                 {"a.png", "b.png", "heatmap.png", "signed.png", kReportName});
+    core::OutputDirectory out(dir.file("o"),
+                              {"a.png", "b.png", "heatmap.png", "signed.png", kReportName});
     out.write("a.png", [&](const std::string& p) { compare::writeImage(p, a); });
     out.write("b.png", [&](const std::string& p) { compare::writeImage(p, b); });
     out.write("heatmap.png", [&](const std::string& p) { compare::writeHeatmap(p, c.errors); });
@@ -55,7 +55,7 @@ TEST(CompareReport, WritesTheReportOverThePictureSetBeforeCommit) {
 }
 
 TEST(CompareReport, ComparisonCaseJudgesTheComparison) {
-  const scene::Image a = grey(6, 4, 0.2f), b = grey(6, 4, 0.6f);
+  const core::Image a = grey(6, 4, 0.2f), b = grey(6, 4, 0.6f);
   Tolerance t;
   t.min_psnr_db = 50.0;
   const CaseResult differ = comparisonCase("d", compare::compare(a, b), a, b, t, {}, 1.5);

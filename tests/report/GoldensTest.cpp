@@ -42,7 +42,7 @@ TEST(GoldensTest, WriteCreatesTheDirectoryAndBothFiles) {
   TempDir dir;
   const SuiteCase c = caseIn(dir);
   EXPECT_FALSE(Goldens::exists(c));
-  scene::Image im(8, 6);
+  core::Image im(8, 6);
   im.pixel(3, 2)[0] = 0.5f;
   Goldens::write(c, im, Goldens::metadata(c, "d", "v"));
   ASSERT_TRUE(Goldens::exists(c));

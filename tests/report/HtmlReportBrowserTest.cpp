@@ -57,8 +57,8 @@ std::string dumpDom(const std::string& chromium, const test::TempDir& dir, const
   return out;
 }
 
-scene::Image filled(int w, int h, float v) {
-  scene::Image image(w, h);
+core::Image filled(int w, int h, float v) {
+  core::Image image(w, h);
   for (int i = 0; i < w * h; ++i) {
     image.rgba[i * 4 + 0] = image.rgba[i * 4 + 1] = image.rgba[i * 4 + 2] = v;
     image.rgba[i * 4 + 3] = 1.0f;
@@ -74,8 +74,8 @@ struct Report {
 // Two cases of 8x6 renders: "bright square" differs (FAIL), "same grey" is identical
 // (PASS); the passing one is listed first, so the report must reorder them.
 Report writeReport(const test::TempDir& dir, bool embed) {
-  const scene::Image grey = filled(8, 6, 0.5f);
-  scene::Image square = grey;
+  const core::Image grey = filled(8, 6, 0.5f);
+  core::Image square = grey;
   for (int y = 1; y < 4; ++y)
     for (int x = 2; x < 6; ++x) square.pixel(x, y)[0] = 1.0f;
   compare::writeImage(dir.file("grey.png"), grey);

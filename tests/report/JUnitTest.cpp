@@ -20,7 +20,7 @@ int count(const std::string& text, const std::string& what) {
 
 // A case whose images differ by one pixel of 0.5 in red, judged by the "exact" preset.
 CaseResult differingCase(const std::string& name) {
-  scene::Image a(16, 16), b(16, 16);
+  core::Image a(16, 16), b(16, 16);
   for (float& v : a.rgba) v = 1.0f;
   b.rgba = a.rgba;
   b.pixel(5, 7)[0] = 0.5f;
@@ -36,7 +36,7 @@ CaseResult differingCase(const std::string& name) {
 }
 
 CaseResult passingCase(const std::string& name) {
-  scene::Image a(16, 16);
+  core::Image a(16, 16);
   const compare::Comparison c = compare::compare(a, a);
   CaseResult r;
   r.name = name;

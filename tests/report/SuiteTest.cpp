@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/report/Suite.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::report {
@@ -19,7 +19,7 @@ std::string loadError(const TempDir& dir, const std::string& suiteText) {
   const std::string path = dir.write("suite.json", suiteText);
   try {
     Suite::load(path);
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/report/Tolerance.hpp"
-#include "phongdiff/scene/InputError.hpp"
 
 namespace phongdiff::report {
 namespace {
@@ -16,7 +16,7 @@ using nlohmann::json;
 std::string refusal(const json& j) {
   try {
     Tolerance::fromJson(j, "suite.json: /cases/0/tolerance");
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -150,7 +150,7 @@ TEST(Tolerance, RefusesAWrongTypeAndAnUnknownPreset) {
             "blender or deqp)");
   EXPECT_NE(refusal(json{{"preset", "nope"}}).find(": preset: unknown preset 'nope'"),
             std::string::npos);
-  EXPECT_THROW(presetTolerance("nope"), scene::InputError);
+  EXPECT_THROW(presetTolerance("nope"), core::InputError);
 }
 
 TEST(Tolerance, PresetByNameEqualsPresetTolerance) {

@@ -12,8 +12,8 @@
 namespace phongdiff::report {
 namespace {
 
-scene::Image uniform(int w, int h, float v, float alpha = 1.0f) {
-  scene::Image im(w, h);
+core::Image uniform(int w, int h, float v, float alpha = 1.0f) {
+  core::Image im(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float* p = im.pixel(x, y);
@@ -26,8 +26,8 @@ scene::Image uniform(int w, int h, float v, float alpha = 1.0f) {
 // 10x10 grey 0.25 and the same with pixels (0,0), (1,0), (2,0) brighter by 0.5 in R:
 // 3% of the pixels have error 0.5 (exact in float), the rest 0.
 struct ThreeOff {
-  scene::Image a = uniform(10, 10, 0.25f);
-  scene::Image b = a;
+  core::Image a = uniform(10, 10, 0.25f);
+  core::Image b = a;
   explicit ThreeOff(int count = 3) {
     for (int x = 0; x < count; ++x) b.pixel(x, 0)[0] = 0.75f;
   }
@@ -125,8 +125,8 @@ TEST(Verdict, MaxBadPixelsCountsPixelsAboveBadThreshold) {
 // A vertical step from 0 to 1 at x = 5 in a and at x = 6 in b: column 5 differs by 1, but
 // each of its pixels has a match one pixel to the side, both ways.
 struct ShiftedStep {
-  scene::Image a = uniform(10, 10, 0.0f);
-  scene::Image b = uniform(10, 10, 0.0f);
+  core::Image a = uniform(10, 10, 0.0f);
+  core::Image b = uniform(10, 10, 0.0f);
   ShiftedStep() {
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 10; ++x)

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "MeshTopology.hpp"
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 #include "support/TempDir.hpp"
 
@@ -103,7 +103,7 @@ TEST(AssimpImport, BinaryStl) {
 std::string importError(const std::string& path) {
   try {
     importMesh(path);
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -303,9 +303,9 @@ TEST(AssimpImport, PlyBeyondTheMemoryBudgetIsRefusedBeforeAssimp) {
   const phongdiff::test::TempDir dir;
   const std::string path = dir.write("t.ply", triangle().bytes());
   // 3 x 288 + 1 x 64 bytes, one more than the limit.
-  MemoryBudget::setLimit(927);
+  core::MemoryBudget::setLimit(927);
   const std::string error = importError(path);
-  MemoryBudget::setLimit(0);
+  core::MemoryBudget::setLimit(0);
   EXPECT_EQ(error, path +
                        ": needs 928 B for importing 3 vertices and 1 faces, above the memory "
                        "limit of 927 B (--max-memory)");

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 #include "support/TempDir.hpp"
 
@@ -135,7 +135,7 @@ TEST(MeshMutation, EveryMutatedFileGivesAMeshOrOneInputError) {
         for (const glm::uvec3& t : m.triangles)
           ASSERT_LT(std::max({t.x, t.y, t.z}), m.positions.size());
         ++read;
-      } catch (const InputError& e) {
+      } catch (const core::InputError& e) {
         const std::string what = e.what();
         ASSERT_EQ(what.rfind(path + ": ", 0), 0u) << what;
         ASSERT_EQ(what.find('\n'), std::string::npos) << what;

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <filesystem>
 
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 #include "support/TempDir.hpp"
 
@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 std::string objError(const std::string& text) {
   try {
     parseObj(text, "t.obj");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -133,7 +133,7 @@ TEST(ObjReader, FileErrorsNameThePath) {
   try {
     importMesh(bad);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()), bad + ": line 2: expected 3 or 6 numbers after 'v'");
   }
   const std::string empty = dir.write("empty.obj", "v 0 0 0\n");
@@ -141,22 +141,22 @@ TEST(ObjReader, FileErrorsNameThePath) {
       {
         try {
           importMesh(empty);
-        } catch (const InputError& e) {
+        } catch (const core::InputError& e) {
           EXPECT_THAT(e.what(), HasSubstr(empty + ": expected at least one triangle"));
           throw;
         }
       },
-      InputError);
+      core::InputError);
   EXPECT_THROW(
       {
         try {
           importMesh(dir.file("missing.obj"));
-        } catch (const InputError& e) {
+        } catch (const core::InputError& e) {
           EXPECT_THAT(e.what(), HasSubstr("missing.obj: cannot read"));
           throw;
         }
       },
-      InputError);
+      core::InputError);
 }
 
 TEST(ObjReader, UnknownExtensionIsAnInputError) {
@@ -165,7 +165,7 @@ TEST(ObjReader, UnknownExtensionIsAnInputError) {
   try {
     importMesh(path);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr(path + ": unknown mesh format '.xyz'"));
   }
 }
@@ -188,16 +188,16 @@ TEST(ObjReader, H3LoadsWithColoursAndItsTopology) {
 
 TEST(ObjReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
   const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";  // 32 bytes
-  MemoryBudget::setLimit(383);
+  core::MemoryBudget::setLimit(383);
   std::string error;
   try {
     parseObj(text, "t.obj");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     error = e.what();
   }
-  MemoryBudget::setLimit(384);  // 32 x 12 bytes fit
+  core::MemoryBudget::setLimit(384);  // 32 x 12 bytes fit
   EXPECT_EQ(parseObj(text, "t.obj").triangles.size(), 1u);
-  MemoryBudget::setLimit(0);
+  core::MemoryBudget::setLimit(0);
   EXPECT_EQ(error,
             "t.obj: needs 384 B for the mesh of a 32-byte OBJ (at most 12 bytes per byte of "
             "file), above the memory limit of 383 B (--max-memory)");

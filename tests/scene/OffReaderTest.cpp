@@ -1,8 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "phongdiff/scene/InputError.hpp"
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -13,7 +13,7 @@ using ::testing::HasSubstr;
 std::string offError(const std::string& text) {
   try {
     parseOff(text, "t.off");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -104,9 +104,9 @@ TEST(OffReader, FaceCountBeyondItsLineIsRefused) {
 }
 
 TEST(OffReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
-  MemoryBudget::setLimit(200);
+  core::MemoryBudget::setLimit(200);
   const std::string error = offError("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  MemoryBudget::setLimit(0);
+  core::MemoryBudget::setLimit(0);
   // 3 x 72 + 1 x 12 bytes.
   EXPECT_EQ(error,
             "t.off: line 1: needs 228 B for the mesh (3 vertices, 1 faces), above the memory "

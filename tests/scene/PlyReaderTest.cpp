@@ -5,7 +5,7 @@
 #include <cstring>
 #include <string>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
 
 namespace phongdiff::scene {
@@ -65,7 +65,7 @@ void expectQuad(const Mesh& m) {
 std::string error(std::string_view bytes) {
   try {
     parsePly(bytes, "m.ply");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::scene {
 namespace {
@@ -88,16 +88,16 @@ TEST(PreparedFrame, BadMeshesAreInputErrorsNamingTheObject) {
   Scene s = twoObjects();
   s.objects[1].mesh.triangles[2] = {0, 3, 1};
   EXPECT_THAT([&] { prepareFrame(s, RenderOptions{}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
                   "two.json: /objects/1/mesh: triangle 2: indices within the 3 vertices")));
   s = twoObjects();
   s.objects[0].mesh.colors = {{1, 0, 0}};
   EXPECT_THAT([&] { prepareFrame(s, RenderOptions{}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
                   "/objects/0/mesh: no colours or one per vertex (1 for 3 vertices)")));
   s = twoObjects();
   s.objects[0].mesh.normals.pop_back();
-  EXPECT_THROW(prepareFrame(s, RenderOptions{}), InputError);
+  EXPECT_THROW(prepareFrame(s, RenderOptions{}), core::InputError);
   s.objects[0].mesh.normals.clear();  // absent: a renderer may compute them
   EXPECT_NO_THROW(prepareFrame(s, RenderOptions{}));
 }

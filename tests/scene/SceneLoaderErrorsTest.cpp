@@ -7,7 +7,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "support/TempDir.hpp"
 
@@ -248,7 +248,7 @@ TEST_P(SceneLoaderErrors, MessageNamesFilePlaceAndExpectation) {
   try {
     loadScene(path);
     FAIL() << c.label << ": no error";
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string msg = e.what();
     EXPECT_THAT(msg, StartsWith(path + ": " + c.place + ": ")) << c.label;
     EXPECT_THAT(msg, HasSubstr(c.expected)) << c.label;
@@ -267,7 +267,7 @@ TEST(SceneLoaderErrorList, BaseSceneIsValid) {
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "support/TempDir.hpp"
 
@@ -28,7 +28,7 @@ const char* const kScene = R"({
 std::string errorOf(const std::string& path) {
   try {
     loadScene(path);
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -37,7 +37,7 @@ std::string errorOf(const std::string& path) {
 std::string errorOf(const json& doc) {
   try {
     loadScene(doc, "", "mem.json");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
@@ -37,7 +37,7 @@ void set(json& d, const char* pointer, json v) {
 std::string errorOf(const json& doc) {
   try {
     loadScene(doc, "", "s.json");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -12,7 +12,7 @@ namespace phongdiff::software {
 namespace {
 
 // Largest |a - b| over R, G, B of the pixels both images cover.
-double maxError(const scene::Image& a, const scene::Image& b) {
+double maxError(const core::Image& a, const core::Image& b) {
   double worst = 0.0;
   for (std::size_t p = 0; p < a.primitive.size(); ++p)
     if (a.primitive[p] >= 0 && b.primitive[p] >= 0)
@@ -21,7 +21,7 @@ double maxError(const scene::Image& a, const scene::Image& b) {
   return worst;
 }
 
-double meanSquaredError(const scene::Image& a, const scene::Image& b) {
+double meanSquaredError(const core::Image& a, const core::Image& b) {
   double sum = 0.0;
   for (std::size_t p = 0; p < a.primitive.size(); ++p)
     for (int c = 0; c < 3; ++c) {
@@ -56,10 +56,10 @@ TEST(Accuracy, OracleMatchesHandComputedPhongValueOnAxis) {
                                    scene::Coordinates::LookAtRelative}) {
     scene::RenderOptions o;
     o.coordinates = frame;
-    const scene::Image oracle = test::renderScene(handScene(), o, Precision::Double);
-    const scene::Image flt = test::renderScene(handScene(), o, Precision::Float);
+    const core::Image oracle = test::renderScene(handScene(), o, Precision::Double);
+    const core::Image flt = test::renderScene(handScene(), o, Precision::Float);
     o.planes = scene::Planes::Precise;
-    const scene::Image precise = test::renderScene(handScene(), o, Precision::Float);
+    const core::Image precise = test::renderScene(handScene(), o, Precision::Float);
     ASSERT_EQ(oracle.primitive[32 * 65 + 32], 0);
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(test::at(oracle, 32, 32)[c], expected[c], 1e-7);  // float storage only
@@ -75,12 +75,12 @@ TEST(Accuracy, MovedOriginsKeepWorldCoverageAndIdsOnDefaultScene) {
     scene::RenderOptions o;
     o.shading = sh;
     o.coordinates = scene::Coordinates::World;
-    const scene::Image world = test::renderScene(s, o);
+    const core::Image world = test::renderScene(s, o);
     EXPECT_GT(test::covered(world), 0);
     for (scene::Coordinates frame :
          {scene::Coordinates::CameraRelative, scene::Coordinates::LookAtRelative}) {
       o.coordinates = frame;
-      const scene::Image moved = test::renderScene(s, o);
+      const core::Image moved = test::renderScene(s, o);
       EXPECT_EQ(world.primitive, moved.primitive);
       EXPECT_LT(maxError(world, moved), 2e-4);  // each within 6e-5 of the oracle (measured)
     }
@@ -91,10 +91,10 @@ TEST(Accuracy, PrecisePlanesAreCloserToTheOracleThanLlvmpipePlanes) {
   // Measured on the default scene, phong: 129.6 dB (llvmpipe planes), 132.2 dB (precise).
   const scene::Scene s = scene::defaultScene();
   scene::RenderOptions o;
-  const scene::Image oracle = test::renderScene(s, o, Precision::Double);
-  const scene::Image llvm = test::renderScene(s, o);
+  const core::Image oracle = test::renderScene(s, o, Precision::Double);
+  const core::Image llvm = test::renderScene(s, o);
   o.planes = scene::Planes::Precise;
-  const scene::Image precise = test::renderScene(s, o);
+  const core::Image precise = test::renderScene(s, o);
   EXPECT_EQ(precise.primitive, oracle.primitive);
   EXPECT_LT(meanSquaredError(precise, oracle), 0.8 * meanSquaredError(llvm, oracle));
 }
@@ -105,12 +105,12 @@ TEST(Accuracy, CameraRelativeFloatStaysNearOracleAtOffset1e5WhileWorldFails) {
   const scene::Scene s = scene::loadScene(path);
   scene::RenderOptions o;
   o.coordinates = scene::Coordinates::CameraRelative;
-  const scene::Image exact = test::renderScene(s, o, Precision::Double);
-  const scene::Image relative = test::renderScene(s, o);
+  const core::Image exact = test::renderScene(s, o, Precision::Double);
+  const core::Image relative = test::renderScene(s, o);
   o.coordinates = scene::Coordinates::World;
-  const scene::Image world = test::renderScene(s, o);
+  const core::Image world = test::renderScene(s, o);
   o.coordinates = scene::Coordinates::LookAtRelative;
-  const scene::Image lookat = test::renderScene(s, o);
+  const core::Image lookat = test::renderScene(s, o);
   // Measured: camera- and lookat-relative float max 1.2e-5, 0 id mismatches; world float
   // max 0.59, 1410 pixels showing another triangle, 52 coverage mismatches.
   EXPECT_EQ(relative.primitive, exact.primitive);
@@ -143,10 +143,10 @@ TEST(Accuracy, TelephotoViewLosesShadingPrecisionInCameraFrameButNotInLookAtFram
   test::addSphere(s, glm::dvec3(0.0), 1.0, 24, 48, m);
   scene::RenderOptions o;
   o.coordinates = scene::Coordinates::LookAtRelative;
-  const scene::Image exact = test::renderScene(s, o, Precision::Double);
-  const scene::Image lookat = test::renderScene(s, o);
+  const core::Image exact = test::renderScene(s, o, Precision::Double);
+  const core::Image lookat = test::renderScene(s, o);
   o.coordinates = scene::Coordinates::CameraRelative;
-  const scene::Image camera = test::renderScene(s, o);
+  const core::Image camera = test::renderScene(s, o);
   ASSERT_GT(test::covered(exact), 128 * 128 / 10);  // the sphere fills about 1/6
   // Coverage survives in both frames (camera-relative keeps relative precision).
   EXPECT_EQ(camera.primitive, exact.primitive);

@@ -62,7 +62,7 @@ TEST(Clipping, TriangleCrossingNearPlane) {
   // A floor triangle from behind the eye (z = 5) to far in front (z = -30).
   const std::vector<glm::dvec3> tri{{-3, -1, 5}, {4, -1, 5}, {0.5, -1, -30}};
   addObject(s, tri, {{0, 1, 2}});
-  const scene::Image im = renderScene(s);
+  const core::Image im = renderScene(s);
   EXPECT_FALSE(test::anyNaN(im));
   const double area = visibleArea(s, tri);
   ASSERT_GT(area, 5000.0);
@@ -83,7 +83,7 @@ TEST(Clipping, TriangleCrossingNearPlaneHasNoNaNInAnyMode) {
       scene::RenderOptions o;
       o.shading = sh;
       o.interpolation = in;
-      const scene::Image im = renderScene(s, o);
+      const core::Image im = renderScene(s, o);
       EXPECT_FALSE(test::anyNaN(im));
       EXPECT_GT(test::covered(im), 1000);
     }
@@ -92,7 +92,7 @@ TEST(Clipping, TriangleCrossingNearPlaneHasNoNaNInAnyMode) {
 TEST(Clipping, TriangleBehindTheEyeDrawsNothing) {
   scene::Scene s = makeScene(64, 64);
   addObject(s, {{-1, -1, 2}, {1, -1, 2}, {0, 1, 3}}, {{0, 1, 2}});
-  const scene::Image im = renderScene(s);
+  const core::Image im = renderScene(s);
   EXPECT_EQ(test::covered(im), 0);
   for (std::int32_t p : im.primitive) ASSERT_EQ(p, -1);
   EXPECT_FLOAT_EQ(im.pixel(10, 10)[0], 0.25f);  // background
@@ -108,7 +108,7 @@ TEST(Clipping, HugeTriangleIsClippedToTheFrustumAndCoversTheScreen) {
   scene::Scene s = makeScene(64, 64);
   // Window coordinates of order 1e9 pixels: clipped against the x/y planes first.
   addObject(s, {{-1e7, -1e7, -1}, {1e7, -1e7, -1}, {0, 1e7, -1}}, {{0, 1, 2}});
-  const scene::Image im = renderScene(s);
+  const core::Image im = renderScene(s);
   EXPECT_EQ(test::covered(im), 64 * 64);
   EXPECT_FALSE(test::anyNaN(im));
 }

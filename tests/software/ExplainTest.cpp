@@ -9,8 +9,8 @@
 
 #include "../ExplainChecks.hpp"
 #include "TestScenes.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
-#include "phongdiff/scene/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::software {
@@ -45,7 +45,7 @@ void checkPixelsInto(const scene::Scene& s, const scene::RenderOptions& o, Preci
                      int& covered) {
   SoftwareRenderer r(p);
   r.prepare(s, o);
-  const scene::Image image = r.render();
+  const core::Image image = r.render();
   covered = 0;
   for (int y = 0; y < image.height; y += stride)
     for (int x = 0; x < image.width; x += stride) {
@@ -148,7 +148,7 @@ TEST(Explain, BackgroundPixel) {
   EXPECT_EQ(e.value[1], 0.5f);
   EXPECT_EQ(e.value[2], 0.75f);
   EXPECT_EQ(e.value[3], 0.0f);
-  EXPECT_THROW((void)r.explain(8, 0), scene::InputError);
+  EXPECT_THROW((void)r.explain(8, 0), core::InputError);
 }
 
 // Two coplanar-free overlapping triangles: the history lists both in draw order.

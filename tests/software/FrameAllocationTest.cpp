@@ -106,7 +106,7 @@ long allocationsInLaterFrames(const scene::RenderOptions& options, Precision pre
   const scene::Scene s = sphereScene();
   SoftwareRenderer r(precision);
   r.prepare(s, options);
-  scene::Image image;
+  core::Image image;
   r.renderInto(image);
   const long before = gAllocations.load();
   for (int frame = 0; frame < 3; ++frame) r.renderInto(image);

@@ -22,10 +22,10 @@ TEST(H3, FloatAndOracleAgreeAndThreadsDoNotMatter) {
     scene::RenderOptions o;
     o.shading = sh;
     o.threads = 1;
-    const scene::Image one = test::renderScene(s, o);
+    const core::Image one = test::renderScene(s, o);
     o.threads = 2;
-    const scene::Image two = test::renderScene(s, o);
-    const scene::Image oracle = test::renderScene(s, o, Precision::Double);
+    const core::Image two = test::renderScene(s, o);
+    const core::Image oracle = test::renderScene(s, o, Precision::Double);
     EXPECT_EQ(one.rgba, two.rgba);
     EXPECT_EQ(one.primitive, oracle.primitive);
     EXPECT_FALSE(test::anyNaN(one));

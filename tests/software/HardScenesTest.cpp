@@ -30,7 +30,7 @@ TEST(HardScenes, NoNonFiniteValueInFloatOrOracle) {
       for (Precision p : {Precision::Float, Precision::Double}) {
         scene::RenderOptions o;
         o.shading = sh;
-        const scene::Image im = test::renderScene(s, o, p);
+        const core::Image im = test::renderScene(s, o, p);
         long bad = 0;
         for (float v : im.rgba) bad += std::isfinite(v) ? 0 : 1;
         EXPECT_EQ(bad, 0) << path.filename() << " shading " << int(sh) << " precision " << int(p);

@@ -182,9 +182,9 @@ void expectSameRender(const scene::Scene& s, const std::string& name) {
     o.visibility = v;
     o.threads = 2;
     setShadingKernel(ShadingKernel::Scalar);
-    const scene::Image scalar = test::renderScene(s, o);
+    const core::Image scalar = test::renderScene(s, o);
     setShadingKernel(ShadingKernel::Avx2);
-    const scene::Image avx2 = test::renderScene(s, o);
+    const core::Image avx2 = test::renderScene(s, o);
     EXPECT_EQ(scalar.primitive, avx2.primitive) << name << " visibility " << int(v);
     EXPECT_EQ(std::memcmp(scalar.rgba.data(), avx2.rgba.data(), scalar.rgba.size() * sizeof(float)),
               0)

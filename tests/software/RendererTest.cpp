@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "TestScenes.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
 
@@ -28,7 +28,7 @@ TEST(SoftwareRenderer, NegativeThreadCountIsAnInputError) {
   scene::RenderOptions o;
   o.threads = -1;
   SoftwareRenderer r;
-  EXPECT_THROW(r.prepare(test::makeScene(8, 8), o), scene::InputError);
+  EXPECT_THROW(r.prepare(test::makeScene(8, 8), o), core::InputError);
 }
 
 TEST(SoftwareRenderer, IndexOutOfRangeIsAnInputError) {
@@ -36,10 +36,10 @@ TEST(SoftwareRenderer, IndexOutOfRangeIsAnInputError) {
   test::addObject(s, {{0, 0, -1}, {1, 0, -1}, {0, 1, -1}}, {{0, 1, 2}});
   s.objects[0].mesh.triangles.push_back({0, 1, 7});
   SoftwareRenderer r;
-  EXPECT_THROW(r.prepare(s, {}), scene::InputError);
+  EXPECT_THROW(r.prepare(s, {}), core::InputError);
 }
 
-bool sameBytes(const scene::Image& a, const scene::Image& b) {
+bool sameBytes(const core::Image& a, const core::Image& b) {
   return a.width == b.width && a.height == b.height && a.rgba.size() == b.rgba.size() &&
          a.primitive == b.primitive &&
          std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
@@ -56,20 +56,20 @@ TEST(SoftwareRenderer, RenderIntoOverwritesAReusedImage) {
     o.threads = 2;
     SoftwareRenderer r;
     r.prepare(s, o);
-    const scene::Image expected = r.render();
-    scene::Image reused(s.image.width, s.image.height);
+    const core::Image expected = r.render();
+    core::Image reused(s.image.width, s.image.height);
     reused.rgba.assign(reused.rgba.size(), std::numeric_limits<float>::quiet_NaN());
     reused.primitive.assign(reused.rgba.size() / 4, 7);
     r.renderInto(reused);
     EXPECT_TRUE(sameBytes(reused, expected)) << "shading " << int(shading);
-    scene::Image other(3, 5);
+    core::Image other(3, 5);
     r.renderInto(other);
     EXPECT_TRUE(sameBytes(other, expected)) << "shading " << int(shading);
   }
 }
 
 TEST(SoftwareRenderer, EmptySceneIsBackground) {
-  const scene::Image im = test::renderScene(test::makeScene(16, 8));
+  const core::Image im = test::renderScene(test::makeScene(16, 8));
   ASSERT_EQ(im.width, 16);
   EXPECT_EQ(test::covered(im), 0);
   EXPECT_FLOAT_EQ(im.pixel(3, 4)[2], 0.75f);
@@ -87,7 +87,7 @@ TEST(Degenerate, ZeroAreaAndRepeatedVerticesDrawNothingAndNoNaN) {
     for (Precision p : {Precision::Float, Precision::Double}) {
       scene::RenderOptions o;
       o.shading = sh;
-      const scene::Image im = test::renderScene(s, o, p);
+      const core::Image im = test::renderScene(s, o, p);
       EXPECT_FALSE(test::anyNaN(im));
       EXPECT_EQ(test::covered(im), 0);
     }
@@ -99,7 +99,7 @@ TEST(Degenerate, TriangleThroughTheEyeCoversNothingWithoutNaN) {
   scene::Scene s = test::makeScene(32, 32);
   s.lights.push_back({{0, 2, 0}, {1, 1, 1}, std::nullopt});
   test::addObject(s, {{0, 0, 0}, {2, -1, -3}, {-2, -1, -3}}, {{0, 1, 2}}, {}, scene::Material{});
-  const scene::Image im = test::renderScene(s);
+  const core::Image im = test::renderScene(s);
   EXPECT_FALSE(test::anyNaN(im));
   EXPECT_LE(test::covered(im), 32);  // at most the pixels along one line
 }

@@ -20,13 +20,13 @@
 namespace phongdiff::software {
 namespace {
 
-scene::Image renderWith(ShadingKernel k, const scene::Scene& s, const scene::RenderOptions& o) {
+core::Image renderWith(ShadingKernel k, const scene::Scene& s, const scene::RenderOptions& o) {
   setShadingKernel(k);
   return test::renderScene(s, o);
 }
 
 // Number of pixels whose colour bits or triangle id differ.
-long differingPixels(const scene::Image& a, const scene::Image& b) {
+long differingPixels(const core::Image& a, const core::Image& b) {
   long n = 0;
   for (std::size_t i = 0; i < a.primitive.size(); ++i)
     n += std::memcmp(&a.rgba[4 * i], &b.rgba[4 * i], 4 * sizeof(float)) != 0 ||
@@ -60,8 +60,8 @@ void expectSameBits(const scene::Scene& s, const std::string& name) {
     o.interpolation = v.interpolation;
     o.model = v.rules;
     o.threads = 2;
-    const scene::Image scalar = renderWith(ShadingKernel::Scalar, s, o);
-    const scene::Image vector = renderWith(ShadingKernel::Avx2, s, o);
+    const core::Image scalar = renderWith(ShadingKernel::Scalar, s, o);
+    const core::Image vector = renderWith(ShadingKernel::Avx2, s, o);
     ASSERT_EQ(scalar.primitive.size(), vector.primitive.size());
     EXPECT_EQ(differingPixels(scalar, vector), 0)
         << name << " shading " << int(v.shading) << " interpolation " << int(v.interpolation)

@@ -57,7 +57,7 @@ struct LitTriangle {
   }
 };
 
-void expectPixel(const scene::Image& im, int px, int py, glm::dvec3 want, double tol) {
+void expectPixel(const core::Image& im, int px, int py, glm::dvec3 want, double tol) {
   const float* v = im.pixel(px, im.height - 1 - py);
   EXPECT_NEAR(v[0], want.r, tol) << px << "," << py;
   EXPECT_NEAR(v[1], want.g, tol) << px << "," << py;
@@ -71,7 +71,7 @@ TEST(Shading, GouraudInterpolatesLitVertexColours) {
   LitTriangle t;
   scene::RenderOptions o;
   o.shading = scene::Shading::Gouraud;
-  const scene::Image im = renderScene(t.s, o);
+  const core::Image im = renderScene(t.s, o);
   for (auto [px, py] : kPixels) {
     const glm::dvec3 b = barycentric(t.p, worldAt(t.s, px, py));
     const glm::dvec3 want = b.x * t.shade(t.p[0], t.n[0], t.c[0]) +
@@ -83,7 +83,7 @@ TEST(Shading, GouraudInterpolatesLitVertexColours) {
 
 TEST(Shading, PhongEvaluatesModelAtInterpolatedPointAndNormal) {
   LitTriangle t;
-  const scene::Image im = renderScene(t.s);  // phong is the default
+  const core::Image im = renderScene(t.s);  // phong is the default
   for (auto [px, py] : kPixels) {
     const glm::dvec3 b = barycentric(t.p, worldAt(t.s, px, py));
     const glm::dvec3 pos = b.x * t.p[0] + b.y * t.p[1] + b.z * t.p[2];
@@ -97,7 +97,7 @@ TEST(Shading, FlatUsesCentroidFaceNormalAndMeanColour) {
   LitTriangle t;
   scene::RenderOptions o;
   o.shading = scene::Shading::Flat;
-  const scene::Image im = renderScene(t.s, o);
+  const core::Image im = renderScene(t.s, o);
   const glm::dvec3 centroid = (t.p[0] + t.p[1] + t.p[2]) / 3.0;
   const glm::dvec3 face = glm::normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
   const glm::dvec3 want = t.shade(centroid, face, (t.c[0] + t.c[1] + t.c[2]) / 3.0);
@@ -109,7 +109,7 @@ TEST(Shading, TermSelectionSwitchesWholeTerms) {
   scene::RenderOptions o;
   o.shading = scene::Shading::Flat;
   o.terms = {true, false, false};
-  const scene::Image im = renderScene(t.s, o);
+  const core::Image im = renderScene(t.s, o);
   const glm::dvec3 mean = (t.c[0] + t.c[1] + t.c[2]) / 3.0;
   expectPixel(im, 50, 50, 0.2 * 0.3 * mean, 1e-6);  // ka * Ia * c only
 }
@@ -122,9 +122,9 @@ TEST(Interpolation, PerspectiveMatchesAnalyticAndAffineDiffers) {
                   {{0, 1, 2}, {0, 2, 3}}, {{1, 0.5, 0}, {1, 0.5, 0}, {0, 0.5, 0}, {0, 0.5, 0}});
   scene::RenderOptions o;
   o.shading = scene::Shading::Gouraud;
-  const scene::Image persp = renderScene(s, o);
+  const core::Image persp = renderScene(s, o);
   o.interpolation = scene::Interpolation::Affine;
-  const scene::Image affine = renderScene(s, o);
+  const core::Image affine = renderScene(s, o);
   const double ty = s.camera.top / s.camera.near;
   for (int py : {20, 30, 38}) {
     const int px = 50;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/Camera.hpp"
-#include "phongdiff/scene/Image.hpp"
 #include "phongdiff/scene/Scene.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
@@ -74,25 +74,25 @@ inline void addSphere(scene::Scene& s, glm::dvec3 centre, double radius, int rin
   addObject(s, p, t, c, material);
 }
 
-inline scene::Image renderScene(const scene::Scene& s, scene::RenderOptions o = {},
-                                Precision p = Precision::Float) {
+inline core::Image renderScene(const scene::Scene& s, scene::RenderOptions o = {},
+                               Precision p = Precision::Float) {
   SoftwareRenderer r(p);
   r.prepare(s, o);
   return r.render();
 }
 
-inline const float* at(const scene::Image& im, int x, int y) {
+inline const float* at(const core::Image& im, int x, int y) {
   return im.pixel(x, y);
 }
 
-inline int covered(const scene::Image& im) {
+inline int covered(const core::Image& im) {
   int n = 0;
   for (int y = 0; y < im.height; ++y)
     for (int x = 0; x < im.width; ++x) n += im.pixel(x, y)[3] > 0.5f ? 1 : 0;
   return n;
 }
 
-inline bool anyNaN(const scene::Image& im) {
+inline bool anyNaN(const core::Image& im) {
   for (float v : im.rgba)
     if (std::isnan(v)) return true;
   return false;

@@ -14,7 +14,7 @@ TEST(Coverage, FullScreenQuadCoversEveryPixelOnce) {
   scene::Scene s = makeScene(80, 60);
   addObject(s, {{-1.5, -1.5, -1}, {1.5, -1.5, -1}, {1.5, 1.5, -1}, {-1.5, 1.5, -1}},
             {{0, 1, 2}, {0, 2, 3}});
-  const scene::Image im = renderScene(s);
+  const core::Image im = renderScene(s);
   EXPECT_EQ(test::covered(im), 80 * 60);
   int first = 0, second = 0;
   for (std::int32_t p : im.primitive) (p == 0 ? first : second) += (p == 0 || p == 1) ? 1 : 0;
@@ -31,7 +31,7 @@ TEST(Depth, NearerTriangleWinsInEitherDrawOrder) {
               std::vector<glm::dvec3>(3, nearFirst ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
     addObject(s, nearFirst ? farTri : nearTri, {{0, 1, 2}},
               std::vector<glm::dvec3>(3, nearFirst ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
-    const scene::Image im = renderScene(s);
+    const core::Image im = renderScene(s);
     const int nearId = nearFirst ? 0 : 1;
     EXPECT_EQ(im.primitive[25 * 50 + 25], nearId);
     EXPECT_FLOAT_EQ(im.pixel(25, 25)[0], 1.0f);  // the near triangle is red
@@ -80,11 +80,11 @@ TEST(Threads, ImageDoesNotDependOnThreadCount) {
     scene::RenderOptions o;
     o.shading = sh;
     o.threads = 1;
-    const scene::Image one = renderScene(s, o);
+    const core::Image one = renderScene(s, o);
     ASSERT_GT(test::covered(one), 2000);
     for (int t : {2, 3, 5}) {
       o.threads = t;
-      const scene::Image many = renderScene(s, o);
+      const core::Image many = renderScene(s, o);
       EXPECT_EQ(one.rgba, many.rgba) << t << " threads";
       EXPECT_EQ(one.primitive, many.primitive) << t << " threads";
     }
@@ -97,7 +97,7 @@ TEST(Threads, RepeatedFramesAreIdentical) {
   scene::RenderOptions o;
   o.threads = 2;
   r.prepare(s, o);
-  const scene::Image a = r.render(), b = r.render();
+  const core::Image a = r.render(), b = r.render();
   EXPECT_EQ(a.rgba, b.rgba);
 }
 
@@ -106,8 +106,8 @@ TEST(Oracle, FloatWithinSmallBoundOfDouble) {
   for (scene::Shading sh : {scene::Shading::Phong, scene::Shading::Gouraud, scene::Shading::Flat}) {
     scene::RenderOptions o;
     o.shading = sh;
-    const scene::Image f = renderScene(s, o, Precision::Float);
-    const scene::Image d = renderScene(s, o, Precision::Double);
+    const core::Image f = renderScene(s, o, Precision::Float);
+    const core::Image d = renderScene(s, o, Precision::Double);
     ASSERT_EQ(f.primitive, d.primitive);  // same coverage and visibility
     float worst = 0;
     for (std::size_t i = 0; i < f.rgba.size(); ++i)

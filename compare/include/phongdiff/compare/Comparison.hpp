@@ -6,7 +6,7 @@
 
 #include "phongdiff/compare/ErrorMap.hpp"
 #include "phongdiff/compare/Metrics.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -16,9 +16,8 @@ struct Comparison {
   nlohmann::json toJson() const { return metrics.toJson(); }
 };
 
-// Throws scene::InputError("image sizes differ: 512x512 vs 256x256") when the sizes
-// differ, and scene::InputError on bad options.
-Comparison compare(const scene::Image& a, const scene::Image& b,
-                   const CompareOptions& options = {});
+// Throws core::InputError("image sizes differ: 512x512 vs 256x256") when the sizes
+// differ, and core::InputError on bad options.
+Comparison compare(const core::Image& a, const core::Image& b, const CompareOptions& options = {});
 
 }  // namespace phongdiff::compare

@@ -7,8 +7,8 @@
 
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
 
 namespace phongdiff::compare {
 
@@ -28,8 +28,8 @@ const std::vector<std::string>& comparisonPictureNames();
 // compare --out adds comparison.json (the figures with the verdict) and report.html.
 // Sizes of a, b and c.errors must match (InputError); crop and zoom are checked
 // before anything is written.
-void writeComparisonPictures(const OutputDirectory& out, const scene::Image& a,
-                             const scene::Image& b, const Comparison& c,
+void writeComparisonPictures(const core::OutputDirectory& out, const core::Image& a,
+                             const core::Image& b, const Comparison& c,
                              const PictureOptions& options);
 
 }  // namespace phongdiff::compare

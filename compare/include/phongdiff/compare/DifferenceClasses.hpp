@@ -1,12 +1,12 @@
 #pragma once
 // Every differing pixel of two renders, sorted by its cause (docs/metrics.md,
-// "Difference classes"), using the triangle-id buffers (scene::Image::primitive).
+// "Difference classes"), using the triangle-id buffers (core::Image::primitive).
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "phongdiff/compare/Figures.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -27,7 +27,7 @@ enum class PixelClass : std::uint8_t {
 constexpr int kPixelClassCount = 6;
 
 // Both images have one id per pixel (primitive.size() == width * height).
-bool hasTriangleIds(const scene::Image& a, const scene::Image& b);
+bool hasTriangleIds(const core::Image& a, const core::Image& b);
 
 // The rules above for one pixel: its coverage in a and b, whether the ids differ (false
 // without ids) and e. The one place the rules are written; compare() and classifyPixel use it.
@@ -41,7 +41,7 @@ constexpr PixelClass classify(bool covered_a, bool covered_b, bool other_triangl
 
 // `ids`: compare the triangle ids (pass hasTriangleIds(a, b)); without them a
 // visibility difference lands in kShading or kQuantization.
-PixelClass classifyPixel(const scene::Image& a, const scene::Image& b, int x, int y, bool ids);
+PixelClass classifyPixel(const core::Image& a, const core::Image& b, int x, int y, bool ids);
 
 struct DifferenceClasses {
   bool ids = false;  // both images had triangle ids; false: visibility is empty and

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -11,6 +11,6 @@ namespace phongdiff::compare {
 // its 4-neighbours in a or in b (both sides of a silhouette are edge pixels). Returns one byte per
 // pixel (row-major), 1 = excluded: Chebyshev distance <= px - 1 from an edge pixel, so px = 0
 // excludes nothing and px = 1 exactly the edge pixels. Sizes must match.
-std::vector<std::uint8_t> edgeExclusionMask(const scene::Image& a, const scene::Image& b, int px);
+std::vector<std::uint8_t> edgeExclusionMask(const core::Image& a, const core::Image& b, int px);
 
 }  // namespace phongdiff::compare

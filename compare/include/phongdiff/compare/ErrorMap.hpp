@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -47,7 +47,7 @@ struct ErrorMap {
 };
 
 // compare(a, b, {.ssim = false}).errors (Comparison.hpp), for callers that want the map only.
-// Throws scene::InputError("image sizes differ: WxH vs WxH").
-ErrorMap errorMap(const scene::Image& a, const scene::Image& b);
+// Throws core::InputError("image sizes differ: WxH vs WxH").
+ErrorMap errorMap(const core::Image& a, const core::Image& b);
 
 }  // namespace phongdiff::compare

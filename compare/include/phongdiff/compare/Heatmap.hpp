@@ -9,7 +9,7 @@
 #include "phongdiff/compare/ErrorMap.hpp"
 #include "phongdiff/compare/PictureRegion.hpp"
 #include "phongdiff/compare/WorstPixels.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -75,7 +75,7 @@ constexpr unsigned char kQuantizationGrey[2] = {64, 128};
 unsigned char quantizationGrey(double e);
 
 // RGB picture with alpha 1; values are k / 255 so writing it as PNG is exact.
-scene::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options = {});
+core::Image renderHeatmap(const ErrorMap& map, const HeatmapOptions& options = {});
 
 // renderHeatmap written with writeImage (atomic; .png expected).
 void writeHeatmap(const std::string& path, const ErrorMap& map, const HeatmapOptions& options = {});

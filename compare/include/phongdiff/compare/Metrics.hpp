@@ -9,7 +9,7 @@
 #include "phongdiff/compare/DifferenceClasses.hpp"
 #include "phongdiff/compare/ErrorPercentiles.hpp"
 #include "phongdiff/compare/Figures.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -23,7 +23,7 @@ struct CompareOptions {
   bool ssim = true;  // false: Metrics::ssim stays empty (it is the slowest figure)
   // Same size as the images, or nullptr: pixels whose R is > 0.5 are left out of every
   // figure (and of the error map's figures: flagged ErrorMap::kMasked).
-  const scene::Image* mask = nullptr;
+  const core::Image* mask = nullptr;
   int threads = 0;  // 0: one per hardware thread; no figure depends on it
 };
 

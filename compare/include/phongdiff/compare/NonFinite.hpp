@@ -1,10 +1,10 @@
 #pragma once
 // Pixels with a NaN or infinite channel. No renderer may write one for a scene the
 // loader accepts; the command line checks every render before writing it.
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
-long countNonFinitePixels(const scene::Image& image);
+long countNonFinitePixels(const core::Image& image);
 
 }  // namespace phongdiff::compare

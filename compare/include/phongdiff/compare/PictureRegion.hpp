@@ -25,10 +25,10 @@ constexpr int kMaxPictureSide = 16384;
 int autoZoom(int width, int height);
 
 // The whole image when `crop` is empty; `zoom` defaults to autoZoom of the region.
-// Throws scene::InputError (one line, naming the image size) when the crop is not
+// Throws core::InputError (one line, naming the image size) when the crop is not
 // inside the width x height image, when zoom is not in 1..kMaxZoom, or when zoom > 1
 // makes the enlarged region exceed kMaxPictureSide on a side or its pictures need more
-// than scene::MemoryBudget allows.
+// than core::MemoryBudget allows.
 PictureRegion pictureRegion(int width, int height, const std::optional<Crop>& crop,
                             const std::optional<int>& zoom);
 

@@ -7,7 +7,7 @@
 #include "phongdiff/compare/Colormap.hpp"
 #include "phongdiff/compare/ErrorMap.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -30,8 +30,8 @@ Rgb8 divergingColour(double t);
 // coloured so (visibility and quantization pixels too: their sign means the same).
 // Layout, crop, zoom and marks as renderHeatmap (heatmapLayout(w, h, options));
 // options.colormap is not used. `labels` name A and B in the legend.
-scene::Image renderSignedHeatmap(const ErrorMap& map, const HeatmapOptions& options = {},
-                                 const std::array<std::string, 2>& labels = {"A", "B"});
+core::Image renderSignedHeatmap(const ErrorMap& map, const HeatmapOptions& options = {},
+                                const std::array<std::string, 2>& labels = {"A", "B"});
 
 // renderSignedHeatmap written with writeImage (atomic; .png expected).
 void writeSignedHeatmap(const std::string& path, const ErrorMap& map,

@@ -15,7 +15,7 @@
 #include <array>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
 
@@ -27,7 +27,7 @@ struct SsimOptions {
   bool map = false;  // fill SsimResult::map
   // Same size as the images, or nullptr: pixels whose R is > 0.5 are left out of the means
   // (their values still enter their neighbours' windows); all left out: the result is NaN.
-  const scene::Image* mask = nullptr;
+  const core::Image* mask = nullptr;
 };
 
 struct SsimResult {
@@ -38,13 +38,13 @@ struct SsimResult {
   std::vector<float> map;
 };
 
-// Throws scene::InputError("image sizes differ: ...") when the sizes differ and
-// scene::InputError when a side is below kSsimMinSide.
-SsimResult structuralSimilarityDetailed(const scene::Image& a, const scene::Image& b,
+// Throws core::InputError("image sizes differ: ...") when the sizes differ and
+// core::InputError when a side is below kSsimMinSide.
+SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image& b,
                                         const SsimOptions& options = {});
 
 // structuralSimilarityDetailed(a, b, options).ssim
-double structuralSimilarity(const scene::Image& a, const scene::Image& b,
+double structuralSimilarity(const core::Image& a, const core::Image& b,
                             const SsimOptions& options = {});
 
 }  // namespace phongdiff::compare

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/diagnose/Ranking.hpp"
 #include "phongdiff/diagnose/VariantSet.hpp"
-#include "phongdiff/scene/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
@@ -41,9 +41,9 @@ struct Diagnosis {
   std::vector<VariantResult> ranking;  // the best explanation first, then by PSNR
   Finding finding = Finding::Unexplained;
   int renders = 0;               // software renders made (variants share them)
-  scene::Image user;             // as compared: coverage from its alpha, or inferred
-  scene::Image bestImage;        // the best variant's image
-  scene::Image correctImage;     // correct's image
+  core::Image user;              // as compared: coverage from its alpha, or inferred
+  core::Image bestImage;         // the best variant's image
+  core::Image correctImage;      // correct's image
   compare::Comparison residual;  // the user's image against the best variant
   const VariantResult& best() const { return ranking.front(); }
   RankingRule rule;  // the rule the ranking was made with
@@ -60,8 +60,8 @@ struct Diagnosis {
   nlohmann::json toJson() const;
 };
 
-// `scene` at the size of `user` (otherwise scene::InputError naming both sizes).
-Diagnosis diagnose(const scene::Scene& scene, const scene::Image& user,
+// `scene` at the size of `user` (otherwise core::InputError naming both sizes).
+Diagnosis diagnose(const scene::Scene& scene, const core::Image& user,
                    const DiagnoseOptions& options = {});
 
 // "51.4 dB", or "identical" without any error.

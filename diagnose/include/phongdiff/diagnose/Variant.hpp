@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/diagnose/Mistake.hpp"
-#include "phongdiff/scene/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 
 namespace phongdiff::diagnose {
@@ -30,7 +30,7 @@ class Variant {
   // mistakes share one render.
   std::string renderKey() const;
   // Applies the image mistakes (and the 8-bit writer: saturate, or wrap) to its render.
-  void applyImageMistakes(scene::Image& render) const;
+  void applyImageMistakes(core::Image& render) const;
 
   bool has(Mistake m) const;
 

@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/diagnose/Variant.hpp"
-#include "phongdiff/scene/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
@@ -19,13 +19,13 @@ class VariantRenderer {
 
   // The variant's image as an 8-bit writer would leave it (values in [0, 1]), with
   // coverage and triangle ids moved with the pixels.
-  scene::Image render(const Variant& variant);
+  core::Image render(const Variant& variant);
   int renders() const { return static_cast<int>(cache_.size()); }
 
  private:
   const scene::Scene& scene_;
   scene::RenderOptions correct_;
-  std::map<std::string, scene::Image> cache_;  // by Variant::renderKey
+  std::map<std::string, core::Image> cache_;  // by Variant::renderKey
 };
 
 // The scene with every vertex normal negated (computed first where absent) and every

@@ -28,11 +28,11 @@ class GlRenderer final : public scene::Renderer {
   // maxLights() lights (the loader refuses such scenes first).
   void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
   // Draws, glFinish, reads back RGBA32F and triangle ids, flips to row 0 at the top.
-  scene::Image render() override;
+  core::Image render() override;
   std::string description() const override;  // GL_RENDERER + " / " + GL_VERSION
   // What GL does at image pixel (x, y), row 0 at the top (docs/explain.md): scissored
   // passes of the same shaders compiled with more outputs (GlRendererExplain.cpp).
-  // `scene` is the one given to prepare(). Throws scene::InputError for a pixel outside
+  // `scene` is the one given to prepare(). Throws core::InputError for a pixel outside
   // the image.
   scene::RendererExplanation explain(const scene::Scene& scene, int x, int y);
 

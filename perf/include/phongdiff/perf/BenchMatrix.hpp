@@ -38,7 +38,7 @@ struct BenchCase {
 // "phong", "gouraud" or "flat": as --shader spells them (the JSON, tables, the timer's args).
 const char* shadingWord(scene::Shading s);
 
-// Throws scene::InputError for a scene file that does not load (checked up front, so that
+// Throws core::InputError for a scene file that does not load (checked up front, so that
 // a typo fails before an hour of measuring).
 std::vector<BenchCase> benchCases(const BenchOptions& options);
 
@@ -49,7 +49,7 @@ int benchThreads(const BenchOptions& options);
 // exactly) at width x height.
 scene::Scene sweepSphere(int rings, int segments, int width, int height);
 
-// The memory bound of issue 8: the loaded mesh + 2 x the framebuffer (scene::Image, rgba
+// The memory bound of issue 8: the loaded mesh + 2 x the framebuffer (core::Image, rgba
 // and triangle ids) + 64 MiB.
 std::uint64_t meshBytes(const scene::Scene& s);
 std::uint64_t framebufferBytes(const scene::Scene& s);

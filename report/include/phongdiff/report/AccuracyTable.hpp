@@ -22,7 +22,7 @@ struct AccuracyRow {
 
 // A bounds file's JSON: an object of scene names (or "default"), each an object of
 // known keys ("why", max_coverage_px_vs_gl, max_visibility_px_vs_gl, min_psnr_vs_gl_db,
-// min_psnr_vs_oracle_db). Throws scene::InputError(file, JSON pointer, ...) otherwise.
+// min_psnr_vs_oracle_db). Throws core::InputError(file, JSON pointer, ...) otherwise.
 void validateAccuracyBounds(const nlohmann::json& bounds, const std::string& file);
 // The entry for `name`, else "default", else an empty object.
 const nlohmann::json& accuracyBoundFor(const nlohmann::json& bounds, const std::string& name);

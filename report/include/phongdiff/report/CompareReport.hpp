@@ -4,7 +4,7 @@
 #include <string>
 
 #include "phongdiff/compare/Comparison.hpp"
-#include "phongdiff/compare/OutputDirectory.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/report/Tolerance.hpp"
 #include "phongdiff/report/Verdict.hpp"
 
@@ -15,7 +15,7 @@ constexpr const char* kReportName = "report.html";
 
 // Writes out.file(kReportName). Call it after the pictures and before out.commit():
 // the pictures are looked up as it writes, and one that is absent shows as "missing".
-void writeCompareReport(const compare::OutputDirectory& out, const std::string& title,
+void writeCompareReport(const core::OutputDirectory& out, const std::string& title,
                         const std::string& caseName, const compare::Comparison& comparison,
                         const Verdict& verdict, const Tolerance& tolerance,
                         const std::string& labelA, const std::string& labelB);

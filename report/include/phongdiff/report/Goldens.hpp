@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/report/SuiteCase.hpp"
-#include "phongdiff/scene/Image.hpp"
 
 namespace phongdiff::report {
 
@@ -27,12 +27,12 @@ class Goldens {
   static nlohmann::json metadata(const SuiteCase& c, const std::string& description,
                                  const std::string& version);
   // Writes the EXR and its metadata, each atomically (creating the goldens directory).
-  static void write(const SuiteCase& c, const scene::Image& image, const nlohmann::json& metadata);
+  static void write(const SuiteCase& c, const core::Image& image, const nlohmann::json& metadata);
 
   // The render options of a case by their suite-file names (shader, terms, ...).
   static nlohmann::json optionsJson(const SuiteCase& c);
   // FNV-1a 64 of the file's bytes, 16 hex digits: tells whether a golden was made from
-  // the scene file as it is now. Throws scene::InputError when it cannot be read.
+  // the scene file as it is now. Throws core::InputError when it cannot be read.
   static std::string fileHash(const std::string& path);
 };
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/report/CaseResult.hpp"
-#include "phongdiff/scene/Image.hpp"
 
 namespace phongdiff::report {
 
@@ -28,7 +28,7 @@ struct HtmlOptions {
 std::string htmlReport(const std::string& title, const std::vector<CaseResult>& cases,
                        const HtmlOptions& options = {});
 
-// Writes htmlReport(...) to `path` atomically (compare::writeTextFileAtomic). Write the
+// Writes htmlReport(...) to `path` atomically (core::writeTextFileAtomic). Write the
 // images first: they are looked up (and embedded) as the report is made.
 void writeHtmlReport(const std::string& path, const std::string& title,
                      const std::vector<CaseResult>& cases, const HtmlOptions& options = {});
@@ -47,7 +47,7 @@ CaseResult caseResultFrom(const std::string& name, const nlohmann::json& metrics
 // check --out and compare --out: one comparison judged against `tolerance` (judge()),
 // as the one case of their report.html. `seconds` is the case's wall time.
 CaseResult comparisonCase(const std::string& name, const compare::Comparison& comparison,
-                          const scene::Image& a, const scene::Image& b, const Tolerance& tolerance,
+                          const core::Image& a, const core::Image& b, const Tolerance& tolerance,
                           const CaseImages& images, double seconds = 0.0);
 
 }  // namespace phongdiff::report

@@ -21,7 +21,7 @@ std::string figuresText(const nlohmann::json& metrics);
 std::string failureMessage(const CaseResult& r);
 
 std::string junitXml(const std::string& suiteName, const std::vector<CaseResult>& cases);
-// Written atomically (compare::writeTextFileAtomic).
+// Written atomically (core::writeTextFileAtomic).
 void writeJUnit(const std::string& path, const std::string& suiteName,
                 const std::vector<CaseResult>& cases);
 

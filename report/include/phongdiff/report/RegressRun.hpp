@@ -2,7 +2,7 @@
 // `phongdiff regress` (docs/regress.md): renders every selected case of a suite (or runs
 // its outside command), compares it with its golden, judges it by its tolerance, updates
 // goldens when asked, and publishes DIR/{junit.xml, results.json, report.html} and each
-// case's images as one set (compare::OutputDirectory).
+// case's images as one set (core::OutputDirectory).
 #include <functional>
 #include <memory>
 #include <string>
@@ -17,14 +17,14 @@ namespace phongdiff::report {
 using RendererMaker = std::function<std::unique_ptr<scene::Renderer>(const std::string& name,
                                                                      const std::string& backend)>;
 
-// Throws scene::InputError when a case's run with `renderer` on `scene` needs more memory
+// Throws core::InputError when a case's run with `renderer` on `scene` needs more memory
 // than --max-memory allows (the app's estimate of its renderers); called for every
 // selected case before anything is rendered.
 using MemoryCheck = std::function<void(const std::string& renderer, const scene::Scene& scene)>;
 
 // Returns 0 when every case passed, 1 when one failed. A bad suite or scene, an unknown
 // --case, a case above the memory limit or an unusable output directory throws
-// scene::InputError before anything is rendered or written.
+// core::InputError before anything is rendered or written.
 int runRegress(const RegressOptions& options, const RendererMaker& makeRenderer,
                const MemoryCheck& requireMemory);
 

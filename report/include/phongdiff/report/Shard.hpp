@@ -12,7 +12,7 @@ struct Shard {
     return static_cast<int>(caseIndex % static_cast<std::size_t>(count)) == index;
   }
   std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
-  // "I/N" with 0 <= I < N <= 10000; throws scene::InputError("--shard: ...") otherwise.
+  // "I/N" with 0 <= I < N <= 10000; throws core::InputError("--shard: ...") otherwise.
   static Shard parse(const std::string& text);
 };
 

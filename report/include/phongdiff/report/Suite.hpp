@@ -1,6 +1,6 @@
 #pragma once
 // A regression suite file (docs/regress.md): a name, a goldens directory and cases.
-// Every fault is a scene::InputError "SUITE: /json/pointer: what was expected".
+// Every fault is a core::InputError "SUITE: /json/pointer: what was expected".
 #include <string>
 #include <vector>
 

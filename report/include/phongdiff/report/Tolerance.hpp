@@ -44,7 +44,7 @@ struct Tolerance {
   // Every field by its JSON name (the suite file's "tolerance" object); unset -> null.
   nlohmann::json toJson() const;
   // A preset name (string) or an object of the fields above, optionally with "preset"
-  // as its base. Throws scene::InputError(where, ...) on an unknown name or key, a
+  // as its base. Throws core::InputError(where, ...) on an unknown name or key, a
   // non-finite or negative number.
   static Tolerance fromJson(const nlohmann::json& j, const std::string& where);
 };
@@ -61,7 +61,7 @@ const ToleranceRange& toleranceRange(const std::string& key);
 
 // "exact", "piglit", "blender", "deqp" (docs/verdicts.md gives each one's origin).
 const std::vector<std::string>& presetNames();
-// Throws scene::InputError naming the known presets when `name` is not one.
+// Throws core::InputError naming the known presets when `name` is not one.
 Tolerance presetTolerance(const std::string& name);
 
 }  // namespace phongdiff::report

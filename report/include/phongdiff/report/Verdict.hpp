@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/report/Tolerance.hpp"
-#include "phongdiff/scene/Image.hpp"
 
 namespace phongdiff::report {
 
@@ -43,7 +43,7 @@ struct Verdict {
 
 // `a` and `b` are the compared images (the position deviation looks at neighbours); `c`
 // must be compare(a, b) with t.edge_tolerance_px when that is > 0 (std::invalid_argument).
-Verdict judge(const compare::Comparison& c, const scene::Image& a, const scene::Image& b,
+Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Image& b,
               const Tolerance& t);
 
 }  // namespace phongdiff::report

@@ -10,7 +10,4 @@ namespace phongdiff::scene {
 // and takes the new aspect. Throws InputError for sizes outside 1..16384.
 void setImageSize(Scene& scene, int width, int height);
 
-// "512x256": how every message and file names an image size.
-std::string sizeText(int width, int height);
-
 }  // namespace phongdiff::scene

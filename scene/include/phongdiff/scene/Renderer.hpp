@@ -5,7 +5,7 @@
 // rendered from it: a renderer may read its meshes rather than copy them.
 #include <string>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
@@ -15,10 +15,10 @@ class Renderer {
  public:
   virtual ~Renderer() = default;
   virtual void prepare(const Scene& scene, const RenderOptions& options) = 0;
-  virtual Image render() = 0;
+  virtual core::Image render() = 0;
   // One frame into `out`, reusing its storage when it already has the frame's size (the
   // frame loops of bench and --repeat): the same pixels as render().
-  virtual void renderInto(Image& out) { out = render(); }
+  virtual void renderInto(core::Image& out) { out = render(); }
   // e.g. "software float" or "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"
   virtual std::string description() const = 0;
 };

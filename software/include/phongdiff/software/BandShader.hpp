@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/software/ShadeTriangle.hpp"
 
@@ -41,7 +41,7 @@ class BandShader {
   // winners of those rows (row y0 first).
   static void shade(const ShadeInputs<T>& in, scene::Shading shading,
                     scene::Interpolation interpolation, int y0, int y1, const std::int32_t* winner,
-                    scene::Image& image);
+                    core::Image& image);
 };
 
 }  // namespace phongdiff::software

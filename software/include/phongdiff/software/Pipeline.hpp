@@ -9,7 +9,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "phongdiff/scene/Image.hpp"
+#include "phongdiff/core/Image.hpp"
+#include "phongdiff/core/ThreadPool.hpp"
 #include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/PainterOrder.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
@@ -18,7 +19,6 @@
 #include "phongdiff/scene/Scene.hpp"
 #include "phongdiff/software/Clipper.hpp"
 #include "phongdiff/software/ShadeTriangle.hpp"
-#include "phongdiff/software/ThreadPool.hpp"
 #include "phongdiff/software/TriangleSetup.hpp"
 
 namespace phongdiff::software {
@@ -33,7 +33,7 @@ class PipelineBase {
  public:
   virtual ~PipelineBase() = default;
   // One frame into `out`, reusing its storage when it has the frame's size.
-  virtual void render(ThreadPool& pool, scene::Image& out) = 0;
+  virtual void render(core::ThreadPool& pool, core::Image& out) = 0;
   // What the last render() did at image pixel (x, y), row 0 at the top (PipelineTrace.cpp,
   // docs/explain.md). Call only after render(), with a pixel inside the image.
   virtual scene::RendererExplanation explain(int x, int y) const = 0;
@@ -43,7 +43,7 @@ template <typename T>
 class Pipeline final : public PipelineBase {
  public:
   Pipeline(const scene::Scene& scene, const scene::RenderOptions& options);
-  void render(ThreadPool& pool, scene::Image& out) override;
+  void render(core::ThreadPool& pool, core::Image& out) override;
   scene::RendererExplanation explain(int x, int y) const override;
 
  private:
@@ -156,7 +156,7 @@ class Pipeline final : public PipelineBase {
   };
   // The band pass (PipelineBand.cpp).
   void rasterizeBand(int band, BandBuffers& out) const;
-  void shadeBand(int band, BandBuffers& in, scene::Image& image) const;
+  void shadeBand(int band, BandBuffers& in, core::Image& image) const;
   // explain's pieces (PipelineTrace.cpp).
   void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
   glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;

@@ -1,4 +1,4 @@
-#include "AtomicWrite.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,12 +9,12 @@
 #include <cstring>
 #include <filesystem>
 
-#include "phongdiff/compare/AtomicFile.hpp"
-#include "phongdiff/compare/CleanupOnSignal.hpp"
-#include "phongdiff/compare/FaultPoint.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "FaultPoint.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/CleanupOnSignal.hpp"
+#include "phongdiff/core/InputError.hpp"
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 namespace {
 
@@ -31,7 +31,7 @@ std::string tempPathFor(const std::string& path) {
 }
 
 [[noreturn]] void fail(const std::string& path, int error) {
-  throw scene::InputError(path, "", std::string("cannot write: ") + std::strerror(error));
+  throw core::InputError(path, "", std::string("cannot write: ") + std::strerror(error));
 }
 
 // Removes the temp file unless released (after the rename), also on SIGINT/SIGTERM.
@@ -99,4 +99,4 @@ void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& 
   });
 }
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

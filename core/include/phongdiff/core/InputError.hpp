@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace phongdiff::scene {
+namespace phongdiff::core {
 
 class InputError : public std::runtime_error {
  public:
@@ -14,4 +14,4 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
-}  // namespace phongdiff::scene
+}  // namespace phongdiff::core

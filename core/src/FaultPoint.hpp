@@ -13,9 +13,9 @@
 // NAME is a file or directory name without its folder. Not for users: docs/reliability.md.
 #include <string>
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 // `path` is the output concerned (for the failure message).
 void faultPoint(const char* step, const std::string& path);
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-namespace phongdiff::scene {
+namespace phongdiff::core {
 
 class MemoryBudget {
  public:
@@ -34,4 +34,4 @@ std::string formatBytes(std::uint64_t bytes);
 // Suffixes K, M, G, T (powers of 1024), with an optional "iB" or "B".
 std::uint64_t parseBytes(const std::string& text);
 
-}  // namespace phongdiff::scene
+}  // namespace phongdiff::core

@@ -1,4 +1,4 @@
-#include "phongdiff/scene/MemoryBudget.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 
 #include <unistd.h>
 
@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
-namespace phongdiff::scene {
+namespace phongdiff::core {
 
 namespace {
 
@@ -97,4 +97,4 @@ std::uint64_t parseBytes(const std::string& text) {
   return static_cast<std::uint64_t>(bytes);
 }
 
-}  // namespace phongdiff::scene
+}  // namespace phongdiff::core

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-namespace phongdiff::software {
+namespace phongdiff::core {
 
 class ThreadPool {
  public:
@@ -51,4 +51,4 @@ class ThreadPool {
   int sleepers_ = 0;  // workers waiting on wake_ (under mutex_)
 };
 
-}  // namespace phongdiff::software
+}  // namespace phongdiff::core

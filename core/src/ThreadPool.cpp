@@ -1,8 +1,8 @@
-#include "phongdiff/software/ThreadPool.hpp"
+#include "phongdiff/core/ThreadPool.hpp"
 
 #include <immintrin.h>
 
-namespace phongdiff::software {
+namespace phongdiff::core {
 
 namespace {
 
@@ -83,4 +83,4 @@ void ThreadPool::workerLoop() {
   }
 }
 
-}  // namespace phongdiff::software
+}  // namespace phongdiff::core

@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 class CleanupOnSignal {
  public:
@@ -25,4 +25,4 @@ class CleanupOnSignal {
   static void publish(const std::function<void()>& step);
 };
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

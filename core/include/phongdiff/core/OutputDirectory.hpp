@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 class OutputDirectory {
  public:
@@ -39,4 +39,4 @@ class OutputDirectory {
   bool committed_ = false;
 };
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

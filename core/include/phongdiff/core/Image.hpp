@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace phongdiff::scene {
+namespace phongdiff::core {
 
 struct Image {
   int width = 0;
@@ -23,4 +23,4 @@ struct Image {
   }
 };
 
-}  // namespace phongdiff::scene
+}  // namespace phongdiff::core

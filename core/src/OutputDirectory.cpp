@@ -1,4 +1,4 @@
-#include "phongdiff/compare/OutputDirectory.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -12,12 +12,12 @@
 #include <cstring>
 #include <filesystem>
 
-#include "phongdiff/compare/AtomicFile.hpp"
-#include "phongdiff/compare/CleanupOnSignal.hpp"
-#include "phongdiff/compare/FaultPoint.hpp"
-#include "phongdiff/scene/InputError.hpp"
+#include "FaultPoint.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/CleanupOnSignal.hpp"
+#include "phongdiff/core/InputError.hpp"
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 namespace fs = std::filesystem;
 
@@ -26,7 +26,7 @@ namespace {
 constexpr const char* kStagingPrefix = ".phongdiff-staging-";
 
 [[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
-  throw scene::InputError(path, "", what + ": " + std::strerror(error));
+  throw core::InputError(path, "", what + ": " + std::strerror(error));
 }
 
 // A directory phongdiff may replace: absent, empty, or one of its own output sets.
@@ -37,16 +37,16 @@ void checkReplaceable(const fs::path& target, const std::vector<std::string>& ow
     fail(target.string(), "cannot use as output directory", ec.value());
   if (!fs::exists(status)) return;
   if (!fs::is_directory(status))
-    throw scene::InputError(target.string(), "",
-                            "exists and is not a directory (expected an output directory)");
+    throw core::InputError(target.string(), "",
+                           "exists and is not a directory (expected an output directory)");
   if (fs::exists(target / OutputDirectory::kMarker, ec)) return;
   for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (std::find(ownNames.begin(), ownNames.end(), name) == ownNames.end())
-      throw scene::InputError(target.string(), "",
-                              "is not a phongdiff output directory (it holds '" + name +
-                                  "'); expected an absent or empty directory or an earlier "
-                                  "output of phongdiff, which is replaced as a whole");
+      throw core::InputError(target.string(), "",
+                             "is not a phongdiff output directory (it holds '" + name +
+                                 "'); expected an absent or empty directory or an earlier "
+                                 "output of phongdiff, which is replaced as a whole");
   }
   if (ec) fail(target.string(), "cannot read the output directory", ec.value());
 }
@@ -73,7 +73,7 @@ OutputDirectory::OutputDirectory(const std::string& target,
     : target_(target) {
   fs::path t(target);
   if (t.filename().empty()) t = t.parent_path();  // "out/" names "out"
-  if (t.empty()) throw scene::InputError("--out: expected a directory name, got ''");
+  if (t.empty()) throw core::InputError("--out: expected a directory name, got ''");
   target_ = t.string();
   checkReplaceable(t, ownNames);
   fs::path parent = t.parent_path();
@@ -109,12 +109,12 @@ void OutputDirectory::write(const std::string& name,
                             const std::function<void(const std::string&)>& writer) const {
   try {
     writer(file(name));
-  } catch (const scene::InputError& e) {
+  } catch (const core::InputError& e) {
     std::string message = e.what();
     for (std::size_t at = message.find(staging_); at != std::string::npos;
          at = message.find(staging_, at + target_.size()))
       message.replace(at, staging_.size(), target_);
-    throw scene::InputError(message);
+    throw core::InputError(message);
   }
 }
 
@@ -143,4 +143,4 @@ void OutputDirectory::commit() {
   CleanupOnSignal::remove(staging_);
 }
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

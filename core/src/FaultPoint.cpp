@@ -1,4 +1,4 @@
-#include "phongdiff/compare/FaultPoint.hpp"
+#include "FaultPoint.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "phongdiff/scene/InputError.hpp"
+#include "phongdiff/core/InputError.hpp"
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 void faultPoint(const char* step, const std::string& path) {
   static const char* const spec = std::getenv("PHONGDIFF_FAULT");
@@ -23,7 +23,7 @@ void faultPoint(const char* step, const std::string& path) {
   const std::string name = std::filesystem::path(path).filename().string();
   if (text.substr(at + 1) != std::string(step) + ":" + name) return;
   if (action == "fail")
-    throw scene::InputError(path, "", std::string("cannot write: ") + std::strerror(ENOSPC));
+    throw core::InputError(path, "", std::string("cannot write: ") + std::strerror(ENOSPC));
   if (action == "kill") ::raise(SIGKILL);
   if (action == "pause") {
     if (const char* ready = std::getenv("PHONGDIFF_FAULT_READY")) {
@@ -35,4 +35,4 @@ void faultPoint(const char* step, const std::string& path) {
   }
 }
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

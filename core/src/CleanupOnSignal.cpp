@@ -1,4 +1,4 @@
-#include "phongdiff/compare/CleanupOnSignal.hpp"
+#include "phongdiff/core/CleanupOnSignal.hpp"
 
 #include <pthread.h>
 #include <signal.h>
@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 namespace {
 
@@ -79,4 +79,4 @@ void CleanupOnSignal::publish(const std::function<void()>& step) {
   step();
 }
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core

@@ -11,7 +11,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace phongdiff::compare {
+namespace phongdiff::core {
 
 // The threads forEachBand(bands, work, limit) runs on: limit (> 0) or the hardware's,
 // never more than the bands, at least 1.
@@ -38,4 +38,4 @@ void forEachBand(int bands, Work&& work, int limit = 0) {
   run(0);
 }
 
-}  // namespace phongdiff::compare
+}  // namespace phongdiff::core
