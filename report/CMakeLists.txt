@@ -1,5 +1,7 @@
 add_library(phongdiff_report
+  src/CheckJson.cpp
   src/CompareReport.cpp
+  src/ComparisonJson.cpp
   src/ExplainJson.cpp
   src/ExplainText.cpp
   src/PixelMatch.cpp

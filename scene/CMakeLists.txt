@@ -24,6 +24,7 @@ add_library(phongdiff_scene
   src/PlyHeader.cpp
   src/PlyReader.cpp
   src/PainterOrder.cpp
+  src/RenderOptionWords.cpp
   src/PreparedFrame.cpp
   src/Primitives.cpp
   src/ScalarLaneRules.cpp

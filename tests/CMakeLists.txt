@@ -25,7 +25,7 @@ function(phongdiff_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(dir core scene software gl_reference compare report perf app agreement fuzz)
+foreach(dir core scene software gl_reference renderers compare report perf app agreement fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -4,6 +4,7 @@
 
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/ExplainReport.hpp"
+#include "phongdiff/scene/RenderOptionWords.hpp"
 
 namespace phongdiff::report {
 
@@ -149,6 +150,14 @@ std::string agreementText(const ExplainReport& r) {
 }
 
 }  // namespace
+
+std::string explainOptionsText(const scene::RenderOptions& o) {
+  const char* visibility = o.visibility == scene::Visibility::ZBuffer ? "z-buffer" : "painter";
+  return std::string(scene::shadingName(o.shading)) + " shading, " + visibility + ", " +
+         scene::wordOf(scene::kInterpolationWords, o.interpolation) + ", terms " +
+         scene::termsWord(o.terms) + ", " + scene::wordOf(scene::kCoordinatesWords, o.coordinates) +
+         " frame, " + scene::wordOf(scene::kPlanesWords, o.planes) + " planes";
+}
 
 std::string explainText(const ExplainReport& r) {
   std::string out = formatText("phongdiff explain: pixel (%d, %d) of %s, %dx%d, row 0 at the top\n",

@@ -35,25 +35,22 @@ class FieldReader {
   bool isNull() const { return value_.is_null(); }
 
   double number() const {
-    const ToleranceRange& r = toleranceRange(key_);
-    if (!value_.is_number() || !std::isfinite(value_.get<double>()) ||
-        value_.get<double>() < r.lo || value_.get<double>() > r.hi)
-      throw InputError(
-          where_, key_,
-          std::string("expected a finite number ") + r.text + ", got " + value_.dump());
+    check(value_.is_number() ? value_.get<double>() : std::nan(""));
     return value_.get<double>();
   }
 
   long integer() const {
-    const ToleranceRange& r = toleranceRange(key_);
-    if (!value_.is_number_integer() || static_cast<double>(value_.get<long long>()) < r.lo ||
-        static_cast<double>(value_.get<long long>()) > r.hi)
-      throw InputError(where_, key_,
-                       std::string("expected an integer ") + r.text + ", got " + value_.dump());
+    // An integer field takes an integer token: 2.0 is refused, as a JSON reader would.
+    check(value_.is_number_integer() ? static_cast<double>(value_.get<long long>()) : std::nan(""));
     return static_cast<long>(value_.get<long long>());
   }
 
  private:
+  void check(double value) const {
+    const std::string problem = toleranceValueProblem(key_, value);
+    if (!problem.empty()) throw InputError(where_, key_, problem + ", got " + value_.dump());
+  }
+
   const std::string& where_;
   const std::string& key_;
   const json& value_;
@@ -136,16 +133,33 @@ const ToleranceRange& toleranceRange(const std::string& key) {
       {"hardfail", {0, kBig, ">= 0"}},
       {"warn", {0, kBig, ">= 0"}},
       {"warnpercent", {0, 100, "in [0, 100]"}},
-      {"max_bad_pixels", {0, static_cast<double>(kMaxBadPixelsLimit), "in [0, 1099511627776]"}},
+      {"max_bad_pixels",
+       {0, static_cast<double>(kMaxBadPixelsLimit), "in [0, 1099511627776]", true}},
       {"bad_threshold", {0, kBig, ">= 0"}},
-      {"position_radius", {0, kMaxPositionRadius, "in [0, 16]"}},
+      {"position_radius", {0, kMaxPositionRadius, "in [0, 16]", true}},
       {"position_threshold", {0, kBig, ">= 0"}},
       {"min_psnr_db", {0, kBig, ">= 0 (dB)"}},
       {"max_error", {0, kBig, ">= 0"}},
       {"max_coverage_mismatch", {0, 1, "in [0, 1]"}},
-      {"edge_tolerance_px", {0, 64, "in [0, 64]"}},
+      {"edge_tolerance_px", {0, 64, "in [0, 64]", true}},
   };
   return ranges.at(key);
+}
+
+std::string toleranceValueProblem(const std::string& key, double value) {
+  const ToleranceRange& r = toleranceRange(key);
+  // NaN fails every comparison: without isfinite it would switch the check off unnoticed.
+  const bool ok = std::isfinite(value) && value >= r.lo && value <= r.hi &&
+                  (!r.integer || value == std::floor(value));
+  if (ok) return {};
+  return std::string(r.integer ? "expected an integer " : "expected a finite number ") + r.text;
+}
+
+Tolerance Tolerance::checkDefault() {
+  Tolerance t;
+  t.min_psnr_db = 50.0;
+  t.max_coverage_mismatch = 0.001;
+  return t;
 }
 
 json Tolerance::toJson() const {

@@ -9,6 +9,7 @@
 
 #include "phongdiff/report/PixelMatch.hpp"
 #include "phongdiff/scene/PixelExplanation.hpp"
+#include "phongdiff/scene/RenderOptions.hpp"
 
 namespace phongdiff::report {
 
@@ -20,6 +21,10 @@ struct ExplainReport {
   std::vector<scene::RendererExplanation> renderers;  // software, gl, oracle (those run)
   std::optional<PixelMatch> match;                    // --image
 };
+
+// ExplainReport::options for a render with `options`: "phong shading, z-buffer,
+// perspective, terms ambient,diffuse,specular, lookat frame, llvmpipe planes".
+std::string explainOptionsText(const scene::RenderOptions& options);
 
 // The text explain prints: per renderer the history, the visible triangle, its
 // interpolants, the terms and the value; then how the values and the user's pixel agree.

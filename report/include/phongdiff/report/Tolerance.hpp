@@ -47,6 +47,10 @@ struct Tolerance {
   // as its base. Throws core::InputError(where, ...) on an unknown name or key, a
   // non-finite or negative number.
   static Tolerance fromJson(const nlohmann::json& j, const std::string& where);
+
+  // What `phongdiff check` demands without a --tolerance preset (docs/verdicts.md): PSNR of
+  // at least 50 dB and at most 0.1 % of the covered pixels with differing coverage.
+  static Tolerance checkDefault();
 };
 
 // The values one field accepts, by its JSON name ("fail", "failpercent", ...): checked the
@@ -56,8 +60,15 @@ struct Tolerance {
 struct ToleranceRange {
   double lo, hi;
   const char* text;  // how a message states it: ">= 0", "in [0, 100]"
+  bool integer = false;
 };
 const ToleranceRange& toleranceRange(const std::string& key);
+
+// The one rule of a field's value, for a suite file's number and a command-line word alike:
+// "" when `value` is acceptable for the field `key`, else what was expected ("expected a
+// finite number >= 0", "expected an integer in [0, 16]"). NaN stands for a value that is
+// no number at all. The caller adds where it was and what it got, as its input wrote it.
+std::string toleranceValueProblem(const std::string& key, double value);
 
 // "exact", "piglit", "blender", "deqp" (docs/verdicts.md gives each one's origin).
 const std::vector<std::string>& presetNames();

@@ -1,0 +1,26 @@
+#pragma once
+// What every renderer made of one pixel (docs/explain.md): software, GL and the oracle,
+// each rendering the scene and explaining the pixel in turn.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "phongdiff/scene/PixelExplanation.hpp"
+#include "phongdiff/scene/RenderOptions.hpp"
+#include "phongdiff/scene/Scene.hpp"
+
+namespace phongdiff::renderers {
+
+// The explanations of pixel (x, y) (row 0 at the top) of `scene` rendered with `options`,
+// in the order software, gl, oracle; GL on `backend`. One renderer at a time. Throws
+// core::InputError for a pixel outside the image, gl_reference::GlError when GL cannot
+// run here.
+std::vector<scene::RendererExplanation> explainPixel(const scene::Scene& scene,
+                                                     const scene::RenderOptions& options,
+                                                     const std::string& backend, int x, int y);
+
+// The peak memory explainPixel holds (the scene excluded): the largest of the renderers,
+// GL with its four RGBA32F explain attachments.
+std::uint64_t explainMemoryNeed(const scene::Scene& scene);
+
+}  // namespace phongdiff::renderers

@@ -1,0 +1,51 @@
+// renderers::explainPixel: software, GL and the oracle explain one pixel, in that order,
+// each with the value its own render wrote there.
+#include <gtest/gtest.h>
+
+#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/renderers/PixelExplain.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+
+namespace phongdiff::renderers {
+namespace {
+
+using scene::RendererKind;
+
+scene::Scene smallScene() {
+  scene::Scene s = scene::defaultScene();
+  scene::setImageSize(s, 64, 48);
+  return s;
+}
+
+TEST(PixelExplain, GivesSoftwareGlOracleEachWithItsRendersValue) {
+  const scene::Scene s = smallScene();
+  const int x = 32, y = 24;  // the default scene's object covers the centre
+  const auto e = explainPixel(s, {}, "llvmpipe", x, y);
+  ASSERT_EQ(e.size(), 3u);
+  const RendererKind kinds[] = {RendererKind::Software, RendererKind::Gl, RendererKind::Oracle};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(e[i].renderer, scene::rendererKindName(kinds[i]));
+    auto r = makeRenderer(kinds[i], "llvmpipe");
+    r->prepare(s, {});
+    const core::Image im = r->render();
+    EXPECT_TRUE(e[i].covered) << e[i].renderer;
+    for (int c = 0; c < 4; ++c)
+      EXPECT_EQ(e[i].value[c], im.pixel(x, y)[c]) << e[i].renderer << " channel " << c;
+  }
+}
+
+TEST(PixelExplain, APixelOutsideTheImageIsBadInput) {
+  EXPECT_THROW((void)explainPixel(smallScene(), {}, "llvmpipe", 64, 0), core::InputError);
+}
+
+TEST(PixelExplainMemory, HoldsAtLeastTheLargestRendererAndGlsAttachments) {
+  const scene::Scene s = smallScene();
+  const auto need = explainMemoryNeed(s);
+  EXPECT_GE(need, rendererMemoryNeed(RendererKind::Oracle, s));
+  EXPECT_GE(need, rendererMemoryNeed(RendererKind::Gl, s) + 4u * 16u * 64u * 48u);
+}
+
+}  // namespace
+}  // namespace phongdiff::renderers
