@@ -2,21 +2,31 @@ add_executable(phongdiff
   src/main.cpp
   src/AccuracyCommand.cpp
   src/BenchCommand.cpp
-  src/Commands.cpp
+  src/CheckCommand.cpp
+  src/CompareCommand.cpp
+  src/CompareSceneOptions.cpp
   src/DiagnoseCommand.cpp
   src/ExitCode.cpp
   src/ExplainCommand.cpp
+  src/ExplainCommandLine.cpp
+  src/FrameTimer.cpp
+  src/MemoryOption.cpp
   src/OptionParsing.cpp
-  src/PictureOptionParsing.cpp
+  src/OutputChecks.cpp
+  src/PictureOptionGroup.cpp
   src/ReferenceRender.cpp
   src/RegressCommand.cpp
-  src/RendererFactory.cpp
-  src/FrameTimer.cpp
+  src/RenderArgs.cpp
+  src/RenderCommand.cpp
+  src/RenderOptionGroup.cpp
+  src/RunMemory.cpp
+  src/TimedRender.cpp
+  src/ToleranceOptionGroup.cpp
+  src/VerdictPrint.cpp
 )
 target_link_libraries(phongdiff PRIVATE
-  phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare phongdiff::report
-  phongdiff::diagnose
-  phongdiff::perf
+  phongdiff::scene phongdiff::renderers phongdiff::gl_reference phongdiff::compare
+  phongdiff::report phongdiff::diagnose phongdiff::perf
   CLI11::CLI11)
 # Recorded with every golden a run writes (docs/regress.md).
 target_compile_definitions(phongdiff PRIVATE PHONGDIFF_VERSION="${PROJECT_VERSION}")

@@ -1,30 +1,47 @@
 #include "AccuracyCommand.hpp"
 
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
-#include <set>
-#include <sstream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
-#include "OptionParsing.hpp"
-#include "RendererFactory.hpp"
+#include "OutputChecks.hpp"
+#include "RunMemory.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/report/AccuracyTable.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
 
+CLI::App& AccuracyCommand::addTo(CLI::App& cli) {
+  CLI::App& cmd = *cli.add_subcommand(
+      "accuracy", "render scenes with software, oracle and GL; one table row per scene");
+  cmd.add_option("scenes", args_.scenes, "scene files")->required();
+  render_.addTo(cmd, args_.render);
+  cmd.add_option("--markdown", args_.markdown, "write the table (.md)");
+  cmd.add_option("--json", args_.json, "write all metrics per scene (.json)");
+  cmd.add_option("--bounds", args_.bounds, "JSON of per-scene bounds; exit 1 when one is not met");
+  memory_.addTo(cmd);
+  return cmd;
+}
+
+int AccuracyCommand::run() {
+  memory_.apply();
+  render_.apply(args_.render);
+  return runAccuracy(args_);
+}
+
 namespace {
 
 using nlohmann::json;
+using scene::RendererKind;
 
 json readJsonFile(const std::string& path) {
   std::ifstream in(path);
@@ -34,6 +51,47 @@ json readJsonFile(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw core::InputError(path, "", std::string("malformed JSON: ") + e.what());
   }
+}
+
+// The three renderers, kept for every scene of the run.
+struct Renderers {
+  std::unique_ptr<scene::Renderer> software, gl, oracle;
+};
+
+// One scene's row: its three renders and their comparisons, checked against its bound.
+report::AccuracyRow measure(Renderers& r, const std::string& path, const json& bounds,
+                            const AccuracyArgs& args) {
+  scene::Scene s = scene::loadScene(path);
+  if (args.render.size) scene::setImageSize(s, args.render.size->first, args.render.size->second);
+  requireThreeRendererRun(s, "accuracy run", true);
+  report::AccuracyRow row;
+  row.name = s.name;
+  row.triangles = s.triangleCount();
+  row.description = readJsonFile(path).value("description", "");
+  const auto draw = [&](scene::Renderer& renderer) {
+    renderer.prepare(s, args.render.options);
+    return renderer.render();
+  };
+  const core::Image a = draw(*r.software), b = draw(*r.gl), o = draw(*r.oracle);
+  row.nonFinite[0] = compare::countNonFinitePixels(a);
+  row.nonFinite[1] = compare::countNonFinitePixels(b);
+  row.nonFinite[2] = compare::countNonFinitePixels(o);
+  row.swGl = compare::compare(a, b).metrics;
+  row.swOracle = compare::compare(a, o).metrics;
+  row.glOracle = compare::compare(b, o).metrics;
+  row.bound = report::accuracyBoundFor(bounds, row.name);
+  report::checkAccuracyBounds(row);
+  return row;
+}
+
+json rowJson(const report::AccuracyRow& r) {
+  return {{"software_vs_gl", r.swGl.toJson()},
+          {"software_vs_oracle", r.swOracle.toJson()},
+          {"gl_vs_oracle", r.glOracle.toJson()},
+          {"non_finite",
+           {{"software", r.nonFinite[0]}, {"gl", r.nonFinite[1]}, {"oracle", r.nonFinite[2]}}},
+          {"bound", r.bound},
+          {"pass", r.failures.empty()}};
 }
 
 }  // namespace
@@ -47,52 +105,26 @@ int runAccuracy(const AccuracyArgs& args) {
     if (!out.empty()) checkNotAnInput(out, inputs);
   const json bounds = args.bounds.empty() ? json::object() : readJsonFile(args.bounds);
   report::validateAccuracyBounds(bounds, args.bounds);
-  auto software = makeRenderer("software", args.render.backend);
-  auto oracle = makeRenderer("oracle", args.render.backend);
-  auto gl = makeRenderer("gl", args.render.backend);
-  const auto draw = [&](scene::Renderer& r, const scene::Scene& s) {
-    r.prepare(s, args.render.options);
-    return r.render();
-  };
+  Renderers r;
+  r.software = renderers::makeRenderer(RendererKind::Software, args.render.backend);
+  r.oracle = renderers::makeRenderer(RendererKind::Oracle, args.render.backend);
+  r.gl = renderers::makeRenderer(RendererKind::Gl, args.render.backend);
 
   std::vector<report::AccuracyRow> rows;
   json all = json::object();
   for (const std::string& path : args.scenes) {
-    scene::Scene s = scene::loadScene(path);
-    if (args.render.size) scene::setImageSize(s, args.render.size->first, args.render.size->second);
-    requireThreeRendererRun(s, "accuracy run", true);
-    report::AccuracyRow r;
-    r.name = s.name;
-    r.triangles = s.triangleCount();
-    const json doc = readJsonFile(path);
-    r.description = doc.value("description", "");
-    const core::Image a = draw(*software, s), b = draw(*gl, s), o = draw(*oracle, s);
-    r.nonFinite[0] = compare::countNonFinitePixels(a);
-    r.nonFinite[1] = compare::countNonFinitePixels(b);
-    r.nonFinite[2] = compare::countNonFinitePixels(o);
-    r.swGl = compare::compare(a, b).metrics;
-    r.swOracle = compare::compare(a, o).metrics;
-    r.glOracle = compare::compare(b, o).metrics;
-    r.bound = report::accuracyBoundFor(bounds, r.name);
-    report::checkAccuracyBounds(r);
-    std::printf("%-20s %s\n", r.name.c_str(), r.failures.empty() ? "ok" : "FAILED");
-    for (const auto& f : r.failures) std::printf("  FAIL: %s\n", f.c_str());
-    all[r.name] = {
-        {"software_vs_gl", r.swGl.toJson()},
-        {"software_vs_oracle", r.swOracle.toJson()},
-        {"gl_vs_oracle", r.glOracle.toJson()},
-        {"non_finite",
-         {{"software", r.nonFinite[0]}, {"gl", r.nonFinite[1]}, {"oracle", r.nonFinite[2]}}},
-        {"bound", r.bound},
-        {"pass", r.failures.empty()}};
-    rows.push_back(std::move(r));
+    report::AccuracyRow row = measure(r, path, bounds, args);
+    std::printf("%-20s %s\n", row.name.c_str(), row.failures.empty() ? "ok" : "FAILED");
+    for (const auto& f : row.failures) std::printf("  FAIL: %s\n", f.c_str());
+    all[row.name] = rowJson(row);
+    rows.push_back(std::move(row));
   }
   const std::string table = report::accuracyMarkdownTable(rows);
   std::printf("\n%s", table.c_str());
   if (!args.markdown.empty()) core::writeTextFileAtomic(args.markdown, table);
   if (!args.json.empty()) core::writeTextFileAtomic(args.json, all.dump(2) + "\n");
-  for (const report::AccuracyRow& r : rows)
-    if (!r.failures.empty()) return 1;
+  for (const report::AccuracyRow& row : rows)
+    if (!row.failures.empty()) return 1;
   return 0;
 }
 

@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "Commands.hpp"
+#include "Command.hpp"
+#include "MemoryOption.hpp"
+#include "RenderArgs.hpp"
+#include "RenderOptionGroup.hpp"
 
 namespace phongdiff::app {
 
@@ -16,6 +19,18 @@ struct AccuracyArgs {
   std::string bounds;    // JSON {scene name: {bound: value}}: checked, shown in the table
 };
 
+class AccuracyCommand final : public Command {
+ public:
+  CLI::App& addTo(CLI::App& cli) override;
+  int run() override;
+
+ private:
+  AccuracyArgs args_;
+  RenderOptionGroup render_;
+  MemoryOption memory_;
+};
+
+// 0, or 1 when a scene misses its bounds or has a non-finite pixel.
 int runAccuracy(const AccuracyArgs& args);
 
 }  // namespace phongdiff::app

@@ -4,18 +4,61 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "ExitCode.hpp"
 #include "OptionParsing.hpp"
-#include "RendererFactory.hpp"
+#include "OutputChecks.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/perf/BenchReport.hpp"
 #include "phongdiff/perf/BenchRun.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/report/ShellCommand.hpp"
 
 namespace phongdiff::app {
+
+CLI::App& BenchCommand::addTo(CLI::App& cli) {
+  CLI::App& cmd = *cli.add_subcommand(
+      "bench", "frame time against error of every renderer, in one run (docs/performance.md)");
+  perf::BenchOptions& o = args_.options;
+  cmd.add_option("scenes", o.scenes, "scene files ('default': the built-in one)");
+  cmd.add_option("--out", args_.out, "output directory, replaced as a whole")
+      ->capture_default_str();
+  cmd.add_option("--shaders", args_.shaders, "comma-separated shadings to measure")
+      ->capture_default_str();
+  cmd.add_option("--terms", terms_, "comma-separated subset of ambient,diffuse,specular")
+      ->capture_default_str();
+  sizeOption_ = cmd.add_option("--size", size_, "override the image size, WxH");
+  cmd.add_option("--frames", o.frames, "timed frames per row")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd.add_option("--warmup", o.warmup, "untimed frames before them")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd.add_option("--threads", o.threads, "N of the N-thread rows and LP_NUM_THREADS (0: all cores)")
+      ->check(CLI::Range(0, 256));
+  cmd.add_option("--row-seconds", o.rowSeconds,
+                 "a row stops timing after this many seconds once it has 3 frames")
+      ->check(finiteNumber(0.0, 1e6, ">= 0"))
+      ->capture_default_str();
+  cmd.add_flag("--quick", o.quick, "the small matrix (CI and tests)");
+  cmd.add_flag("--scaling", o.scaling, "add the sweeps: triangles 1k..1M and pixels 256^2..4096^2");
+  cmd.add_option("--gl-timer", args_.glTimer,
+                 "the independent GL timing program (default: bench/gl_frame_timer of the build; "
+                 "'none': no such row)");
+  cmd.add_option("--plot-script", args_.plotScript, "scripts/plot-bench.py to draw with");
+  memory_.addTo(cmd);
+  return cmd;
+}
+
+int BenchCommand::run() {
+  memory_.apply();
+  args_.options.terms = parseTerms(terms_);
+  if (sizeOption_->count() > 0) args_.options.size = parseSize(size_);
+  return runBench(args_);
+}
 
 namespace {
 
@@ -31,7 +74,7 @@ std::vector<scene::Shading> parseShaders(const std::string& text) {
   std::string w;
   while (std::getline(words, w, ',')) {
     bool known = false;
-    for (const auto& entry : kShadingWords)
+    for (const auto& entry : scene::kShadingWords)
       if (entry.first == w) {
         out.push_back(entry.second);
         known = true;
@@ -98,12 +141,16 @@ int runBench(BenchArgs args) {
   if (!fs::exists(script)) throw core::InputError(script, "", "cannot find the plot script");
   std::vector<std::string> names = {kJson, "bench.csv", "bench.md"};
   names.insert(names.end(), kPlots.begin(), kPlots.end());
-  for (const std::string& name : names)
-    checkNotAnInput((fs::path(args.out) / name).string(), o.scenes);
+  checkNoneIsAnInput(args.out, names, o.scenes);
   core::OutputDirectory out(args.out, names);  // refused now, not after the run
 
   perf::BenchResult result = perf::runBench(
-      o, [](const std::string& r, const std::string& b) { return makeRenderer(r, b); },
+      o,
+      [](const std::string& r, const std::string& b) {
+        const auto kind = scene::valueOf(scene::kRendererKindWords, r);
+        if (!kind) throw std::logic_error("bench: no renderer '" + r + "'");
+        return renderers::makeRenderer(*kind, b);
+      },
       [](const std::string& line) { std::fprintf(stderr, "bench %s\n", line.c_str()); });
   const auto writeJson = [&] {
     out.write(kJson, [&](const std::string& path) {

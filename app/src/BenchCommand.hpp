@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "Command.hpp"
+#include "MemoryOption.hpp"
 #include "phongdiff/perf/BenchOptions.hpp"
 
 namespace phongdiff::app {
@@ -17,6 +19,19 @@ struct BenchArgs {
   std::string plotScript;  // "": the one of the source tree
 };
 
+class BenchCommand final : public Command {
+ public:
+  CLI::App& addTo(CLI::App& cli) override;
+  int run() override;
+
+ private:
+  BenchArgs args_;
+  std::string terms_ = "ambient,diffuse,specular", size_;
+  CLI::Option* sizeOption_ = nullptr;
+  MemoryOption memory_;
+};
+
+// 0, or 3 when a row could not run.
 int runBench(BenchArgs args);
 
 }  // namespace phongdiff::app

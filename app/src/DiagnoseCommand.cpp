@@ -2,12 +2,12 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "ExitCode.hpp"
-#include "OptionParsing.hpp"
-#include "ReferenceRender.hpp"
+#include "OutputChecks.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -19,9 +19,31 @@
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/diagnose/Diagnosis.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
+#include "phongdiff/scene/RenderOptionWords.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
 namespace phongdiff::app {
+
+CLI::App& DiagnoseCommand::addTo(CLI::App& cli) {
+  CLI::App& cmd = *cli.add_subcommand(
+      "diagnose", "which common implementation mistake explains your render of a scene");
+  cmd.add_option("scene", scene_, "scene file ('default': the built-in default scene)")->required();
+  cmd.add_option("image", args_.image, "your render (.png or .exr)")->required();
+  render_.addTo(cmd, args_.render);
+  cmd.add_option("--json", args_.json, "write the ranking as JSON");
+  cmd.add_option("--out", args_.outDir,
+                 "write the residual's pictures and diagnosis.json into DIR (replaced as a "
+                 "whole)");
+  memory_.addTo(cmd);
+  return cmd;
+}
+
+int DiagnoseCommand::run() {
+  memory_.apply();
+  render_.apply(args_.render);
+  args_.render.scene = scene_ == "default" ? "" : scene_;
+  return runDiagnose(args_);
+}
 
 namespace {
 
@@ -83,22 +105,20 @@ void printResidual(const diagnose::Diagnosis& d, const std::string& outDir) {
   std::printf("\n");
 }
 
-}  // namespace
-
-int runDiagnose(const DiagnoseArgs& args) {
-  const auto start = std::chrono::steady_clock::now();
+// Refuses the outputs that cannot be written, before anything is read; the --out set.
+std::optional<core::OutputDirectory> prepareOutputs(const DiagnoseArgs& args) {
   if (!args.json.empty()) {
     checkOutputFile(args.json, {".json"});
     checkNotAnInput(args.json, {args.image, args.render.scene});
   }
-  std::optional<core::OutputDirectory> out;
-  if (!args.outDir.empty()) {
-    for (const std::string& name : kDiagnoseOutputs)
-      checkNotAnInput((std::filesystem::path(args.outDir) / name).string(),
-                      {args.image, args.render.scene});
-    out.emplace(args.outDir, kDiagnoseOutputs);
-  }
-  const core::Image user = compare::readImage(args.image);
+  if (args.outDir.empty()) return std::nullopt;
+  checkNoneIsAnInput(args.outDir, kDiagnoseOutputs, {args.image, args.render.scene});
+  return std::optional<core::OutputDirectory>(std::in_place, args.outDir, kDiagnoseOutputs);
+}
+
+// The scene at the size of the user's image (--size, when given, must be that size), and
+// the memory of the diagnosis checked against --max-memory.
+scene::Scene sceneFor(const DiagnoseArgs& args, const core::Image& user) {
   if (args.render.size &&
       (args.render.size->first != user.width || args.render.size->second != user.height))
     throw core::InputError("--size " +
@@ -113,7 +133,51 @@ int runDiagnose(const DiagnoseArgs& args) {
   core::MemoryBudget::require(20 * compare::imageNeed(user.width, user.height) +
                                   2 * compare::comparisonNeed(user.width, user.height),
                               "diagnosing a " + core::sizeText(user.width, user.height) + " image");
+  return s;
+}
 
+void printDiagnosis(const DiagnoseArgs& args, const diagnose::Diagnosis& d, double seconds) {
+  std::printf(
+      "phongdiff diagnose: %s against %s (%s shading, %dx%d): %zu variants, %d renders, "
+      "%.2f s\n",
+      args.image.c_str(), sceneWord(args.render).c_str(),
+      scene::shadingName(args.render.options.shading), d.user.width, d.user.height,
+      d.ranking.size(), d.renders, seconds);
+  printRanking(d);
+  std::printf("best: %s\n", d.headline().c_str());
+  printTies(d);
+  printResidual(d, args.outDir);
+}
+
+void writeOutDir(core::OutputDirectory& out, const diagnose::Diagnosis& d,
+                 const nlohmann::json& j) {
+  const auto image = [&out](const char* name, const core::Image& im) {
+    out.write(name, [&im](const std::string& path) { compare::writeImage(path, im); });
+  };
+  image("user.png", d.user);
+  image("best.png", d.bestImage);
+  image("correct.png", d.correctImage);
+  out.write("residual.png",
+            [&d](const std::string& path) { compare::writeHeatmap(path, d.residual.errors); });
+  out.write("correct_heatmap.png", [&](const std::string& path) {
+    compare::writeHeatmap(path, compare::compare(d.user, d.correctImage, {.ssim = false}).errors);
+  });
+  out.write("summary.png", [&d](const std::string& path) {
+    compare::writeTriptych(path, d.user, d.bestImage, d.residual.errors,
+                           {"your image", d.best().variant.name(), "residual"});
+  });
+  out.write("diagnosis.json",
+            [&j](const std::string& path) { core::writeTextFileAtomic(path, j.dump(2) + "\n"); });
+  out.commit();
+}
+
+}  // namespace
+
+int runDiagnose(const DiagnoseArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<core::OutputDirectory> out = prepareOutputs(args);
+  const core::Image user = compare::readImage(args.image);
+  const scene::Scene s = sceneFor(args, user);
   diagnose::DiagnoseOptions options;
   options.render = args.render.options;
   options.progress = [](const std::string& line) {
@@ -122,44 +186,14 @@ int runDiagnose(const DiagnoseArgs& args) {
   const diagnose::Diagnosis d = diagnose::diagnose(s, user, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  const std::string sceneName = args.render.scene.empty() ? "default" : args.render.scene;
-  std::printf(
-      "phongdiff diagnose: %s against %s (%s shading, %dx%d): %zu variants, %d renders, "
-      "%.2f s\n",
-      args.image.c_str(), sceneName.c_str(), shadingName(args.render.options.shading), user.width,
-      user.height, d.ranking.size(), d.renders, seconds);
-  printRanking(d);
-  std::printf("best: %s\n", d.headline().c_str());
-  printTies(d);
-  printResidual(d, args.outDir);
+  printDiagnosis(args, d, seconds);
 
   nlohmann::json j = d.toJson();
   j["image"] = args.image;
-  j["scene"] = sceneName;
-  j["shading"] = shadingName(args.render.options.shading);
+  j["scene"] = sceneWord(args.render);
+  j["shading"] = scene::shadingName(args.render.options.shading);
   if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
-  if (out) {
-    const auto image = [&out](const char* name, const core::Image& im) {
-      out->write(name, [&im](const std::string& path) { compare::writeImage(path, im); });
-    };
-    image("user.png", d.user);
-    image("best.png", d.bestImage);
-    image("correct.png", d.correctImage);
-    out->write("residual.png",
-               [&d](const std::string& path) { compare::writeHeatmap(path, d.residual.errors); });
-    out->write("correct_heatmap.png", [&](const std::string& path) {
-      compare::writeHeatmap(path, compare::compare(d.user, d.correctImage, {.ssim = false}).errors);
-    });
-    out->write("summary.png", [&d](const std::string& path) {
-      compare::writeTriptych(path, d.user, d.bestImage, d.residual.errors,
-                             {"your image", d.best().variant.name(), "residual"});
-    });
-    out->write("diagnosis.json", [&j](const std::string& path) {
-      core::writeTextFileAtomic(path, j.dump(2) + "\n");
-    });
-    out->commit();
-  }
+  if (out) writeOutDir(*out, d, j);
   return d.finding == diagnose::Finding::Correct ? core::kExitOk : core::kExitOutsideThresholds;
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 // `phongdiff explain SCENE --pixel X,Y`: what software, GL and the oracle made of one
-// pixel (docs/explain.md); and the command line that explains a pixel, for summaries.
-#include <optional>
+// pixel (docs/explain.md).
 #include <string>
 
-#include "Commands.hpp"
+#include "Command.hpp"
+#include "MemoryOption.hpp"
+#include "RenderArgs.hpp"
+#include "RenderOptionGroup.hpp"
 
 namespace phongdiff::app {
 
@@ -15,11 +17,17 @@ struct ExplainArgs {
   std::string json;   // --json: also write the explanation as JSON
 };
 
-int runExplain(const ExplainArgs& args);
+class ExplainCommand final : public Command {
+ public:
+  CLI::App& addTo(CLI::App& cli) override;
+  int run() override;
 
-// "phongdiff explain SCENE --pixel X,Y [the options of `render` that differ from the
-// defaults] [--image IMAGE]": the scene "" is the default scene; words are quoted for a
-// POSIX shell where needed.
-std::string explainCommand(const RenderArgs& render, int x, int y, const std::string& image = "");
+ private:
+  ExplainArgs args_;
+  RenderOptionGroup render_;
+  MemoryOption memory_;
+};
+
+int runExplain(const ExplainArgs& args);
 
 }  // namespace phongdiff::app

@@ -1,38 +1,17 @@
 #include "OptionParsing.hpp"
 
-#include <cerrno>
 #include <charconv>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
 
 namespace phongdiff::app {
 
-namespace fs = std::filesystem;
 using core::InputError;
-
-const EnumWords<scene::Shading> kShadingWords = {{"gouraud", scene::Shading::Gouraud},
-                                                 {"phong", scene::Shading::Phong},
-                                                 {"flat", scene::Shading::Flat}};
-const EnumWords<scene::Interpolation> kInterpolationWords = {
-    {"perspective", scene::Interpolation::Perspective}, {"affine", scene::Interpolation::Affine}};
-const EnumWords<scene::Visibility> kVisibilityWords = {{"zbuffer", scene::Visibility::ZBuffer},
-                                                       {"painter", scene::Visibility::Painter}};
-const EnumWords<scene::Planes> kPlanesWords = {{"llvmpipe", scene::Planes::Llvmpipe},
-                                               {"precise", scene::Planes::Precise}};
-const EnumWords<scene::Coordinates> kCoordinatesWords = {
-    {"world", scene::Coordinates::World},
-    {"eye", scene::Coordinates::CameraRelative},
-    {"lookat", scene::Coordinates::LookAtRelative}};
-const EnumWords<scene::GlslPow> kGlslPowWords = {{"builtin", scene::GlslPow::Builtin},
-                                                 {"accurate", scene::GlslPow::Accurate}};
 
 std::string wordList(const std::vector<std::string>& words) {
   std::string out;
@@ -41,16 +20,19 @@ std::string wordList(const std::vector<std::string>& words) {
   return out;
 }
 
-const char* shadingName(scene::Shading s) {
-  switch (s) {
-    case scene::Shading::Gouraud:
-      return "gouraud";
-    case scene::Shading::Phong:
-      return "phong";
-    case scene::Shading::Flat:
-      return "flat";
-  }
-  return "?";
+// NaN or an infinity would switch what the number limits off without a word (every
+// comparison with NaN is false).
+CLI::Validator finiteNumber(double lo, double hi, const std::string& range) {
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || x < lo ||
+            x > hi)
+          return "expected a finite number " + range + ", got '" + shortText(text) + "'";
+        return {};
+      },
+      "NUMBER");
 }
 
 scene::Terms parseTerms(const std::string& s) {
@@ -88,39 +70,6 @@ std::pair<int, int> parseSize(const std::string& s) {
     throw InputError("--size: expected WxH with 1 <= W, H <= " + std::to_string(kMax) + ", got '" +
                      shortText(s) + "'");
   return {w, h};
-}
-
-void checkOutputFile(const std::string& path, std::initializer_list<const char*> extensions) {
-  const std::string ext = fs::path(path).extension().string();
-  std::string expected;
-  bool known = false;
-  for (const char* e : extensions) {
-    known = known || ext == e;
-    expected += (expected.empty() ? "" : " or ") + std::string(e);
-  }
-  if (!known) throw InputError(path + ": expected an output file ending in " + expected);
-  fs::path parent = fs::path(path).parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw InputError(path + ": output directory " + parent.string() + " is not a directory" +
-                     (ec ? " (" + ec.message() + ")" : std::string()));
-  if (access(parent.c_str(), W_OK) != 0)
-    throw InputError(path + ": output directory " + parent.string() + " is not writable (" +
-                     std::strerror(errno) + ")");
-}
-
-void checkNotAnInput(const std::string& output, const std::vector<std::string>& inputs) {
-  std::error_code ec;
-  for (const std::string& input : inputs) {
-    if (input.empty()) continue;
-    const bool same = fs::exists(output, ec) && fs::exists(input, ec)
-                          ? fs::equivalent(output, input, ec)
-                          : fs::weakly_canonical(output, ec) == fs::weakly_canonical(input, ec);
-    if (same)
-      throw InputError(output + ": is also an input of this run (" + input +
-                       "); expected a different output file");
-  }
 }
 
 std::string shortText(const std::string& text) {

@@ -1,13 +1,11 @@
 #include "ReferenceRender.hpp"
 
-#include <stdexcept>
-
-#include "RendererFactory.hpp"
+#include "TimedRender.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
-#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
@@ -24,24 +22,22 @@ core::Image renderReference(const RenderArgs& args, int width, int height,
                            "with");
   scene::Scene s = args.scene.empty() ? scene::defaultScene() : scene::loadScene(args.scene);
   scene::setImageSize(s, width, height);
-  auto renderer = makeRenderer(args.renderer, args.backend);
+  auto renderer = renderers::makeRenderer(args.renderer, args.backend);
   core::MemoryBudget::require(
-      rendererMemoryNeed(args.renderer, s) + 2 * compare::imageNeed(width, height),
+      renderers::rendererMemoryNeed(args.renderer, s) + 2 * compare::imageNeed(width, height),
       "a " + core::sizeText(width, height) + " reference render of " +
-          std::to_string(s.triangleCount()) + " triangles (" + args.renderer +
-          ") beside the image it is compared with");
+          std::to_string(s.triangleCount()) + " triangles (" +
+          scene::rendererKindName(args.renderer) + ") beside the image it is compared with");
   renderer->prepare(s, args.options);
   core::Image image = renderer->render();
-  // As for render: a non-finite pixel of a scene the loader accepted is our bug, and a
-  // reference that carries one would pass it off as the user's error.
-  if (const long bad = compare::countNonFinitePixels(image); bad > 0)
-    throw std::logic_error(renderer->description() + " wrote " + std::to_string(bad) +
-                           " non-finite pixels for a scene the loader accepted");
+  // As for render: a reference that carries a non-finite pixel would pass our bug off as
+  // the user's error.
+  refuseNonFinite(image, renderer->description());
   return image;
 }
 
 std::string referenceName(const RenderArgs& args) {
-  return args.renderer + " render of " + (args.scene.empty() ? "default" : args.scene);
+  return scene::rendererKindName(args.renderer) + " render of " + sceneWord(args);
 }
 
 }  // namespace phongdiff::app

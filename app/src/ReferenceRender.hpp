@@ -3,7 +3,7 @@
 // size and with triangle ids, instead of read from a file (docs/cli.md).
 #include <string>
 
-#include "Commands.hpp"
+#include "RenderArgs.hpp"
 #include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::app {

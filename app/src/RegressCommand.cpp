@@ -1,13 +1,50 @@
 #include "RegressCommand.hpp"
 
-#include "RendererFactory.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/report/RegressRun.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
 
 namespace phongdiff::app {
+
+CLI::App& RegressCommand::addTo(CLI::App& cli) {
+  CLI::App& cmd = *cli.add_subcommand(
+      "regress", "render a suite's cases, compare each with its golden; JUnit and results");
+  cmd.add_option("suite", args_.suite, "suite file (.json, docs/regress.md)")->required();
+  cmd.add_option("--out", args_.out, "output directory, replaced as a whole")
+      ->capture_default_str();
+  cmd.add_flag("--update", args_.update,
+               "rewrite the goldens of failing and new cases with this run's images");
+  cmd.add_flag("--update-missing", args_.updateMissing,
+               "write the goldens that are absent, touch no other");
+  cmd.add_option("--shard", args_.shard,
+                 "run case k when k mod N = I (I/N, I from 0), for a CI matrix");
+  cmd.add_option("--case", args_.caseName, "run only this case");
+  memory_.addTo(cmd);
+  return cmd;
+}
+
+int RegressCommand::run() {
+  memory_.apply();
+  return runRegress(args_, program_);
+}
+
+namespace {
+
+// One renderer at a time; the tested image, the golden, their comparison and outputs.
+void requireCaseMemory(scene::RendererKind kind, const scene::Scene& s) {
+  const int w = s.image.width, h = s.image.height;
+  core::MemoryBudget::require(
+      renderers::rendererMemoryNeed(kind, s) + 2 * compare::imageNeed(w, h) +
+          compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
+      "a " + core::sizeText(w, h) + " regress case of " + std::to_string(s.triangleCount()) +
+          " triangles (" + scene::rendererKindName(kind) + ")");
+}
+
+}  // namespace
 
 int runRegress(const RegressArgs& args, const std::string& program) {
   if (args.update && args.updateMissing)
@@ -22,19 +59,7 @@ int runRegress(const RegressArgs& args, const std::string& program) {
   o.caseName = args.caseName;
   o.version = PHONGDIFF_VERSION;
   o.program = program;
-  const auto make = [](const std::string& name, const std::string& backend) {
-    return makeRenderer(name, backend);
-  };
-  // One renderer at a time; the tested image, the golden, their comparison and outputs.
-  const auto requireMemory = [](const std::string& name, const scene::Scene& s) {
-    const int w = s.image.width, h = s.image.height;
-    core::MemoryBudget::require(rendererMemoryNeed(name, s) + 2 * compare::imageNeed(w, h) +
-                                    compare::comparisonNeed(w, h) + compare::imageWriteNeed(w, h),
-                                "a " + core::sizeText(w, h) + " regress case of " +
-                                    std::to_string(s.triangleCount()) + " triangles (" + name +
-                                    ")");
-  };
-  return report::runRegress(o, make, requireMemory);
+  return report::runRegress(o, renderers::makeRenderer, requireCaseMemory);
 }
 
 }  // namespace phongdiff::app

@@ -1,7 +1,10 @@
 #pragma once
-// phongdiff regress (docs/regress.md): the options, then report::runRegress with the
-// app's renderers.
+// `phongdiff regress SUITE` (docs/regress.md): the options, then report::runRegress with
+// the renderers of renderers::makeRenderer.
 #include <string>
+
+#include "Command.hpp"
+#include "MemoryOption.hpp"
 
 namespace phongdiff::app {
 
@@ -12,6 +15,19 @@ struct RegressArgs {
   bool updateMissing = false;
   std::string shard;  // "I/N" or ""
   std::string caseName;
+};
+
+class RegressCommand final : public Command {
+ public:
+  // `program`: how phongdiff was started (argv[0]), for the update commands it prints.
+  explicit RegressCommand(std::string program) : program_(std::move(program)) {}
+  CLI::App& addTo(CLI::App& cli) override;
+  int run() override;
+
+ private:
+  std::string program_;
+  RegressArgs args_;
+  MemoryOption memory_;
 };
 
 int runRegress(const RegressArgs& args, const std::string& program);

@@ -78,7 +78,7 @@ nlohmann::json Goldens::metadata(const SuiteCase& c, const std::string& descript
                                  const std::string& version) {
   nlohmann::json j = {{"case", c.name},
                       {"key", c.goldenKey()},
-                      {"renderer", c.goldenMaker()},
+                      {"renderer", scene::rendererKindName(c.goldenMaker())},
                       {"description", description},
                       {"scene", fs::path(c.scene).filename().string()},
                       {"scene_fnv1a64", fileHash(c.scene)},

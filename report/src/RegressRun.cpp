@@ -38,7 +38,7 @@ struct Rendered {
   std::string description;
 };
 
-Rendered renderCase(const SuiteCase& c, const scene::Scene& s, const std::string& renderer,
+Rendered renderCase(const SuiteCase& c, const scene::Scene& s, scene::RendererKind renderer,
                     const RendererMaker& make) {
   auto r = make(renderer, c.backend);
   r->prepare(s, c.options);
@@ -174,8 +174,9 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     r.name = c.name;
     r.tolerance = c.tolerance;
     r.update_command = updateCommand(o, c);
-    r.label_a = "golden (" + c.goldenMaker() + ")";
-    r.label_b = c.command.empty() ? "rendered (" + c.renderer + ")" : "outside command";
+    r.label_a = "golden (" + scene::rendererKindName(c.goldenMaker()) + ")";
+    r.label_b = c.command.empty() ? "rendered (" + scene::rendererKindName(c.renderer) + ")"
+                                  : "outside command";
 
     std::optional<core::Image> tested;
     if (c.command.empty()) {

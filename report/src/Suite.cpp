@@ -142,7 +142,11 @@ const std::vector<std::string> kCaseKeys = {
     "terms", "interp",      "visibility", "planes",          "coordinates",     "glsl_pow",
     "size",  "tolerance",   "command",    "golden_renderer", "timeout_seconds", "out_format",
     "golden"};
-const std::vector<std::string> kRenderers = {"software", "gl", "oracle"};
+
+scene::RendererKind rendererNamed(const Node& n) {
+  const auto& words = scene::kRendererKindWords;
+  return words[n.word(scene::wordsOf(words))].second;
+}
 
 SuiteCase parseCase(const Node& n, const std::string& dir, const std::string& goldens) {
   n.expectObject(kCaseKeys, {"name", "scene", "tolerance"});
@@ -165,15 +169,14 @@ SuiteCase parseCase(const Node& n, const std::string& dir, const std::string& go
       n.at("command").fail("expected the command to write {out} (it is the image compared)");
     if (has("renderer"))
       n.at("renderer").fail("a case with a command has no renderer (give golden_renderer)");
-    if (has("golden_renderer"))
-      c.goldenRenderer = kRenderers[n.at("golden_renderer").word(kRenderers)];
+    if (has("golden_renderer")) c.goldenRenderer = rendererNamed(n.at("golden_renderer"));
     if (has("timeout_seconds")) c.timeoutSeconds = n.at("timeout_seconds").positiveNumber(86400);
     if (has("out_format"))
       c.outExtension = n.at("out_format").word({"png", "exr"}) == 0 ? ".png" : ".exr";
   } else {
     for (const char* k : {"golden_renderer", "timeout_seconds", "out_format"})
       if (has(k)) n.at(k).fail("only a case with a command has this key");
-    if (has("renderer")) c.renderer = kRenderers[n.at("renderer").word(kRenderers)];
+    if (has("renderer")) c.renderer = rendererNamed(n.at("renderer"));
   }
   if (has("backend"))
     c.backend = n.at("backend").word({"llvmpipe", "softpipe"}) ? "softpipe" : "llvmpipe";

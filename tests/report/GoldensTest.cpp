@@ -16,7 +16,7 @@ using test::TempDir;
 SuiteCase caseIn(const TempDir& dir) {
   SuiteCase c;
   c.name = "ball";
-  c.renderer = "gl";
+  c.renderer = scene::RendererKind::Gl;
   c.scene = dir.write("scene.json", "{\"a\": 1}");
   c.golden = (dir.path() / "goldens" / (c.goldenKey() + ".exr")).string();
   c.options.shading = scene::Shading::Gouraud;

@@ -9,18 +9,19 @@
 
 #include "phongdiff/report/RegressOptions.hpp"
 #include "phongdiff/scene/Renderer.hpp"
+#include "phongdiff/scene/RendererKind.hpp"
 
 namespace phongdiff::report {
 
-// Makes a renderer by name ("software", "gl", "oracle") and GL backend: the app's
-// factory, so that this library does not depend on the renderers.
-using RendererMaker = std::function<std::unique_ptr<scene::Renderer>(const std::string& name,
+// Makes a renderer by kind and GL backend (renderers::makeRenderer), so that this library
+// does not depend on the renderers.
+using RendererMaker = std::function<std::unique_ptr<scene::Renderer>(scene::RendererKind kind,
                                                                      const std::string& backend)>;
 
 // Throws core::InputError when a case's run with `renderer` on `scene` needs more memory
 // than --max-memory allows (the app's estimate of its renderers); called for every
 // selected case before anything is rendered.
-using MemoryCheck = std::function<void(const std::string& renderer, const scene::Scene& scene)>;
+using MemoryCheck = std::function<void(scene::RendererKind renderer, const scene::Scene& scene)>;
 
 // Returns 0 when every case passed, 1 when one failed. A bad suite or scene, an unknown
 // --case, a case above the memory limit or an unusable output directory throws

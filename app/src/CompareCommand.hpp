@@ -1,25 +1,20 @@
 #pragma once
-// The subcommands (docs/cli.md). Each returns the process exit code
-// (0 ok / within thresholds, 1 outside thresholds); bad input throws core::InputError.
+// `phongdiff compare A B` and `compare A --scene SCENE` (docs/cli.md): the metrics of two
+// images, their verdict against a tolerance, pictures and a report.
 #include <optional>
 #include <string>
 
+#include "Command.hpp"
+#include "CompareSceneOptions.hpp"
+#include "MemoryOption.hpp"
+#include "PictureOptionGroup.hpp"
+#include "RenderArgs.hpp"
+#include "ToleranceOptionGroup.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/report/Tolerance.hpp"
-#include "phongdiff/scene/RenderOptions.hpp"
 
 namespace phongdiff::app {
-
-struct RenderArgs {
-  std::string scene;  // path, or empty for the built-in default scene
-  std::string renderer = "software";
-  std::string backend = "llvmpipe";
-  scene::RenderOptions options;
-  std::optional<std::pair<int, int>> size;
-  int repeat = 0;
-  std::string output;
-};
 
 struct CompareArgs {
   std::string a, b;  // b is empty with a reference
@@ -33,15 +28,20 @@ struct CompareArgs {
   compare::HeatmapOptions pictures;  // --colormap, --scale, --crop, --zoom
 };
 
-struct CheckArgs {
-  RenderArgs render;  // renderer and output fields unused
-  std::string outDir = "phongdiff-check";
-  report::Tolerance tolerance;
-  compare::HeatmapOptions pictures;  // of heatmap.png and summary.png
+class CompareCommand final : public Command {
+ public:
+  CLI::App& addTo(CLI::App& cli) override;
+  int run() override;
+
+ private:
+  CompareArgs args_;
+  CompareSceneOptions reference_;
+  ToleranceOptionGroup tolerance_;
+  PictureOptionGroup pictures_;
+  MemoryOption memory_;
 };
 
-int runRender(const RenderArgs& args);
+// 0, or 1 when the verdict fails.
 int runCompare(const CompareArgs& args);
-int runCheck(const CheckArgs& args);
 
 }  // namespace phongdiff::app

@@ -1,0 +1,41 @@
+#pragma once
+// `phongdiff check [SCENE]`: software and GL render the scene, are compared and judged,
+// with the oracle as the model's ground truth; the set of pictures, metrics.json and
+// report.html in one output directory (docs/cli.md).
+#include <string>
+
+#include "Command.hpp"
+#include "MemoryOption.hpp"
+#include "PictureOptionGroup.hpp"
+#include "RenderArgs.hpp"
+#include "RenderOptionGroup.hpp"
+#include "ToleranceOptionGroup.hpp"
+#include "phongdiff/compare/Heatmap.hpp"
+#include "phongdiff/report/Tolerance.hpp"
+
+namespace phongdiff::app {
+
+struct CheckArgs {
+  RenderArgs render;  // renderer and output fields unused
+  std::string outDir = "phongdiff-check";
+  report::Tolerance tolerance;
+  compare::HeatmapOptions pictures;  // of heatmap.png and summary.png
+};
+
+class CheckCommand final : public Command {
+ public:
+  CLI::App& addTo(CLI::App& cli) override;
+  int run() override;
+
+ private:
+  CheckArgs args_;
+  RenderOptionGroup render_;
+  ToleranceOptionGroup tolerance_;
+  PictureOptionGroup pictures_;
+  MemoryOption memory_;
+};
+
+// 0, or 1 when the verdict fails.
+int runCheck(const CheckArgs& args);
+
+}  // namespace phongdiff::app

@@ -1,0 +1,173 @@
+#include "CompareCommand.hpp"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ExplainCommandLine.hpp"
+#include "OptionParsing.hpp"
+#include "OutputChecks.hpp"
+#include "ReferenceRender.hpp"
+#include "VerdictPrint.hpp"
+#include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/compare/ComparisonPictures.hpp"
+#include "phongdiff/compare/ComparisonSummary.hpp"
+#include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/OutputDirectory.hpp"
+#include "phongdiff/core/TextFormat.hpp"
+#include "phongdiff/report/CompareReport.hpp"
+#include "phongdiff/report/ComparisonJson.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
+
+namespace phongdiff::app {
+
+CLI::App& CompareCommand::addTo(CLI::App& cli) {
+  CLI::App& cmd =
+      *cli.add_subcommand("compare", "compare two images, or an image with a render of a scene");
+  cmd.add_option("a", args_.a, "first image (.exr or .png)")->required();
+  cmd.add_option("b", args_.b, "second image (.exr or .png); omitted with --scene");
+  reference_.addTo(cmd);
+  cmd.add_option("--json", args_.json, "write the metrics as JSON");
+  cmd.add_option("--heatmap", args_.heatmap, "write a difference heatmap PNG");
+  cmd.add_option("--mask", args_.mask, "image of the pixels to ignore (R > 0.5), the size of A");
+  cmd.add_option("--over-threshold", args_.overThreshold,
+                 "count the pixels whose error is above T (default: half an 8-bit step)")
+      ->check(finiteNumber(0.0, 1e6, ">= 0"));
+  tolerance_.addTo(cmd);
+  cmd.add_option("--out", args_.outDir,
+                 "write the picture set and comparison.json into DIR (replaced as a whole)");
+  pictures_.addTo(cmd);
+  memory_.addTo(cmd);
+  return cmd;
+}
+
+int CompareCommand::run() {
+  memory_.apply();
+  args_.tolerance = tolerance_.tolerance({});  // without limits: only reports
+  args_.pictures = pictures_.options();
+  args_.reference = reference_.reference(args_.b);
+  return runCompare(args_);
+}
+
+namespace {
+
+// compare --out's figures, with the verdict (the same JSON as --json).
+constexpr const char* kComparisonJson = "comparison.json";
+
+// Refuses the outputs that cannot be written, before anything is read; the --out set.
+std::optional<core::OutputDirectory> prepareOutputs(const CompareArgs& args) {
+  if (!args.heatmap.empty()) checkOutputFile(args.heatmap, {".png"});
+  if (!args.json.empty()) checkOutputFile(args.json, {".json"});
+  const std::string sceneFile = args.reference ? args.reference->scene : "";
+  for (const std::string& out : {args.heatmap, args.json})
+    if (!out.empty()) checkNotAnInput(out, {args.a, args.b, sceneFile, args.mask});
+  if (args.outDir.empty()) return std::nullopt;
+  // The set replaces the directory: it must not take an input with it.
+  std::vector<std::string> names = compare::comparisonPictureNames();
+  names.insert(names.end(), {kComparisonJson, report::kReportName});
+  checkNoneIsAnInput(args.outDir, names, {args.a, args.b, sceneFile});
+  return std::optional<core::OutputDirectory>(std::in_place, args.outDir, names);
+}
+
+struct ImagePair {
+  core::Image a, b;
+  std::string bName;  // B's file, or what rendered it
+};
+
+// Two files are read at the same time: each read's serial parts (header, allocation)
+// overlap the other's decoding. A reference is rendered after A, at A's size.
+ImagePair readPair(const CompareArgs& args) {
+  std::future<core::Image> readB;
+  if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
+  ImagePair p;
+  p.a = compare::readImage(args.a);
+  p.b = args.reference ? renderReference(*args.reference, p.a.width, p.a.height, args.a)
+                       : readB.get();
+  p.bName = args.reference ? referenceName(*args.reference) : args.b;
+  return p;
+}
+
+compare::Comparison comparePair(const CompareArgs& args, const ImagePair& p, bool pictures) {
+  const core::Image& a = p.a;
+  core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
+                                  compare::imageNeed(p.b.width, p.b.height) +
+                                  compare::comparisonNeed(a.width, a.height),
+                              "comparing two " + core::sizeText(a.width, a.height) + " images");
+  // A crop outside the image is refused before any output is written.
+  if (pictures) (void)compare::heatmapLayout(a.width, a.height, args.pictures);
+  std::optional<core::Image> mask;
+  if (!args.mask.empty()) mask = compare::readImage(args.mask);
+  return compare::compare(a, p.b,
+                          {.edge_tolerance_px = args.tolerance.edge_tolerance_px,
+                           .over_threshold = args.overThreshold,
+                           .mask = mask ? &*mask : nullptr});
+}
+
+void printComparison(const CompareArgs& args, const ImagePair& p, const compare::Comparison& c) {
+  std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), p.bName.c_str(), p.a.width,
+              p.a.height);
+  printSummary(c);
+  const auto worst = compare::worstShadingPixel(c);
+  if (args.reference && worst) {  // without a scene there is nothing to explain
+    RenderArgs at = *args.reference;
+    at.size = std::pair{p.a.width, p.a.height};
+    std::printf(
+        "  %s\n",
+        compare::explainLine(*worst, explainCommand(at, worst->x, worst->y, args.a)).c_str());
+  }
+}
+
+nlohmann::json compareJson(const CompareArgs& args, const compare::Comparison& c,
+                           const report::Verdict& v) {
+  nlohmann::json j = report::comparisonJson(c, args.tolerance, v);
+  if (args.reference)  // what B is: compare rendered it
+    j["reference"] = {{"scene", sceneWord(*args.reference)},
+                      {"renderer", scene::rendererKindName(args.reference->renderer)},
+                      {"shading", scene::shadingName(args.reference->options.shading)}};
+  return j;
+}
+
+// Captions of A and B: their file names, or the paths as given when the names agree.
+std::array<std::string, 2> pictureLabels(const std::string& a, const std::string& b) {
+  const std::string na = std::filesystem::path(a).filename().string();
+  const std::string nb = std::filesystem::path(b).filename().string();
+  if (na == nb || na.empty() || nb.empty()) return {a, b};
+  return {na, nb};
+}
+
+void writeOutDir(core::OutputDirectory& out, const CompareArgs& args, const ImagePair& p,
+                 const compare::Comparison& c, const report::Verdict& v, const nlohmann::json& j) {
+  const auto labels = pictureLabels(args.a, p.bName);
+  compare::writeComparisonPictures(out, p.a, p.b, c, {args.pictures, labels});
+  out.write(kComparisonJson,
+            [&j](const std::string& path) { core::writeTextFileAtomic(path, j.dump(2) + "\n"); });
+  report::writeCompareReport(out, "compare: " + args.a + " vs " + p.bName,
+                             labels[0] + " vs " + labels[1], c, v, args.tolerance, labels[0],
+                             labels[1]);
+  out.commit();
+}
+
+}  // namespace
+
+int runCompare(const CompareArgs& args) {
+  std::optional<core::OutputDirectory> outDir = prepareOutputs(args);
+  const ImagePair p = readPair(args);
+  const compare::Comparison c = comparePair(args, p, !args.heatmap.empty() || outDir);
+  printComparison(args, p, c);
+  const report::Verdict v = report::judge(c, p.a, p.b, args.tolerance);
+  const int code = printVerdict(v);
+  const nlohmann::json j = compareJson(args, c, v);
+  if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, c.errors, args.pictures);
+  if (outDir) writeOutDir(*outDir, args, p, c, v, j);
+  return code;
+}
+
+}  // namespace phongdiff::app

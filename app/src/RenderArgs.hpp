@@ -1,0 +1,30 @@
+#pragma once
+// What to render and how: the arguments of render, and of the renders that compare
+// --scene, check, accuracy, diagnose and explain make (docs/cli.md).
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "phongdiff/scene/RenderOptions.hpp"
+#include "phongdiff/scene/RendererKind.hpp"
+#include "phongdiff/scene/Scene.hpp"
+
+namespace phongdiff::app {
+
+struct RenderArgs {
+  std::string scene;  // path, or empty for the built-in default scene
+  scene::RendererKind renderer = scene::RendererKind::Software;
+  std::string backend = "llvmpipe";  // GL driver: llvmpipe | softpipe
+  scene::RenderOptions options;
+  std::optional<std::pair<int, int>> size;  // --size, overriding the scene's
+  int repeat = 0;                           // --repeat: timed frames after a warm-up
+  std::string output;
+};
+
+// The scene of `args` (the built-in default scene for ""), at --size when given.
+scene::Scene loadFor(const RenderArgs& args);
+
+// How messages and JSON name the scene of `args`: its path, or "default".
+std::string sceneWord(const RenderArgs& args);
+
+}  // namespace phongdiff::app

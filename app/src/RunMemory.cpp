@@ -1,0 +1,28 @@
+#include "RunMemory.hpp"
+
+#include <algorithm>
+
+#include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/TextFormat.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
+#include "phongdiff/scene/ImageSize.hpp"
+
+namespace phongdiff::app {
+
+void requireThreeRendererRun(const scene::Scene& scene, const std::string& what,
+                             bool renderersKept) {
+  using scene::RendererKind;
+  const std::uint64_t sw = renderers::rendererMemoryNeed(RendererKind::Software, scene);
+  const std::uint64_t gl = renderers::rendererMemoryNeed(RendererKind::Gl, scene);
+  const std::uint64_t oracle = renderers::rendererMemoryNeed(RendererKind::Oracle, scene);
+  const std::uint64_t held = renderersKept ? sw + gl + oracle : std::max({sw, gl, oracle});
+  const int w = scene.image.width, h = scene.image.height;
+  core::MemoryBudget::require(held + 3 * compare::imageNeed(w, h) + compare::comparisonNeed(w, h) +
+                                  compare::imageWriteNeed(w, h),
+                              "a " + core::sizeText(w, h) + " " + what + " of " +
+                                  std::to_string(scene.triangleCount()) +
+                                  " triangles (three renders, their comparison and outputs)");
+}
+
+}  // namespace phongdiff::app
