@@ -14,6 +14,7 @@ void MemoryOption::addTo(CLI::App& cmd) {
 }
 
 void MemoryOption::apply() const {
+  core::MemoryBudget::setLimitOption("--max-memory");  // named when a run is refused
   if (option_->count() == 0) return;
   const std::uint64_t bytes = core::parseBytes(words_);
   if (bytes == 0)

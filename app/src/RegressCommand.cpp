@@ -6,6 +6,7 @@
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/report/RegressRun.hpp"
+#include "phongdiff/report/ShellCommand.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 
 namespace phongdiff::app {
@@ -58,7 +59,12 @@ int runRegress(const RegressArgs& args, const std::string& program) {
   if (!args.shard.empty()) o.shard = report::Shard::parse(args.shard);
   o.caseName = args.caseName;
   o.version = PHONGDIFF_VERSION;
-  o.program = program;
+  // The command that accepts one case's image, as this program was started.
+  o.updateCommand = [program, suite = args.suite, out = args.out](const std::string& name) {
+    return program + " regress " + report::shellQuote(suite) + " --out " + report::shellQuote(out) +
+           " --case " + report::shellQuote(name) + " --update";
+  };
+  o.missingGoldenAdvice = "run with --update-missing";
   return report::runRegress(o, renderers::makeRenderer, requireCaseMemory);
 }
 

@@ -5,6 +5,7 @@
 #include <new>
 
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/core/RendererUnavailable.hpp"
 
 namespace phongdiff::core {
@@ -24,6 +25,8 @@ int Failure::exitCode() const {
 Failure currentFailure() {
   try {
     throw;
+  } catch (const OptionError& e) {
+    return {FailureKind::BadInput, oneLine(e.what()), e.option()};
   } catch (const InputError& e) {
     return {FailureKind::BadInput, oneLine(e.what())};
   } catch (const RendererUnavailable& e) {

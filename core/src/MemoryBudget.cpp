@@ -17,6 +17,11 @@ namespace {
 
 std::atomic<std::uint64_t> gLimit{0};  // 0: not set, use the default
 
+std::string& limitOption() {
+  static std::string name;
+  return name;
+}
+
 }  // namespace
 
 std::uint64_t MemoryBudget::defaultBytes() {
@@ -35,12 +40,17 @@ void MemoryBudget::setLimit(std::uint64_t bytes) {
   gLimit.store(bytes, std::memory_order_relaxed);
 }
 
+void MemoryBudget::setLimitOption(const std::string& name) {
+  limitOption() = name;
+}
+
 void MemoryBudget::require(std::uint64_t bytes, const std::string& what, const std::string& file,
                            const std::string& place) {
   const std::uint64_t max = limit();
   if (bytes <= max) return;
   const std::string message = "needs " + formatBytes(bytes) + " for " + what +
-                              ", above the memory limit of " + formatBytes(max) + " (--max-memory)";
+                              ", above the memory limit of " + formatBytes(max) +
+                              (limitOption().empty() ? "" : " (" + limitOption() + ")");
   if (file.empty()) throw InputError(place.empty() ? message : place + ": " + message);
   throw InputError(file, place, message);
 }

@@ -16,6 +16,7 @@
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/CleanupOnSignal.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 
 namespace phongdiff::core {
 
@@ -73,7 +74,7 @@ OutputDirectory::OutputDirectory(const std::string& target,
     : target_(target) {
   fs::path t(target);
   if (t.filename().empty()) t = t.parent_path();  // "out/" names "out"
-  if (t.empty()) throw core::InputError("--out: expected a directory name, got ''");
+  if (t.empty()) throw core::OptionError("out", "expected a directory name, got ''");
   target_ = t.string();
   checkReplaceable(t, ownNames);
   fs::path parent = t.parent_path();

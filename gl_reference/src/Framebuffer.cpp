@@ -1,5 +1,6 @@
 #include "Framebuffer.hpp"
 
+#include <stdexcept>
 #include <string>
 
 #include "GlContext.hpp"
@@ -23,7 +24,12 @@ Framebuffer::Framebuffer(int width, int height, int explainAttachments)
     : width_(width), height_(height) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-  if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
+  // No image is empty (the loader and setImageSize refuse it): that is a caller's bug; a
+  // side above the driver's limit is this driver's, which cannot run the render.
+  if (width <= 0 || height <= 0)
+    throw std::logic_error("Framebuffer: image size " + std::to_string(width) + "x" +
+                           std::to_string(height));
+  if (width > maxSize || height > maxSize) {
     throw GlError("image size " + std::to_string(width) + "x" + std::to_string(height) +
                   " is outside 1.." + std::to_string(maxSize) + " for the GL framebuffer");
   }

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "phongdiff/gl_reference/GlError.hpp"
 
@@ -96,7 +97,10 @@ void checkGl(const char* where) {
   if (error != GL_NO_ERROR) {
     std::ostringstream message;
     message << where << ": GL error 0x" << std::hex << error;
-    throw GlError(message.str());
+    // Out of memory is the driver's: the render cannot run here. Any other error (an invalid
+    // enum, value or operation) is a wrong call of ours.
+    if (error == GL_OUT_OF_MEMORY) throw GlError(message.str());
+    throw std::logic_error(message.str());
   }
 }
 

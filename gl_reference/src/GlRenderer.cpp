@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 
 #include "GlContext.hpp"
 #include "GlRendererState.hpp"
@@ -13,13 +14,14 @@ namespace phongdiff::gl_reference {
 namespace {
 
 // prepareFrame checked the indices and that normals and colours are absent or one per
-// vertex; the shaders need the normals (the software renderer computes missing ones).
+// vertex; the shaders need the normals (the software renderer computes missing ones), which
+// the loader always gives: a mesh without them is the caller's misuse, not the driver's.
 void checkMesh(const scene::Object& object, std::size_t index) {
   const scene::Mesh& m = object.mesh;
   if (m.normals.size() != m.positions.size()) {
-    throw GlError("object " + std::to_string(index) + " (" + object.name +
-                  "): " + std::to_string(m.normals.size()) + " normals for " +
-                  std::to_string(m.positions.size()) + " positions");
+    throw std::logic_error("GlRenderer::prepare: object " + std::to_string(index) + " (" +
+                           object.name + "): " + std::to_string(m.normals.size()) +
+                           " normals for " + std::to_string(m.positions.size()) + " positions");
   }
 }
 
@@ -49,8 +51,12 @@ GlRenderer::~GlRenderer() {
 }
 
 void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& options) {
+  // Misuse, not "cannot run here" (GlError): diagnose asks only the software renderer for
+  // mistakes, and the loader refuses more lights than the shaders hold.
   if (!(options.model == scene::ModelRules{}))
-    throw GlError("the GL reference draws the model only, not the mistakes of ModelRules");
+    throw std::logic_error(
+        "GlRenderer::prepare: the GL reference draws the model only, not the mistakes of "
+        "ModelRules");
   context_->makeCurrent();
   state_.reset();
   // The frame's camera, lights, terms, ids and order, and the meshes checked
@@ -63,9 +69,10 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
     checkMesh(world.objects[o], o);
     state->terms.push_back(frame.termsOf<float>(o));
     if (state->terms.back().lights.size() > static_cast<std::size_t>(maxLights())) {
-      throw GlError("the GL reference holds at most " + std::to_string(maxLights()) +
-                    " lights in its shaders; this scene has " +
-                    std::to_string(state->terms.back().lights.size()) + " lights that contribute");
+      throw std::logic_error("the GL reference holds at most " + std::to_string(maxLights()) +
+                             " lights in its shaders; this scene has " +
+                             std::to_string(state->terms.back().lights.size()) +
+                             " lights that contribute");
     }
     state->idOffsets.push_back(frame.firstPrimitive[o]);
     state->meshes.push_back(std::make_unique<GlMesh>(world.objects[o].mesh, frame.origin));
@@ -143,7 +150,7 @@ void GlRenderer::State::draw(const ShadingProgram& p, bool depthTest) const {
 }
 
 core::Image GlRenderer::render() {
-  if (!state_) throw GlError("GlRenderer::render() called before prepare()");
+  if (!state_) throw std::logic_error("GlRenderer::render() called before prepare()");
   context_->makeCurrent();
   State& s = *state_;
   const Framebuffer& fb = *s.framebuffer;

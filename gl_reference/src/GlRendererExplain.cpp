@@ -2,6 +2,8 @@
 // the one pixel. The image's own program gives the value; the same shaders compiled with
 // PHONGDIFF_EXPLAIN write interpolants and terms into four more attachments, and with
 // PHONGDIFF_PEEL peel the pixel history one fragment per pass in draw order.
+#include <stdexcept>
+
 #include "GlContext.hpp"
 #include "GlRendererState.hpp"
 #include "phongdiff/core/InputError.hpp"
@@ -23,11 +25,11 @@ glm::vec3 xyz(const std::vector<float>& v) {
 }  // namespace
 
 scene::RendererExplanation GlRenderer::explain(const scene::Scene& world, int x, int y) {
-  if (!state_) throw GlError("GlRenderer::explain() called before prepare()");
+  if (!state_) throw std::logic_error("GlRenderer::explain() called before prepare()");
   State& s = *state_;
   const int w = s.framebuffer->width(), h = s.framebuffer->height();
   if (x < 0 || y < 0 || x >= w || y >= h)
-    throw core::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
+    throw core::InputError("pixel " + std::to_string(x) + "," + std::to_string(y) +
                            ": outside the " + core::sizeText(w, h) + " image");
   context_->makeCurrent();
   if (!s.explainFramebuffer) {

@@ -1,5 +1,6 @@
 #include "ShadingProgram.hpp"
 
+#include <stdexcept>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -105,9 +106,10 @@ void ShadingProgram::setFrame(const glm::mat4& mvp, const glm::vec3& eye) const 
 void ShadingProgram::setObject(const scene::PhongTerms<float>& terms) const {
   const int count = static_cast<int>(terms.lights.size());
   if (count > GlRenderer::maxLights()) {
-    throw GlError("the GL reference holds at most " + std::to_string(GlRenderer::maxLights()) +
-                  " lights in its shaders; this scene has " + std::to_string(count) +
-                  " lights that contribute");
+    throw std::logic_error("the GL reference holds at most " +
+                           std::to_string(GlRenderer::maxLights()) +
+                           " lights in its shaders; this scene has " + std::to_string(count) +
+                           " lights that contribute");
   }
   glUniform3fv(program_.uniform("uAmbient"), 1, glm::value_ptr(terms.ambient));
   glUniform3fv(program_.uniform("uKd"), 1, glm::value_ptr(terms.kd));

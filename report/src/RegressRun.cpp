@@ -15,6 +15,7 @@
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/report/Goldens.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
@@ -53,11 +54,6 @@ std::vector<std::string> outputNames(const Suite& suite) {
          {".rendered.exr", ".rendered.png", ".golden.png", ".heatmap.png", ".signed.png"})
       names.push_back(c.name + suffix);
   return names;
-}
-
-std::string updateCommand(const RegressOptions& o, const SuiteCase& c) {
-  return o.program + " regress " + shellQuote(o.suite) + " --out " + shellQuote(o.out) +
-         " --case " + shellQuote(c.name) + " --update";
 }
 
 // A private directory for an outside command's {out}, removed afterwards.
@@ -141,10 +137,10 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     for (const SuiteCase& c : suite.cases) names += (names.empty() ? "" : ", ") + c.name;
     bool exists = false;
     for (const SuiteCase& c : suite.cases) exists = exists || c.name == o.caseName;
-    throw core::InputError("--case: " +
-                           (exists ? "case '" + o.caseName + "' is not in shard " + o.shard->text()
+    throw core::OptionError("case",
+                            exists ? "case '" + o.caseName + "' is not in shard " + o.shard->text()
                                    : "no case '" + o.caseName.substr(0, 40) + "' in " + o.suite +
-                                         " (its cases: " + names + ")"));
+                                         " (its cases: " + names + ")");
   }
 
   core::OutputDirectory out(o.out, outputNames(suite));
@@ -173,7 +169,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     CaseResult& r = rec.result;
     r.name = c.name;
     r.tolerance = c.tolerance;
-    r.update_command = updateCommand(o, c);
+    if (o.updateCommand) r.update_command = o.updateCommand(c.name);
     r.label_a = "golden (" + scene::rendererKindName(c.goldenMaker()) + ")";
     r.label_b = c.command.empty() ? "rendered (" + scene::rendererKindName(c.renderer) + ")"
                                   : "outside command";
@@ -208,7 +204,9 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       if (!tested) return;  // the command's error stays the case's error
       r.error.clear();
       if (!Goldens::exists(c)) {
-        r.error = "no golden: run with --update-missing (" + c.golden + ")";
+        r.error = "no golden" +
+                  (o.missingGoldenAdvice.empty() ? "" : ": " + o.missingGoldenAdvice) + " (" +
+                  c.golden + ")";
         return;
       }
       try {

@@ -2,14 +2,14 @@
 
 #include <charconv>
 
-#include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 
 namespace phongdiff::report {
 
 Shard Shard::parse(const std::string& text) {
   const auto bad = [&text](const std::string& why) {
-    return core::InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), " + why +
-                            ", got '" + text.substr(0, 40) + "'");
+    return core::OptionError("shard", "expected I/N with 0 <= I < N (I counts from 0), " + why +
+                                          ", got '" + text.substr(0, 40) + "'");
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos) throw bad("no '/'");

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/core/ThreadPool.hpp"
 #include "phongdiff/software/Pipeline.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
@@ -24,7 +25,9 @@ SoftwareRenderer::~SoftwareRenderer() = default;
 
 void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& options) {
   if (options.threads < 0)
-    throw core::InputError("options", "threads", "a thread count >= 0 (0: all hardware threads)");
+    throw core::OptionError("threads",
+                            "expected a thread count >= 0 (0: all hardware threads), got " +
+                                std::to_string(options.threads));
   int threads = options.threads;
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, kMaxThreads);
@@ -59,7 +62,7 @@ scene::RendererExplanation SoftwareRenderer::explain(int x, int y) const {
   if (!pipeline_ || !rendered_)
     throw std::logic_error("SoftwareRenderer::explain() called before render()");
   if (x < 0 || y < 0 || x >= width_ || y >= height_)
-    throw core::InputError("--pixel " + std::to_string(x) + "," + std::to_string(y) +
+    throw core::InputError("pixel " + std::to_string(x) + "," + std::to_string(y) +
                            ": outside the " + core::sizeText(width_, height_) + " image");
   scene::RendererExplanation e = pipeline_->explain(x, y);
   e.renderer = precision_ == Precision::Float ? "software" : "oracle";

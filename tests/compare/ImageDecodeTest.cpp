@@ -91,7 +91,7 @@ TEST(ImageDecode, PngLargerThanTheMemoryBudgetIsRefusedBeforeDecoding) {
   // 9e8 pixels x (4 bytes of RGBA8 + 16 of float RGBA).
   EXPECT_EQ(o.error, path +
                          ": needs 17 GiB for decoding 30000x30000 pixels (20 bytes each), "
-                         "above the memory limit of 1.0 GiB (--max-memory)");
+                         "above the memory limit of 1.0 GiB");
   EXPECT_EQ(o.printed, "");
 }
 
@@ -409,10 +409,9 @@ TEST(ImageDecode, ExrWithALyingDataWindowIsRefusedBeforeAllocating) {
   const std::string path = dir.write("lying.exr", bytes);
   const BudgetOfOneGiB budget;
   const Outcome o = readFault(path);
-  EXPECT_EQ(o.error,
-            path +
-                ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
-                "each, and OpenEXR's buffers), above the memory limit of 1.0 GiB (--max-memory)");
+  EXPECT_EQ(o.error, path +
+                         ": needs 14 EiB for decoding 1000000000x1000000000 pixels (16 bytes "
+                         "each, and OpenEXR's buffers), above the memory limit of 1.0 GiB");
   EXPECT_EQ(o.printed, "");
 }
 
@@ -487,7 +486,7 @@ TEST(ImageDecode, ExrBuffersCountInTheMemoryBudget) {
   core::MemoryBudget::setLimit(0);
   EXPECT_THAT(o.error, StartsWith(dir.file("wide.exr") + ": needs "));
   EXPECT_THAT(o.error, HasSubstr(" for decoding 786439x5 pixels (16 bytes each, and OpenEXR's "
-                                 "buffers), above the memory limit of 256 MiB (--max-memory)"));
+                                 "buffers), above the memory limit of 256 MiB"));
   EXPECT_EQ(o.printed, "");
 }
 

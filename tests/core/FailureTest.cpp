@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/core/RendererUnavailable.hpp"
 
 namespace phongdiff::core {
@@ -28,6 +29,17 @@ TEST(Failure, InputErrorIsBadInputWithExitCodeTwo) {
   EXPECT_EQ(f.kind, FailureKind::BadInput);
   EXPECT_EQ(f.exitCode(), 2);
   EXPECT_EQ(f.message, "scene.json: /lights/0: expected an object");
+}
+
+// The library's words and its name of the option, apart: each front end says the option
+// its own way (the CLI's --shard, a Python keyword).
+TEST(Failure, OptionErrorIsBadInputCarryingTheLibrarysOptionName) {
+  const Failure f = failureOf(OptionError("shard", "expected I/N, got '3'"));
+  EXPECT_EQ(f.kind, FailureKind::BadInput);
+  EXPECT_EQ(f.exitCode(), 2);
+  EXPECT_EQ(f.message, "expected I/N, got '3'");
+  EXPECT_EQ(f.option, "shard");
+  EXPECT_EQ(failureOf(InputError("a.json", "", "bad")).option, "");
 }
 
 TEST(Failure, RendererUnavailableHasExitCodeThree) {

@@ -47,6 +47,27 @@ TEST(MemoryBudget, RequireAboveTheLimitIsAnInputErrorNamingWhatAndFile) {
   MemoryBudget::setLimit(before);
 }
 
+// The library names no command-line flag: the refusal names the option that raises the
+// limit only as the front end calls it (the CLI's --max-memory).
+TEST(MemoryBudget, ARefusalNamesTheFrontEndsOptionOnlyWhenOneIsSet) {
+  const auto refusal = [](std::uint64_t bytes) -> std::string {
+    try {
+      MemoryBudget::require(bytes, "a test");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  MemoryBudget::setLimit(100);
+  EXPECT_EQ(refusal(100), "");  // at the limit: allowed
+  EXPECT_EQ(refusal(101), "needs 101 B for a test, above the memory limit of 100 B");
+  MemoryBudget::setLimitOption("--max-memory");
+  EXPECT_EQ(refusal(101), "needs 101 B for a test, above the memory limit of 100 B (--max-memory)");
+  MemoryBudget::setLimitOption("");
+  MemoryBudget::setLimit(0);
+  EXPECT_EQ(refusal(1000), "");  // the default: a quarter of physical memory
+}
+
 TEST(MemoryBudget, FormatsBytesInBinaryUnits) {
   EXPECT_EQ(formatBytes(512), "512 B");
   EXPECT_THAT(formatBytes(3ull << 30), HasSubstr("GiB"));

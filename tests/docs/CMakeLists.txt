@@ -8,6 +8,15 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${check} ${CMAKE_CURRENT_SOURCE_DIR}/fixture)
   set_tests_properties(docs_links_finds_faults PROPERTIES
     PASS_REGULAR_EXPRESSION "2 documents, 5 faults")
+  # library_messages_name_no_flags: no "--flag" in a library's string literals; the
+  # check finds the one planted in flag_fixture/.
+  set(flags ${CMAKE_CURRENT_SOURCE_DIR}/check_library_flags.py)
+  add_test(NAME library_messages_name_no_flags COMMAND Python3::Interpreter ${flags}
+    ${CMAKE_SOURCE_DIR})
+  add_test(NAME library_messages_check_finds_flags COMMAND Python3::Interpreter ${flags}
+    ${CMAKE_CURRENT_SOURCE_DIR}/flag_fixture)
+  set_tests_properties(library_messages_check_finds_flags PROPERTIES
+    PASS_REGULAR_EXPRESSION "^report/src/Planted.cpp:3: --case in .*\n1 flag names")
 endif()
 
 # docs_model_example: docs/model.md's worked pixel of h3, when the course data is here.

@@ -5,7 +5,7 @@ phongdiff_test(gl_tests
   GlVisibilityTest.cpp
   GlAffineNearEyeTest.cpp
   TestScenes.cpp)
-target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene)
+target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene GTest::gmock)
 
 phongdiff_test(glsl_deviation_tests
   GlslDeviationPowTest.cpp GlslDeviationNanTest.cpp GlslDeviationArithmeticTest.cpp

@@ -1,9 +1,11 @@
 // What the GL reference draws: the model's colours, background, alpha, ids, the
 // shading variants, and its limits. Expected colours come from scene::phongShade
 // in double precision at the point the pixel sees.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <stdexcept>
 
 #include "TestScenes.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
@@ -13,6 +15,7 @@ namespace phongdiff::gl_reference {
 namespace {
 
 using glm::dvec3;
+using ::testing::HasSubstr;
 
 scene::Material shinyMaterial() {
   scene::Material m;
@@ -199,8 +202,9 @@ TEST(GlRenderer, AffineInterpolationDiffersFromPerspectiveOnATiltedTriangle) {
 }
 
 // The loader refuses such a scene first (limits::kMaxLights); a scene built in code
-// still gets a GlError, not a silent truncation.
-TEST(GlRenderer, MoreLightsThanTheShadersHoldIsAGlError) {
+// still is refused, not silently truncated, and as misuse (exit 4), not as "GL cannot
+// run here" (GlError, exit 3): the software renderer's misuse is std::logic_error too.
+TEST(GlRenderer, MoreLightsThanTheShadersHoldIsMisuse) {
   scene::Scene s = litTriangleScene();
   s.lights.assign(GlRenderer::maxLights() + 1, {dvec3(0, 0, 3), dvec3(0.1), std::nullopt});
   GlRenderer r;
@@ -208,7 +212,9 @@ TEST(GlRenderer, MoreLightsThanTheShadersHoldIsAGlError) {
     r.prepare(s, {});
     FAIL() << "1025 lights must be refused";
   } catch (const GlError& e) {
-    EXPECT_NE(std::string(e.what()).find("at most 1024 lights"), std::string::npos) << e.what();
+    FAIL() << "misuse reported as GL unavailable: " << e.what();
+  } catch (const std::logic_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("at most 1024 lights"));
   }
   s.lights.resize(GlRenderer::maxLights());
   EXPECT_NO_THROW(r.prepare(s, {}));
@@ -224,9 +230,41 @@ TEST(GlRenderer, UniformBlockSizeHoldsTheLightLimit) {
   std::cout << "GL_MAX_UNIFORM_BLOCK_SIZE " << r.maxUniformBlockBytes() << "\n";
 }
 
-TEST(GlRenderer, RenderBeforePrepareIsAGlError) {
+// A GlError would say "GL cannot run here"; each of these is a caller's bug.
+TEST(GlRenderer, RenderOrExplainBeforePrepareIsMisuse) {
   GlRenderer r;
-  EXPECT_THROW(r.render(), GlError);
+  EXPECT_THROW(r.render(), std::logic_error);
+  EXPECT_THROW((void)r.explain(litTriangleScene(), 0, 0), std::logic_error);
+  try {
+    r.render();
+  } catch (const GlError&) {
+    FAIL() << "misuse reported as GL unavailable";
+  } catch (const std::logic_error&) {
+  }
+}
+
+TEST(GlRenderer, AMistakeOfTheModelRulesIsMisuse) {
+  // diagnose asks only the software renderer for mistakes.
+  scene::RenderOptions o;
+  o.model.clamp = false;
+  GlRenderer r;
+  EXPECT_THROW(r.prepare(litTriangleScene(), o), std::logic_error);
+  EXPECT_NO_THROW(r.prepare(litTriangleScene(), {}));
+}
+
+TEST(GlRenderer, AMeshWithoutNormalsIsMisuse) {
+  // The loader always gives them (scene::computeVertexNormals).
+  scene::Scene s = litTriangleScene();
+  s.objects[0].mesh.normals.clear();
+  GlRenderer r;
+  try {
+    r.prepare(s, {});
+    FAIL() << "a mesh without normals must be refused";
+  } catch (const GlError& e) {
+    FAIL() << "misuse reported as GL unavailable: " << e.what();
+  } catch (const std::logic_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("0 normals for 3 positions"));
+  }
 }
 
 }  // namespace

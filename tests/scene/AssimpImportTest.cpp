@@ -308,7 +308,7 @@ TEST(AssimpImport, PlyBeyondTheMemoryBudgetIsRefusedBeforeAssimp) {
   core::MemoryBudget::setLimit(0);
   EXPECT_EQ(error, path +
                        ": needs 928 B for importing 3 vertices and 1 faces, above the memory "
-                       "limit of 927 B (--max-memory)");
+                       "limit of 927 B");
 }
 
 TEST(AssimpImport, PlyListCountBeyondItsItemsIsRejectedBeforeAssimp) {

@@ -200,7 +200,7 @@ TEST(ObjReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
   core::MemoryBudget::setLimit(0);
   EXPECT_EQ(error,
             "t.obj: needs 384 B for the mesh of a 32-byte OBJ (at most 12 bytes per byte of "
-            "file), above the memory limit of 383 B (--max-memory)");
+            "file), above the memory limit of 383 B");
 }
 
 }  // namespace

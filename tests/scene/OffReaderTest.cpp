@@ -110,7 +110,7 @@ TEST(OffReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
   // 3 x 72 + 1 x 12 bytes.
   EXPECT_EQ(error,
             "t.off: line 1: needs 228 B for the mesh (3 vertices, 1 faces), above the memory "
-            "limit of 200 B (--max-memory)");
+            "limit of 200 B");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "TestScenes.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 #include "phongdiff/software/ShadingKernel.hpp"
 
@@ -24,11 +25,31 @@ TEST(SoftwareRenderer, DescribesPrecisionAndThreads) {
   EXPECT_EQ(d.description(), "oracle double, 2 threads, " + kernels);
 }
 
-TEST(SoftwareRenderer, NegativeThreadCountIsAnInputError) {
+// Bad input in an option, not in a file: the option is named as the library knows it,
+// for the front end to name its own (the CLI's --threads refuses it before).
+TEST(SoftwareRenderer, NegativeThreadCountIsAnOptionError) {
   scene::RenderOptions o;
   o.threads = -1;
   SoftwareRenderer r;
-  EXPECT_THROW(r.prepare(test::makeScene(8, 8), o), core::InputError);
+  try {
+    r.prepare(test::makeScene(8, 8), o);
+    FAIL() << "-1 threads must be refused";
+  } catch (const core::OptionError& e) {
+    EXPECT_EQ(e.option(), "threads");
+    EXPECT_STREQ(e.what(), "expected a thread count >= 0 (0: all hardware threads), got -1");
+  }
+}
+
+TEST(SoftwareRenderer, ExplainOutsideTheImageNamesNoFlag) {
+  SoftwareRenderer r;
+  r.prepare(test::makeScene(8, 8), {});
+  (void)r.render();
+  try {
+    (void)r.explain(8, 0);
+    FAIL() << "a pixel outside must be refused";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "pixel 8,0: outside the 8x8 image");
+  }
 }
 
 TEST(SoftwareRenderer, IndexOutOfRangeIsAnInputError) {

@@ -23,6 +23,9 @@ inline constexpr int kExitInternalError = 4;
 struct Failure {
   FailureKind kind;
   std::string message;  // one line, without the program's name
+  // For a core::OptionError, the library's name of the option ("shard"), which the front
+  // end puts in front of the message as its own name of it (the CLI's --shard); else "".
+  std::string option = {};
   int exitCode() const;
 };
 

@@ -17,9 +17,13 @@ class MemoryBudget {
   // The process-wide budget; defaultBytes() until set (once, by the command line).
   static std::uint64_t limit();
   static void setLimit(std::uint64_t bytes);
+  // The front end's name for the option that sets the limit (the command line's
+  // "--max-memory"), which a refusal names so that the user knows what to raise; none
+  // until set (once, before any thread starts): this library names no flag.
+  static void setLimitOption(const std::string& name);
 
   // Throws InputError(file, place, "needs N for WHAT, above the memory limit of M
-  // (--max-memory)") when `bytes` exceeds the limit. `file` may be empty.
+  // (OPTION)") when `bytes` exceeds the limit. `file` may be empty.
   static void require(std::uint64_t bytes, const std::string& what, const std::string& file = {},
                       const std::string& place = {});
 

@@ -1,7 +1,8 @@
 #pragma once
-// The GL reference cannot run here: a failure of the GL context or driver (not of the
-// user's input), including a scene that exceeds a limit of the GLSL reference such as the
-// number of lights. Misuse of the renderer is a std::logic_error, as everywhere.
+// The GL reference cannot run here (exit 3): no OSMesa, a context or driver that fails,
+// a driver limit (uniform block size, framebuffer size, memory), shaders this driver does
+// not compile. Not for misuse by a caller (render before prepare, a scene the loader
+// would refuse): that is std::logic_error (exit 4), as in the software renderer.
 #include <string>
 
 #include "phongdiff/core/RendererUnavailable.hpp"

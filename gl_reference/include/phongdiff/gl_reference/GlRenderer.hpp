@@ -24,8 +24,9 @@ class GlRenderer final : public scene::Renderer {
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
 
-  // Uploads the meshes and compiles the program; throws GlError for more than
-  // maxLights() lights (the loader refuses such scenes first).
+  // Uploads the meshes and compiles the program. Throws std::logic_error (misuse, exit 4)
+  // for what the loader never gives: more than maxLights() lights, a mesh without normals,
+  // ModelRules other than the model.
   void prepare(const scene::Scene& scene, const scene::RenderOptions& options) override;
   // Draws, glFinish, reads back RGBA32F and triangle ids, flips to row 0 at the top.
   core::Image render() override;
@@ -33,7 +34,7 @@ class GlRenderer final : public scene::Renderer {
   // What GL does at image pixel (x, y), row 0 at the top (docs/explain.md): scissored
   // passes of the same shaders compiled with more outputs (GlRendererExplain.cpp).
   // `scene` is the one given to prepare(). Throws core::InputError for a pixel outside
-  // the image.
+  // the image, std::logic_error before prepare().
   scene::RendererExplanation explain(const scene::Scene& scene, int x, int y);
 
   std::string glRenderer() const;

@@ -1,5 +1,6 @@
 #pragma once
 // What `phongdiff regress` was asked to do (docs/regress.md).
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -13,9 +14,14 @@ struct RegressOptions {
   std::string out;    // the output directory, replaced as a whole
   GoldenUpdate update = GoldenUpdate::kNone;
   std::optional<Shard> shard;
-  std::string caseName;               // run only this case ("" for all)
-  std::string version;                // phongdiff's version, recorded with new goldens
-  std::string program = "phongdiff";  // how the update commands name the program
+  std::string caseName;  // run only this case ("" for all)
+  std::string version;   // phongdiff's version, recorded with new goldens
+
+  // The front end's words, so that this library names none of its options:
+  // the command that accepts a case's image as its golden (by the case's name; none when
+  // empty), and what to do about a missing golden ("run with --update-missing").
+  std::function<std::string(const std::string& caseName)> updateCommand;
+  std::string missingGoldenAdvice;
 };
 
 }  // namespace phongdiff::report
