@@ -20,6 +20,7 @@ add_executable(phongdiff
   src/RenderCommand.cpp
   src/RenderOptionGroup.cpp
   src/RunMemory.cpp
+  src/SelfExecutable.cpp
   src/TimedRender.cpp
   src/ToleranceOptionGroup.cpp
   src/VerdictPrint.cpp

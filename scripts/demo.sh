@@ -4,6 +4,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
+# Only what the demo runs: the phongdiff executable and the libraries it links, not the
+# tests and benchmarks. The same tree and the same configuration as scripts/test.sh, so
+# that test.sh afterwards builds only what is left, without reconfiguring.
+BUILD_TARGETS=${BUILD_TARGETS-phongdiff} "$root/scripts/build.sh"
 "$root/build/app/phongdiff" check --shader phong --repeat 5 --out "$root/out/demo" "$@"
 echo "demo: open $root/out/demo/{software,gl,heatmap}.png and $root/out/demo/metrics.json"

@@ -33,14 +33,14 @@ endforeach()
 add_subdirectory(docs)  # docs_links: README.md and docs/ cite only files in the repository
 add_subdirectory(diagnose)  # phongdiff diagnose against an independent renderer
 
-# The project's own image regression suite (docs/regress.md); its outside-command case
-# runs data/regress/outside_renderer.sh, which finds phongdiff through PHONGDIFF.
+# The project's own image regression suite (docs/regress.md), run as docs/regress.md says;
+# its outside-command case runs data/regress/outside_renderer.sh, which finds phongdiff
+# through PHONGDIFF: regress sets it to itself (nothing here does).
 if(TARGET phongdiff)
   add_test(NAME regress_suite
     COMMAND phongdiff regress ${CMAKE_SOURCE_DIR}/data/regress/suite.json
             --out ${CMAKE_CURRENT_BINARY_DIR}/regress-suite)
-  set_tests_properties(regress_suite PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PHONGDIFF=$<TARGET_FILE:phongdiff>")
+  set_tests_properties(regress_suite PROPERTIES TIMEOUT 300)
 endif()
 
 # phongdiff_add_image_test, as a user's project calls it (cmake/phongdiffImageTest.cmake);

@@ -9,6 +9,7 @@
 #include "ExitCode.hpp"
 #include "OptionParsing.hpp"
 #include "OutputChecks.hpp"
+#include "SelfExecutable.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
@@ -90,9 +91,8 @@ std::vector<scene::Shading> parseShaders(const std::string& text) {
 }
 
 fs::path executableDir() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path(".") : self.parent_path();
+  const std::string self = selfExecutable("");
+  return self.empty() ? fs::path(".") : fs::path(self).parent_path();
 }
 
 // The Debian python first: python3-matplotlib installs there, a user's python3 on PATH

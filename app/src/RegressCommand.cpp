@@ -1,5 +1,7 @@
 #include "RegressCommand.hpp"
 
+#include "SelfExecutable.hpp"
+
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
@@ -65,6 +67,8 @@ int runRegress(const RegressArgs& args, const std::string& program) {
            " --case " + report::shellQuote(name) + " --update";
   };
   o.missingGoldenAdvice = "run with --update-missing";
+  // Command cases call this phongdiff (PHONGDIFF, {phongdiff}), not one on PATH.
+  o.executable = selfExecutable(program);
   return report::runRegress(o, renderers::makeRenderer, requireCaseMemory);
 }
 

@@ -6,7 +6,8 @@
 # renderer would be. Replace the last line by your renderer's command.
 #
 # usage: outside_renderer.sh SCENE WIDTH HEIGHT OUT.png
-# PHONGDIFF: the phongdiff executable (default: phongdiff on PATH).
+# PHONGDIFF: the phongdiff executable; phongdiff regress sets it to itself (default,
+# when run by hand: phongdiff on PATH).
 set -eu
 if [ "$#" -ne 4 ]; then
   echo "usage: outside_renderer.sh SCENE WIDTH HEIGHT OUT.png" >&2

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -75,16 +76,22 @@ struct CommandDir {
 // The tested image of a command case: runs the command and reads its {out}. A failing
 // command or an unreadable output is the case's error, not the suite's.
 std::optional<core::Image> runCommandCase(const SuiteCase& c, const scene::Scene& s,
-                                          const Suite& suite, RegressRecord& rec) {
+                                          const Suite& suite, const RegressOptions& o,
+                                          RegressRecord& rec) {
   CommandDir dir;
   const std::string out = (dir.path / (c.name + c.outExtension)).string();
   rec.command = substitutePlaceholders(c.command, {{"scene", fs::absolute(c.scene).string()},
                                                    {"out", out},
                                                    {"width", std::to_string(s.image.width)},
-                                                   {"height", std::to_string(s.image.height)}});
+                                                   {"height", std::to_string(s.image.height)},
+                                                   {"phongdiff", o.executable}});
   rec.description = "command: " + c.command;
   const fs::path suiteDir = fs::absolute(suite.file).parent_path();
-  const CommandOutcome outcome = runShellCommand(rec.command, suiteDir.string(), c.timeoutSeconds);
+  // The command's phongdiff is the one running it, not whichever is on PATH.
+  std::map<std::string, std::string> environment;
+  if (!o.executable.empty()) environment["PHONGDIFF"] = o.executable;
+  const CommandOutcome outcome =
+      runShellCommand(rec.command, suiteDir.string(), c.timeoutSeconds, environment);
   if (!outcome.ok()) {
     rec.result.error = "the command " + outcome.describe();
     return std::nullopt;
@@ -180,7 +187,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       rec.description = rendered.description;
       tested = std::move(rendered.image);
     } else {
-      tested = runCommandCase(c, s, suite, rec);
+      tested = runCommandCase(c, s, suite, o, rec);
     }
     // The golden's maker: the case's own render, or for a command case golden_renderer.
     const auto makeGolden = [&]() -> Rendered {

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
@@ -75,6 +76,26 @@ std::string lastLine(const std::string& path) {
   return last;
 }
 
+// This process's environment with `set` replacing or adding variables; the strings live
+// as long as the object.
+class Environment {
+ public:
+  explicit Environment(const std::map<std::string, std::string>& set) {
+    for (char** e = environ; *e; ++e) {
+      const std::string entry = *e;
+      if (!set.contains(entry.substr(0, entry.find('=')))) entries_.push_back(entry);
+    }
+    for (const auto& [name, value] : set) entries_.push_back(name + "=" + value);
+    for (std::string& entry : entries_) pointers_.push_back(entry.data());
+    pointers_.push_back(nullptr);
+  }
+  char** get() { return pointers_.data(); }
+
+ private:
+  std::vector<std::string> entries_;
+  std::vector<char*> pointers_;
+};
+
 // Removes the file when it goes out of scope.
 struct TempFile {
   std::string path;
@@ -86,7 +107,8 @@ struct TempFile {
 }  // namespace
 
 CommandOutcome runShellCommand(const std::string& command, const std::string& workDir,
-                               double timeoutSeconds) {
+                               double timeoutSeconds,
+                               const std::map<std::string, std::string>& environment) {
   TempFile err;
   {
     std::string pattern =
@@ -110,8 +132,10 @@ CommandOutcome runShellCommand(const std::string& command, const std::string& wo
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
 
   const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
+  Environment env(environment);
   pid_t pid = -1;
-  const int rc = ::posix_spawn(&pid, "/bin/sh", &actions, &attr, const_cast<char**>(argv), environ);
+  const int rc =
+      ::posix_spawn(&pid, "/bin/sh", &actions, &attr, const_cast<char**>(argv), env.get());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start /bin/sh: " + std::string(strerror(rc)));

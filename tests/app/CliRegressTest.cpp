@@ -189,6 +189,42 @@ TEST_F(CliRegressTest, OutsideCommandIsComparedWithTheGoldenRenderersImage) {
   EXPECT_TRUE(fs::exists(golden("broken.gl")));
 }
 
+// A command case calls the phongdiff that runs the suite, through {phongdiff} or the
+// PHONGDIFF variable, with no phongdiff on PATH and none in the caller's environment.
+TEST_F(CliRegressTest, CommandCasesCallTheRunningPhongdiff) {
+  writeSuite(R"([{"name": "placeholder", "scene": "SCENE", "size": "32x24",
+      "tolerance": "exact", "golden_renderer": "oracle", "out_format": "exr",
+      "command": "{phongdiff} render {scene} --renderer oracle --size {width}x{height} -o {out}"},
+    {"name": "variable", "scene": "SCENE", "size": "32x24",
+      "tolerance": "exact", "golden_renderer": "software", "out_format": "exr",
+      "command": "test \"$PHONGDIFF\" = {phongdiff} && \"$PHONGDIFF\" render {scene} --size {width}x{height} -o {out}"}])");
+  const std::string env = "-u PHONGDIFF PATH=/usr/bin:/bin";
+  const CliResult first =
+      runPhongdiff("regress " + q(suite) + " --out " + q(out) + " --update-missing", env);
+  ASSERT_EQ(first.exitCode, 0) << first.out << first.err;
+  const nlohmann::json j = results();
+  for (const auto& c : j["cases"]) {
+    EXPECT_EQ(c["pass"], true) << c;
+    EXPECT_TRUE(c["metrics"]["identical"].get<bool>()) << c;
+  }
+  // The command as run names the executable, shell-quoted.
+  EXPECT_NE(j["cases"][0]["command"].get<std::string>().find("'" + std::string(PHONGDIFF_EXE) +
+                                                             "' render "),
+            std::string::npos)
+      << j["cases"][0];
+}
+
+// docs/regress.md: the project's suite, run from a checkout, passes; its command case
+// finds phongdiff through PHONGDIFF, which regress sets.
+TEST(CliRegressSuite, TheProjectSuitePassesWithoutPhongdiffOnPath) {
+  TempDir dir;
+  const CliResult r = runPhongdiff("regress '" + std::string(PHONGDIFF_SOURCE_DIR) +
+                                       "/data/regress/suite.json' --out " + q(dir.file("out")),
+                                   "-u PHONGDIFF PATH=/usr/bin:/bin");
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS outside_sphere"), std::string::npos) << r.out;
+}
+
 TEST_F(CliRegressTest, CommandWithoutItsImageFailsTheCase) {
   writeSuite(R"([{"name": "lazy", "scene": "SCENE", "size": "16x16", "tolerance": "exact",
       "golden_renderer": "software", "command": "true {out}"}])");

@@ -22,6 +22,9 @@ struct RegressOptions {
   // empty), and what to do about a missing golden ("run with --update-missing").
   std::function<std::string(const std::string& caseName)> updateCommand;
   std::string missingGoldenAdvice;
+  // The phongdiff executable (an absolute path) that command cases are given as
+  // PHONGDIFF in their environment and as {phongdiff} in their template; "" for none.
+  std::string executable;
 };
 
 }  // namespace phongdiff::report

@@ -24,9 +24,11 @@ struct CommandOutcome {
 };
 
 // Runs `/bin/sh -c command` in `workDir` (stdin /dev/null, stdout discarded, stderr
-// kept). After timeoutSeconds its whole process group is killed. Throws
+// kept), in this process's environment with `environment`'s variables set (replacing
+// any of the same name). After timeoutSeconds its whole process group is killed. Throws
 // std::runtime_error only when the shell cannot be started.
 CommandOutcome runShellCommand(const std::string& command, const std::string& workDir,
-                               double timeoutSeconds);
+                               double timeoutSeconds,
+                               const std::map<std::string, std::string>& environment = {});
 
 }  // namespace phongdiff::report
