@@ -35,5 +35,11 @@ target_compile_definitions(phongdiff PRIVATE PHONGDIFF_VERSION="${PROJECT_VERSIO
 target_compile_definitions(phongdiff PRIVATE
   PHONGDIFF_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/plot-bench.py")
 phongdiff_warnings(phongdiff)
+# The command line's own code at -O1 (the libraries it links keep the build's -O3): it
+# parses options and assembles outputs, no per-pixel work, and every command file includes
+# CLI11, whose header-only code each of them compiles again (5.8 s CPU per file at -O3,
+# 4.1 s at -O1). The app's files took 148 s CPU at -O3 and take 103 s at -O1, the largest
+# part of what scripts/demo.sh builds; the outputs are the same bytes.
+target_compile_options(phongdiff PRIVATE -O1)
 # The name find_package(phongdiff) gives it, so that phongdiff_add_image_test works in-tree too.
 add_executable(phongdiff::phongdiff ALIAS phongdiff)
