@@ -20,6 +20,8 @@ add_library(phongdiff_compare
   src/PictureDrawing.cpp
   src/PictureRegion.cpp
   src/PngCodec.cpp
+  src/PngFastDecoder.cpp
+  src/PngUnfilter.cpp
   src/ScaleBar.cpp
   src/SignedHeatmap.cpp
   src/StructuralSimilarity.cpp

@@ -66,7 +66,7 @@ core::Image readImage(const std::string& path) {
   const std::string_view bytes = file.bytes();
   static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static constexpr unsigned char kExr[4] = {0x76, 0x2f, 0x31, 0x01};
-  if (startsWith(bytes, kPng, sizeof kPng)) return decodePng(std::string(bytes), path);
+  if (startsWith(bytes, kPng, sizeof kPng)) return decodePng(bytes, path);
   if (startsWith(bytes, kExr, sizeof kExr)) return decodeExr(bytes, path);
   throw core::InputError(path, "", "not a PNG or EXR image");
 }

@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "HugePages.hpp"
+#include "PngFastDecoder.hpp"
 #include "Printable.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
@@ -85,7 +88,7 @@ bool readRows(png_structp png, png_bytepp rows) {
 // libpng reads each chunk other than IDAT whole, allocating what its length field
 // claims: a chunk that claims more than the file holds is refused before libpng sees it.
 // (IDAT is streamed, and a truncated one is libpng's to report.)
-void checkChunkLengths(const std::string& bytes, const std::string& path) {
+void checkChunkLengths(std::string_view bytes, const std::string& path) {
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
@@ -94,7 +97,7 @@ void checkChunkLengths(const std::string& bytes, const std::string& path) {
   std::size_t at = 8;  // after the signature
   while (at + 8 <= bytes.size()) {
     const std::uint64_t length = u32(at);
-    const std::string type = bytes.substr(at + 4, 4);
+    const std::string type(bytes.substr(at + 4, 4));
     const std::uint64_t left = bytes.size() - at - 8;
     if (type == "IEND") return;
     if (length + 4 > left) {
@@ -191,7 +194,23 @@ std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, in
   return bytes;
 }
 
-core::Image decodePng(const std::string& bytes, const std::string& path) {
+void requirePngDecodeMemory(std::uint64_t width, std::uint64_t height, int bitDepth,
+                            const std::string& path) {
+  // The decoded RGBA rows and our float RGBA image, before either is allocated.
+  const std::uint64_t bytesPerPixel = bitDepth == 16 ? 8 : 4;
+  core::MemoryBudget::require(core::MemoryBudget::product(width, height, bytesPerPixel + 16),
+                               "decoding " + std::to_string(width) + "x" + std::to_string(height) +
+                                   " pixels (" + std::to_string(bytesPerPixel + 16) +
+                                   " bytes each)",
+                               path);
+}
+
+core::Image decodePng(std::string_view bytes, const std::string& path) {
+  if (std::optional<core::Image> image = decodePngFast(bytes, path)) return std::move(*image);
+  return decodePngWithLibpng(bytes, path);
+}
+
+core::Image decodePngWithLibpng(std::string_view bytes, const std::string& path) {
   checkChunkLengths(bytes, path);
   PngState state;
   state.data = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -215,13 +234,9 @@ core::Image decodePng(const std::string& bytes, const std::string& path) {
   if ((layout.bitDepth != 8 && layout.bitDepth != 16) ||
       layout.rowBytes != layout.width * bytesPerPixel)
     throw core::InputError(path, "", "cannot decode image (unexpected layout after expansion)");
-  // The decoded RGBA rows and our float RGBA image, before either is allocated.
-  core::MemoryBudget::require(
-      core::MemoryBudget::product(layout.width, layout.height, bytesPerPixel + 16),
-      "decoding " + std::to_string(layout.width) + "x" + std::to_string(layout.height) +
-          " pixels (" + std::to_string(bytesPerPixel + 16) + " bytes each)",
-      path);
-  std::vector<unsigned char> pixels(static_cast<std::size_t>(layout.height) * layout.rowBytes);
+  requirePngDecodeMemory(layout.width, layout.height, layout.bitDepth, path);
+  std::vector<unsigned char> pixels;
+  resizeWithHugePages(pixels, static_cast<std::size_t>(layout.height) * layout.rowBytes);
   std::vector<png_bytep> rows(layout.height);
   for (png_uint_32 y = 0; y < layout.height; ++y) rows[y] = pixels.data() + y * layout.rowBytes;
   if (!readRows(reader.png, rows.data()))
@@ -229,7 +244,10 @@ core::Image decodePng(const std::string& bytes, const std::string& path) {
         path, "",
         std::string("cannot decode image (libpng: ") + printable(state.message, 200) + ")");
 
-  core::Image image(static_cast<int>(layout.width), static_cast<int>(layout.height));
+  core::Image image;
+  image.width = static_cast<int>(layout.width);
+  image.height = static_cast<int>(layout.height);
+  resizeWithHugePages(image.rgba, static_cast<std::size_t>(layout.width) * layout.height * 4);
   const std::size_t values = image.rgba.size();
   if (layout.bitDepth == 8) {
     for (std::size_t i = 0; i < values; ++i) image.rgba[i] = static_cast<float>(pixels[i] / 255.0);

@@ -16,6 +16,7 @@ phongdiff_test(compare_tests
   ComparisonAgreementTest.cpp
   ComparisonSummaryTest.cpp
   ExrScanlineDecoderTest.cpp
+  PngFastDecoderTest.cpp
   SsimLocalityTest.cpp
   ScaleIndexTest.cpp
 )
@@ -25,6 +26,7 @@ target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/compare/s
 pkg_check_modules(TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(TEST_OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(TEST_LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(TEST_ZLIB REQUIRED IMPORTED_TARGET zlib)
 target_link_libraries(compare_tests PRIVATE phongdiff::compare opencv_core opencv_imgproc
   opencv_imgcodecs PkgConfig::TEST_LIBPNG PkgConfig::TEST_OPENEXR
-  PkgConfig::TEST_LIBDEFLATE)
+  PkgConfig::TEST_LIBDEFLATE PkgConfig::TEST_ZLIB)
