@@ -68,21 +68,17 @@ PHONGDIFF_SSIM_CLONES void filterRow(const double* in, double* out, int n, const
 }
 
 // The column filter of one output row: out[i] = sum_k w[k] rows[k][i], for the kFields rows
-// of a slot at once (they are contiguous). Tap by tap over short chunks, which the compiler
-// vectorises and which stay in L1; the sum is taken in the same order as in filterRow.
-PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* out, int n,
+// of a slot at once (they are contiguous). All taps of a pixel in registers, summed in the
+// same order as in filterRow (tap by tap over the row, it was three loads and a store per
+// tap and pixel).
+PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* __restrict out, int n,
                                          const Weights& g) {
-  constexpr int kChunk = 512;
-  for (int x0 = 0; x0 < n; x0 += kChunk) {
-    const int x1 = std::min(n, x0 + kChunk);
-    const double* mid = rows[kRadius];
-    for (int x = x0; x < x1; ++x) out[x] = g.w[kRadius] * mid[x];
-    for (int k = 0; k < kRadius; ++k) {
-      const double* lo = rows[k];
-      const double* hi = rows[kTaps - 1 - k];
-      const double wk = g.w[k];
-      for (int x = x0; x < x1; ++x) out[x] += wk * (lo[x] + hi[x]);
-    }
+  const double* __restrict r[kTaps];
+  for (int k = 0; k < kTaps; ++k) r[k] = rows[k];
+  for (int x = 0; x < n; ++x) {
+    double s = g.w[kRadius] * r[kRadius][x];
+    for (int k = 0; k < kRadius; ++k) s += g.w[k] * (r[k][x] + r[kTaps - 1 - k][x]);
+    out[x] = s;
   }
 }
 
@@ -103,10 +99,30 @@ PHONGDIFF_SSIM_CLONES void structureRow(const double* moments, int n, double* ss
   }
 }
 
+// The five fields of one channel of a source row (n pixels from RGBA floats) into
+// fields[0 .. 5n): a, b, a*a, b*b, a*b, each a row of n.
+PHONGDIFF_SSIM_CLONES void loadFields(const float* __restrict ra, const float* __restrict rb, int n,
+                                      double* __restrict fields) {
+  double* pa = fields;
+  double* pb = pa + n;
+  double* paa = pb + n;
+  double* pbb = paa + n;
+  double* pab = pbb + n;
+  for (int i = 0; i < n; ++i) {
+    const double va = ra[4 * i];
+    const double vb = rb[4 * i];
+    pa[i] = va;
+    pb[i] = vb;
+    paa[i] = va * va;
+    pbb[i] = vb * vb;
+    pab[i] = va * vb;
+  }
+}
+
 // Columns are filtered in strips of this width, so that the ring of one strip (kTaps slots x
 // kFields rows, 230 KB) stays in the core's cache: over the whole width (1.8 MB at 4096
 // pixels) the column filter waited on memory. Every output is the same sum in the same order.
-constexpr int kStripWidth = 512;
+constexpr int kStripWidth = 64;
 
 // Buffers of one thread, allocated before the threads start so that they cannot throw.
 struct Workspace {
@@ -143,17 +159,7 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
   double* pab = pbb + padded_w;
   const int first = s.x0 - kRadius;
   if (first >= 0 && first + padded_w <= w) {  // inside the image: no reflection
-    const float* ra = job.a->pixel(first, y) + c;
-    const float* rb = job.b->pixel(first, y) + c;
-    for (int i = 0; i < padded_w; ++i) {
-      const double va = ra[4 * i];
-      const double vb = rb[4 * i];
-      pa[i] = va;
-      pb[i] = vb;
-      paa[i] = va * va;
-      pbb[i] = vb * vb;
-      pab[i] = va * vb;
-    }
+    loadFields(job.a->pixel(first, y) + c, job.b->pixel(first, y) + c, padded_w, pa);
   } else {
     for (int i = 0; i < padded_w; ++i) {
       const int x = reflect(first + i, w);
