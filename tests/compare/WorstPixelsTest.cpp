@@ -89,6 +89,52 @@ TEST(WorstPixels, MarkedPixelEqualsTheMaxErrorCoveredInBothOnRandomMaps) {
   }
 }
 
+// The greedy picks by their definition, one row-major walk per pick.
+std::vector<MarkedPixel> greedyPicks(const ErrorMap& map, int n, int spacing) {
+  std::vector<MarkedPixel> picks;
+  for (int k = 0; k < n; ++k) {
+    MarkedPixel best;
+    for (int y = 0; y < map.height; ++y)
+      for (int x = 0; x < map.width; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
+        if ((map.flags[i] & kBoth) != kBoth || !(map.error[i] > best.error)) continue;
+        bool apart = true;
+        for (const MarkedPixel& p : picks)
+          apart = apart && (std::abs(p.x - x) > spacing || std::abs(p.y - y) > spacing);
+        if (apart) best = {x, y, map.error[i]};
+      }
+    if (best.x < 0) break;
+    picks.push_back(best);
+  }
+  return picks;
+}
+
+// Tall maps (many row bands) whose errors take a few values, so that the largest ties across
+// bands and the later picks fall in bands other than the first's.
+TEST(WorstPixels, PicksAreTheGreedyRowMajorPicksAcrossManyBands) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    ErrorMap map;
+    map.width = 37;
+    map.height = 700;
+    const std::size_t n = static_cast<std::size_t>(map.width) * map.height;
+    map.error.resize(n);
+    map.flags.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      map.error[i] = static_cast<float>(rng() % 6) / 8.0f;
+      map.flags[i] = rng() % 5 == 0 ? ErrorMap::kCoveredA : kBoth;
+    }
+    const std::vector<MarkedPixel> got = worstPixels(map, 8, 12);
+    const std::vector<MarkedPixel> want = greedyPicks(map, 8, 12);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k].x, want[k].x) << trial << " " << k;
+      EXPECT_EQ(got[k].y, want[k].y) << trial << " " << k;
+      EXPECT_EQ(got[k].error, want[k].error);
+    }
+  }
+}
+
 TEST(WorstPixels, NothingToMarkWithoutAnErrorCoveredInBoth) {
   const core::Image a = test::filled(6, 6, 0.5f, 0.5f, 0.5f);
   EXPECT_TRUE(worstPixels(errorMap(a, a)).empty());
