@@ -20,6 +20,7 @@ add_library(phongdiff_compare
   src/PictureDrawing.cpp
   src/PictureRegion.cpp
   src/PngCodec.cpp
+  src/PngEncoder.cpp
   src/PngFastDecoder.cpp
   src/PngUnfilter.cpp
   src/ScaleBar.cpp
@@ -37,12 +38,16 @@ target_include_directories(phongdiff_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 # no public header names their types.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng16)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
-# libdeflate inflates the ZIP chunks of scan-line EXRs (ExrScanlineDecoder.cpp): several
-# times as fast as zlib, which OpenEXR 3.1 uses (docs/compare-speed.md).
+# libdeflate inflates the ZIP chunks of scan-line EXRs (ExrScanlineDecoder.cpp) and the IDAT
+# stream of common PNGs (PngFastDecoder.cpp): several times as fast as zlib, which OpenEXR 3.1
+# and libpng use (docs/compare-speed.md).
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# zlib itself for the PNG pictures: level 1, RLE, compressed in strips on every core
+# (PngEncoder.cpp); libpng links it anyway.
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 target_link_libraries(phongdiff_compare
   PUBLIC phongdiff::scene nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc PkgConfig::LIBPNG PkgConfig::OPENEXR
-          PkgConfig::LIBDEFLATE
+          PkgConfig::LIBDEFLATE PkgConfig::ZLIB
           Threads::Threads)
 phongdiff_warnings(phongdiff_compare)

@@ -13,7 +13,8 @@ packages=(
   python3-matplotlib  # phongdiff bench's plots (scripts/plot-bench.py)
   nlohmann-json3-dev libcli11-dev libassimp-dev
   libpng-dev libopenexr-dev
-  libdeflate-dev  # EXR ZIP chunks (compare/src/ExrScanlineDecoder.cpp)
+  libdeflate-dev  # EXR ZIP chunks and PNG IDAT streams (ExrScanlineDecoder, PngFastDecoder)
+  zlib1g-dev  # the PNG pictures, in strips on every core (compare/src/PngEncoder.cpp)
   clang libclang-rt-14-dev
   python3-numpy  # the independent course renderer of tests/diagnose (course_renderer.py)
   chromium  # the HTML report's browser test (tests/report/HtmlReportBrowserTest.cpp)

@@ -1,7 +1,6 @@
 #include "PngCodec.hpp"
 
 #include <png.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <csetjmp>
@@ -117,82 +116,7 @@ struct PngReader {
   ~PngReader() { png_destroy_read_struct(&png, info != nullptr ? &info : nullptr, nullptr); }
 };
 
-struct PngWriter {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~PngWriter() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
-};
-
-// Where the encoded bytes go. A failed append becomes libpng's error (no exception through
-// libpng's C frames); the callback holds no object with a destructor when png_error jumps.
-struct PngSink {
-  std::vector<unsigned char>* bytes = nullptr;
-};
-
-void appendBytes(png_structp png, png_bytep data, png_size_t n) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  bool appended = true;
-  try {
-    sink->bytes->insert(sink->bytes->end(), data, data + n);
-  } catch (const std::bad_alloc&) {
-    appended = false;
-  }
-  if (!appended) png_error(png, "out of memory");
-}
-
-void flushNothing(png_structp) {}
-
-struct Bgr8Rows {
-  const unsigned char* data;
-  int width;
-  int height;
-  std::size_t stride;
-};
-
-// OpenCV 4's PNG encoder without parameters: filter Sub, zlib level 1 (Z_BEST_SPEED),
-// the RLE strategy, BGR swapped by libpng. False when libpng failed.
-bool writeRows(png_structp png, png_infop info, const Bgr8Rows& rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_level(png, Z_BEST_SPEED);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(rows.width),
-               static_cast<png_uint_32>(rows.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_set_bgr(png);
-  // libpng filters a copy of each row: the picture is not written to.
-  for (int y = 0; y < rows.height; ++y)
-    png_write_row(png,
-                  const_cast<png_bytep>(rows.data + static_cast<std::size_t>(y) * rows.stride));
-  png_write_end(png, info);
-  return true;
-}
-
 }  // namespace
-
-std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, int height,
-                                         std::size_t stride, const std::string& path) {
-  if (width <= 0 || height <= 0) throw std::runtime_error(path + ": cannot encode an empty PNG");
-  std::vector<unsigned char> bytes;
-  // Room for the rows as they are: reserved pages that are never written cost nothing, and
-  // the encoded bytes are not copied over and over as the vector grows.
-  bytes.reserve(static_cast<std::size_t>(height) * (3 * static_cast<std::size_t>(width) + 1) +
-                (std::size_t{1} << 16));
-  adviseHugePages(bytes.data(), bytes.capacity());
-  PngState state;
-  PngSink sink{&bytes};
-  PngWriter writer;
-  writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, &onError, &onWarning);
-  if (writer.png == nullptr) throw std::bad_alloc();
-  writer.info = png_create_info_struct(writer.png);
-  if (writer.info == nullptr) throw std::bad_alloc();
-  png_set_write_fn(writer.png, &sink, &appendBytes, &flushNothing);
-  if (!writeRows(writer.png, writer.info, {bgr, width, height, stride}))
-    throw std::runtime_error(path +
-                             ": cannot encode PNG (libpng: " + printable(state.message, 200) + ")");
-  return bytes;
-}
 
 void requirePngDecodeMemory(std::uint64_t width, std::uint64_t height, int bitDepth,
                             const std::string& path) {

@@ -17,6 +17,7 @@ phongdiff_test(compare_tests
   ComparisonSummaryTest.cpp
   ExrScanlineDecoderTest.cpp
   PngFastDecoderTest.cpp
+  PngEncoderTest.cpp
   SsimLocalityTest.cpp
   ScaleIndexTest.cpp
 )
