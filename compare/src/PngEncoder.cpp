@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -109,27 +110,44 @@ struct Strip {
   const char* failure = nullptr;  // set when the strip could not be compressed
 };
 
+// A worker's buffers, kept from strip to strip and never zero-filled: fresh memory costs more
+// here than the compression (docs/compare-speed.md).
+struct Scratch {
+  std::unique_ptr<unsigned char[]> raw, out;
+  std::size_t rawSize = 0, outSize = 0;
+};
+
+unsigned char* room(std::unique_ptr<unsigned char[]>& buffer, std::size_t& size, std::size_t n) {
+  if (size < n) {
+    buffer.reset(new unsigned char[n]);
+    size = n;
+  }
+  return buffer.get();
+}
+
 // One strip's raw deflate stream: level 1, RLE, libpng's memory level.
-void deflateStrip(const Picture& p, int y0, int y1, bool last, int windowBits, Strip& s) {
+void deflateStrip(const Picture& p, int y0, int y1, bool last, int windowBits, Scratch& scratch,
+                  Strip& s) {
   try {
     const std::size_t rowBytes = 3 * static_cast<std::size_t>(p.width) + 1;
     s.rawBytes = rowBytes * static_cast<std::size_t>(y1 - y0);
-    std::vector<unsigned char> raw(s.rawBytes);
-    filterRows(p, y0, y1, raw.data());
-    s.adler = adler32(1, raw.data(), static_cast<uInt>(raw.size()));
+    unsigned char* raw = room(scratch.raw, scratch.rawSize, s.rawBytes);
+    filterRows(p, y0, y1, raw);
+    s.adler = adler32(1, raw, static_cast<uInt>(s.rawBytes));
     z_stream z{};
     if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, -windowBits, 8, Z_RLE) != Z_OK) {
       s.failure = "deflateInit2 failed";
       return;
     }
-    s.deflated.resize(deflateBound(&z, static_cast<uLong>(raw.size())) + 16);
-    z.next_in = raw.data();
-    z.avail_in = static_cast<uInt>(raw.size());
-    z.next_out = s.deflated.data();
-    z.avail_out = static_cast<uInt>(s.deflated.size());
+    const std::size_t bound = deflateBound(&z, static_cast<uLong>(s.rawBytes)) + 16;
+    unsigned char* out = room(scratch.out, scratch.outSize, bound);
+    z.next_in = raw;
+    z.avail_in = static_cast<uInt>(s.rawBytes);
+    z.next_out = out;
+    z.avail_out = static_cast<uInt>(bound);
     const int r = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
     const bool done = (last ? r == Z_STREAM_END : r == Z_OK && z.avail_in == 0) && z.avail_out > 0;
-    s.deflated.resize(z.total_out);
+    s.deflated.assign(out, out + z.total_out);
     deflateEnd(&z);
     if (!done) s.failure = "deflate did not finish";
   } catch (const std::bad_alloc&) {
@@ -150,10 +168,11 @@ std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, in
   const int windowBits =
       strips == 1 ? libpngWindowBits(rowBytes * static_cast<std::size_t>(height)) : 15;
   std::vector<Strip> parts(static_cast<std::size_t>(strips));
-  core::forEachBand(strips, [&](int k) {
+  std::vector<Scratch> scratch(static_cast<std::size_t>(core::bandThreads(strips)));
+  core::forEachBand(strips, [&](int k, int worker) {
     const int y0 = k * rowsPerStrip;
     deflateStrip(p, y0, std::min(height, y0 + rowsPerStrip), k == strips - 1, windowBits,
-                 parts[static_cast<std::size_t>(k)]);
+                 scratch[static_cast<std::size_t>(worker)], parts[static_cast<std::size_t>(k)]);
   });
   std::vector<unsigned char> stream;
   std::size_t total = 6;
