@@ -147,18 +147,24 @@ struct ByteTable {
   }
 };
 
+// The filtered rows lie at the end of the image's own float buffer (`rows`, inflated there):
+// row y is unfiltered into one of two row buffers (the other holds row y - 1, its prior) and
+// converted into float row y. Float row y ends at 16 w (y + 1) bytes, filtered row y + 1
+// starts at 16 w h - (h - y - 1)(1 + C w) bytes: never before it for C <= 4, so no row is
+// overwritten before it is read, and the rows need no buffer of their own (50 MB of fresh
+// memory at 4096x4096 RGB).
 template <int Channels>
-bool unfilterAndConvert(unsigned char* rows, const Header& h, core::Image& image) {
+bool unfilterAndConvert(const unsigned char* rows, const Header& h, core::Image& image) {
   static const ByteTable table;
   const std::size_t rowBytes = std::size_t{h.width} * Channels;
-  const std::vector<std::uint8_t> zeros(rowBytes, 0);
-  const std::uint8_t* prior = zeros.data();
+  std::vector<std::uint8_t> current(rowBytes), prior(rowBytes, 0);
   for (std::uint32_t y = 0; y < h.height; ++y) {
-    std::uint8_t* row = rows + y * (rowBytes + 1);
-    if (!unfilterPngRow(row[0], Channels, row + 1, prior, rowBytes)) return false;
-    convertRow<Channels>(row + 1, image.rgba.data() + std::size_t{y} * h.width * 4, h.width,
+    const unsigned char* row = rows + y * (rowBytes + 1);
+    std::memcpy(current.data(), row + 1, rowBytes);
+    if (!unfilterPngRow(row[0], Channels, current.data(), prior.data(), rowBytes)) return false;
+    convertRow<Channels>(current.data(), image.rgba.data() + std::size_t{y} * h.width * 4, h.width,
                          table.v);
-    prior = row + 1;
+    current.swap(prior);
   }
   return true;
 }
@@ -173,28 +179,26 @@ std::optional<core::Image> decodePngFast(std::string_view bytes, const std::stri
   const Header& h = layout.header;
   requirePngDecodeMemory(h.width, h.height, 8, path);
   const std::size_t size = std::size_t{h.height} * (std::size_t{h.width} * h.channels + 1);
-  // Not zero-filled: the inflater writes every byte. On 2 MiB pages, as the images are.
-  std::unique_ptr<unsigned char[]> rows(new unsigned char[size]);
-  adviseHugePages(rows.get(), size);
-  populateInParallel(rows.get(), size);
-  if (!inflateRows(layout, rows.get(), size)) return std::nullopt;
   core::Image image;
   image.width = static_cast<int>(h.width);
   image.height = static_cast<int>(h.height);
   resizeWithHugePages(image.rgba, std::size_t{h.width} * h.height * 4);
+  auto* rows = reinterpret_cast<unsigned char*>(image.rgba.data()) +
+               image.rgba.size() * sizeof(float) - size;
+  if (!inflateRows(layout, rows, size)) return std::nullopt;
   bool ok = false;
   switch (h.channels) {
     case 1:
-      ok = unfilterAndConvert<1>(rows.get(), h, image);
+      ok = unfilterAndConvert<1>(rows, h, image);
       break;
     case 2:
-      ok = unfilterAndConvert<2>(rows.get(), h, image);
+      ok = unfilterAndConvert<2>(rows, h, image);
       break;
     case 3:
-      ok = unfilterAndConvert<3>(rows.get(), h, image);
+      ok = unfilterAndConvert<3>(rows, h, image);
       break;
     default:
-      ok = unfilterAndConvert<4>(rows.get(), h, image);
+      ok = unfilterAndConvert<4>(rows, h, image);
       break;
   }
   if (!ok) return std::nullopt;

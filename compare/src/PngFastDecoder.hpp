@@ -1,8 +1,9 @@
 #pragma once
 // The PNGs of screenshots and renders decoded without libpng: 8-bit grey, grey + alpha, RGB
 // or RGBA, not interlaced, no palette or tRNS. The IDAT stream is inflated whole by
-// libdeflate (six times as fast as zlib through libpng on a 4096x4096 render) and the rows
-// unfiltered in place (PngUnfilter.hpp). Anything else, and any file that is not exactly
+// libdeflate (six times as fast as zlib through libpng on a 4096x4096 render) into the end of
+// the image's own float buffer, and the rows unfiltered (PngUnfilter.hpp) and converted from
+// there. Anything else, and any file that is not exactly
 // well-formed (a CRC, a chunk out of place, a zlib window below 32 KiB, data after the
 // stream, a filter type above 4), is left to libpng, so that every file gets libpng's
 // pixels or libpng's error.
