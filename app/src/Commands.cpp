@@ -141,8 +141,8 @@ int runCompare(const CompareArgs& args) {
   // overlap the other's decoding. A reference is rendered after A, at A's size.
   std::future<core::Image> readB;
   if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
-  const core::Image a = compare::readImage(args.a);
-  const core::Image b =
+  core::Image a = compare::readImage(args.a);
+  core::Image b =
       args.reference ? renderReference(*args.reference, a.width, a.height, args.a) : readB.get();
   const std::string bName = args.reference ? referenceName(*args.reference) : args.b;
   core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
@@ -181,6 +181,9 @@ int runCompare(const CompareArgs& args) {
                       {"renderer", args.reference->renderer},
                       {"shading", shadingName(args.reference->options.shading)}};
   if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  // Without --out the images are done with: the heatmap's picture takes their memory, which
+  // costs less than fresh memory (docs/compare-speed.md).
+  if (!outDir) a = b = core::Image{};
   if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, c.errors, args.pictures);
   if (outDir) {
     const auto labels = pictureLabels(args.a, bName);
