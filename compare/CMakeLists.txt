@@ -1,6 +1,9 @@
 add_library(phongdiff_compare
+  src/AntiAliasing.cpp
+  src/ByteImage.cpp
   src/Colormap.cpp
   src/Comparison.cpp
+  src/ComparisonInputs.cpp
   src/ComparisonPictures.cpp
   src/ComparisonSummary.cpp
   src/ComparisonMemory.cpp

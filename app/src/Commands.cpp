@@ -16,6 +16,7 @@
 #include "ReferenceRender.hpp"
 #include "RendererFactory.hpp"
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/compare/ComparisonInputs.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ComparisonPictures.hpp"
 #include "phongdiff/compare/ComparisonSummary.hpp"
@@ -137,13 +138,18 @@ int runCompare(const CompareArgs& args) {
                       {args.a, args.b, sceneFile});
     outDir.emplace(args.outDir, names);
   }
-  // Two files are read at the same time: each read's serial parts (header, allocation)
-  // overlap the other's decoding. A reference is rendered after A, at A's size.
-  std::future<core::Image> readB;
-  if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
-  core::Image a = compare::readImage(args.a);
-  core::Image b =
-      args.reference ? renderReference(*args.reference, a.width, a.height, args.a) : readB.get();
+  // Two files are read at the same time, as bytes when they are 8-bit PNGs and nothing below
+  // needs their floats. A reference is rendered after A, at A's size.
+  compare::ComparisonInputs in;
+  if (args.reference) {
+    in.a = compare::readImage(args.a);
+    in.b = renderReference(*args.reference, in.a.width, in.a.height, args.a);
+  } else {
+    in = compare::readComparisonInputs(args.a, args.b,
+                                       outDir || report::judgeReadsPixels(args.tolerance));
+  }
+  core::Image& a = in.a;
+  core::Image& b = in.b;
   const std::string bName = args.reference ? referenceName(*args.reference) : args.b;
   core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
                                   compare::imageNeed(b.width, b.height) +
@@ -155,10 +161,12 @@ int runCompare(const CompareArgs& args) {
   std::optional<core::Image> mask;
   if (!args.mask.empty()) mask = compare::readImage(args.mask);
   const compare::Comparison c =
-      compare::compare(a, b,
-                       {.edge_tolerance_px = args.tolerance.edge_tolerance_px,
-                        .over_threshold = args.overThreshold,
-                        .mask = mask ? &*mask : nullptr});
+      in.compareWith({.edge_tolerance_px = args.tolerance.edge_tolerance_px,
+                      .over_threshold = args.overThreshold,
+                      .mask = mask ? &*mask : nullptr,
+                      .ignoreAa = args.ignoreAa});
+  in.bytesA.reset();
+  in.bytesB.reset();
   std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), bName.c_str(), a.width,
               a.height);
   printSummary(c);

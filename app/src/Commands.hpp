@@ -28,6 +28,7 @@ struct CompareArgs {
   std::string json, heatmap;
   std::string mask;  // --mask: pixels to ignore (R > 0.5)
   double overThreshold = compare::CompareOptions{}.over_threshold;  // --over-threshold
+  bool ignoreAa = false;                                            // --ignore-aa
   report::Tolerance tolerance;       // what the comparison must meet (docs/verdicts.md)
   std::string outDir;                // --out: the picture set (compare::writeComparisonPictures)
   compare::HeatmapOptions pictures;  // --colormap, --scale, --crop, --zoom

@@ -292,6 +292,9 @@ int run(int argc, char** argv) {
       ->add_option("--over-threshold", compare.overThreshold,
                    "count the pixels whose error is above T (default: half an 8-bit step)")
       ->check(finiteIn(0.0, 1e6, ">= 0"));
+  compareCmd->add_flag("--ignore-aa", compare.ignoreAa,
+                       "leave anti-aliased pixels (pixelmatch's test) out of the counts of "
+                       "pixels above a threshold; they are counted apart and drawn yellow");
   ToleranceWords compareTolerance;
   addToleranceOptions(*compareCmd, compareTolerance);
   compareCmd->add_option(

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "AntiAliasing.hpp"
 #include "ErrorHistogram.hpp"
 #include "FigureAccumulator.hpp"
 #include "HugePages.hpp"
@@ -29,28 +30,66 @@ struct BandSums {
   FigureAccumulator equal_covered;
   FigureAccumulator tolerant;
   long covered_a = 0, covered_b = 0, masked = 0, excluded = 0;
+  long antiAliased = 0;  // over the threshold but anti-aliased (CompareOptions::ignoreAa)
 };
 
+// The two images' samples: float RGBA, or RGBA bytes read as float(v / 255.0)
+// (ByteImage.hpp), the floats toImage() would hold.
 struct Walk {
-  const core::Image& a;
-  const core::Image& b;
+  const float* floatsA;
+  const float* floatsB;
+  const std::uint8_t* bytesA;
+  const std::uint8_t* bytesB;
+  const std::int32_t* idsA;  // nullptr without ids
+  const std::int32_t* idsB;
+  int width;
+  int height;
   const CompareOptions& options;
   bool ids;
   const std::vector<std::uint8_t>& excluded;  // empty when the edge tolerance is off
   ErrorMap& map;
 };
 
+struct ByteFloats {
+  float v[256];
+  ByteFloats() {
+    for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
+  }
+};
+
+template <bool kBytes>
+bool antiAliasedAt(const Walk& w, const float* value, int x, int y) {
+  if constexpr (kBytes)
+    return antiAliasedInEither(BytePixels{w.bytesA, w.width, w.height, value},
+                               BytePixels{w.bytesB, w.width, w.height, value}, x, y);
+  else
+    return antiAliasedInEither(FloatPixels{w.floatsA, w.width, w.height},
+                               FloatPixels{w.floatsB, w.width, w.height}, x, y);
+}
+
+template <bool kBytes>
 void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram) {
-  const int width = w.a.width;
+  static const ByteFloats table;
+  const int width = w.width;
   const int y0 = band * kBandRows;
-  const int y1 = std::min(w.a.height, y0 + kBandRows);
+  const int y1 = std::min(w.height, y0 + kBandRows);
   const float* mask = w.options.mask ? w.options.mask->rgba.data() : nullptr;
   const double threshold = w.options.over_threshold;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * width + x;
-      const float* pa = w.a.rgba.data() + 4 * i;
-      const float* pb = w.b.rgba.data() + 4 * i;
+      float la[4], lb[4];
+      const float* pa = la;
+      const float* pb = lb;
+      if constexpr (kBytes) {
+        for (int c = 0; c < 4; ++c) {
+          la[c] = table.v[w.bytesA[4 * i + c]];
+          lb[c] = table.v[w.bytesB[4 * i + c]];
+        }
+      } else {
+        pa = w.floatsA + 4 * i;
+        pb = w.floatsB + 4 * i;
+      }
       PixelSample s;
       s.max = 0.0;
       int worst = 0;
@@ -66,9 +105,12 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       s.mismatch = ca != cb;
       s.non_finite = !pixelFinite(pa) || !pixelFinite(pb);
       s.over_threshold = s.max > threshold;
-      const bool other_triangle = w.ids && w.a.primitive[i] != w.b.primitive[i];
+      const bool other_triangle = w.ids && w.idsA[i] != w.idsB[i];
       const PixelClass k = classify(ca, cb, other_triangle, s.max);
       const bool masked = mask && mask[4 * i] > 0.5f;
+      const bool aa = w.options.ignoreAa && s.over_threshold && !s.non_finite &&
+                      antiAliasedAt<kBytes>(w, table.v, x, y);
+      if (aa) s.over_threshold = false;  // counted apart, drawn in its own colour
 
       const float e = static_cast<float>(s.max);
       w.map.error[i] = e;
@@ -80,12 +122,14 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       if (k == PixelClass::kVisibility) f |= ErrorMap::kVisibility;
       if (k == PixelClass::kQuantization) f |= ErrorMap::kQuantization;
       if (masked) f |= ErrorMap::kMasked;
+      if (aa) f |= ErrorMap::kAntiAliased;
       w.map.flags[i] = f;
 
       if (masked) {
         ++sums.masked;
         continue;
       }
+      sums.antiAliased += aa;
       sums.covered_a += ca;
       sums.covered_b += cb;
       histogram.add(e);
@@ -104,7 +148,8 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
   }
 }
 
-void validate(const core::Image& a, const core::Image& b, const CompareOptions& options) {
+template <typename Image>
+void validate(const Image& a, const Image& b, const CompareOptions& options) {
   requireSameSize(a, b);
   if (options.edge_tolerance_px < 0)
     throw core::InputError("edge tolerance: expected a pixel count >= 0, got " +
@@ -122,34 +167,30 @@ void validate(const core::Image& a, const core::Image& b, const CompareOptions& 
   }
 }
 
-}  // namespace
-
-Comparison compare(const core::Image& a, const core::Image& b, const CompareOptions& options) {
-  validate(a, b, options);
+// The one pass and every figure but SSIM, which the caller adds, into `result` (whose error
+// map is walk.map).
+void walkInto(const Walk& walk, bool bytes, Comparison& result) {
+  const CompareOptions& options = walk.options;
   const int px = options.edge_tolerance_px;
-  const std::vector<std::uint8_t> excluded =
-      px > 0 ? edgeExclusionMask(a, b, px) : std::vector<std::uint8_t>{};
-
-  Comparison result;
   ErrorMap& map = result.errors;
-  map.width = a.width;
-  map.height = a.height;
-  map.ids = hasTriangleIds(a, b);
+  map.width = walk.width;
+  map.height = walk.height;
+  map.ids = walk.ids;
   map.signs = true;
-  const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
+  const std::size_t n = static_cast<std::size_t>(walk.width) * walk.height;
   resizeWithHugePages(map.error, n);
   resizeWithHugePages(map.flags, n);
 
-  const int bands = (a.height + kBandRows - 1) / kBandRows;
+  const int bands = (walk.height + kBandRows - 1) / kBandRows;
   const int threads = core::bandThreads(bands, options.threads);
   std::vector<BandSums> sums(static_cast<std::size_t>(bands));
   std::vector<ErrorHistogram> histograms(static_cast<std::size_t>(threads));
-  const Walk walk{a, b, options, map.ids, excluded, map};
   core::forEachBand(
       bands,
       [&](int band, int worker) {
-        walkBand(walk, band, sums[static_cast<std::size_t>(band)],
-                 histograms[static_cast<std::size_t>(worker)]);
+        BandSums& s = sums[static_cast<std::size_t>(band)];
+        ErrorHistogram& h = histograms[static_cast<std::size_t>(worker)];
+        bytes ? walkBand<true>(walk, band, s, h) : walkBand<false>(walk, band, s, h);
       },
       threads);
 
@@ -163,6 +204,7 @@ Comparison compare(const core::Image& a, const core::Image& b, const CompareOpti
     total.covered_b += s.covered_b;
     total.masked += s.masked;
     total.excluded += s.excluded;
+    total.antiAliased += s.antiAliased;
   }
   const auto classSum = [&](PixelClass k) -> const FigureAccumulator& {
     return total.classes[static_cast<int>(k)];
@@ -185,8 +227,8 @@ Comparison compare(const core::Image& a, const core::Image& b, const CompareOpti
   }
 
   Metrics& m = result.metrics;
-  m.width = a.width;
-  m.height = a.height;
+  m.width = walk.width;
+  m.height = walk.height;
   m.all = all.finish();
   m.identical = m.all.mse == 0.0 && m.all.coverage_mismatch == 0 && m.all.non_finite == 0;
   m.covered_a = total.covered_a;
@@ -195,6 +237,9 @@ Comparison compare(const core::Image& a, const core::Image& b, const CompareOpti
   m.edge_tolerance_px = px;
   m.excluded_pixels = total.excluded;
   m.over_threshold = options.over_threshold;
+  m.ignoreAa = options.ignoreAa;
+  m.antiAliasedPixels = total.antiAliased;
+  map.antiAliasing = options.ignoreAa;
   m.tolerant = px > 0 ? total.tolerant.finish() : m.all;
   DifferenceClasses& d = m.classes;
   d.ids = map.ids;
@@ -211,11 +256,53 @@ Comparison compare(const core::Image& a, const core::Image& b, const CompareOpti
     for (std::size_t t = 1; t < histograms.size(); ++t) histograms[0].merge(histograms[t]);
     m.percentiles = histograms[0].percentiles(m.all.pixels, map);
   }
+}
+
+template <typename Image>
+void addSsim(const Image& a, const Image& b, const CompareOptions& options, Metrics& m) {
   if (options.ssim && a.width >= kSsimMinSide && a.height >= kSsimMinSide) {
     const double ssim =
         structuralSimilarity(a, b, {.threads = options.threads, .mask = options.mask});
     if (std::isfinite(ssim)) m.ssim = ssim;
   }
+}
+
+}  // namespace
+
+Comparison compare(const core::Image& a, const core::Image& b, const CompareOptions& options) {
+  validate(a, b, options);
+  const int px = options.edge_tolerance_px;
+  const std::vector<std::uint8_t> excluded =
+      px > 0 ? edgeExclusionMask(a, b, px) : std::vector<std::uint8_t>{};
+  const bool ids = hasTriangleIds(a, b);
+  Comparison result;
+  const Walk w{a.rgba.data(),
+               b.rgba.data(),
+               nullptr,
+               nullptr,
+               ids ? a.primitive.data() : nullptr,
+               ids ? b.primitive.data() : nullptr,
+               a.width,
+               a.height,
+               options,
+               ids,
+               excluded,
+               result.errors};
+  walkInto(w, false, result);
+  addSsim(a, b, options, result.metrics);
+  return result;
+}
+
+Comparison compare(const ByteImage& a, const ByteImage& b, const CompareOptions& options) {
+  validate(a, b, options);
+  // The edge mask is made from float images; the tolerance is rare on screenshots.
+  if (options.edge_tolerance_px > 0) return compare(toImage(a), toImage(b), options);
+  Comparison result;
+  const std::vector<std::uint8_t> none;
+  const Walk w{nullptr, nullptr,  a.rgba.data(), b.rgba.data(), nullptr, nullptr,
+               a.width, a.height, options,       false,         none,    result.errors};
+  walkInto(w, true, result);
+  addSsim(a, b, options, result.metrics);
   return result;
 }
 

@@ -34,7 +34,9 @@ struct Scale : ErrorScale {
 // range keeps a few silhouette pixels from flattening the whole map.
 bool marked(std::uint8_t f) {
   const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
-  return (f & (ErrorMap::kNonFinite | ErrorMap::kVisibility | ErrorMap::kQuantization)) || a != b;
+  return (f & (ErrorMap::kNonFinite | ErrorMap::kVisibility | ErrorMap::kQuantization |
+               ErrorMap::kAntiAliased)) ||
+         a != b;
 }
 
 // Rows of the legend, in the order drawn.
@@ -44,11 +46,15 @@ enum Row {
   kRowShading,
   kRowQuantization,
   kRowNonFinite,
-  kRowUncovered
+  kRowUncovered,
+  kRowAntiAliased  // only when the anti-aliasing test ran
 };
-constexpr int kRows = 6;
+constexpr int kRows = 7;
 constexpr int kRowHeight = 19;
-constexpr int kLegendHeight = 26 + kRowHeight * (kRows + 1);  // the rows and the ring
+// The rows and the ring; `rows` is kRows, or kRows - 1 without the anti-aliased row.
+constexpr int legendHeight(int rows) {
+  return 26 + kRowHeight * (rows + 1);
+}
 
 // The automatic range in row bands on every core: the largest error and the smallest non-zero
 // one of the pixels not marked (a max and a min: the same whatever the split).
@@ -94,7 +100,10 @@ void swatch(cv::Mat& out, int x, int y, const std::vector<cv::Vec3b>& colours) {
 }
 
 void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap colormap,
-               double max_error, bool ids, const long (&counts)[kRows], int marks, bool cropped) {
+               double max_error, bool ids, bool aa, const long (&counts)[kRows], int marks,
+               bool cropped) {
+  const int rows = aa ? kRows : kRows - 1;
+  const int legend = legendHeight(rows);
   const PictureRegion& r = l.region;
   const int x0 = l.map_width;
   out(cv::Rect(x0, 0, l.panel_width, l.height)).setTo(kPanelColour);
@@ -113,7 +122,7 @@ void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap co
     top += 16;
   }
   // Bar: top = full scale, bottom = 0 (linear) or lo (log).
-  const int bx = x0 + 16, bw = 22, bottom = l.height - kLegendHeight;
+  const int bx = x0 + 16, bw = 22, bottom = l.height - legend;
   std::vector<cv::Vec3b> colours;
   for (const Rgb8& c : colormapTable(colormap)) colours.push_back(bgr(c));
   for (int y = top; y <= bottom; ++y) {
@@ -140,18 +149,18 @@ void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap co
   std::vector<cv::Vec3b> grey;
   for (int g = kQuantizationGrey[0]; g <= kQuantizationGrey[1]; ++g) grey.emplace_back(g, g, g);
   const std::vector<cv::Vec3b> swatches[kRows] = {
-      {bgr(kMismatchColour)},  {bgr(kVisibilityColour)}, colours, grey,
-      {bgr(kNonFiniteColour)}, {bgr(kUncoveredColour)}};
-  const char* name[kRows] = {"coverage",     "visibility", "shading",
-                             "quantization", "NaN/Inf",    "uncovered"};
-  for (int i = 0; i < kRows; ++i) {
+      {bgr(kMismatchColour)},  {bgr(kVisibilityColour)}, colours, grey, {bgr(kNonFiniteColour)},
+      {bgr(kUncoveredColour)}, {bgr(kAntiAliasedColour)}};
+  const char* name[kRows] = {"coverage", "visibility", "shading",     "quantization",
+                             "NaN/Inf",  "uncovered",  "anti-aliased"};
+  for (int i = 0; i < rows; ++i) {
     const int y = bottom + 26 + kRowHeight * i;
     swatch(out, bx, y - 11, swatches[i]);
     const std::string count =
         i == kRowVisibility && !ids ? std::string("n/a (no ids)") : std::to_string(counts[i]);
     text(out, std::string(name[i]) + " " + count, bx + 22, y, 0.4);
   }
-  const int y = bottom + 26 + kRowHeight * kRows;
+  const int y = bottom + 26 + kRowHeight * rows;
   cv::circle(out, cv::Point(bx + 7, y - 4), 6, kRingColour, 2, cv::LINE_AA);
   text(out, marks > 0 ? std::string("worst, in both") : std::string("no error in both"), bx + 22, y,
        0.4);
@@ -231,6 +240,9 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
         if (f & ErrorMap::kNonFinite) {
           c = bgr(kNonFiniteColour);
           ++counts[kRowNonFinite];
+        } else if (f & ErrorMap::kAntiAliased) {
+          c = bgr(kAntiAliasedColour);
+          ++counts[kRowAntiAliased];
         } else if (a != b) {
           c = bgr(kMismatchColour);
           ++counts[kRowCoverage];
@@ -263,7 +275,7 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
     drawMarks(picture, r, marks);
   }
   const bool cropped = r.x != 0 || r.y != 0 || r.width != map.width || r.height != map.height;
-  drawPanel(out, l, s, options.colormap, map.maxError(), map.ids, counts,
+  drawPanel(out, l, s, options.colormap, map.maxError(), map.ids, map.antiAliasing, counts,
             static_cast<int>(marks.size()), cropped);
   return out;
 }

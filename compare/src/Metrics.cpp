@@ -15,6 +15,10 @@ nlohmann::json Metrics::toJson() const {
   j["over_threshold"] = over_threshold;
   j["over_threshold_percent"] =
       all.pixels > 0 ? 100.0 * static_cast<double>(all.over_threshold_pixels) / all.pixels : 0.0;
+  if (ignoreAa) {  // only then: the JSON of a comparison without it is as it was
+    j["ignore_aa"] = true;
+    j["anti_aliased_pixels"] = antiAliasedPixels;
+  }
   j["percentiles"] = percentiles ? percentiles->toJson() : nlohmann::json(nullptr);
   j["ssim"] = ssim ? nlohmann::json(*ssim) : nlohmann::json(nullptr);
   j["tolerant"] = tolerant.toJson();

@@ -5,9 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "phongdiff/compare/ByteImage.hpp"
 #include "phongdiff/core/Image.hpp"
-#include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/TextFormat.hpp"
+#include "phongdiff/core/InputError.hpp"
 
 namespace phongdiff::compare {
 
@@ -72,6 +73,16 @@ inline void requireSameSize(const core::Image& a, const core::Image& b) {
   if (a.width != b.width || a.height != b.height)
     throw core::InputError("image sizes differ: " + core::sizeText(a.width, a.height) + " vs " +
                            core::sizeText(b.width, b.height));
+}
+
+inline void requireSameSize(const ByteImage& a, const ByteImage& b) {
+  for (const ByteImage* image : {&a, &b})
+    if (image->width < 0 || image->height < 0 ||
+        image->rgba.size() != static_cast<std::size_t>(image->width) * image->height * 4)
+      throw std::invalid_argument("image: rgba size does not match width x height x 4");
+  if (a.width != b.width || a.height != b.height)
+    throw core::InputError("image sizes differ: " + core::sizeText(a.width, a.height) + " vs " +
+                            core::sizeText(b.width, b.height));
 }
 
 }  // namespace phongdiff::compare

@@ -123,85 +123,116 @@ bool inflateRows(const Layout& layout, unsigned char* rows, std::size_t size) {
   return r == LIBDEFLATE_SUCCESS && in == stream.size() && out == size;
 }
 
-// One unfiltered row into float RGBA: v / 255 as libpng's path gives it, grey into R, G and
-// B, alpha 1 where the file has none.
-template <int Channels>
-void convertRow(const std::uint8_t* row, float* out, std::uint32_t width, const float* table) {
+// Samples as the image type holds them: floats v / 255 as libpng's path gives them, or the
+// bytes themselves; alpha opaque where the file has none.
+struct FloatSamples {
+  float v[256];
+  static constexpr float kOpaque = 1.0f;
+  FloatSamples() {
+    for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
+  }
+  float operator()(std::uint8_t k) const { return v[k]; }
+};
+
+struct ByteSamples {
+  static constexpr std::uint8_t kOpaque = 255;
+  std::uint8_t operator()(std::uint8_t k) const { return k; }
+};
+
+// One unfiltered row into RGBA, grey into R, G and B.
+template <int Channels, typename T, typename Samples>
+void convertRow(const std::uint8_t* row, T* out, std::uint32_t width, const Samples& sample) {
   for (std::uint32_t x = 0; x < width; ++x, row += Channels, out += 4) {
     if constexpr (Channels <= 2) {
-      out[0] = out[1] = out[2] = table[row[0]];
-      out[3] = Channels == 2 ? table[row[1]] : 1.0f;
+      out[0] = out[1] = out[2] = sample(row[0]);
+      out[3] = Channels == 2 ? sample(row[1]) : Samples::kOpaque;
     } else {
-      out[0] = table[row[0]];
-      out[1] = table[row[1]];
-      out[2] = table[row[2]];
-      out[3] = Channels == 4 ? table[row[3]] : 1.0f;
+      out[0] = sample(row[0]);
+      out[1] = sample(row[1]);
+      out[2] = sample(row[2]);
+      out[3] = Channels == 4 ? sample(row[3]) : Samples::kOpaque;
     }
   }
 }
 
-struct ByteTable {
-  float v[256];
-  ByteTable() {
-    for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
-  }
-};
-
-// The filtered rows lie at the end of the image's own float buffer (`rows`, inflated there):
-// row y is unfiltered into one of two row buffers (the other holds row y - 1, its prior) and
-// converted into float row y. Float row y ends at 16 w (y + 1) bytes, filtered row y + 1
-// starts at 16 w h - (h - y - 1)(1 + C w) bytes: never before it for C <= 4, so no row is
-// overwritten before it is read, and the rows need no buffer of their own (50 MB of fresh
-// memory at 4096x4096 RGB).
-template <int Channels>
-bool unfilterAndConvert(const unsigned char* rows, const Header& h, core::Image& image) {
-  static const ByteTable table;
+// Row y is unfiltered into one of two row buffers (the other holds row y - 1, its prior) and
+// converted into RGBA row y of `out`.
+template <int Channels, typename T, typename Samples>
+bool unfilterAndConvert(const unsigned char* rows, const Header& h, T* out, const Samples& sample) {
   const std::size_t rowBytes = std::size_t{h.width} * Channels;
   std::vector<std::uint8_t> current(rowBytes), prior(rowBytes, 0);
   for (std::uint32_t y = 0; y < h.height; ++y) {
     const unsigned char* row = rows + y * (rowBytes + 1);
     std::memcpy(current.data(), row + 1, rowBytes);
     if (!unfilterPngRow(row[0], Channels, current.data(), prior.data(), rowBytes)) return false;
-    convertRow<Channels>(current.data(), image.rgba.data() + std::size_t{y} * h.width * 4, h.width,
-                         table.v);
+    convertRow<Channels>(current.data(), out + std::size_t{y} * h.width * 4, h.width, sample);
     current.swap(prior);
   }
+  return true;
+}
+
+// The IDAT stream inflated into the end of the image's own buffer (`out`, w h RGBA samples of
+// type T) when it fits there, and converted from there: RGBA row y ends at 4 w (y + 1) samples,
+// filtered row y + 1 starts at the end less (h - y - 1)(1 + C w) bytes, never before it while
+// 1 + C w <= 4 w sizeof(T), so no row is overwritten before it is read and the rows need no
+// buffer of their own (50 MB of fresh memory for a 4096x4096 RGB file).
+template <typename T, typename Samples>
+bool decodeInto(const Layout& layout, T* out, const Samples& sample) {
+  const Header& h = layout.header;
+  const std::size_t rowBytes = std::size_t{h.width} * h.channels + 1;
+  const std::size_t size = std::size_t{h.height} * rowBytes;
+  const std::size_t outBytes = std::size_t{h.width} * h.height * 4 * sizeof(T);
+  std::unique_ptr<unsigned char[]> own;
+  unsigned char* rows = reinterpret_cast<unsigned char*>(out) + outBytes - size;
+  if (rowBytes > std::size_t{h.width} * 4 * sizeof(T)) {  // 8-bit RGBA into bytes
+    own.reset(new unsigned char[size]);
+    adviseHugePages(own.get(), size);
+    rows = own.get();
+  }
+  if (!inflateRows(layout, rows, size)) return false;
+  switch (h.channels) {
+    case 1:
+      return unfilterAndConvert<1>(rows, h, out, sample);
+    case 2:
+      return unfilterAndConvert<2>(rows, h, out, sample);
+    case 3:
+      return unfilterAndConvert<3>(rows, h, out, sample);
+    default:
+      return unfilterAndConvert<4>(rows, h, out, sample);
+  }
+}
+
+// The chunks checked and the memory budget asked for; false when outside the fast path.
+bool prepare(std::string_view bytes, const std::string& path, Layout* layout) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) return false;
+  if (!scanChunks(bytes, layout)) return false;
+  requirePngDecodeMemory(layout->header.width, layout->header.height, 8, path);
   return true;
 }
 
 }  // namespace
 
 std::optional<core::Image> decodePngFast(std::string_view bytes, const std::string& path) {
-  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) return std::nullopt;
   Layout layout;
-  if (!scanChunks(bytes, &layout)) return std::nullopt;
-  const Header& h = layout.header;
-  requirePngDecodeMemory(h.width, h.height, 8, path);
-  const std::size_t size = std::size_t{h.height} * (std::size_t{h.width} * h.channels + 1);
+  if (!prepare(bytes, path, &layout)) return std::nullopt;
   core::Image image;
-  image.width = static_cast<int>(h.width);
-  image.height = static_cast<int>(h.height);
-  resizeWithHugePages(image.rgba, std::size_t{h.width} * h.height * 4);
-  auto* rows = reinterpret_cast<unsigned char*>(image.rgba.data()) +
-               image.rgba.size() * sizeof(float) - size;
-  if (!inflateRows(layout, rows, size)) return std::nullopt;
-  bool ok = false;
-  switch (h.channels) {
-    case 1:
-      ok = unfilterAndConvert<1>(rows, h, image);
-      break;
-    case 2:
-      ok = unfilterAndConvert<2>(rows, h, image);
-      break;
-    case 3:
-      ok = unfilterAndConvert<3>(rows, h, image);
-      break;
-    default:
-      ok = unfilterAndConvert<4>(rows, h, image);
-      break;
-  }
-  if (!ok) return std::nullopt;
+  image.width = static_cast<int>(layout.header.width);
+  image.height = static_cast<int>(layout.header.height);
+  resizeWithHugePages(image.rgba, std::size_t{layout.header.width} * layout.header.height * 4);
+  static const FloatSamples floats;
+  if (!decodeInto(layout, image.rgba.data(), floats)) return std::nullopt;
+  return image;
+}
+
+std::optional<ByteImage> decodePngFastBytes(std::string_view bytes, const std::string& path) {
+  Layout layout;
+  if (!prepare(bytes, path, &layout)) return std::nullopt;
+  ByteImage image;
+  image.width = static_cast<int>(layout.header.width);
+  image.height = static_cast<int>(layout.header.height);
+  resizeWithHugePages(image.rgba, std::size_t{layout.header.width} * layout.header.height * 4);
+  if (!decodeInto(layout, image.rgba.data(), ByteSamples{})) return std::nullopt;
   return image;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "phongdiff/compare/ByteImage.hpp"
 #include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
@@ -18,5 +19,7 @@ namespace phongdiff::compare {
 // The image as decodePng would return it, or nothing when the file is outside the fast
 // path. Throws core::InputError only for the memory budget, with decodePng's message.
 std::optional<core::Image> decodePngFast(std::string_view bytes, const std::string& path);
+// The same file as its bytes (toImage of it is decodePngFast's image).
+std::optional<ByteImage> decodePngFastBytes(std::string_view bytes, const std::string& path);
 
 }  // namespace phongdiff::compare

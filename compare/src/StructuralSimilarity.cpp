@@ -119,6 +119,31 @@ PHONGDIFF_SSIM_CLONES void loadFields(const float* __restrict ra, const float* _
   }
 }
 
+// The same from RGBA bytes, each read as float(v / 255.0) (ByteImage.hpp).
+PHONGDIFF_SSIM_CLONES void loadByteFields(const std::uint8_t* __restrict ra,
+                                          const std::uint8_t* __restrict rb, int n,
+                                          double* __restrict fields) {
+  static const float* const value = [] {
+    static float v[256];
+    for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
+    return v;
+  }();
+  double* pa = fields;
+  double* pb = pa + n;
+  double* paa = pb + n;
+  double* pbb = paa + n;
+  double* pab = pbb + n;
+  for (int i = 0; i < n; ++i) {
+    const double va = value[ra[4 * i]];
+    const double vb = value[rb[4 * i]];
+    pa[i] = va;
+    pb[i] = vb;
+    paa[i] = va * va;
+    pbb[i] = vb * vb;
+    pab[i] = va * vb;
+  }
+}
+
 // Columns are filtered in strips of this width, so that the ring of one strip (kTaps slots x
 // kFields rows, 230 KB) stays in the core's cache: over the whole width (1.8 MB at 4096
 // pixels) the column filter waited on memory. Every output is the same sum in the same order.
@@ -132,9 +157,32 @@ struct Workspace {
   std::vector<double> ssim;     // strip width: S of one output row
 };
 
+// One image's RGBA samples: floats, or bytes read as float(v / 255.0) (ByteImage.hpp), which
+// are the floats the float image of the same file holds: the same sums either way.
+struct Source {
+  const float* floats = nullptr;
+  const std::uint8_t* bytes = nullptr;
+  int width = 0;
+  int height = 0;
+  float at(int x, int y, int c) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4 + c;
+    return floats ? floats[i] : byteValue(bytes[i]);
+  }
+  static float byteValue(std::uint8_t v) {
+    static const ByteFloats table;
+    return table.v[v];
+  }
+  struct ByteFloats {
+    float v[256];
+    ByteFloats() {
+      for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
+    }
+  };
+};
+
 struct Job {
-  const core::Image* a;
-  const core::Image* b;
+  Source a;
+  Source b;
   Weights g;
   std::vector<double>* row_sums;  // [channel][y]: sum of S over the cropped columns of row y
   std::vector<long>* row_counts;  // [y]: the pixels of row y in those sums
@@ -150,7 +198,7 @@ struct Strip {
 
 // Row-filters columns `s` of source row `y` of channel `c` into ring slot `slot`.
 void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y, int slot) {
-  const int w = job.a->width;
+  const int w = job.a.width;
   const int padded_w = s.n + 2 * kRadius;
   double* pa = ws.padded.data();
   double* pb = pa + padded_w;
@@ -159,12 +207,16 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
   double* pab = pbb + padded_w;
   const int first = s.x0 - kRadius;
   if (first >= 0 && first + padded_w <= w) {  // inside the image: no reflection
-    loadFields(job.a->pixel(first, y) + c, job.b->pixel(first, y) + c, padded_w, pa);
+    const std::size_t at = (static_cast<std::size_t>(y) * w + first) * 4 + c;
+    if (job.a.floats && job.b.floats)
+      loadFields(job.a.floats + at, job.b.floats + at, padded_w, pa);
+    else
+      loadByteFields(job.a.bytes + at, job.b.bytes + at, padded_w, pa);
   } else {
     for (int i = 0; i < padded_w; ++i) {
       const int x = reflect(first + i, w);
-      const double va = job.a->pixel(x, y)[c];
-      const double vb = job.b->pixel(x, y)[c];
+      const double va = job.a.at(x, y, c);
+      const double vb = job.b.at(x, y, c);
       pa[i] = va;
       pb[i] = vb;
       paa[i] = va * va;
@@ -183,8 +235,8 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
 // full-size intermediate. The strips of a row are taken left to right and each row's sum
 // carried from one to the next: the same additions in the same order as over the whole row.
 void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
-  const int w = job.a->width;
-  const int h = job.a->height;
+  const int w = job.a.width;
+  const int h = job.a.height;
   const int n = s.n;
   const auto slotOf = [](int j) { return ((j % kTaps) + kTaps) % kTaps; };
   for (int c = 0; c < 3; ++c) {
@@ -225,7 +277,7 @@ void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
 }
 
 void runBand(const Job& job, Workspace& ws, int y0, int y1) {
-  const int w = job.a->width;
+  const int w = job.a.width;
   for (int x0 = 0; x0 < w; x0 += kStripWidth)
     runStrip(job, ws, {x0, std::min(kStripWidth, w - x0)}, y0, y1);
 }
@@ -236,11 +288,8 @@ int threadCount(int requested, int height) {
   return std::clamp(n, 1, std::max(1, height / 32));
 }
 
-}  // namespace
-
-SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image& b,
-                                        const SsimOptions& options) {
-  requireSameSize(a, b);
+// Both sources of one kind (floats or bytes), of the same size.
+SsimResult ssimOf(const Source& a, const Source& b, const SsimOptions& options) {
   if (a.width < kSsimMinSide || a.height < kSsimMinSide)
     throw core::InputError(
         "SSIM needs images of at least " + core::sizeText(kSsimMinSide, kSsimMinSide) +
@@ -257,7 +306,7 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
         "mask size differs: " + core::sizeText(options.mask->width, options.mask->height) +
         " vs the images' " + core::sizeText(w, h));
   std::vector<long> row_counts(static_cast<std::size_t>(h), 0);
-  const Job job{&a,          &b,          gaussianWeights(),
+  const Job job{a,           b,           gaussianWeights(),
                 row_sums,    &row_counts, options.map ? result.map.data() : nullptr,
                 options.mask};
 
@@ -290,6 +339,26 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
   }
   result.ssim = (result.per_channel[0] + result.per_channel[1] + result.per_channel[2]) / 3.0;
   return result;
+}
+
+}  // namespace
+
+SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image& b,
+                                        const SsimOptions& options) {
+  requireSameSize(a, b);
+  return ssimOf({a.rgba.data(), nullptr, a.width, a.height},
+                {b.rgba.data(), nullptr, b.width, b.height}, options);
+}
+
+SsimResult structuralSimilarityDetailed(const ByteImage& a, const ByteImage& b,
+                                        const SsimOptions& options) {
+  requireSameSize(a, b);
+  return ssimOf({nullptr, a.rgba.data(), a.width, a.height},
+                {nullptr, b.rgba.data(), b.width, b.height}, options);
+}
+
+double structuralSimilarity(const ByteImage& a, const ByteImage& b, const SsimOptions& options) {
+  return structuralSimilarityDetailed(a, b, options).ssim;
 }
 
 double structuralSimilarity(const core::Image& a, const core::Image& b,

@@ -46,10 +46,15 @@ struct PixelSet {
   bool counts(std::size_t i) const { return excluded.empty() || !excluded[i]; }
 };
 
+// Left out of every pixel count, as of the over-threshold count (CompareOptions::ignoreAa).
+bool antiAliased(const compare::ErrorMap& map, std::size_t i) {
+  return map.antiAliasing && (map.flags[i] & compare::ErrorMap::kAntiAliased);
+}
+
 long countAbove(const compare::ErrorMap& map, const PixelSet& set, double threshold) {
   long n = 0;
   for (std::size_t i = 0; i < map.error.size(); ++i)
-    if (set.counts(i) && double(map.error[i]) > threshold) ++n;
+    if (set.counts(i) && double(map.error[i]) > threshold && !antiAliased(map, i)) ++n;
   return n;
 }
 
@@ -81,6 +86,10 @@ const char* outcomeName(Outcome o) {
   return "?";
 }
 
+bool judgeReadsPixels(const Tolerance& t) {
+  return t.edge_tolerance_px > 0 || t.position_radius.has_value();
+}
+
 Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Image& b,
               const Tolerance& t) {
   const compare::Metrics& m = c.metrics;
@@ -88,6 +97,8 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
   if (b.width != a.width || b.height != a.height || m.width != a.width || m.height != a.height ||
       c.errors.error.size() != n)
     throw std::invalid_argument("judge: the comparison is not of these two images");
+  if (judgeReadsPixels(t) && (a.rgba.size() != 4 * n || b.rgba.size() != 4 * n))
+    throw std::invalid_argument("judge: the tolerance needs the images' pixels");
   if (t.edge_tolerance_px > 0 && m.edge_tolerance_px != t.edge_tolerance_px)
     throw std::invalid_argument("judge: the comparison was made with edge tolerance " +
                                 std::to_string(m.edge_tolerance_px) + " px, the tolerance asks " +

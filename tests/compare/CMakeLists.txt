@@ -18,6 +18,8 @@ phongdiff_test(compare_tests
   ExrScanlineDecoderTest.cpp
   PngFastDecoderTest.cpp
   PngEncoderTest.cpp
+  ByteImageTest.cpp
+  AntiAliasingTest.cpp
   SsimLocalityTest.cpp
   ScaleIndexTest.cpp
 )

@@ -4,6 +4,7 @@
 // are made from a Comparison, never by walking the images again.
 #include <nlohmann/json.hpp>
 
+#include "phongdiff/compare/ByteImage.hpp"
 #include "phongdiff/compare/ErrorMap.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/core/Image.hpp"
@@ -19,5 +20,8 @@ struct Comparison {
 // Throws core::InputError("image sizes differ: 512x512 vs 256x256") when the sizes
 // differ, and core::InputError on bad options.
 Comparison compare(const core::Image& a, const core::Image& b, const CompareOptions& options = {});
+// The same of two 8-bit images (no triangle ids): bit for bit compare(toImage(a), toImage(b)),
+// with a quarter of the images' memory.
+Comparison compare(const ByteImage& a, const ByteImage& b, const CompareOptions& options = {});
 
 }  // namespace phongdiff::compare

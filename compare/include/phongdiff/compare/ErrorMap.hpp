@@ -20,6 +20,8 @@ struct ErrorMap {
   static constexpr std::uint8_t kMasked = 32;
   // The signed error is negative (b brighter in the channel of the error); set when `signs`.
   static constexpr std::uint8_t kNegative = 64;
+  // Over the threshold but anti-aliased in A or B (CompareOptions::ignoreAa): not counted.
+  static constexpr std::uint8_t kAntiAliased = 128;
 
   int width = 0;
   int height = 0;
@@ -32,6 +34,7 @@ struct ErrorMap {
   std::vector<float> signed_error;
   std::vector<std::uint8_t> flags;  // per pixel; may be empty (a hand-made map: nothing marked)
   bool signs = false;               // flags carry kNegative (compare() sets it)
+  bool antiAliasing = false;        // the anti-aliasing test ran (flags carry kAntiAliased)
 
   float maxError() const;  // 0 for an empty map
   // The signed errors are known: signed_error is filled, or flags with `signs`.

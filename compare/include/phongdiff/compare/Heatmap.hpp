@@ -67,6 +67,9 @@ constexpr unsigned char kNonFiniteColour[3] = {0, 80, 255};  // NaN/Inf: blue
 constexpr unsigned char kMismatchColour[3] = {0, 255, 255};  // coverage mismatch: cyan
 constexpr unsigned char kVisibilityColour[3] = {0, 255, 0};  // other triangle: green
 constexpr unsigned char kUncoveredColour[3] = {40, 40, 40};  // uncovered in both: dark grey
+// Over the threshold but anti-aliased (ErrorMap::kAntiAliased), pixelmatch's colour; it comes
+// right after NaN/Inf, and has its legend row only when the anti-aliasing test ran.
+constexpr unsigned char kAntiAliasedColour[3] = {255, 255, 0};  // yellow
 // Quantization: a dim grey ramp, log scale from kQuantizationLow (and below) to
 // kHalfStep, grey level kQuantizationGrey[0] .. kQuantizationGrey[1].
 constexpr double kQuantizationLow = 1e-7;

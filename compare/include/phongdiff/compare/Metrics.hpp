@@ -25,6 +25,10 @@ struct CompareOptions {
   // figure (and of the error map's figures: flagged ErrorMap::kMasked).
   const core::Image* mask = nullptr;
   int threads = 0;  // 0: one per hardware thread; no figure depends on it
+  // Pixels over over_threshold that are anti-aliased in either image (AntiAliasing.hpp) are
+  // left out of over_threshold_pixels, counted in Metrics::antiAliasedPixels and flagged
+  // ErrorMap::kAntiAliased.
+  bool ignoreAa = false;
 };
 
 struct Metrics {
@@ -39,6 +43,8 @@ struct Metrics {
   int edge_tolerance_px = 0;
   long excluded_pixels = 0;           // left out of `tolerant` (masked pixels not counted)
   double over_threshold = kHalfStep;  // CompareOptions::over_threshold
+  bool ignoreAa = false;              // CompareOptions::ignoreAa
+  long antiAliasedPixels = 0;         // left out of the over-threshold counts (masked ones not)
   Figures all;                        // over all pixels (but masked ones)
   Figures tolerant;                   // over the pixels not excluded; equals `all` when PX == 0
   DifferenceClasses classes;          // all pixels, sorted by the cause of their difference
@@ -51,7 +57,8 @@ struct Metrics {
   // all's Figures keys at the top level, plus width, height, identical, covered_a,
   // covered_b, masked_pixels, edge_tolerance_px, excluded_pixels, over_threshold,
   // over_threshold_percent, percentiles {p50, p90, p99, p99_9} (or null), ssim, tolerant
-  // {Figures keys} and classes {DifferenceClasses::toJson()}.
+  // {Figures keys} and classes {DifferenceClasses::toJson()}; with ignoreAa also ignore_aa
+  // (true) and anti_aliased_pixels.
   nlohmann::json toJson() const;
 };
 

@@ -15,6 +15,7 @@
 #include <array>
 #include <vector>
 
+#include "phongdiff/compare/ByteImage.hpp"
 #include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
@@ -45,6 +46,12 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
 
 // structuralSimilarityDetailed(a, b, options).ssim
 double structuralSimilarity(const core::Image& a, const core::Image& b,
+                            const SsimOptions& options = {});
+
+// The same of two 8-bit images: bit for bit the result on toImage() of them.
+SsimResult structuralSimilarityDetailed(const ByteImage& a, const ByteImage& b,
+                                        const SsimOptions& options = {});
+double structuralSimilarity(const ByteImage& a, const ByteImage& b,
                             const SsimOptions& options = {});
 
 }  // namespace phongdiff::compare

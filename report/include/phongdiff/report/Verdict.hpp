@@ -46,4 +46,9 @@ struct Verdict {
 Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Image& b,
               const Tolerance& t);
 
+// Whether judge(c, a, b, t) reads the images' pixels (for the edge tolerance's mask and the
+// position check) and not only their sizes: when it does not, a and b may be images of the
+// compared size with no pixels (a comparison made from ByteImages).
+bool judgeReadsPixels(const Tolerance& t);
+
 }  // namespace phongdiff::report
