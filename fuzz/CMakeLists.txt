@@ -10,6 +10,8 @@ add_library(phongdiff_fuzz_inputs
 )
 add_library(phongdiff::fuzz_inputs ALIAS phongdiff_fuzz_inputs)
 target_include_directories(phongdiff_fuzz_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The PNG target checks compare's fast PNG path against libpng (compare/src/PngFastDecoder.hpp).
+target_include_directories(phongdiff_fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/compare/src)
 target_compile_definitions(phongdiff_fuzz_inputs PRIVATE
   PHONGDIFF_FUZZ_SCENE_MESHES="${CMAKE_CURRENT_SOURCE_DIR}/scene_meshes")
 target_link_libraries(phongdiff_fuzz_inputs

@@ -193,6 +193,16 @@ def png_seeds():
     yield "rgb8_interlaced.png", png(9, 9, 8, 2, lambda x, y: (x * 28, y * 28, 7), interlace=1)
     gama = png_chunk(b"gAMA", struct.pack(">I", 45455)) + png_chunk(b"tEXt", b"k\0v")
     yield "rgb8_ancillary.png", png(2, 2, 8, 2, lambda x, y: (x * 255, y * 255, 0), extra=gama)
+    # Rows longer than the fast path's 16-byte steps (PngFastDecoder.hpp), runs and ramps.
+    yield "rgb8_wide.png", png(37, 10, 8, 2, lambda x, y: ((x // 4) * 25, x * y % 256, 200))
+    yield "rgba8_wide.png", png(23, 10, 8, 6, lambda x, y: (x * 11, (x // 3) * 30, y, 255 - x))
+    # The same stream cut into IDAT chunks of 7 bytes.
+    one = png(19, 6, 8, 2, lambda x, y: (x * 13, y * 40, (x * y) % 256))
+    at = one.index(b"IDAT") - 4
+    length = struct.unpack(">I", one[at:at + 4])[0]
+    stream = one[at + 8:at + 8 + length]
+    split = b"".join(png_chunk(b"IDAT", stream[i:i + 7]) for i in range(0, len(stream), 7))
+    yield "rgb8_split_idat.png", one[:at] + split + one[at + 12 + length:]
 
 
 # --- EXR (uncompressed scanlines; the attribute set every reader requires) ----------
