@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Times `phongdiff compare` (all figures, SSIM, heatmap) against OpenImageIO's idiff and
-# ImageMagick's `compare -metric PSNR` on the same two 4096x4096 float RGBA EXRs: the default
-# scene rendered with phong and with gouraud shading. The three run interleaved, REPS times
-# each, so that they share the machine's load; prints each one's median wall time and CPU time
-# (user + system, from /usr/bin/time) and the ratios. On a loaded machine the wall times
-# swing with the load; the CPU times much less, so both are printed.
+# Times `phongdiff compare A B --json M --heatmap H` (every figure, SSIM, the heatmap) against
+# other image-difference tools on the same two 4096x4096 renders of the default scene (phong
+# and gouraud shading), as float RGBA EXRs and as 8-bit RGB PNGs:
+#   EXR: OpenImageIO's idiff and ImageMagick's `compare -metric PSNR` (both needed);
+#   PNG: odiff and pixelmatch, when installed (ODIFF, PIXELMATCH: their commands; else found
+#        on PATH), ImageMagick and idiff.
+# Every tool runs once per round, all rounds interleaved (REPS of them), so that the tools share
+# the machine's load; prints per tool the median wall time, the median CPU time (user + system,
+# from /usr/bin/time) and phongdiff's time over the tool's, each ratio from this one run.
 # Usage: scripts/compare-speed.sh [BUILD_DIR] [OUT_DIR]   (REPS=5, SIZE=4096 in the environment)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,13 +19,27 @@ phongdiff=$build/app/phongdiff
 for tool in "$phongdiff" /usr/bin/idiff /usr/bin/compare /usr/bin/time; do
   [[ -x $tool ]] || { echo "compare-speed: $tool is missing" >&2; exit 2; }
 done
+odiff=${ODIFF:-$(command -v odiff || true)}
+pixelmatch=${PIXELMATCH:-$(command -v pixelmatch || true)}
 mkdir -p "$out"
-a=$out/phong_${size}.exr
-b=$out/gouraud_${size}.exr
-[[ -f $a ]] || "$phongdiff" render --shader phong --size "${size}x${size}" -o "$a"
-[[ -f $b ]] || "$phongdiff" render --shader gouraud --size "${size}x${size}" -o "$b"
+for ext in exr png; do
+  for shader in phong gouraud; do
+    f=$out/${shader}_${size}.$ext
+    [[ -f $f ]] || "$phongdiff" render --shader "$shader" --size "${size}x${size}" -o "$f"
+  done
+done
 
-timed() {  # "wall cpu" seconds of "$@"; the tools' exit codes (1 or 2: images differ) ignored
+# name|format|command with A and B for the two inputs (word-split, no quoting inside)
+rows=("phongdiff compare --json --heatmap|exr|$phongdiff compare A B --json $out/m.json --heatmap $out/h.png"
+  "idiff|exr|/usr/bin/idiff A B"
+  "ImageMagick compare -metric PSNR|exr|/usr/bin/compare -metric PSNR A B null:"
+  "phongdiff compare --json --heatmap|png|$phongdiff compare A B --json $out/m.json --heatmap $out/h.png")
+[[ -n $odiff ]] && rows+=("odiff|png|$odiff A B $out/odiff.png")
+[[ -n $pixelmatch ]] && rows+=("pixelmatch|png|$pixelmatch A B $out/pixelmatch.png")
+rows+=("ImageMagick compare -metric PSNR|png|/usr/bin/compare -metric PSNR A B null:"
+  "idiff|png|/usr/bin/idiff A B")
+
+timed() {  # "wall cpu" seconds of "$@"; the tools' exit codes (images differ) ignored
   local log
   log=$(mktemp)
   /usr/bin/time -o "$log" -f '%e %U %S' "$@" >/dev/null 2>&1 || true
@@ -30,30 +47,69 @@ timed() {  # "wall cpu" seconds of "$@"; the tools' exit codes (1 or 2: images d
   rm -f "$log"
 }
 
-declare -a tp ti tm cp ci cm
+declare -a wall cpu
 for ((i = 0; i < reps; i++)); do
-  read -r w c < <(timed "$phongdiff" compare "$a" "$b" --heatmap "$out/heatmap.png" --json "$out/metrics.json")
-  tp+=("$w"); cp+=("$c")
-  read -r w c < <(timed /usr/bin/idiff "$a" "$b")
-  ti+=("$w"); ci+=("$c")
-  read -r w c < <(timed /usr/bin/compare -metric PSNR "$a" "$b" null:)
-  tm+=("$w"); cm+=("$c")
-  echo "run $((i + 1))/$reps (wall / CPU s): phongdiff ${tp[i]} / ${cp[i]}, idiff ${ti[i]} / ${ci[i]}," \
-    "compare ${tm[i]} / ${cm[i]}" >&2
+  line="round $((i + 1))/$reps (wall / CPU s):"
+  for r in "${!rows[@]}"; do
+    IFS='|' read -r name format command <<<"${rows[r]}"
+    a=$out/phong_${size}.$format
+    b=$out/gouraud_${size}.$format
+    read -ra words <<<"${command}"
+    for w in "${!words[@]}"; do
+      [[ ${words[w]} == A ]] && words[w]=$a
+      [[ ${words[w]} == B ]] && words[w]=$b
+    done
+    read -r w c < <(timed "${words[@]}")
+    wall[r]="${wall[r]:-} $w"
+    cpu[r]="${cpu[r]:-} $c"
+    line+=" $name ($format) $w / $c;"
+  done
+  echo "$line" >&2
 done
+
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-ratio() { echo "$1 / $2" | bc -l; }
-mp=$(median "${tp[@]}") mi=$(median "${ti[@]}") mm=$(median "${tm[@]}")
-np=$(median "${cp[@]}") ni=$(median "${ci[@]}") nm=$(median "${cm[@]}")
-fastest=$(echo "if ($mi < $mm) $mi else $mm" | bc -l)
-fastestCpu=$(echo "if ($ni < $nm) $ni else $nm" | bc -l)
-echo "inputs: $a, $b (${size}x${size} float RGBA EXR, ZIP); $reps runs each, interleaved;" \
-  "$(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
-printf '| tool | median wall s | phongdiff / tool | median CPU s | phongdiff / tool |\n'
-printf '| --- | --- | --- | --- | --- |\n'
-printf '| phongdiff compare --heatmap --json | %.2f | 1 | %.2f | 1 |\n' "$mp" "$np"
-printf '| idiff | %.2f | %.2f | %.2f | %.2f |\n' "$mi" "$(ratio "$mp" "$mi")" "$ni" "$(ratio "$np" "$ni")"
-printf '| compare -metric PSNR | %.2f | %.2f | %.2f | %.2f |\n' "$mm" "$(ratio "$mp" "$mm")" "$nm" \
-  "$(ratio "$np" "$nm")"
-printf 'phongdiff / the faster of the two: wall %.2f (the goal: <= 0.5), CPU %.2f\n' \
-  "$(ratio "$mp" "$fastest")" "$(ratio "$np" "$fastestCpu")"
+echo "inputs: ${size}x${size} renders of the default scene (phong vs gouraud), float RGBA EXR" \
+  "(ZIP) and 8-bit RGB PNG; $reps rounds, interleaved; $(nproc) cores, load average" \
+  "$(cut -d' ' -f1-3 /proc/loadavg)"
+for format in exr png; do
+  printf '\n%s\n\n' "$(tr '[:lower:]' '[:upper:]' <<<"$format")"
+  printf '| tool | median wall s | phongdiff / tool | median CPU s | phongdiff / tool |\n'
+  printf '| --- | --- | --- | --- | --- |\n'
+  mw="" mc=""
+  for r in "${!rows[@]}"; do
+    IFS='|' read -r name f _ <<<"${rows[r]}"
+    [[ $f == "$format" && $name == phongdiff* ]] || continue
+    # shellcheck disable=SC2086
+    mw=$(median ${wall[r]}) mc=$(median ${cpu[r]})
+  done
+  for r in "${!rows[@]}"; do
+    IFS='|' read -r name f _ <<<"${rows[r]}"
+    [[ $f == "$format" ]] || continue
+    # shellcheck disable=SC2086
+    w=$(median ${wall[r]}) c=$(median ${cpu[r]})
+    printf '| %s | %.2f | %.2f | %.2f | %.2f |\n' "$name" "$w" "$(echo "$mw / $w" | bc -l)" "$c" \
+      "$(echo "$mc / $c" | bc -l)"
+  done
+done
+
+# The goals (docs/compare-speed.md): EXR at most half the faster of idiff and ImageMagick, PNG
+# at most odiff's time; wall times of this run.
+ratioTo() {  # FORMAT NAME...: phongdiff's median wall over the fastest named tool's
+  local format=$1 best="" mine=""
+  shift
+  for r in "${!rows[@]}"; do
+    IFS='|' read -r name f _ <<<"${rows[r]}"
+    [[ $f == "$format" ]] || continue
+    # shellcheck disable=SC2086
+    local w
+    w=$(median ${wall[r]})
+    [[ $name == phongdiff* ]] && mine=$w
+    for want in "$@"; do
+      [[ $name == "$want" ]] && { [[ -z $best ]] || (($(echo "$w < $best" | bc -l))); } && best=$w
+    done
+  done
+  [[ -n $best ]] && printf '%.2f' "$(echo "$mine / $best" | bc -l)" || printf 'n/a'
+}
+echo
+echo "EXR: phongdiff / the faster of idiff and ImageMagick: $(ratioTo exr idiff "ImageMagick compare -metric PSNR") (goal <= 0.5)"
+echo "PNG: phongdiff / odiff: $(ratioTo png odiff) (goal <= 1.0)"

@@ -310,7 +310,12 @@ SsimResult ssimOf(const Source& a, const Source& b, const SsimOptions& options) 
                 row_sums,    &row_counts, options.map ? result.map.data() : nullptr,
                 options.mask};
 
+  // Bands of at least kBandRows rows taken in turn by `n` threads: a thread that loses its core
+  // to another process holds up one band, not half the image. Each band re-filters 2 kRadius
+  // rows (4% at 256); the sums do not depend on the split.
+  constexpr int kBandRows = 256;
   const int n = threadCount(options.threads, h);
+  const int bands = std::max(n, h / kBandRows);
   std::vector<Workspace> workspaces(static_cast<std::size_t>(n));
   for (Workspace& ws : workspaces) {
     const int strip = std::min(kStripWidth, w);
@@ -319,11 +324,11 @@ SsimResult ssimOf(const Source& a, const Source& b, const SsimOptions& options) 
     ws.moments.resize(static_cast<std::size_t>(kFields) * strip);
     ws.ssim.resize(static_cast<std::size_t>(strip));
   }
-  const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / n); };
+  const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / bands); };
   core::forEachBand(
-      n,
-      [&](int i) {
-        runBand(job, workspaces[static_cast<std::size_t>(i)], bandStart(i), bandStart(i + 1));
+      bands,
+      [&](int i, int worker) {
+        runBand(job, workspaces[static_cast<std::size_t>(worker)], bandStart(i), bandStart(i + 1));
       },
       n);
 
