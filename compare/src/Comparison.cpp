@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "AntiAliasing.hpp"
@@ -82,6 +83,19 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       const float* pa = la;
       const float* pb = lb;
       if constexpr (kBytes) {
+        // Equal bytes: what the steps below give an equal pixel, without them (most pixels
+        // of two screenshots). Bytes are never masked here: the mask is a float image.
+        if (!mask && std::memcmp(w.bytesA + 4 * i, w.bytesB + 4 * i, 4) == 0) {
+          const bool both = table.v[w.bytesA[4 * i + 3]] > 0.5f;
+          w.map.error[i] = 0.0f;
+          w.map.flags[i] = both ? ErrorMap::kCoveredA | ErrorMap::kCoveredB : 0;
+          sums.covered_a += both;
+          sums.covered_b += both;
+          histogram.add(0.0f);
+          (both ? sums.equal_covered : sums.classes[static_cast<int>(PixelClass::kEqual)])
+              .addEqual();
+          continue;
+        }
         for (int c = 0; c < 4; ++c) {
           la[c] = table.v[w.bytesA[4 * i + c]];
           lb[c] = table.v[w.bytesB[4 * i + c]];
@@ -94,8 +108,13 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       s.max = 0.0;
       int worst = 0;
       for (int c = 0; c < 3; ++c) {
-        s.error[c] = channelError(pa[c], pb[c]);
-        s.signed_[c] = channelSignedError(pa[c], pb[c]);
+        if constexpr (kBytes) {  // finite: channelError's and channelSignedError's values
+          s.signed_[c] = static_cast<double>(pa[c]) - static_cast<double>(pb[c]);
+          s.error[c] = std::fabs(s.signed_[c]);
+        } else {
+          s.error[c] = channelError(pa[c], pb[c]);
+          s.signed_[c] = channelSignedError(pa[c], pb[c]);
+        }
         if (s.error[c] > s.max) {
           s.max = s.error[c];
           worst = c;
@@ -103,7 +122,7 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       }
       const bool ca = covered(pa), cb = covered(pb);
       s.mismatch = ca != cb;
-      s.non_finite = !pixelFinite(pa) || !pixelFinite(pb);
+      s.non_finite = !kBytes && (!pixelFinite(pa) || !pixelFinite(pb));
       s.over_threshold = s.max > threshold;
       const bool other_triangle = w.ids && w.idsA[i] != w.idsB[i];
       const PixelClass k = classify(ca, cb, other_triangle, s.max);
