@@ -26,12 +26,15 @@ std::optional<ByteImage> readByteImage(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw core::InputError(path, "", "is a directory, expected a PNG or EXR file");
-  // The signature first: an EXR is not mapped twice.
+  // The signature first, of a regular file only (a FIFO would block; MappedFile refuses it):
+  // an EXR is not mapped twice.
   static constexpr char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-  char head[8] = {};
-  std::ifstream in(path, std::ios::binary);
-  if (in && in.read(head, sizeof head) && std::memcmp(head, kPng, sizeof head) != 0)
-    return std::nullopt;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    char head[8] = {};
+    std::ifstream in(path, std::ios::binary);
+    if (in && in.read(head, sizeof head) && std::memcmp(head, kPng, sizeof head) != 0)
+      return std::nullopt;
+  }
   const MappedFile file(path);  // its errors are readImage's
   return decodePngFastBytes(file.bytes(), path);
 }

@@ -4,6 +4,7 @@
 #include "phongdiff/compare/ByteImage.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstring>
 #include <random>
@@ -12,6 +13,7 @@
 #include "phongdiff/compare/ComparisonInputs.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/StructuralSimilarity.hpp"
+#include "phongdiff/core/InputError.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::compare {
@@ -75,6 +77,14 @@ TEST(ByteImage, ReadIsReadImageOfTheSameFile) {
   EXPECT_EQ(toImage(*bytes).rgba, readImage(dir.file("x.png")).rgba);
   writeImage(dir.file("x.exr"), opaque);
   EXPECT_FALSE(readByteImage(dir.file("x.exr")).has_value());
+}
+
+// A FIFO is refused as readImage refuses it, at once (opening it to read would wait for a
+// writer).
+TEST(ByteImage, FifoIsRefusedWithoutWaiting) {
+  test::TempDir dir;
+  ASSERT_EQ(::mkfifo(dir.file("pipe.png").c_str(), 0600), 0);
+  EXPECT_THROW((void)readByteImage(dir.file("pipe.png")), core::InputError);
 }
 
 TEST(ByteImage, InputsAreBytesOnlyWhenBothFilesArePngsAndNoFloatsAreAsked) {
