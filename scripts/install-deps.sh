@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang-format
+  clang-tidy  # the naming check of CONTRIBUTING.md (scripts/lint.sh)
   libosmesa6-dev python3-glad
   libglm-dev
   # Three OpenCV modules, not libopencv-dev, which pulls in all of them (cmake/OpenCVModules.cmake)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, build, run every test; then the same tests
 # again in the sanitizer build (clang, -fsanitize=address,undefined), which also holds
-# the fuzz targets; then a brief run of the fuzzers. Each phase prints its time.
+# the fuzz targets, after the lint of that tree; then a brief run of the fuzzers. Each
+# phase prints its time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -30,6 +31,10 @@ BUILD_DIR="$root/build-sanitize" "$root/scripts/build.sh" -DCMAKE_C_COMPILER=cla
   -DCMAKE_CXX_COMPILER=clang++ -DPHONGDIFF_SANITIZE=ON -DPHONGDIFF_FUZZ=ON \
   -DPHONGDIFF_BUILD_BENCH=OFF
 phase "sanitizer build"
+# The convention (CONTRIBUTING.md): clang-format, and clang-tidy's naming check on the
+# libraries, with the compile commands of the clang tree just built.
+BUILD_DIR="$root/build-sanitize" "$root/scripts/lint.sh"
+phase "lint"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0:use_tls=0 \

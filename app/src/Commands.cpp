@@ -154,11 +154,10 @@ int runCompare(const CompareArgs& args) {
     (void)compare::heatmapLayout(a.width, a.height, args.pictures);
   std::optional<core::Image> mask;
   if (!args.mask.empty()) mask = compare::readImage(args.mask);
-  const compare::Comparison c =
-      compare::compare(a, b,
-                       {.edge_tolerance_px = args.tolerance.edge_tolerance_px,
-                        .over_threshold = args.overThreshold,
-                        .mask = mask ? &*mask : nullptr});
+  const compare::Comparison c = compare::compare(a, b,
+                                                 {.edgeTolerancePx = args.tolerance.edgeTolerancePx,
+                                                  .overThreshold = args.overThreshold,
+                                                  .mask = mask ? &*mask : nullptr});
   std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), bName.c_str(), a.width,
               a.height);
   printSummary(c);
@@ -204,8 +203,8 @@ int runCheck(const CheckArgs& args) {
   requireThreeRendererRun(s, "check", false);
   const TimedRender sw = renderWith("software", s, args.render);
   const TimedRender ref = renderWith("gl", s, args.render);
-  const compare::Comparison c = compare::compare(
-      sw.image, ref.image, {.edge_tolerance_px = args.tolerance.edge_tolerance_px});
+  const compare::Comparison c =
+      compare::compare(sw.image, ref.image, {.edgeTolerancePx = args.tolerance.edgeTolerancePx});
   const compare::Metrics& m = c.metrics;
   // Ground truth for the model: which of the two is closer to it.
   const TimedRender exact = renderWith("oracle", s, args.render);
@@ -247,8 +246,8 @@ int runCheck(const CheckArgs& args) {
         compare::explainLine(*worst, explainCommand(args.render, worst->x, worst->y)).c_str());
   const auto vsExact = [](const compare::Metrics& e) {
     char buf[64];
-    if (!e.all.psnr_db) return std::string("equal");
-    std::snprintf(buf, sizeof buf, "%.2f dB (max %.3g)", *e.all.psnr_db, e.all.max_abs_error);
+    if (!e.all.psnrDb) return std::string("equal");
+    std::snprintf(buf, sizeof buf, "%.2f dB (max %.3g)", *e.all.psnrDb, e.all.maxAbsError);
     return std::string(buf);
   };
   std::printf("  vs the exact model (oracle): software %s, GL %s\n", vsExact(swExact).c_str(),

@@ -27,7 +27,7 @@ struct CompareArgs {
   std::optional<RenderArgs> reference;
   std::string json, heatmap;
   std::string mask;  // --mask: pixels to ignore (R > 0.5)
-  double overThreshold = compare::CompareOptions{}.over_threshold;  // --over-threshold
+  double overThreshold = compare::CompareOptions{}.overThreshold;  // --over-threshold
   report::Tolerance tolerance;       // what the comparison must meet (docs/verdicts.md)
   std::string outDir;                // --out: the picture set (compare::writeComparisonPictures)
   compare::HeatmapOptions pictures;  // --colormap, --scale, --crop, --zoom

@@ -35,8 +35,8 @@ void printRow(std::size_t rank, const diagnose::VariantResult& r) {
   const compare::DifferenceClasses& c = r.metrics.classes;
   std::printf("  %4zu  %-30s %10s %8.1f%% %9ld %9ld %9ld\n", rank, r.variant.name().c_str(),
               diagnose::psnrText(r.metrics).c_str(), 100.0 * r.score.matchedShare,
-              c.coverage.over_threshold_pixels, c.shading.over_threshold_pixels,
-              c.background.over_threshold_pixels);
+              c.coverage.overThresholdPixels, c.shading.overThresholdPixels,
+              c.background.overThresholdPixels);
 }
 
 void printRanking(const diagnose::Diagnosis& d) {
@@ -72,13 +72,13 @@ void printTies(const diagnose::Diagnosis& d) {
 
 void printResidual(const diagnose::Diagnosis& d, const std::string& outDir) {
   const compare::Figures& f = d.residual.metrics.all;
-  const long differing = f.over_threshold_pixels;  // the residual's threshold is 1/255
+  const long differing = f.overThresholdPixels;  // the residual's threshold is 1/255
   const double share = f.pixels > 0 ? 100.0 * double(differing) / double(f.pixels) : 0.0;
   std::printf("residual after %s: %ld pixel%s (%.2f%%) differ%s by more than 1/255",
               d.best().variant.name().c_str(), differing, differing == 1 ? "" : "s", share,
               differing == 1 ? "s" : "");
-  if (f.max_abs_error_channel >= 0)
-    std::printf(", max %.3g at (%d, %d)", f.max_abs_error, f.max_abs_error_x, f.max_abs_error_y);
+  if (f.maxAbsErrorChannel >= 0)
+    std::printf(", max %.3g at (%d, %d)", f.maxAbsError, f.maxAbsErrorX, f.maxAbsErrorY);
   if (!outDir.empty()) std::printf("; heatmap %s/residual.png", outDir.c_str());
   std::printf("\n");
 }

@@ -15,9 +15,9 @@ int runRegress(const RegressArgs& args, const std::string& program) {
   report::RegressOptions o;
   o.suite = args.suite;
   o.out = args.out;
-  o.update = args.update          ? report::GoldenUpdate::kFailing
-             : args.updateMissing ? report::GoldenUpdate::kMissing
-                                  : report::GoldenUpdate::kNone;
+  o.update = args.update          ? report::GoldenUpdate::Failing
+             : args.updateMissing ? report::GoldenUpdate::Missing
+                                  : report::GoldenUpdate::None;
   if (!args.shard.empty()) o.shard = report::Shard::parse(args.shard);
   o.caseName = args.caseName;
   o.version = PHONGDIFF_VERSION;

@@ -230,14 +230,14 @@ report::Tolerance toleranceFrom(const ToleranceWords& w, const report::Tolerance
   if (w.hardfail) t.hardfail = w.hardfail;
   if (w.warn) t.warn = w.warn;
   if (w.warnpercent) t.warnpercent = *w.warnpercent;
-  if (w.maxBadPixels) t.max_bad_pixels = w.maxBadPixels;
-  if (w.badThreshold) t.bad_threshold = *w.badThreshold;
-  if (w.positionRadius) t.position_radius = w.positionRadius;
-  if (w.positionThreshold) t.position_threshold = *w.positionThreshold;
-  if (w.minPsnrDb) t.min_psnr_db = w.minPsnrDb;
-  if (w.maxError) t.max_error = w.maxError;
-  if (w.maxCoverageMismatch) t.max_coverage_mismatch = w.maxCoverageMismatch;
-  if (w.edgeTolerancePx) t.edge_tolerance_px = *w.edgeTolerancePx;
+  if (w.maxBadPixels) t.maxBadPixels = w.maxBadPixels;
+  if (w.badThreshold) t.badThreshold = *w.badThreshold;
+  if (w.positionRadius) t.positionRadius = w.positionRadius;
+  if (w.positionThreshold) t.positionThreshold = *w.positionThreshold;
+  if (w.minPsnrDb) t.minPsnrDb = w.minPsnrDb;
+  if (w.maxError) t.maxError = w.maxError;
+  if (w.maxCoverageMismatch) t.maxCoverageMismatch = w.maxCoverageMismatch;
+  if (w.edgeTolerancePx) t.edgeTolerancePx = *w.edgeTolerancePx;
   return t;
 }
 
@@ -467,8 +467,8 @@ int run(int argc, char** argv) {
   applyCommonWords(checkCommon);
   applyRenderWords(check.render, checkWords);
   report::Tolerance checkDefault;
-  checkDefault.min_psnr_db = 50.0;
-  checkDefault.max_coverage_mismatch = 0.001;
+  checkDefault.minPsnrDb = 50.0;
+  checkDefault.maxCoverageMismatch = 0.001;
   check.tolerance = toleranceFrom(checkTolerance, checkDefault);
   check.pictures = app::applyPictureWords(checkPictures);
   return app::runCheck(check);

@@ -416,18 +416,18 @@ std::array<Rgb8, 256> toRgb8(const float (&data)[256][3]) {
 }  // namespace
 
 const std::array<Rgb8, 256>& colormapTable(Colormap map) {
-  static const std::array<Rgb8, 256> magma = toRgb8(kMagma);
-  static const std::array<Rgb8, 256> viridis = toRgb8(kViridis);
-  static const std::array<Rgb8, 256> turbo = toRgb8(kTurbo);
+  static const std::array<Rgb8, 256> kMagma8 = toRgb8(kMagma);
+  static const std::array<Rgb8, 256> kViridis8 = toRgb8(kViridis);
+  static const std::array<Rgb8, 256> kTurbo8 = toRgb8(kTurbo);
   switch (map) {
-    case Colormap::kViridis:
-      return viridis;
-    case Colormap::kTurbo:
-      return turbo;
-    case Colormap::kMagma:
+    case Colormap::Viridis:
+      return kViridis8;
+    case Colormap::Turbo:
+      return kTurbo8;
+    case Colormap::Magma:
       break;
   }
-  return magma;
+  return kMagma8;
 }
 
 Rgb8 colormapColour(Colormap map, double t) {
@@ -437,18 +437,18 @@ Rgb8 colormapColour(Colormap map, double t) {
 
 const char* colormapName(Colormap map) {
   switch (map) {
-    case Colormap::kViridis:
+    case Colormap::Viridis:
       return "viridis";
-    case Colormap::kTurbo:
+    case Colormap::Turbo:
       return "turbo";
-    case Colormap::kMagma:
+    case Colormap::Magma:
       break;
   }
   return "magma";
 }
 
 std::optional<Colormap> colormapFromName(const std::string& name) {
-  for (Colormap m : {Colormap::kMagma, Colormap::kViridis, Colormap::kTurbo})
+  for (Colormap m : {Colormap::Magma, Colormap::Viridis, Colormap::Turbo})
     if (name == colormapName(m)) return m;
   return std::nullopt;
 }

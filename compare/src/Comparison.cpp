@@ -26,9 +26,9 @@ constexpr int kBandRows = 16;
 // join same_triangle and covered_both.
 struct BandSums {
   FigureAccumulator classes[kPixelClassCount];
-  FigureAccumulator equal_covered;
+  FigureAccumulator equalCovered;
   FigureAccumulator tolerant;
-  long covered_a = 0, covered_b = 0, masked = 0, excluded = 0;
+  long coveredA = 0, coveredB = 0, masked = 0, excluded = 0;
 };
 
 struct Walk {
@@ -45,7 +45,7 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
   const int y0 = band * kBandRows;
   const int y1 = std::min(w.a.height, y0 + kBandRows);
   const float* mask = w.options.mask ? w.options.mask->rgba.data() : nullptr;
-  const double threshold = w.options.over_threshold;
+  const double threshold = w.options.overThreshold;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * width + x;
@@ -56,7 +56,7 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       int worst = 0;
       for (int c = 0; c < 3; ++c) {
         s.error[c] = channelError(pa[c], pb[c]);
-        s.signed_[c] = channelSignedError(pa[c], pb[c]);
+        s.signedError[c] = channelSignedError(pa[c], pb[c]);
         if (s.error[c] > s.max) {
           s.max = s.error[c];
           worst = c;
@@ -64,21 +64,21 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       }
       const bool ca = covered(pa), cb = covered(pb);
       s.mismatch = ca != cb;
-      s.non_finite = !pixelFinite(pa) || !pixelFinite(pb);
-      s.over_threshold = s.max > threshold;
-      const bool other_triangle = w.ids && w.a.primitive[i] != w.b.primitive[i];
-      const PixelClass k = classify(ca, cb, other_triangle, s.max);
+      s.nonFinite = !pixelFinite(pa) || !pixelFinite(pb);
+      s.overThreshold = s.max > threshold;
+      const bool otherTriangle = w.ids && w.a.primitive[i] != w.b.primitive[i];
+      const PixelClass k = classify(ca, cb, otherTriangle, s.max);
       const bool masked = mask && mask[4 * i] > 0.5f;
 
       const float e = static_cast<float>(s.max);
       w.map.error[i] = e;
-      // |signed_[worst]| is s.max (both in double, rounded alike): the sign is all it adds.
-      std::uint8_t f = s.signed_[worst] < 0.0 ? ErrorMap::kNegative : 0;
+      // |signedError[worst]| is s.max (both in double, rounded alike): the sign is all it adds.
+      std::uint8_t f = s.signedError[worst] < 0.0 ? ErrorMap::kNegative : 0;
       if (ca) f |= ErrorMap::kCoveredA;
       if (cb) f |= ErrorMap::kCoveredB;
-      if (s.non_finite) f |= ErrorMap::kNonFinite;
-      if (k == PixelClass::kVisibility) f |= ErrorMap::kVisibility;
-      if (k == PixelClass::kQuantization) f |= ErrorMap::kQuantization;
+      if (s.nonFinite) f |= ErrorMap::kNonFinite;
+      if (k == PixelClass::Visibility) f |= ErrorMap::kVisibility;
+      if (k == PixelClass::Quantization) f |= ErrorMap::kQuantization;
       if (masked) f |= ErrorMap::kMasked;
       w.map.flags[i] = f;
 
@@ -86,13 +86,13 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
         ++sums.masked;
         continue;
       }
-      sums.covered_a += ca;
-      sums.covered_b += cb;
+      sums.coveredA += ca;
+      sums.coveredB += cb;
       histogram.add(e);
       // Most pixels of two renders are equal: they add nothing but their count.
-      const bool plain = s.max == 0.0 && !s.non_finite && !s.mismatch;
+      const bool plain = s.max == 0.0 && !s.nonFinite && !s.mismatch;
       FigureAccumulator& target =
-          k == PixelClass::kEqual && ca ? sums.equal_covered : sums.classes[static_cast<int>(k)];
+          k == PixelClass::Equal && ca ? sums.equalCovered : sums.classes[static_cast<int>(k)];
       plain ? target.addEqual() : target.add(x, y, s);
       if (!w.excluded.empty()) {
         if (w.excluded[i])
@@ -106,12 +106,12 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
 
 void validate(const core::Image& a, const core::Image& b, const CompareOptions& options) {
   requireSameSize(a, b);
-  if (options.edge_tolerance_px < 0)
+  if (options.edgeTolerancePx < 0)
     throw core::InputError("edge tolerance: expected a pixel count >= 0, got " +
-                           std::to_string(options.edge_tolerance_px));
-  if (!std::isfinite(options.over_threshold) || options.over_threshold < 0.0)
+                           std::to_string(options.edgeTolerancePx));
+  if (!std::isfinite(options.overThreshold) || options.overThreshold < 0.0)
     throw core::InputError("over-threshold: expected a finite error >= 0, got " +
-                           std::to_string(options.over_threshold));
+                           std::to_string(options.overThreshold));
   if (const core::Image* m = options.mask) {
     if (m->width < 0 || m->height < 0 ||
         m->rgba.size() != static_cast<std::size_t>(m->width) * m->height * 4)
@@ -126,7 +126,7 @@ void validate(const core::Image& a, const core::Image& b, const CompareOptions& 
 
 Comparison compare(const core::Image& a, const core::Image& b, const CompareOptions& options) {
   validate(a, b, options);
-  const int px = options.edge_tolerance_px;
+  const int px = options.edgeTolerancePx;
   const std::vector<std::uint8_t> excluded =
       px > 0 ? edgeExclusionMask(a, b, px) : std::vector<std::uint8_t>{};
 
@@ -157,55 +157,55 @@ Comparison compare(const core::Image& a, const core::Image& b, const CompareOpti
   BandSums total;
   for (const BandSums& s : sums) {
     for (int k = 0; k < kPixelClassCount; ++k) total.classes[k].merge(s.classes[k]);
-    total.equal_covered.merge(s.equal_covered);
+    total.equalCovered.merge(s.equalCovered);
     total.tolerant.merge(s.tolerant);
-    total.covered_a += s.covered_a;
-    total.covered_b += s.covered_b;
+    total.coveredA += s.coveredA;
+    total.coveredB += s.coveredB;
     total.masked += s.masked;
     total.excluded += s.excluded;
   }
   const auto classSum = [&](PixelClass k) -> const FigureAccumulator& {
     return total.classes[static_cast<int>(k)];
   };
-  FigureAccumulator equal = classSum(PixelClass::kEqual);
-  equal.merge(total.equal_covered);
+  FigureAccumulator equal = classSum(PixelClass::Equal);
+  equal.merge(total.equalCovered);
   FigureAccumulator all;
   for (int k = 0; k < kPixelClassCount; ++k)
-    all.merge(k == static_cast<int>(PixelClass::kEqual) ? equal : total.classes[k]);
-  FigureAccumulator covered_both = classSum(PixelClass::kVisibility);
-  covered_both.merge(classSum(PixelClass::kShading));
-  covered_both.merge(classSum(PixelClass::kQuantization));
-  covered_both.merge(total.equal_covered);
+    all.merge(k == static_cast<int>(PixelClass::Equal) ? equal : total.classes[k]);
+  FigureAccumulator coveredBoth = classSum(PixelClass::Visibility);
+  coveredBoth.merge(classSum(PixelClass::Shading));
+  coveredBoth.merge(classSum(PixelClass::Quantization));
+  coveredBoth.merge(total.equalCovered);
   // Without ids the same triangle is not known: no pixel is counted as such.
-  FigureAccumulator same_triangle;
+  FigureAccumulator sameTriangle;
   if (map.ids) {
-    same_triangle.merge(classSum(PixelClass::kShading));
-    same_triangle.merge(classSum(PixelClass::kQuantization));
-    same_triangle.merge(total.equal_covered);
+    sameTriangle.merge(classSum(PixelClass::Shading));
+    sameTriangle.merge(classSum(PixelClass::Quantization));
+    sameTriangle.merge(total.equalCovered);
   }
 
   Metrics& m = result.metrics;
   m.width = a.width;
   m.height = a.height;
   m.all = all.finish();
-  m.identical = m.all.mse == 0.0 && m.all.coverage_mismatch == 0 && m.all.non_finite == 0;
-  m.covered_a = total.covered_a;
-  m.covered_b = total.covered_b;
-  m.masked_pixels = total.masked;
-  m.edge_tolerance_px = px;
-  m.excluded_pixels = total.excluded;
-  m.over_threshold = options.over_threshold;
+  m.identical = m.all.mse == 0.0 && m.all.coverageMismatch == 0 && m.all.nonFinite == 0;
+  m.coveredA = total.coveredA;
+  m.coveredB = total.coveredB;
+  m.maskedPixels = total.masked;
+  m.edgeTolerancePx = px;
+  m.excludedPixels = total.excluded;
+  m.overThreshold = options.overThreshold;
   m.tolerant = px > 0 ? total.tolerant.finish() : m.all;
   DifferenceClasses& d = m.classes;
   d.ids = map.ids;
-  d.coverage = classSum(PixelClass::kCoverage).finish();
-  d.visibility = classSum(PixelClass::kVisibility).finish();
-  d.shading = classSum(PixelClass::kShading).finish();
-  d.quantization = classSum(PixelClass::kQuantization).finish();
-  d.background = classSum(PixelClass::kBackground).finish();
+  d.coverage = classSum(PixelClass::Coverage).finish();
+  d.visibility = classSum(PixelClass::Visibility).finish();
+  d.shading = classSum(PixelClass::Shading).finish();
+  d.quantization = classSum(PixelClass::Quantization).finish();
+  d.background = classSum(PixelClass::Background).finish();
   d.equal = equal.finish();
-  d.same_triangle = same_triangle.finish();
-  d.covered_both = covered_both.finish();
+  d.sameTriangle = sameTriangle.finish();
+  d.coveredBoth = coveredBoth.finish();
 
   if (m.all.pixels > 0) {
     for (std::size_t t = 1; t < histograms.size(); ++t) histograms[0].merge(histograms[t]);

@@ -9,9 +9,9 @@
 namespace phongdiff::compare {
 
 const std::vector<std::string>& comparisonPictureNames() {
-  static const std::vector<std::string> names = {"a.png", "b.png", "heatmap.png", "signed.png",
-                                                 "summary.png"};
-  return names;
+  static const std::vector<std::string> kNames = {"a.png", "b.png", "heatmap.png", "signed.png",
+                                                  "summary.png"};
+  return kNames;
 }
 
 void writeComparisonPictures(const core::OutputDirectory& out, const core::Image& a,

@@ -20,17 +20,17 @@ PixelClass classifyPixel(const core::Image& a, const core::Image& b, int x, int 
 
 const Figures& DifferenceClasses::of(PixelClass c) const {
   switch (c) {
-    case PixelClass::kCoverage:
+    case PixelClass::Coverage:
       return coverage;
-    case PixelClass::kVisibility:
+    case PixelClass::Visibility:
       return visibility;
-    case PixelClass::kShading:
+    case PixelClass::Shading:
       return shading;
-    case PixelClass::kQuantization:
+    case PixelClass::Quantization:
       return quantization;
-    case PixelClass::kBackground:
+    case PixelClass::Background:
       return background;
-    case PixelClass::kEqual:
+    case PixelClass::Equal:
       break;
   }
   return equal;
@@ -45,8 +45,8 @@ nlohmann::json DifferenceClasses::toJson() const {
   j["quantization"] = quantization.toJson();
   j["background"] = background.toJson();
   j["equal"] = equal.toJson();
-  j["same_triangle"] = ids ? same_triangle.toJson() : nlohmann::json(nullptr);
-  j["covered_both"] = covered_both.toJson();
+  j["same_triangle"] = ids ? sameTriangle.toJson() : nlohmann::json(nullptr);
+  j["covered_both"] = coveredBoth.toJson();
   if (!ids)
     j["note"] =
         "no triangle ids in one or both images: visibility differences are counted under "

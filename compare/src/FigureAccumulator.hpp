@@ -11,12 +11,12 @@ namespace phongdiff::compare {
 
 // One pixel's errors, as every figure needs them.
 struct PixelSample {
-  double error[3];    // channelError per R, G, B
-  double signed_[3];  // channelSignedError per R, G, B
-  double max;         // max of error
-  bool mismatch;      // covered in one image only
-  bool non_finite;    // a NaN/Inf in a or b
-  bool over_threshold;
+  double error[3];        // channelError per R, G, B
+  double signedError[3];  // channelSignedError per R, G, B
+  double max;             // max of error
+  bool mismatch;          // covered in one image only
+  bool nonFinite;         // a NaN/Inf in a or b
+  bool overThreshold;
 };
 
 class FigureAccumulator {
@@ -24,25 +24,25 @@ class FigureAccumulator {
   void add(int x, int y, const PixelSample& s) {
     ++pixels_;
     for (int c = 0; c < 3; ++c) {
-      sum_sq_[c] += s.error[c] * s.error[c];
-      sum_abs_[c] += s.error[c];
-      sum_signed_[c] += s.signed_[c];
+      sumSq_[c] += s.error[c] * s.error[c];
+      sumAbs_[c] += s.error[c];
+      sumSigned_[c] += s.signedError[c];
       max_[c] = std::max(max_[c], s.error[c]);
     }
     // Strictly greater: the first pixel in row-major order, then the first channel, wins.
-    if (s.max > max_all_) {
-      max_all_ = s.max;
-      max_x_ = x;
-      max_y_ = y;
-      max_c_ = s.error[0] == s.max ? 0 : s.error[1] == s.max ? 1 : 2;
+    if (s.max > maxAll_) {
+      maxAll_ = s.max;
+      maxX_ = x;
+      maxY_ = y;
+      maxC_ = s.error[0] == s.max ? 0 : s.error[1] == s.max ? 1 : 2;
     }
     if (s.max > 0.0) {
       ++differing_;
-      if (s.signed_[0] + s.signed_[1] + s.signed_[2] > 0.0) ++a_brighter_;
+      if (s.signedError[0] + s.signedError[1] + s.signedError[2] > 0.0) ++aBrighter_;
     }
     if (s.mismatch) ++mismatch_;
-    if (s.non_finite) ++non_finite_;
-    if (s.over_threshold) ++over_threshold_;
+    if (s.nonFinite) ++nonFinite_;
+    if (s.overThreshold) ++overThreshold_;
   }
 
   // Only the pixel count: a pixel with zero error and nothing to flag adds nothing else.
@@ -53,23 +53,23 @@ class FigureAccumulator {
   void merge(const FigureAccumulator& other) {
     pixels_ += other.pixels_;
     for (int c = 0; c < 3; ++c) {
-      sum_sq_[c] += other.sum_sq_[c];
-      sum_abs_[c] += other.sum_abs_[c];
-      sum_signed_[c] += other.sum_signed_[c];
+      sumSq_[c] += other.sumSq_[c];
+      sumAbs_[c] += other.sumAbs_[c];
+      sumSigned_[c] += other.sumSigned_[c];
       max_[c] = std::max(max_[c], other.max_[c]);
     }
-    if (other.max_all_ > max_all_ ||
-        (other.max_all_ == max_all_ && other.max_c_ >= 0 && before(other, *this))) {
-      max_all_ = other.max_all_;
-      max_x_ = other.max_x_;
-      max_y_ = other.max_y_;
-      max_c_ = other.max_c_;
+    if (other.maxAll_ > maxAll_ ||
+        (other.maxAll_ == maxAll_ && other.maxC_ >= 0 && before(other, *this))) {
+      maxAll_ = other.maxAll_;
+      maxX_ = other.maxX_;
+      maxY_ = other.maxY_;
+      maxC_ = other.maxC_;
     }
     differing_ += other.differing_;
-    a_brighter_ += other.a_brighter_;
+    aBrighter_ += other.aBrighter_;
     mismatch_ += other.mismatch_;
-    non_finite_ += other.non_finite_;
-    over_threshold_ += other.over_threshold_;
+    nonFinite_ += other.nonFinite_;
+    overThreshold_ += other.overThreshold_;
   }
 
   Figures finish() const {
@@ -78,31 +78,31 @@ class FigureAccumulator {
     const double n = pixels_ > 0 ? static_cast<double>(pixels_) : 1.0;
     double sq = 0.0, abs = 0.0, sgn = 0.0;
     for (int c = 0; c < 3; ++c) {
-      ChannelMetrics& m = f.per_channel[c];
-      m.mse = sum_sq_[c] / n;
+      ChannelMetrics& m = f.perChannel[c];
+      m.mse = sumSq_[c] / n;
       m.rmse = std::sqrt(m.mse);
-      m.psnr_db = psnr(m.mse);
-      m.max_abs_error = max_[c];
-      m.mean_abs_error = sum_abs_[c] / n;
-      m.mean_signed_error = sum_signed_[c] / n;
-      sq += sum_sq_[c];
-      abs += sum_abs_[c];
-      sgn += sum_signed_[c];
+      m.psnrDb = psnr(m.mse);
+      m.maxAbsError = max_[c];
+      m.meanAbsError = sumAbs_[c] / n;
+      m.meanSignedError = sumSigned_[c] / n;
+      sq += sumSq_[c];
+      abs += sumAbs_[c];
+      sgn += sumSigned_[c];
     }
     f.mse = sq / (3.0 * n);
     f.rmse = std::sqrt(f.mse);
-    f.psnr_db = psnr(f.mse);
-    f.max_abs_error = max_all_;
-    f.max_abs_error_x = max_x_;
-    f.max_abs_error_y = max_y_;
-    f.max_abs_error_channel = max_c_;
-    f.mean_abs_error = abs / (3.0 * n);
-    f.mean_signed_error = sgn / (3.0 * n);
-    f.coverage_mismatch = mismatch_;
-    f.non_finite = non_finite_;
-    f.differing_pixels = differing_;
-    f.a_brighter_pixels = a_brighter_;
-    f.over_threshold_pixels = over_threshold_;
+    f.psnrDb = psnr(f.mse);
+    f.maxAbsError = maxAll_;
+    f.maxAbsErrorX = maxX_;
+    f.maxAbsErrorY = maxY_;
+    f.maxAbsErrorChannel = maxC_;
+    f.meanAbsError = abs / (3.0 * n);
+    f.meanSignedError = sgn / (3.0 * n);
+    f.coverageMismatch = mismatch_;
+    f.nonFinite = nonFinite_;
+    f.differingPixels = differing_;
+    f.aBrighterPixels = aBrighter_;
+    f.overThresholdPixels = overThreshold_;
     return f;
   }
 
@@ -114,24 +114,24 @@ class FigureAccumulator {
 
   // p's largest error comes before q's in row-major order (q may have none).
   static bool before(const FigureAccumulator& p, const FigureAccumulator& q) {
-    if (q.max_c_ < 0) return true;
-    if (p.max_y_ != q.max_y_) return p.max_y_ < q.max_y_;
-    if (p.max_x_ != q.max_x_) return p.max_x_ < q.max_x_;
-    return p.max_c_ < q.max_c_;
+    if (q.maxC_ < 0) return true;
+    if (p.maxY_ != q.maxY_) return p.maxY_ < q.maxY_;
+    if (p.maxX_ != q.maxX_) return p.maxX_ < q.maxX_;
+    return p.maxC_ < q.maxC_;
   }
 
   long pixels_ = 0;
-  double sum_sq_[3] = {0, 0, 0};
-  double sum_abs_[3] = {0, 0, 0};
-  double sum_signed_[3] = {0, 0, 0};
+  double sumSq_[3] = {0, 0, 0};
+  double sumAbs_[3] = {0, 0, 0};
+  double sumSigned_[3] = {0, 0, 0};
   double max_[3] = {0, 0, 0};
-  double max_all_ = 0.0;
-  int max_x_ = -1, max_y_ = -1, max_c_ = -1;
+  double maxAll_ = 0.0;
+  int maxX_ = -1, maxY_ = -1, maxC_ = -1;
   long differing_ = 0;
-  long a_brighter_ = 0;
+  long aBrighter_ = 0;
   long mismatch_ = 0;
-  long non_finite_ = 0;
-  long over_threshold_ = 0;
+  long nonFinite_ = 0;
+  long overThreshold_ = 0;
 };
 
 }  // namespace phongdiff::compare

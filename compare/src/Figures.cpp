@@ -18,15 +18,15 @@ nlohmann::json maxAbsErrorAtJson(int x, int y, int channel) {
 nlohmann::json ChannelMetrics::toJson() const {
   return {{"mse", mse},
           {"rmse", rmse},
-          {"psnr_db", optionalNumber(psnr_db)},
-          {"max_abs_error", max_abs_error},
-          {"mean_abs_error", mean_abs_error},
-          {"mean_signed_error", mean_signed_error}};
+          {"psnr_db", optionalNumber(psnrDb)},
+          {"max_abs_error", maxAbsError},
+          {"mean_abs_error", meanAbsError},
+          {"mean_signed_error", meanSignedError}};
 }
 
 std::optional<double> Figures::aBrighterShare() const {
-  if (differing_pixels == 0) return std::nullopt;
-  return static_cast<double>(a_brighter_pixels) / static_cast<double>(differing_pixels);
+  if (differingPixels == 0) return std::nullopt;
+  return static_cast<double>(aBrighterPixels) / static_cast<double>(differingPixels);
 }
 
 nlohmann::json Figures::toJson() const {
@@ -34,21 +34,19 @@ nlohmann::json Figures::toJson() const {
   j["pixels"] = pixels;
   j["mse"] = mse;
   j["rmse"] = rmse;
-  j["psnr_db"] = optionalNumber(psnr_db);
-  j["max_abs_error"] = max_abs_error;
-  j["max_abs_error_at"] =
-      maxAbsErrorAtJson(max_abs_error_x, max_abs_error_y, max_abs_error_channel);
-  j["mean_abs_error"] = mean_abs_error;
-  j["per_channel"] = {{"r", per_channel[0].toJson()},
-                      {"g", per_channel[1].toJson()},
-                      {"b", per_channel[2].toJson()}};
-  j["coverage_mismatch"] = coverage_mismatch;
-  j["non_finite"] = non_finite;
-  j["mean_signed_error"] = mean_signed_error;
-  j["differing_pixels"] = differing_pixels;
-  j["a_brighter_pixels"] = a_brighter_pixels;
+  j["psnr_db"] = optionalNumber(psnrDb);
+  j["max_abs_error"] = maxAbsError;
+  j["max_abs_error_at"] = maxAbsErrorAtJson(maxAbsErrorX, maxAbsErrorY, maxAbsErrorChannel);
+  j["mean_abs_error"] = meanAbsError;
+  j["per_channel"] = {
+      {"r", perChannel[0].toJson()}, {"g", perChannel[1].toJson()}, {"b", perChannel[2].toJson()}};
+  j["coverage_mismatch"] = coverageMismatch;
+  j["non_finite"] = nonFinite;
+  j["mean_signed_error"] = meanSignedError;
+  j["differing_pixels"] = differingPixels;
+  j["a_brighter_pixels"] = aBrighterPixels;
   j["a_brighter_share"] = optionalNumber(aBrighterShare());
-  j["over_threshold_pixels"] = over_threshold_pixels;
+  j["over_threshold_pixels"] = overThresholdPixels;
   return j;
 }
 

@@ -27,7 +27,7 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 // The scale and whether its top was given (HeatmapOptions::max).
 struct Scale : ErrorScale {
-  bool fixed_full = false;
+  bool fixedFull = false;
 };
 
 // Every class but shading has its own colour; leaving them out of the automatic
@@ -75,7 +75,7 @@ Scale makeScale(const ErrorMap& map, const HeatmapOptions& o, int bandRows) {
     all.smallest = std::min(all.smallest, r.smallest);
   }
   Scale s{errorScaleFor(all.largest, all.smallest, o)};
-  s.fixed_full = o.max.has_value();
+  s.fixedFull = o.max.has_value();
   return s;
 }
 
@@ -94,18 +94,18 @@ void swatch(cv::Mat& out, int x, int y, const std::vector<cv::Vec3b>& colours) {
 }
 
 void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap colormap,
-               double max_error, bool ids, const long (&counts)[kRows], int marks, bool cropped) {
+               double maxError, bool ids, const long (&counts)[kRows], int marks, bool cropped) {
   const PictureRegion& r = l.region;
-  const int x0 = l.map_width;
-  out(cv::Rect(x0, 0, l.panel_width, l.height)).setTo(kPanelColour);
+  const int x0 = l.mapWidth;
+  out(cv::Rect(x0, 0, l.panelWidth, l.height)).setTo(kPanelColour);
   text(out, "|error|", x0 + 14, 22, 0.6);
   // Without shading differences the bar has nothing to show; say so rather than a made-up range.
   const std::string range =
-      counts[kRowShading] > 0 || s.fixed_full
+      counts[kRowShading] > 0 || s.fixedFull
           ? std::string(s.log ? "log" : "linear") + ", full " + formatTick(s.full)
           : std::string("no shading diffs");
   text(out, range, x0 + 14, 42, 0.4);
-  text(out, "max " + formatTick(max_error), x0 + 14, 58, 0.4);
+  text(out, "max " + formatTick(maxError), x0 + 14, 58, 0.4);
   // A crop says where it is; its scale, counts and marks are the whole image's.
   int top = 76;
   if (cropped) {
@@ -163,11 +163,11 @@ HeatmapLayout heatmapLayout(const PictureRegion& region) {
   HeatmapLayout l;
   l.region = region;
   l.zoom = region.zoom;
-  l.map_width = region.width * l.zoom;
-  l.map_height = region.height * l.zoom;
-  l.panel_width = kHeatmapPanelWidth;
-  l.width = l.map_width + l.panel_width;
-  l.height = std::max(l.map_height, kHeatmapMinHeight);
+  l.mapWidth = region.width * l.zoom;
+  l.mapHeight = region.height * l.zoom;
+  l.panelWidth = kHeatmapPanelWidth;
+  l.width = l.mapWidth + l.panelWidth;
+  l.height = std::max(l.mapHeight, kHeatmapMinHeight);
   return l;
 }
 
@@ -209,9 +209,9 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
   // Its pages in 2 MiB, faulted in by all cores, as for the images (HugePages.hpp).
   adviseHugePages(out.data, out.total() * out.elemSize());
   populateInParallel(out.data, out.total() * out.elemSize());
-  if (l.height > l.map_height)
-    out(cv::Rect(0, l.map_height, l.map_width, l.height - l.map_height)).setTo(kPanelColour);
-  cv::Mat small = r.zoom == 1 ? out(cv::Rect(0, 0, l.map_width, l.map_height))
+  if (l.height > l.mapHeight)
+    out(cv::Rect(0, l.mapHeight, l.mapWidth, l.height - l.mapHeight)).setTo(kPanelColour);
+  cv::Mat small = r.zoom == 1 ? out(cv::Rect(0, 0, l.mapWidth, l.mapHeight))
                               : cv::Mat(r.height, r.width, CV_8UC3);
   const int bands = (map.height + kBandRows - 1) / kBandRows;
   std::vector<std::array<long, kRows>> bandCounts(static_cast<std::size_t>(bands));
@@ -258,7 +258,7 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
     for (int k = 0; k < kRows; ++k) counts[k] += band[static_cast<std::size_t>(k)];
   const std::vector<MarkedPixel> marks = worstPixels(map, options.marks);
   if (r.width > 0 && r.height > 0) {
-    cv::Mat picture = out(cv::Rect(0, 0, l.map_width, l.map_height));
+    cv::Mat picture = out(cv::Rect(0, 0, l.mapWidth, l.mapHeight));
     if (r.zoom != 1) enlarge(small, r.zoom).copyTo(picture);
     drawMarks(picture, r, marks);
   }

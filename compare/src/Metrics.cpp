@@ -7,14 +7,14 @@ nlohmann::json Metrics::toJson() const {
   j["width"] = width;
   j["height"] = height;
   j["identical"] = identical;
-  j["covered_a"] = covered_a;
-  j["covered_b"] = covered_b;
-  j["masked_pixels"] = masked_pixels;
-  j["edge_tolerance_px"] = edge_tolerance_px;
-  j["excluded_pixels"] = excluded_pixels;
-  j["over_threshold"] = over_threshold;
+  j["covered_a"] = coveredA;
+  j["covered_b"] = coveredB;
+  j["masked_pixels"] = maskedPixels;
+  j["edge_tolerance_px"] = edgeTolerancePx;
+  j["excluded_pixels"] = excludedPixels;
+  j["over_threshold"] = overThreshold;
   j["over_threshold_percent"] =
-      all.pixels > 0 ? 100.0 * static_cast<double>(all.over_threshold_pixels) / all.pixels : 0.0;
+      all.pixels > 0 ? 100.0 * static_cast<double>(all.overThresholdPixels) / all.pixels : 0.0;
   j["percentiles"] = percentiles ? percentiles->toJson() : nlohmann::json(nullptr);
   j["ssim"] = ssim ? nlohmann::json(*ssim) : nlohmann::json(nullptr);
   j["tolerant"] = tolerant.toJson();

@@ -61,8 +61,8 @@ constexpr int kLegendHeight = 26 + kRowHeight * kLegendRows;
 
 void drawPanel(cv::Mat& out, const HeatmapLayout& l, const ErrorScale& s, bool any,
                const HeatmapOptions& o, const std::array<std::string, 2>& labels, bool cropped) {
-  const int x0 = l.map_width, w = l.panel_width - 28;
-  out(cv::Rect(x0, 0, l.panel_width, l.height)).setTo(kPanelColour);
+  const int x0 = l.mapWidth, w = l.panelWidth - 28;
+  out(cv::Rect(x0, 0, l.panelWidth, l.height)).setTo(kPanelColour);
   text(out, "A - B (signed)", x0 + 14, 22, 0.6);
   text(out,
        any || o.max ? std::string(s.log ? "log" : "linear") + ", +-" + formatTick(s.full)
@@ -167,7 +167,7 @@ cv::Mat signedHeatmapPicture(const ErrorMap& map, const HeatmapOptions& options,
     }
   }
   if (r.width > 0 && r.height > 0) {
-    cv::Mat picture = out(cv::Rect(0, 0, l.map_width, l.map_height));
+    cv::Mat picture = out(cv::Rect(0, 0, l.mapWidth, l.mapHeight));
     enlarge(small, r.zoom).copyTo(picture);
     drawMarks(picture, r, worstPixels(map, options.marks));
   }

@@ -120,10 +120,10 @@ struct Job {
   const core::Image* a;
   const core::Image* b;
   Weights g;
-  std::vector<double>* row_sums;  // [channel][y]: sum of S over the cropped columns of row y
-  std::vector<long>* row_counts;  // [y]: the pixels of row y in those sums
-  float* map;                     // nullptr, or width x height
-  const core::Image* mask;        // nullptr, or pixels with R > 0.5 left out of the sums
+  std::vector<double>* rowSums;  // [channel][y]: sum of S over the cropped columns of row y
+  std::vector<long>* rowCounts;  // [y]: the pixels of row y in those sums
+  float* map;                    // nullptr, or width x height
+  const core::Image* mask;       // nullptr, or pixels with R > 0.5 left out of the sums
 };
 
 // Columns [x0, x0 + n) of one strip.
@@ -135,17 +135,17 @@ struct Strip {
 // Row-filters columns `s` of source row `y` of channel `c` into ring slot `slot`.
 void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y, int slot) {
   const int w = job.a->width;
-  const int padded_w = s.n + 2 * kRadius;
+  const int paddedW = s.n + 2 * kRadius;
   double* pa = ws.padded.data();
-  double* pb = pa + padded_w;
-  double* paa = pb + padded_w;
-  double* pbb = paa + padded_w;
-  double* pab = pbb + padded_w;
+  double* pb = pa + paddedW;
+  double* paa = pb + paddedW;
+  double* pbb = paa + paddedW;
+  double* pab = pbb + paddedW;
   const int first = s.x0 - kRadius;
-  if (first >= 0 && first + padded_w <= w) {  // inside the image: no reflection
+  if (first >= 0 && first + paddedW <= w) {  // inside the image: no reflection
     const float* ra = job.a->pixel(first, y) + c;
     const float* rb = job.b->pixel(first, y) + c;
-    for (int i = 0; i < padded_w; ++i) {
+    for (int i = 0; i < paddedW; ++i) {
       const double va = ra[4 * i];
       const double vb = rb[4 * i];
       pa[i] = va;
@@ -155,7 +155,7 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
       pab[i] = va * vb;
     }
   } else {
-    for (int i = 0; i < padded_w; ++i) {
+    for (int i = 0; i < paddedW; ++i) {
       const int x = reflect(first + i, w);
       const double va = job.a->pixel(x, y)[c];
       const double vb = job.b->pixel(x, y)[c];
@@ -168,7 +168,7 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
   }
   double* out = ws.ring.data() + static_cast<std::size_t>(slot) * kFields * s.n;
   for (int f = 0; f < kFields; ++f)
-    filterRow(ws.padded.data() + static_cast<std::size_t>(f) * padded_w,
+    filterRow(ws.padded.data() + static_cast<std::size_t>(f) * paddedW,
               out + static_cast<std::size_t>(f) * s.n, s.n, job.g);
 }
 
@@ -192,28 +192,28 @@ void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
         rows[k] = ws.ring.data() + static_cast<std::size_t>(slotOf(y - kRadius + k)) * kFields * n;
       filterColumns(rows, ws.moments.data(), kFields * n, job.g);
       const double* ma = ws.moments.data();
-      const bool cropped_row = y >= kRadius && y < h - kRadius;
-      double row_sum = job.row_sums[c][static_cast<std::size_t>(y)];
-      long row_count = (*job.row_counts)[static_cast<std::size_t>(y)];
-      float* map_row = job.map ? job.map + static_cast<std::size_t>(y) * w + s.x0 : nullptr;
-      const float* mask_row =
+      const bool croppedRow = y >= kRadius && y < h - kRadius;
+      double rowSum = job.rowSums[c][static_cast<std::size_t>(y)];
+      long rowCount = (*job.rowCounts)[static_cast<std::size_t>(y)];
+      float* mapRow = job.map ? job.map + static_cast<std::size_t>(y) * w + s.x0 : nullptr;
+      const float* maskRow =
           job.mask ? job.mask->rgba.data() + (static_cast<std::size_t>(y) * w + s.x0) * 4 : nullptr;
       double* ssim = ws.ssim.data();
       structureRow(ma, n, ssim);
       // Summed in column order, as one pixel at a time would: the same result.
-      if (cropped_row) {
+      if (croppedRow) {
         const int i0 = std::max(0, kRadius - s.x0);
         const int i1 = std::min(n, w - kRadius - s.x0);
         for (int i = i0; i < i1; ++i) {
-          if (mask_row && mask_row[4 * i] > 0.5f) continue;
-          row_sum += ssim[i];
-          if (c == 0) ++row_count;
+          if (maskRow && maskRow[4 * i] > 0.5f) continue;
+          rowSum += ssim[i];
+          if (c == 0) ++rowCount;
         }
       }
-      if (map_row)
-        for (int i = 0; i < n; ++i) map_row[i] += static_cast<float>(ssim[i] / 3.0);
-      job.row_sums[c][static_cast<std::size_t>(y)] = row_sum;
-      if (c == 0) (*job.row_counts)[static_cast<std::size_t>(y)] = row_count;
+      if (mapRow)
+        for (int i = 0; i < n; ++i) mapRow[i] += static_cast<float>(ssim[i] / 3.0);
+      job.rowSums[c][static_cast<std::size_t>(y)] = rowSum;
+      if (c == 0) (*job.rowCounts)[static_cast<std::size_t>(y)] = rowCount;
     }
   }
 }
@@ -243,16 +243,16 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
   const int h = a.height;
   SsimResult result;
   if (options.map) result.map.assign(static_cast<std::size_t>(w) * h, 0.0f);
-  std::vector<double> row_sums[3];
-  for (auto& r : row_sums) r.assign(static_cast<std::size_t>(h), 0.0);
+  std::vector<double> rowSums[3];
+  for (auto& r : rowSums) r.assign(static_cast<std::size_t>(h), 0.0);
   if (options.mask && (options.mask->width != w || options.mask->height != h ||
                        options.mask->rgba.size() != static_cast<std::size_t>(w) * h * 4))
     throw core::InputError(
         "mask size differs: " + core::sizeText(options.mask->width, options.mask->height) +
         " vs the images' " + core::sizeText(w, h));
-  std::vector<long> row_counts(static_cast<std::size_t>(h), 0);
-  const Job job{&a,          &b,          gaussianWeights(),
-                row_sums,    &row_counts, options.map ? result.map.data() : nullptr,
+  std::vector<long> rowCounts(static_cast<std::size_t>(h), 0);
+  const Job job{&a,          &b,         gaussianWeights(),
+                rowSums,     &rowCounts, options.map ? result.map.data() : nullptr,
                 options.mask};
 
   const int n = threadCount(options.threads, h);
@@ -274,15 +274,15 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
 
   // Rows summed in order: the result is the same for every thread count.
   long counted = 0;
-  for (int y = kRadius; y < h - kRadius; ++y) counted += row_counts[static_cast<std::size_t>(y)];
-  const double cropped_pixels =
+  for (int y = kRadius; y < h - kRadius; ++y) counted += rowCounts[static_cast<std::size_t>(y)];
+  const double croppedPixels =
       counted > 0 ? static_cast<double>(counted) : std::numeric_limits<double>::quiet_NaN();
   for (int c = 0; c < 3; ++c) {
     double sum = 0.0;
-    for (int y = kRadius; y < h - kRadius; ++y) sum += row_sums[c][static_cast<std::size_t>(y)];
-    result.per_channel[static_cast<std::size_t>(c)] = sum / cropped_pixels;
+    for (int y = kRadius; y < h - kRadius; ++y) sum += rowSums[c][static_cast<std::size_t>(y)];
+    result.perChannel[static_cast<std::size_t>(c)] = sum / croppedPixels;
   }
-  result.ssim = (result.per_channel[0] + result.per_channel[1] + result.per_channel[2]) / 3.0;
+  result.ssim = (result.perChannel[0] + result.perChannel[1] + result.perChannel[2]) / 3.0;
   return result;
 }
 

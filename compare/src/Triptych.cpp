@@ -39,21 +39,21 @@ cv::Mat triptychPicture(const core::Image& a, const core::Image& b, const ErrorM
                            core::sizeText(map.width, map.height) + " (error map)");
   const HeatmapLayout l = heatmapLayout(a.width, a.height, options);
   const cv::Mat heat = toBgr8(renderHeatmap(map, options));
-  const int panel_w = l.map_width, panel_h = l.map_height;
-  const int width = kMargin * 4 + panel_w * 2 + l.width;
-  const int height = kCaption + std::max(panel_h, l.height) + kMargin;
+  const int panelW = l.mapWidth, panelH = l.mapHeight;
+  const int width = kMargin * 4 + panelW * 2 + l.width;
+  const int height = kCaption + std::max(panelH, l.height) + kMargin;
   cv::Mat out(height, width, CV_8UC3, kBackground);
-  const int xs[3] = {kMargin, kMargin * 2 + panel_w, kMargin * 3 + panel_w * 2};
+  const int xs[3] = {kMargin, kMargin * 2 + panelW, kMargin * 3 + panelW * 2};
   const core::Image* images[2] = {&a, &b};
   // The heatmap's marks on A and B too: where to look in the renders themselves.
   const std::vector<MarkedPixel> marks = worstPixels(map, options.marks);
   for (int i = 0; i < 2; ++i) {
-    cv::Mat panel = out(cv::Rect(xs[i], kCaption, panel_w, panel_h));
+    cv::Mat panel = out(cv::Rect(xs[i], kCaption, panelW, panelH));
     regionPicture(*images[i], l.region).copyTo(panel);
     drawMarks(panel, l.region, marks);
   }
   heat.copyTo(out(cv::Rect(xs[2], kCaption, l.width, l.height)));
-  for (int i = 0; i < 3; ++i) caption(out, labels[i], xs[i], panel_w);
+  for (int i = 0; i < 3; ++i) caption(out, labels[i], xs[i], panelW);
   return out;
 }
 

@@ -14,9 +14,9 @@
 namespace phongdiff::core {
 
 void faultPoint(const char* step, const std::string& path) {
-  static const char* const spec = std::getenv("PHONGDIFF_FAULT");
-  if (spec == nullptr) return;
-  const std::string text(spec);
+  static const char* const kSpec = std::getenv("PHONGDIFF_FAULT");
+  if (kSpec == nullptr) return;
+  const std::string text(kSpec);
   const std::size_t at = text.find('@');
   if (at == std::string::npos) return;
   const std::string action = text.substr(0, at);

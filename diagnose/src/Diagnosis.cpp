@@ -46,7 +46,7 @@ core::Image backgroundOf(const Variant& v, const scene::Scene& scene) {
 // The comparison of the user's image with a variant: over_threshold_pixels counts, in
 // every set of figures, the pixels that do not match.
 compare::Comparison compareWith(const core::Image& user, const core::Image& variant) {
-  return compare::compare(user, variant, {.over_threshold = kMatchedError, .ssim = false});
+  return compare::compare(user, variant, {.overThreshold = kMatchedError, .ssim = false});
 }
 
 // One number in a printf format ("%.1f dB").
@@ -59,7 +59,7 @@ std::string format(const char* fmt, double value) {
 }  // namespace
 
 std::string psnrText(const compare::Metrics& m) {
-  return m.all.psnr_db ? format("%.1f dB", *m.all.psnr_db) : "identical";
+  return m.all.psnrDb ? format("%.1f dB", *m.all.psnrDb) : "identical";
 }
 
 const char* findingName(Finding f) {
@@ -126,16 +126,16 @@ nlohmann::json Diagnosis::toJson() const {
     const compare::DifferenceClasses& c = m.classes;
     ranked.push_back({{"name", r.variant.name()},
                       {"mistakes", r.variant.complexity()},
-                      {"psnr_db", m.all.psnr_db ? nlohmann::json(*m.all.psnr_db) : nullptr},
+                      {"psnr_db", m.all.psnrDb ? nlohmann::json(*m.all.psnrDb) : nullptr},
                       {"matched_share", r.score.matchedShare},
                       {"matched_pixels", r.matchedPixels},
                       {"mse", m.all.mse},
-                      {"max_abs_error", m.all.max_abs_error},
-                      {"mean_signed_error", m.all.mean_signed_error},
+                      {"max_abs_error", m.all.maxAbsError},
+                      {"mean_signed_error", m.all.meanSignedError},
                       {"unmatched",
-                       {{"coverage", c.coverage.over_threshold_pixels},
-                        {"shading", c.shading.over_threshold_pixels},
-                        {"background", c.background.over_threshold_pixels}}}});
+                       {{"coverage", c.coverage.overThresholdPixels},
+                        {"shading", c.shading.overThresholdPixels},
+                        {"background", c.background.overThresholdPixels}}}});
   }
   return {{"best", best().variant.name()},
           {"finding", findingName(finding)},
@@ -165,9 +165,9 @@ Diagnosis diagnose(const scene::Scene& scene, const core::Image& user,
     const core::Image image = renderer.render(v);
     const core::Image seen = withCoverage(user, image, backgroundOf(v, scene).rgba.data());
     const compare::Comparison c = compareWith(seen, image);
-    VariantResult r{v, c.metrics, c.metrics.all.pixels - c.metrics.all.over_threshold_pixels, {}};
+    VariantResult r{v, c.metrics, c.metrics.all.pixels - c.metrics.all.overThresholdPixels, {}};
     const double pixels = double(user.width) * user.height;
-    r.score = {v.name(), v.complexity(), c.metrics.all.psnr_db.value_or(kIdenticalPsnrDb),
+    r.score = {v.name(), v.complexity(), c.metrics.all.psnrDb.value_or(kIdenticalPsnrDb),
                double(r.matchedPixels) / pixels};
     scores.push_back(r.score);
     results.push_back(std::move(r));

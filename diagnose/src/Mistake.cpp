@@ -45,12 +45,12 @@ bool isImageMistake(Mistake m) {
 }
 
 const std::vector<Mistake>& allMistakes() {
-  static const std::vector<Mistake> all = [] {
+  static const std::vector<Mistake> kAll = [] {
     std::vector<Mistake> v;
     for (const MistakeWords& w : kWords) v.push_back(w.mistake);
     return v;
   }();
-  return all;
+  return kAll;
 }
 
 std::string mistakeName(Mistake m) {

@@ -42,10 +42,10 @@ void drawTriangle(const GlProgram& program, const Framebuffer& fb,
 GlProgram probeProgram(const GlContext& context, const std::string& extraDefines) {
   using namespace shaders;
   std::vector<ShaderStage> stages = {
-      {GL_VERTEX_SHADER, {probe_vertex}},
-      {GL_FRAGMENT_SHADER, {phong_model, fragment_outputs, probe_fragment}}};
+      {GL_VERTEX_SHADER, {kProbeVertex}},
+      {GL_FRAGMENT_SHADER, {kPhongModel, kFragmentOutputs, kProbeFragment}}};
   if (context.needsPrimitiveIdStage()) {
-    stages.push_back({GL_GEOMETRY_SHADER, {primitive_id_geometry}});
+    stages.push_back({GL_GEOMETRY_SHADER, {kPrimitiveIdGeometry}});
   }
   return GlProgram(shaderDefines(scene::Interpolation::Perspective) +
                        "#define PHONGDIFF_PROBE 1\n" + extraDefines,

@@ -40,8 +40,8 @@ OsmesaLibrary open() {
 }  // namespace
 
 const OsmesaLibrary& osmesa() {
-  static const OsmesaLibrary library = open();  // thread-safe; retried after a throw
-  return library;
+  static const OsmesaLibrary kLibrary = open();  // thread-safe; retried after a throw
+  return kLibrary;
 }
 
 }  // namespace phongdiff::gl_reference

@@ -4,18 +4,18 @@
 // #version line: GlProgram prepends it with the variant's #defines.
 namespace phongdiff::gl_reference::shaders {
 
-extern const char* const phong_model;
-extern const char* const fragment_outputs;
-extern const char* const gouraud_vertex;
-extern const char* const gouraud_fragment;
-extern const char* const phong_vertex;
-extern const char* const phong_fragment;
-extern const char* const primitive_id_geometry;
-extern const char* const flat_vertex;
-extern const char* const flat_geometry;
-extern const char* const flat_fragment;
-extern const char* const probe_vertex;
-extern const char* const probe_fragment;
-extern const char* const explain_uniforms;
+extern const char* const kPhongModel;
+extern const char* const kFragmentOutputs;
+extern const char* const kGouraudVertex;
+extern const char* const kGouraudFragment;
+extern const char* const kPhongVertex;
+extern const char* const kPhongFragment;
+extern const char* const kPrimitiveIdGeometry;
+extern const char* const kFlatVertex;
+extern const char* const kFlatGeometry;
+extern const char* const kFlatFragment;
+extern const char* const kProbeVertex;
+extern const char* const kProbeFragment;
+extern const char* const kExplainUniforms;
 
 }  // namespace phongdiff::gl_reference::shaders

@@ -19,20 +19,20 @@ std::vector<ShaderStage> shadingStages(scene::Shading shading, bool primitiveIdS
   std::vector<ShaderStage> stages;
   switch (shading) {
     case scene::Shading::Gouraud:
-      stages = {{GL_VERTEX_SHADER, {phong_model, gouraud_vertex}},
-                {GL_FRAGMENT_SHADER, {fragment_outputs, gouraud_fragment}}};
+      stages = {{GL_VERTEX_SHADER, {kPhongModel, kGouraudVertex}},
+                {GL_FRAGMENT_SHADER, {kFragmentOutputs, kGouraudFragment}}};
       break;
     case scene::Shading::Flat:
-      return {{GL_VERTEX_SHADER, {flat_vertex}},
-              {GL_GEOMETRY_SHADER, {phong_model, flat_geometry}},
-              {GL_FRAGMENT_SHADER, {fragment_outputs, flat_fragment}}};
+      return {{GL_VERTEX_SHADER, {kFlatVertex}},
+              {GL_GEOMETRY_SHADER, {kPhongModel, kFlatGeometry}},
+              {GL_FRAGMENT_SHADER, {kFragmentOutputs, kFlatFragment}}};
     case scene::Shading::Phong:
     default:
-      stages = {{GL_VERTEX_SHADER, {phong_vertex}},
-                {GL_FRAGMENT_SHADER, {phong_model, fragment_outputs, phong_fragment}}};
+      stages = {{GL_VERTEX_SHADER, {kPhongVertex}},
+                {GL_FRAGMENT_SHADER, {kPhongModel, kFragmentOutputs, kPhongFragment}}};
       break;
   }
-  if (primitiveIdStage) stages.push_back({GL_GEOMETRY_SHADER, {primitive_id_geometry}});
+  if (primitiveIdStage) stages.push_back({GL_GEOMETRY_SHADER, {kPrimitiveIdGeometry}});
   return stages;
 }
 
@@ -44,7 +44,7 @@ std::vector<ShaderStage> stagesFor(scene::Shading shading, bool primitiveIdStage
   std::vector<ShaderStage> stages =
       shadingStages(shading, primitiveIdStage || explain == ExplainVariant::Weights);
   for (ShaderStage& stage : stages)
-    stage.parts.insert(stage.parts.begin(), shaders::explain_uniforms);
+    stage.parts.insert(stage.parts.begin(), shaders::kExplainUniforms);
   return stages;
 }
 

@@ -12,7 +12,7 @@ using nlohmann::json;
 // The llvmpipe row's median in a case, 0 without one.
 double llvmpipeMs(const CaseResult& c) {
   for (std::size_t i = 0; i < c.specs.size(); ++i)
-    if (c.specs[i].isLlvmpipe() && c.rows[i].error.empty()) return c.rows[i].times.median_ms;
+    if (c.specs[i].isLlvmpipe() && c.rows[i].error.empty()) return c.rows[i].times.medianMs;
   return 0.0;
 }
 
@@ -34,11 +34,11 @@ json rowJson(const CaseResult& c, std::size_t i) {
   }
   j["description"] = r.description;
   j["times"] = r.times.toJson();
-  j["prepare_ms"] = r.prepare_ms;
+  j["prepare_ms"] = r.prepareMs;
   const double ref = llvmpipeMs(c);
-  j["time_vs_llvmpipe"] = ref > 0.0 ? json(r.times.median_ms / ref) : json();
-  j["peak_rss_bytes"] = r.peak_rss_bytes;
-  j["within_memory_bound"] = r.peak_rss_bytes < c.memoryBoundBytes;
+  j["time_vs_llvmpipe"] = ref > 0.0 ? json(r.times.medianMs / ref) : json();
+  j["peak_rss_bytes"] = r.peakRssBytes;
+  j["within_memory_bound"] = r.peakRssBytes < c.memoryBoundBytes;
   j["vs_oracle"] = r.vsOracle ? r.vsOracle->toJson() : json();
   j["vs_llvmpipe"] = r.vsLlvmpipe ? r.vsLlvmpipe->toJson() : json();
   return j;
@@ -111,15 +111,15 @@ std::string benchCsv(const BenchResult& result) {
       }
       const auto errors = [](const std::optional<ErrorFigures>& e) {
         if (!e) return std::string(",,");
-        return optionalNumber("%.3f", e->psnr_db, "inf") + ',' + number("%.6g", e->max_abs_error) +
-               ',' + (e->ids ? optionalNumber("%.3f", e->same_triangle_psnr_db, "inf") : "");
+        return optionalNumber("%.3f", e->psnrDb, "inf") + ',' + number("%.6g", e->maxAbsError) +
+               ',' + (e->ids ? optionalNumber("%.3f", e->sameTrianglePsnrDb, "inf") : "");
       };
-      out << r.times.frames << ',' << number("%.4f", r.times.median_ms) << ','
-          << number("%.4f", r.times.p25_ms) << ',' << number("%.4f", r.times.p75_ms) << ','
-          << number("%.4f", r.times.min_ms) << ',' << number("%.4f", r.times.max_ms) << ','
-          << number("%.3f", r.prepare_ms) << ','
-          << (ref > 0.0 ? number("%.4f", r.times.median_ms / ref) : "") << ',' << errors(r.vsOracle)
-          << ',' << errors(r.vsLlvmpipe) << ',' << number("%.1f", mib(r.peak_rss_bytes)) << ','
+      out << r.times.frames << ',' << number("%.4f", r.times.medianMs) << ','
+          << number("%.4f", r.times.p25Ms) << ',' << number("%.4f", r.times.p75Ms) << ','
+          << number("%.4f", r.times.minMs) << ',' << number("%.4f", r.times.maxMs) << ','
+          << number("%.3f", r.prepareMs) << ','
+          << (ref > 0.0 ? number("%.4f", r.times.medianMs / ref) : "") << ',' << errors(r.vsOracle)
+          << ',' << errors(r.vsLlvmpipe) << ',' << number("%.1f", mib(r.peakRssBytes)) << ','
           << number("%.1f", mib(c.memoryBoundBytes)) << ',' << csvText(r.description) << ",\n";
     }
   }
@@ -156,17 +156,17 @@ std::string benchMarkdown(const BenchResult& result) {
       const auto psnr = [](const std::optional<ErrorFigures>& e, bool sameTriangle) {
         if (!e) return std::string("—");
         if (sameTriangle && !e->ids) return std::string("no ids");
-        return optionalNumber("%.2f", sameTriangle ? e->same_triangle_psnr_db : e->psnr_db, "inf");
+        return optionalNumber("%.2f", sameTriangle ? e->sameTrianglePsnrDb : e->psnrDb, "inf");
       };
       const auto maxError = [](const std::optional<ErrorFigures>& e) {
-        return e ? number("%.3g", e->max_abs_error) : std::string("—");
+        return e ? number("%.3g", e->maxAbsError) : std::string("—");
       };
-      out << number("%.2f", r.times.median_ms) << " ± " << number("%.2f", r.times.iqr_ms() / 2)
-          << " | " << (ref > 0.0 ? number("%.2f", r.times.median_ms / ref) : "") << " | "
+      out << number("%.2f", r.times.medianMs) << " ± " << number("%.2f", r.times.iqrMs() / 2)
+          << " | " << (ref > 0.0 ? number("%.2f", r.times.medianMs / ref) : "") << " | "
           << psnr(r.vsOracle, false) << " | " << maxError(r.vsOracle) << " | "
           << psnr(r.vsOracle, true) << " | " << psnr(r.vsLlvmpipe, false) << " | "
-          << maxError(r.vsLlvmpipe) << " | " << number("%.0f", mib(r.peak_rss_bytes))
-          << (r.peak_rss_bytes < c.memoryBoundBytes ? "" : " (above bound)") << " |\n";
+          << maxError(r.vsLlvmpipe) << " | " << number("%.0f", mib(r.peakRssBytes))
+          << (r.peakRssBytes < c.memoryBoundBytes ? "" : " (above bound)") << " |\n";
     }
     out << "\nMemory bound (mesh + 2 × framebuffer + 64 MiB): "
         << number("%.0f", mib(c.memoryBoundBytes)) << " MiB.\n";

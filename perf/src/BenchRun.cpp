@@ -105,7 +105,7 @@ BenchResult runBench(const BenchOptions& options, const RendererFactory& factory
           progress(std::string(line) + ": FAILED: " + r.error);
         else {
           std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line),
-                        ": %.3f ms (n=%d)", r.times.median_ms, r.times.frames);
+                        ": %.3f ms (n=%d)", r.times.medianMs, r.times.frames);
           progress(line);
         }
         if (spec.isLlvmpipe() && r.error.empty() && !result.machine.contains("gl"))

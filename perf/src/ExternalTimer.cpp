@@ -90,8 +90,8 @@ RowResult runExternalTimer(const std::string& program, const std::string& sceneF
   }
   r.description = j.value("renderer", "");
   r.times = frameStats(j.at("frames_ms").get<std::vector<double>>());
-  r.prepare_ms = j.value("prepare_ms", 0.0);
-  r.peak_rss_bytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
+  r.prepareMs = j.value("prepare_ms", 0.0);
+  r.peakRssBytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
   // Its last frame against the references, here in the parent (the timer's memory is
   // already measured): no triangle ids, so no same-triangle figure.
   const auto against = [&ctx](const std::string& path) -> std::optional<ErrorFigures> {

@@ -21,27 +21,27 @@ FrameStats frameStats(std::vector<double> ms) {
   if (ms.empty()) return s;
   std::sort(ms.begin(), ms.end());
   s.frames = static_cast<int>(ms.size());
-  s.min_ms = ms.front();
-  s.max_ms = ms.back();
-  s.median_ms = quantile(ms, 0.5);
-  s.p25_ms = quantile(ms, 0.25);
-  s.p75_ms = quantile(ms, 0.75);
+  s.minMs = ms.front();
+  s.maxMs = ms.back();
+  s.medianMs = quantile(ms, 0.5);
+  s.p25Ms = quantile(ms, 0.25);
+  s.p75Ms = quantile(ms, 0.75);
   return s;
 }
 
 nlohmann::json FrameStats::toJson() const {
-  return {{"frames", frames}, {"median_ms", median_ms}, {"min_ms", min_ms},  {"max_ms", max_ms},
-          {"p25_ms", p25_ms}, {"p75_ms", p75_ms},       {"iqr_ms", iqr_ms()}};
+  return {{"frames", frames}, {"median_ms", medianMs}, {"min_ms", minMs},  {"max_ms", maxMs},
+          {"p25_ms", p25Ms},  {"p75_ms", p75Ms},       {"iqr_ms", iqrMs()}};
 }
 
 FrameStats FrameStats::fromJson(const nlohmann::json& j) {
   FrameStats s;
   s.frames = j.at("frames").get<int>();
-  s.median_ms = j.at("median_ms").get<double>();
-  s.min_ms = j.at("min_ms").get<double>();
-  s.max_ms = j.at("max_ms").get<double>();
-  s.p25_ms = j.at("p25_ms").get<double>();
-  s.p75_ms = j.at("p75_ms").get<double>();
+  s.medianMs = j.at("median_ms").get<double>();
+  s.minMs = j.at("min_ms").get<double>();
+  s.maxMs = j.at("max_ms").get<double>();
+  s.p25Ms = j.at("p25_ms").get<double>();
+  s.p75Ms = j.at("p75_ms").get<double>();
   return s;
 }
 

@@ -142,8 +142,8 @@ RowResult runRowProcess(const scene::Scene& s, const RowSpec& row, const RowCont
   }
   r.description = j.at("description").get<std::string>();
   r.times = FrameStats::fromJson(j.at("times"));
-  r.prepare_ms = j.at("prepare_ms").get<double>();
-  r.peak_rss_bytes = j.at("peak_rss_bytes").get<std::uint64_t>();
+  r.prepareMs = j.at("prepare_ms").get<double>();
+  r.peakRssBytes = j.at("peak_rss_bytes").get<std::uint64_t>();
   if (!j.at("vs_oracle").is_null()) r.vsOracle = ErrorFigures::fromJson(j["vs_oracle"]);
   if (!j.at("vs_llvmpipe").is_null()) r.vsLlvmpipe = ErrorFigures::fromJson(j["vs_llvmpipe"]);
   return r;

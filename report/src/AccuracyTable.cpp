@@ -29,14 +29,14 @@ std::string sci(double v) {
 
 // Every entry of the bounds file uses known keys only ("why" says where a bound comes from).
 void validateAccuracyBounds(const json& bounds, const std::string& file) {
-  static const std::set<std::string> keys = {"why", "max_coverage_px_vs_gl",
-                                             "max_visibility_px_vs_gl", "min_psnr_vs_gl_db",
-                                             "min_psnr_vs_oracle_db"};
+  static const std::set<std::string> kKeys = {"why", "max_coverage_px_vs_gl",
+                                              "max_visibility_px_vs_gl", "min_psnr_vs_gl_db",
+                                              "min_psnr_vs_oracle_db"};
   if (!bounds.is_object()) throw core::InputError(file, "/", "expected an object of scene names");
   for (const auto& [name, entry] : bounds.items()) {
     if (!entry.is_object()) throw core::InputError(file, "/" + name, "expected an object");
     for (const auto& [key, value] : entry.items()) {
-      if (!keys.count(key)) throw core::InputError(file, "/" + name + "/" + key, "unknown bound");
+      if (!kKeys.count(key)) throw core::InputError(file, "/" + name + "/" + key, "unknown bound");
       if (key != "why" && !value.is_number())
         throw core::InputError(file, "/" + name + "/" + key, "expected a number");
     }
@@ -44,10 +44,10 @@ void validateAccuracyBounds(const json& bounds, const std::string& file) {
 }
 
 const json& accuracyBoundFor(const json& bounds, const std::string& name) {
-  static const json none = json::object();
+  static const json kNone = json::object();
   if (bounds.contains(name)) return bounds.at(name);
   if (bounds.contains("default")) return bounds.at("default");
-  return none;
+  return kNone;
 }
 
 void checkAccuracyBounds(AccuracyRow& r) {
@@ -60,10 +60,10 @@ void checkAccuracyBounds(AccuracyRow& r) {
     if (r.bound.contains(key) && psnr && *psnr < r.bound.at(key).get<double>())
       r.failures.push_back(std::string(what) + " " + db(psnr) + " dB < " + r.bound.at(key).dump());
   };
-  atMost("max_coverage_px_vs_gl", double(r.swGl.all.coverage_mismatch), "coverage vs GL");
+  atMost("max_coverage_px_vs_gl", double(r.swGl.all.coverageMismatch), "coverage vs GL");
   atMost("max_visibility_px_vs_gl", double(r.swGl.classes.visibility.pixels), "visibility vs GL");
-  atLeast("min_psnr_vs_gl_db", r.swGl.classes.same_triangle.psnr_db, "same-triangle PSNR vs GL");
-  atLeast("min_psnr_vs_oracle_db", r.swOracle.all.psnr_db, "PSNR vs oracle");
+  atLeast("min_psnr_vs_gl_db", r.swGl.classes.sameTriangle.psnrDb, "same-triangle PSNR vs GL");
+  atLeast("min_psnr_vs_oracle_db", r.swOracle.all.psnrDb, "PSNR vs oracle");
   for (int k = 0; k < 3; ++k)
     if (r.nonFinite[k] > 0)
       r.failures.push_back(std::to_string(r.nonFinite[k]) + " non-finite pixels in " +
@@ -96,11 +96,11 @@ std::string accuracyMarkdownTable(const std::vector<AccuracyRow>& rows) {
   for (const AccuracyRow& r : rows) {
     const compare::DifferenceClasses& c = r.swGl.classes;
     t << "| " << r.name << " | " << r.triangles << " | " << c.coverage.pixels << " | "
-      << c.visibility.pixels << " | " << c.shading.pixels << " | " << db(c.same_triangle.psnr_db)
-      << " | " << sci(r.swGl.all.max_abs_error) << " | " << db(r.swOracle.all.psnr_db) << " | "
-      << sci(r.swOracle.all.max_abs_error) << " | " << db(r.glOracle.all.psnr_db) << " | "
-      << sci(r.glOracle.all.max_abs_error) << " | " << r.nonFinite[0] << "/" << r.nonFinite[1]
-      << "/" << r.nonFinite[2] << " | " << accuracyBoundText(r.bound)
+      << c.visibility.pixels << " | " << c.shading.pixels << " | " << db(c.sameTriangle.psnrDb)
+      << " | " << sci(r.swGl.all.maxAbsError) << " | " << db(r.swOracle.all.psnrDb) << " | "
+      << sci(r.swOracle.all.maxAbsError) << " | " << db(r.glOracle.all.psnrDb) << " | "
+      << sci(r.glOracle.all.maxAbsError) << " | " << r.nonFinite[0] << "/" << r.nonFinite[1] << "/"
+      << r.nonFinite[2] << " | " << accuracyBoundText(r.bound)
       << (r.failures.empty() ? "" : " **FAILED**") << " |\n";
   }
   t << "\n";

@@ -146,16 +146,16 @@ constexpr const char* kScript = R"JS(
 )JS";
 
 Outcome outcomeOf(const CaseResult& c) {
-  return c.failed() ? Outcome::kFail : c.verdict.outcome;
+  return c.failed() ? Outcome::Fail : c.verdict.outcome;
 }
 
 int rank(const CaseResult& c) {
   switch (outcomeOf(c)) {
-    case Outcome::kFail:
+    case Outcome::Fail:
       return 0;
-    case Outcome::kWarn:
+    case Outcome::Warn:
       return 1;
-    case Outcome::kPass:
+    case Outcome::Pass:
       return 2;
   }
   return 2;
@@ -371,10 +371,10 @@ std::string toleranceTable(const Tolerance& t, const json& tightest) {
 // The src of a case's image, or nullopt when it is not there.
 std::optional<std::string> imageSrc(const std::string& rel, const HtmlOptions& options) {
   if (rel.empty()) return std::nullopt;
-  const std::filesystem::path file = std::filesystem::path(options.image_dir) / rel;
+  const std::filesystem::path file = std::filesystem::path(options.imageDir) / rel;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) return std::nullopt;
-  if (!options.embed_images) return htmlEscape(urlPath(rel));
+  if (!options.embedImages) return htmlEscape(urlPath(rel));
   std::ifstream in(file, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return std::nullopt;
@@ -414,23 +414,23 @@ std::string caseSection(const CaseResult& c, int index, const HtmlOptions& optio
     s += "<div class=\"error\">could not run: " + htmlEscape(c.error) + "</div>\n";
 
   const std::string size = sizeAttributes(c.metrics);
-  const auto a = imageSrc(c.image_a, options), b = imageSrc(c.image_b, options);
+  const auto a = imageSrc(c.imageA, options), b = imageSrc(c.imageB, options);
   std::string pictures;
   const auto add = [&](const std::string& rel, const std::optional<std::string>& src,
                        const std::string& caption, const std::string& cls, const std::string& sz) {
     if (!rel.empty()) pictures += figure(src, rel, caption, cls, sz);
   };
-  add(c.image_a, a, c.label_a, "a", size);
-  add(c.image_b, b, c.label_b, "b", size);
-  add(c.heatmap, imageSrc(c.heatmap, options), "heatmap |" + c.label_a + " - " + c.label_b + "|",
+  add(c.imageA, a, c.labelA, "a", size);
+  add(c.imageB, b, c.labelB, "b", size);
+  add(c.heatmap, imageSrc(c.heatmap, options), "heatmap |" + c.labelA + " - " + c.labelB + "|",
       "heatmap", "");
-  add(c.signed_heatmap, imageSrc(c.signed_heatmap, options),
-      "signed heatmap " + c.label_a + " - " + c.label_b, "signed-heatmap", "");
+  add(c.signedHeatmap, imageSrc(c.signedHeatmap, options),
+      "signed heatmap " + c.labelA + " - " + c.labelB, "signed-heatmap", "");
   if (!pictures.empty()) s += "<div class=\"pictures\">\n" + pictures + "</div>\n";
   // The interactive views on a row of their own, so they line up from case to case.
   pictures.clear();
   if (a && b) {
-    const std::string la = htmlEscape(c.label_a), lb = htmlEscape(c.label_b);
+    const std::string la = htmlEscape(c.labelA), lb = htmlEscape(c.labelB);
     pictures += "<figure class=\"slider\"><div class=\"stage\"><img class=\"bottom\" src=\"" + *b +
                 "\" alt=\"" + lb + "\"" + size + "><img class=\"top\" src=\"" + *a + "\" alt=\"" +
                 la + "\"" + size +
@@ -452,8 +452,8 @@ std::string caseSection(const CaseResult& c, int index, const HtmlOptions& optio
   if (c.error.empty()) tables += toleranceTable(c.tolerance, c.verdict.tightest);
   if (!tables.empty()) s += "<div class=\"tables\">\n" + tables + "</div>\n";
 
-  if (!c.update_command.empty())
-    s += "<div class=\"update\">Update the golden:<pre><code>" + htmlEscape(c.update_command) +
+  if (!c.updateCommand.empty())
+    s += "<div class=\"update\">Update the golden:<pre><code>" + htmlEscape(c.updateCommand) +
          "</code></pre><button class=\"copy\" type=\"button\">copy</button></div>\n";
   return s + "</section>\n";
 }
@@ -498,7 +498,7 @@ std::string htmlReport(const std::string& title, const std::vector<CaseResult>& 
 void writeHtmlReport(const std::string& path, const std::string& title,
                      const std::vector<CaseResult>& cases, const HtmlOptions& options) {
   HtmlOptions o = options;
-  if (o.image_dir.empty()) o.image_dir = std::filesystem::path(path).parent_path().string();
+  if (o.imageDir.empty()) o.imageDir = std::filesystem::path(path).parent_path().string();
   core::writeTextFileAtomic(path, htmlReport(title, cases, o));
 }
 
@@ -510,12 +510,12 @@ CaseResult caseResultFrom(const std::string& name, const nlohmann::json& metrics
   c.verdict = verdict;
   c.tolerance = tolerance;
   c.metrics = metrics;
-  c.image_a = images.a;
-  c.image_b = images.b;
+  c.imageA = images.a;
+  c.imageB = images.b;
   c.heatmap = images.heatmap;
-  c.signed_heatmap = images.signed_heatmap;
-  c.label_a = images.label_a;
-  c.label_b = images.label_b;
+  c.signedHeatmap = images.signedHeatmap;
+  c.labelA = images.labelA;
+  c.labelB = images.labelB;
   return c;
 }
 

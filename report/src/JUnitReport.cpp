@@ -52,7 +52,7 @@ std::string failureMessage(const CaseResult& r) {
       t.erase(0, t.find_first_not_of(' '));
       if (!t.empty()) msg += (msg.empty() ? "" : "; ") + t;
     }
-  if (!r.update_command.empty()) msg += "; to accept this image as the golden: " + r.update_command;
+  if (!r.updateCommand.empty()) msg += "; to accept this image as the golden: " + r.updateCommand;
   return msg;
 }
 

@@ -120,8 +120,8 @@ void printRecord(const RegressRecord& rec) {
     for (const std::string& line : r.verdict.summaryLines()) std::printf("%s\n", line.c_str());
   if (rec.goldenStale)
     std::printf("  note: the golden was made from another version of the scene file\n");
-  if (r.failed() && !r.update_command.empty())
-    std::printf("  to accept this image as the golden: %s\n", r.update_command.c_str());
+  if (r.failed() && !r.updateCommand.empty())
+    std::printf("  to accept this image as the golden: %s\n", r.updateCommand.c_str());
 }
 
 }  // namespace
@@ -173,9 +173,9 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     CaseResult& r = rec.result;
     r.name = c.name;
     r.tolerance = c.tolerance;
-    r.update_command = updateCommand(o, c);
-    r.label_a = "golden (" + c.goldenMaker() + ")";
-    r.label_b = c.command.empty() ? "rendered (" + c.renderer + ")" : "outside command";
+    r.updateCommand = updateCommand(o, c);
+    r.labelA = "golden (" + c.goldenMaker() + ")";
+    r.labelB = c.command.empty() ? "rendered (" + c.renderer + ")" : "outside command";
 
     std::optional<core::Image> tested;
     if (c.command.empty()) {
@@ -196,7 +196,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       rec.goldenUpdate = what;
     };
 
-    if (!Goldens::exists(c) && o.update != GoldenUpdate::kNone) storeGolden("written");
+    if (!Goldens::exists(c) && o.update != GoldenUpdate::None) storeGolden("written");
 
     // Compares the tested image with the golden as it is now on disk.
     std::optional<core::Image> golden;
@@ -222,7 +222,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
         return;
       }
       const compare::Comparison cmp =
-          compare::compare(*golden, *tested, {c.tolerance.edge_tolerance_px});
+          compare::compare(*golden, *tested, {c.tolerance.edgeTolerancePx});
       r.metrics = cmp.toJson();
       r.verdict = judge(cmp, *golden, *tested, c.tolerance);
       out.write(c.name + ".heatmap.png",
@@ -230,14 +230,14 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       r.heatmap = c.name + ".heatmap.png";
       // Which way each pixel is off: red where the golden is brighter, blue where the render is.
       out.write(c.name + ".signed.png", [&](const std::string& path) {
-        compare::writeSignedHeatmap(path, cmp.errors, {}, {r.label_a, r.label_b});
+        compare::writeSignedHeatmap(path, cmp.errors, {}, {r.labelA, r.labelB});
       });
-      r.signed_heatmap = c.name + ".signed.png";
+      r.signedHeatmap = c.name + ".signed.png";
     };
     judgeNow();
     // --update accepts the new image of a failing case (not of one whose command
     // failed: there is no new image to accept).
-    if (o.update == GoldenUpdate::kFailing && r.failed() && tested && rec.goldenUpdate.empty()) {
+    if (o.update == GoldenUpdate::Failing && r.failed() && tested && rec.goldenUpdate.empty()) {
       storeGolden("rewritten");
       judgeNow();
     }
@@ -249,12 +249,12 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     if (tested) {
       for (const char* ext : {".rendered.exr", ".rendered.png"})
         out.write(c.name + ext, [&](const std::string& p) { compare::writeImage(p, *tested); });
-      r.image_b = c.name + ".rendered.png";
+      r.imageB = c.name + ".rendered.png";
     }
     if (golden) {
       out.write(c.name + ".golden.png",
                 [&](const std::string& p) { compare::writeImage(p, *golden); });
-      r.image_a = c.name + ".golden.png";
+      r.imageA = c.name + ".golden.png";
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     printRecord(rec);
@@ -270,7 +270,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
   // The images are in place: the report looks them up as it is made.
   out.write("report.html", [&](const std::string& p) {
     HtmlOptions html;
-    html.image_dir = fs::path(p).parent_path().string();
+    html.imageDir = fs::path(p).parent_path().string();
     writeHtmlReport(p, "phongdiff regress: " + suite.name, results, html);
   });
   out.commit();

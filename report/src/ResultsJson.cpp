@@ -38,11 +38,11 @@ nlohmann::json resultsJson(const Suite& suite, const RegressOptions& options,
           {"update", orNull(rec.goldenUpdate)},
           {"stale", rec.goldenStale}}},
         {"images",
-         {{"rendered", orNull(r.image_b)},
-          {"golden", orNull(r.image_a)},
+         {{"rendered", orNull(r.imageB)},
+          {"golden", orNull(r.imageA)},
           {"heatmap", orNull(r.heatmap)},
-          {"signed_heatmap", orNull(r.signed_heatmap)}}},
-        {"update_command", r.update_command}};
+          {"signed_heatmap", orNull(r.signedHeatmap)}}},
+        {"update_command", r.updateCommand}};
     cases.push_back(std::move(j));
   }
   nlohmann::json shard;

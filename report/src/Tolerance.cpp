@@ -63,7 +63,7 @@ using Setter = std::function<void(Tolerance&, const FieldReader&)>;
 
 // Every key but "preset"; optional limits take null as "not checked".
 const std::map<std::string, Setter>& setters() {
-  static const std::map<std::string, Setter> all = {
+  static const std::map<std::string, Setter> kAll = {
       {"fail",
        [](Tolerance& t, const FieldReader& r) {
          t.fail = r.isNull() ? std::nullopt : std::optional(r.number());
@@ -80,34 +80,34 @@ const std::map<std::string, Setter>& setters() {
       {"warnpercent", [](Tolerance& t, const FieldReader& r) { t.warnpercent = r.number(); }},
       {"max_bad_pixels",
        [](Tolerance& t, const FieldReader& r) {
-         t.max_bad_pixels = r.isNull() ? std::nullopt : std::optional(r.integer());
+         t.maxBadPixels = r.isNull() ? std::nullopt : std::optional(r.integer());
        }},
-      {"bad_threshold", [](Tolerance& t, const FieldReader& r) { t.bad_threshold = r.number(); }},
+      {"bad_threshold", [](Tolerance& t, const FieldReader& r) { t.badThreshold = r.number(); }},
       {"position_radius",
        [](Tolerance& t, const FieldReader& r) {
-         t.position_radius =
+         t.positionRadius =
              r.isNull() ? std::nullopt : std::optional(static_cast<int>(r.integer()));
        }},
       {"position_threshold",
-       [](Tolerance& t, const FieldReader& r) { t.position_threshold = r.number(); }},
+       [](Tolerance& t, const FieldReader& r) { t.positionThreshold = r.number(); }},
       {"min_psnr_db",
        [](Tolerance& t, const FieldReader& r) {
-         t.min_psnr_db = r.isNull() ? std::nullopt : std::optional(r.number());
+         t.minPsnrDb = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"max_error",
        [](Tolerance& t, const FieldReader& r) {
-         t.max_error = r.isNull() ? std::nullopt : std::optional(r.number());
+         t.maxError = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"max_coverage_mismatch",
        [](Tolerance& t, const FieldReader& r) {
-         t.max_coverage_mismatch = r.isNull() ? std::nullopt : std::optional(r.number());
+         t.maxCoverageMismatch = r.isNull() ? std::nullopt : std::optional(r.number());
        }},
       {"edge_tolerance_px",
        [](Tolerance& t, const FieldReader& r) {
-         t.edge_tolerance_px = static_cast<int>(r.integer());
+         t.edgeTolerancePx = static_cast<int>(r.integer());
        }},
   };
-  return all;
+  return kAll;
 }
 
 std::string keyList() {
@@ -130,7 +130,7 @@ Tolerance presetNamed(const json& name, const std::string& where, const std::str
 
 const ToleranceRange& toleranceRange(const std::string& key) {
   constexpr double kBig = 1e300;
-  static const std::map<std::string, ToleranceRange> ranges = {
+  static const std::map<std::string, ToleranceRange> kRanges = {
       {"fail", {0, kBig, ">= 0"}},
       {"failpercent", {0, 100, "in [0, 100]"}},
       {"hardfail", {0, kBig, ">= 0"}},
@@ -145,7 +145,7 @@ const ToleranceRange& toleranceRange(const std::string& key) {
       {"max_coverage_mismatch", {0, 1, "in [0, 1]"}},
       {"edge_tolerance_px", {0, 64, "in [0, 64]"}},
   };
-  return ranges.at(key);
+  return kRanges.at(key);
 }
 
 json Tolerance::toJson() const {
@@ -155,14 +155,14 @@ json Tolerance::toJson() const {
               {"hardfail", optionalJson(hardfail)},
               {"warn", optionalJson(warn)},
               {"warnpercent", warnpercent},
-              {"max_bad_pixels", optionalJson(max_bad_pixels)},
-              {"bad_threshold", bad_threshold},
-              {"position_radius", optionalJson(position_radius)},
-              {"position_threshold", position_threshold},
-              {"min_psnr_db", optionalJson(min_psnr_db)},
-              {"max_error", optionalJson(max_error)},
-              {"max_coverage_mismatch", optionalJson(max_coverage_mismatch)},
-              {"edge_tolerance_px", edge_tolerance_px}};
+              {"max_bad_pixels", optionalJson(maxBadPixels)},
+              {"bad_threshold", badThreshold},
+              {"position_radius", optionalJson(positionRadius)},
+              {"position_threshold", positionThreshold},
+              {"min_psnr_db", optionalJson(minPsnrDb)},
+              {"max_error", optionalJson(maxError)},
+              {"max_coverage_mismatch", optionalJson(maxCoverageMismatch)},
+              {"edge_tolerance_px", edgeTolerancePx}};
 }
 
 Tolerance Tolerance::fromJson(const json& j, const std::string& where) {
@@ -184,8 +184,8 @@ Tolerance Tolerance::fromJson(const json& j, const std::string& where) {
 }
 
 const std::vector<std::string>& presetNames() {
-  static const std::vector<std::string> names = {"exact", "piglit", "blender", "deqp"};
-  return names;
+  static const std::vector<std::string> kNames = {"exact", "piglit", "blender", "deqp"};
+  return kNames;
 }
 
 Tolerance presetTolerance(const std::string& name) {
@@ -194,7 +194,7 @@ Tolerance presetTolerance(const std::string& name) {
   if (name == "exact") {
     // Every pixel equal, colour and coverage.
     t.hardfail = 0.0;
-    t.max_coverage_mismatch = 0.0;
+    t.maxCoverageMismatch = 0.0;
   } else if (name == "piglit") {
     // piglit_set_tolerance_for_bits: 3 / 2^bits per channel for 8 bits, failing at
     // |a - b| >= 3/256; with 8-bit data (steps of 1/255) "> 3/256" fails the same pixels.
@@ -209,8 +209,8 @@ Tolerance presetTolerance(const std::string& name) {
   } else if (name == "deqp") {
     // dEQP's position-deviation compare with a one-pixel deviation; 0.05 is the top of the
     // range tcuImageCompare recommends for its fuzzy thresholds.
-    t.position_radius = 1;
-    t.position_threshold = 0.05;
+    t.positionRadius = 1;
+    t.positionThreshold = 0.05;
   } else {
     throw InputError("unknown tolerance preset '" + name + "' (expected " + knownPresets() + ")");
   }

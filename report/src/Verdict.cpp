@@ -71,11 +71,11 @@ Check atMost(const std::string& name, double value, double limit, std::string te
 
 const char* outcomeName(Outcome o) {
   switch (o) {
-    case Outcome::kPass:
+    case Outcome::Pass:
       return "PASS";
-    case Outcome::kWarn:
+    case Outcome::Warn:
       return "WARN";
-    case Outcome::kFail:
+    case Outcome::Fail:
       return "FAIL";
   }
   return "?";
@@ -88,14 +88,14 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
   if (b.width != a.width || b.height != a.height || m.width != a.width || m.height != a.height ||
       c.errors.error.size() != n)
     throw std::invalid_argument("judge: the comparison is not of these two images");
-  if (t.edge_tolerance_px > 0 && m.edge_tolerance_px != t.edge_tolerance_px)
+  if (t.edgeTolerancePx > 0 && m.edgeTolerancePx != t.edgeTolerancePx)
     throw std::invalid_argument("judge: the comparison was made with edge tolerance " +
-                                std::to_string(m.edge_tolerance_px) + " px, the tolerance asks " +
-                                std::to_string(t.edge_tolerance_px) + " px");
-  const bool edge = t.edge_tolerance_px > 0;
+                                std::to_string(m.edgeTolerancePx) + " px, the tolerance asks " +
+                                std::to_string(t.edgeTolerancePx) + " px");
+  const bool edge = t.edgeTolerancePx > 0;
   const compare::Figures& f = edge ? m.tolerant : m.all;
   PixelSet set;
-  if (edge) set.excluded = compare::edgeExclusionMask(a, b, t.edge_tolerance_px);
+  if (edge) set.excluded = compare::edgeExclusionMask(a, b, t.edgeTolerancePx);
   set.pixels = static_cast<long>(n) -
                (edge ? std::count(set.excluded.begin(), set.excluded.end(), std::uint8_t{1}) : 0);
 
@@ -105,10 +105,10 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
   tight.preset.clear();
 
   {
-    const double bad = double(m.all.non_finite);
-    v.checks.push_back(atMost("non_finite", bad, 0.0,
-                              bad > 0 ? std::to_string(m.all.non_finite) + " non-finite pixels"
-                                      : "no non-finite pixels"));
+    const double bad = double(m.all.nonFinite);
+    v.checks.push_back(atMost(
+        "non_finite", bad, 0.0,
+        bad > 0 ? std::to_string(m.all.nonFinite) + " non-finite pixels" : "no non-finite pixels"));
   }
   if (t.fail) {
     const double p = percentOf(countAbove(c.errors, set, *t.fail), set.pixels);
@@ -119,7 +119,7 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
     tight.failpercent = p;
   }
   if (t.hardfail) {
-    const double e = f.max_abs_error;
+    const double e = f.maxAbsError;
     v.checks.push_back(atMost("hardfail", e, *t.hardfail,
                               "max error " + shown(e, *t.hardfail).first +
                                   atMostSign(e, *t.hardfail) + shown(e, *t.hardfail).second +
@@ -136,60 +136,59 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
     v.checks.push_back(w);
     tight.warnpercent = p;
   }
-  if (t.max_bad_pixels) {
-    const long bad = countAbove(c.errors, set, t.bad_threshold);
-    const double limit = double(*t.max_bad_pixels);
+  if (t.maxBadPixels) {
+    const long bad = countAbove(c.errors, set, t.badThreshold);
+    const double limit = double(*t.maxBadPixels);
     v.checks.push_back(atMost("max_bad_pixels", double(bad), limit,
-                              std::to_string(bad) + " pixels above " + number(t.bad_threshold) +
+                              std::to_string(bad) + " pixels above " + number(t.badThreshold) +
                                   atMostSign(double(bad), limit) +
-                                  std::to_string(*t.max_bad_pixels)));
-    tight.max_bad_pixels = bad;
+                                  std::to_string(*t.maxBadPixels)));
+    tight.maxBadPixels = bad;
   }
-  if (t.position_radius) {
-    const int r = *t.position_radius;
-    const long bad = countPositionDeviationFailures(a, b, r, t.position_threshold, set.excluded);
+  if (t.positionRadius) {
+    const int r = *t.positionRadius;
+    const long bad = countPositionDeviationFailures(a, b, r, t.positionThreshold, set.excluded);
     v.checks.push_back(atMost("position_deviation", double(bad), 0.0,
                               std::to_string(bad) + " pixels without a match within " +
-                                  std::to_string(r) + " px and " + number(t.position_threshold) +
+                                  std::to_string(r) + " px and " + number(t.positionThreshold) +
                                   atMostSign(double(bad), 0.0) + "0"));
     // The smallest radius that still passes; the set one when none passes.
     if (bad == 0)
       for (int smaller = 0; smaller < r; ++smaller)
-        if (countPositionDeviationFailures(a, b, smaller, t.position_threshold, set.excluded) ==
-            0) {
-          tight.position_radius = smaller;
+        if (countPositionDeviationFailures(a, b, smaller, t.positionThreshold, set.excluded) == 0) {
+          tight.positionRadius = smaller;
           break;
         }
   }
-  if (t.min_psnr_db) {
+  if (t.minPsnrDb) {
     Check p;
     p.name = "min_psnr_db";
     p.atLeast = true;
-    p.value = f.psnr_db ? *f.psnr_db : std::numeric_limits<double>::infinity();
-    p.limit = *t.min_psnr_db;
+    p.value = f.psnrDb ? *f.psnrDb : std::numeric_limits<double>::infinity();
+    p.limit = *t.minPsnrDb;
     p.pass = p.value >= p.limit;
     const auto [value, limit] = shown(p.value, p.limit, " dB");
-    p.text = (f.psnr_db ? "PSNR " + value : std::string("PSNR inf (MSE 0)")) +
+    p.text = (f.psnrDb ? "PSNR " + value : std::string("PSNR inf (MSE 0)")) +
              (p.pass ? " >= " : " < ") + limit;
     v.checks.push_back(p);
-    if (f.psnr_db) tight.min_psnr_db = *f.psnr_db;
+    if (f.psnrDb) tight.minPsnrDb = *f.psnrDb;
   }
-  if (t.max_error) {
-    const double e = f.max_abs_error;
-    v.checks.push_back(atMost("max_error", e, *t.max_error,
-                              "max error " + shown(e, *t.max_error).first +
-                                  atMostSign(e, *t.max_error) + shown(e, *t.max_error).second));
-    tight.max_error = e;
+  if (t.maxError) {
+    const double e = f.maxAbsError;
+    v.checks.push_back(atMost("max_error", e, *t.maxError,
+                              "max error " + shown(e, *t.maxError).first +
+                                  atMostSign(e, *t.maxError) + shown(e, *t.maxError).second));
+    tight.maxError = e;
   }
-  if (t.max_coverage_mismatch) {
-    const long covered = std::max(m.covered_a, m.covered_b);
-    const double frac = covered ? double(m.all.coverage_mismatch) / double(covered) : 0.0;
-    const double limit = *t.max_coverage_mismatch;
+  if (t.maxCoverageMismatch) {
+    const long covered = std::max(m.coveredA, m.coveredB);
+    const double frac = covered ? double(m.all.coverageMismatch) / double(covered) : 0.0;
+    const double limit = *t.maxCoverageMismatch;
     v.checks.push_back(atMost("max_coverage_mismatch", frac, limit,
                               "coverage mismatch " + shown(100 * frac, 100 * limit, "%").first +
                                   atMostSign(frac, limit) +
                                   shown(100 * frac, 100 * limit, "%").second));
-    tight.max_coverage_mismatch = frac;
+    tight.maxCoverageMismatch = frac;
   }
 
   bool failed = false, warned = false;
@@ -197,7 +196,7 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
     if (k.pass) continue;
     (k.warnOnly ? warned : failed) = true;
   }
-  v.outcome = failed ? Outcome::kFail : warned ? Outcome::kWarn : Outcome::kPass;
+  v.outcome = failed ? Outcome::Fail : warned ? Outcome::Warn : Outcome::Pass;
   v.tightest = tight.toJson();
   return v;
 }
@@ -207,14 +206,14 @@ std::vector<std::string> Verdict::summaryLines() const {
   // "no non-finite pixels" only when there is nothing else to say.
   std::string shown;
   for (const Check& k : checks) {
-    const bool failedHere = !k.pass && (outcome == Outcome::kFail ? !k.warnOnly : true);
-    if (outcome != Outcome::kPass && !failedHere) continue;
-    if (outcome == Outcome::kPass && k.name == "non_finite" && checks.size() > 1) continue;
+    const bool failedHere = !k.pass && (outcome == Outcome::Fail ? !k.warnOnly : true);
+    if (outcome != Outcome::Pass && !failedHere) continue;
+    if (outcome == Outcome::Pass && k.name == "non_finite" && checks.size() > 1) continue;
     shown += (shown.empty() ? "" : "; ") + k.text;
   }
   std::vector<std::string> lines{"  " + std::string(outcomeName(outcome)) + " (" +
                                  (preset.empty() ? "custom" : preset) + "): " + shown};
-  if (outcome == Outcome::kFail) return lines;
+  if (outcome == Outcome::Fail) return lines;
   // The limits a tolerance sets, by the Tolerance key that tightest gives for them.
   static const std::pair<const char*, const char*> kTightened[] = {
       {"failpercent", "failpercent"},

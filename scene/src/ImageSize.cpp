@@ -8,10 +8,10 @@
 namespace phongdiff::scene {
 
 void setImageSize(Scene& scene, int width, int height) {
-  constexpr int side = limits::kMaxImageSide;
-  if (width < 1 || height < 1 || width > side || height > side)
+  constexpr int kSide = limits::kMaxImageSide;
+  if (width < 1 || height < 1 || width > kSide || height > kSide)
     throw core::InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                           ": expected 1.." + std::to_string(side) + " pixels each way");
+                           ": expected 1.." + std::to_string(kSide) + " pixels each way");
   scene.image.width = width;
   scene.image.height = height;
   Camera& c = scene.camera;

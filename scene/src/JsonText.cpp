@@ -14,9 +14,9 @@ namespace {
 using nlohmann::json;
 
 const std::string& tooDeep() {
-  static const std::string what =
+  static const std::string kWhat =
       "expected JSON nested at most " + std::to_string(limits::kMaxJsonDepth) + " deep";
-  return what;
+  return kWhat;
 }
 
 // "line L, column C" of the byte at `offset` (0-based) of `text`.

@@ -15,10 +15,10 @@ static_assert(sizeof(glm::uvec3) == 3 * sizeof(std::uint32_t));
 
 std::size_t bandSpansAvx2(const BandSpanInput& in, std::uint32_t* span, std::uint32_t* needScalar) {
   // pixelRows: first = max((minY + adj) >> 8, 0), last = min((maxY - 1 + adj) >> 8, h - 1).
-  constexpr int adj = kBottomEdgeRule ? 1 : 0;
+  constexpr int kAdj = kBottomEdgeRule ? 1 : 0;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i zero = _mm256_setzero_si256();
-  const __m256i adjFirst = _mm256_set1_epi32(adj), adjLast = _mm256_set1_epi32(adj - 1);
+  const __m256i adjFirst = _mm256_set1_epi32(kAdj), adjLast = _mm256_set1_epi32(kAdj - 1);
   const __m256i lastRow = _mm256_set1_epi32(in.height - 1);
   const __m256i none = _mm256_set1_epi32(1);
   const __m128i bandShift = _mm_cvtsi32_si128(in.bandShift);

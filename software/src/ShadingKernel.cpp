@@ -22,8 +22,8 @@ std::atomic<ShadingKernel>& current() {
 }  // namespace
 
 bool avx2Supported() {
-  static const bool supported = __builtin_cpu_supports("avx2") != 0;
-  return supported;
+  static const bool kSupported = __builtin_cpu_supports("avx2") != 0;
+  return kSupported;
 }
 
 ShadingKernel shadingKernel() {

@@ -142,15 +142,15 @@ inline void store8(unsigned char* p, __m128i v) {
 // All of lane I's RasterTriangle, padding included.
 template <int I>
 inline void writeLane(const Rows& r, RasterTriangle* t) {
-  constexpr int h = I >> 2, q = I & 3, pr = (I >> 1) & 1, e = I & 1;
+  constexpr int kH = I >> 2, kQ = I & 3, kPr = (I >> 1) & 1, kE = I & 1;
   unsigned char* p = reinterpret_cast<unsigned char*>(t);
   for (int k = 0; k < 3; ++k) {
-    store16(p + 24 * k, half<h>(r.edgeCBias[k][q]));
-    store8<e>(p + 24 * k + 16, half<h>(r.edgeSlopes[k][pr]));
+    store16(p + 24 * k, half<kH>(r.edgeCBias[k][kQ]));
+    store8<kE>(p + 24 * k + 16, half<kH>(r.edgeSlopes[k][kPr]));
   }
-  store8<e>(p + 72, half<h>(r.area[pr]));
-  store16(p + 80, half<h>(r.box[q]));
-  store16(p + 96, half<h>(r.depth[q]));
+  store8<kE>(p + 72, half<kH>(r.area[kPr]));
+  store16(p + 80, half<kH>(r.box[kQ]));
+  store16(p + 96, half<kH>(r.depth[kQ]));
 }
 
 template <bool Small>
@@ -209,7 +209,7 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
   }
 
   // Pixel box, as setupTriangle.
-  constexpr int adj = kBottomEdgeRule ? 1 : 0;
+  constexpr int kAdj = kBottomEdgeRule ? 1 : 0;
   const __m256i minX =
       _mm256_max_epi32(_mm256_srai_epi32(min3(x[0], x[1], x[2]), kFixedOrder), zero);
   const __m256i maxX = _mm256_min_epi32(
@@ -217,11 +217,11 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
                         kFixedOrder),
       _mm256_set1_epi32(width - 1));
   const __m256i minY = _mm256_max_epi32(
-      _mm256_srai_epi32(_mm256_add_epi32(min3(y[0], y[1], y[2]), _mm256_set1_epi32(adj)),
+      _mm256_srai_epi32(_mm256_add_epi32(min3(y[0], y[1], y[2]), _mm256_set1_epi32(kAdj)),
                         kFixedOrder),
       zero);
   const __m256i maxY = _mm256_min_epi32(
-      _mm256_srai_epi32(_mm256_add_epi32(max3(y[0], y[1], y[2]), _mm256_set1_epi32(adj - 1)),
+      _mm256_srai_epi32(_mm256_add_epi32(max3(y[0], y[1], y[2]), _mm256_set1_epi32(kAdj - 1)),
                         kFixedOrder),
       _mm256_set1_epi32(height - 1));
   const __m256i rejected = _mm256_or_si256(

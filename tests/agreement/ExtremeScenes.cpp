@@ -214,16 +214,15 @@ TEST_P(ExtremeScenes, RenderFiniteInAllThreeRenderers) {
     EXPECT_EQ(nonFinite(g), 0) << "GL, shading " << sh;
     const compare::Metrics fo = compare::compare(f, oracle).metrics;
     const compare::Metrics go = compare::compare(g, oracle).metrics;
-    std::cout << e.name << " shading " << sh << ": covered " << fo.covered_a << " / "
-              << go.covered_a << " / " << fo.covered_b << "; same-triangle max error float "
-              << fo.classes.same_triangle.max_abs_error << " over "
-              << fo.classes.same_triangle.pixels << ", GL "
-              << go.classes.same_triangle.max_abs_error << " over "
-              << go.classes.same_triangle.pixels << "\n";
+    std::cout << e.name << " shading " << sh << ": covered " << fo.coveredA << " / " << go.coveredA
+              << " / " << fo.coveredB << "; same-triangle max error float "
+              << fo.classes.sameTriangle.maxAbsError << " over " << fo.classes.sameTriangle.pixels
+              << ", GL " << go.classes.sameTriangle.maxAbsError << " over "
+              << go.classes.sameTriangle.pixels << "\n";
     if (e.bound >= 0.0) {
-      EXPECT_GT(go.classes.same_triangle.pixels, 0) << "shading " << sh;
-      EXPECT_LE(fo.classes.same_triangle.max_abs_error, e.bound) << "float, shading " << sh;
-      EXPECT_LE(go.classes.same_triangle.max_abs_error, e.bound) << "GL, shading " << sh;
+      EXPECT_GT(go.classes.sameTriangle.pixels, 0) << "shading " << sh;
+      EXPECT_LE(fo.classes.sameTriangle.maxAbsError, e.bound) << "float, shading " << sh;
+      EXPECT_LE(go.classes.sameTriangle.maxAbsError, e.bound) << "GL, shading " << sh;
     }
   }
 }

@@ -59,16 +59,16 @@ TEST(ManyLights, GlRenders1024LightsAndAgreesWithSoftware) {
     const core::Image a = sw.render();
     const core::Image b = renderGl(s, options);
     const compare::Metrics m = compare::compare(a, b).metrics;
-    EXPECT_EQ(m.all.non_finite, 0);
-    EXPECT_EQ(m.all.coverage_mismatch, 0);
-    ASSERT_GT(m.classes.same_triangle.pixels, 500);
+    EXPECT_EQ(m.all.nonFinite, 0);
+    EXPECT_EQ(m.all.coverageMismatch, 0);
+    ASSERT_GT(m.classes.sameTriangle.pixels, 500);
     // The bound of the end-to-end agreement tests (50 dB), and per pixel well below an
     // 8-bit step.
-    ASSERT_TRUE(m.all.psnr_db);
-    EXPECT_GE(*m.all.psnr_db, 50.0);
-    EXPECT_LT(m.classes.same_triangle.max_abs_error, 1e-3);
-    std::cout << "1024 lights, shading " << static_cast<int>(shading) << ": PSNR " << *m.all.psnr_db
-              << " dB, same-triangle max error " << m.classes.same_triangle.max_abs_error << "\n";
+    ASSERT_TRUE(m.all.psnrDb);
+    EXPECT_GE(*m.all.psnrDb, 50.0);
+    EXPECT_LT(m.classes.sameTriangle.maxAbsError, 1e-3);
+    std::cout << "1024 lights, shading " << static_cast<int>(shading) << ": PSNR " << *m.all.psnrDb
+              << " dB, same-triangle max error " << m.classes.sameTriangle.maxAbsError << "\n";
   }
 }
 
@@ -79,7 +79,7 @@ TEST(ManyLights, GlUsesTheLastOfThe1024Lights) {
   for (std::size_t i = 16; i < doc["lights"].size(); ++i) doc["lights"][i]["intensity"] = {0, 0, 0};
   const core::Image first16 = renderGl(scene::loadScene(doc, "", "16.json"), {});
   const compare::Metrics m = compare::compare(all, first16).metrics;
-  EXPECT_GT(m.all.max_abs_error, 0.1);
+  EXPECT_GT(m.all.maxAbsError, 0.1);
 }
 
 TEST(ManyLights, OneLightMoreThanTheLimitIsRefusedByTheLoader) {

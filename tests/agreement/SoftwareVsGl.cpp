@@ -53,18 +53,17 @@ TEST_P(SoftwareVsGl, CoverageAndColourAgreeWithinBounds) {
   const core::Image b = gl().render();
 
   const compare::Metrics m = compare::compare(a, b).metrics;
-  const long covered = std::max(m.covered_a, m.covered_b);
+  const long covered = std::max(m.coveredA, m.coveredB);
   ASSERT_GT(covered, 0) << "the scene must cover something";
-  EXPECT_EQ(m.all.non_finite, 0);
-  EXPECT_LE(double(m.all.coverage_mismatch), 0.001 * covered)
-      << m.all.coverage_mismatch << " of " << covered << " pixels";
-  if (m.all.psnr_db) {  // null: colours equal
-    EXPECT_GE(*m.all.psnr_db, 50.0)
-        << "max error " << m.all.max_abs_error << " at (" << m.all.max_abs_error_x << ", "
-        << m.all.max_abs_error_y << ")";
+  EXPECT_EQ(m.all.nonFinite, 0);
+  EXPECT_LE(double(m.all.coverageMismatch), 0.001 * covered)
+      << m.all.coverageMismatch << " of " << covered << " pixels";
+  if (m.all.psnrDb) {  // null: colours equal
+    EXPECT_GE(*m.all.psnrDb, 50.0) << "max error " << m.all.maxAbsError << " at ("
+                                   << m.all.maxAbsErrorX << ", " << m.all.maxAbsErrorY << ")";
   }
-  RecordProperty("psnr_db", m.all.psnr_db ? std::to_string(*m.all.psnr_db) : "inf");
-  RecordProperty("coverage_mismatch", std::to_string(m.all.coverage_mismatch));
+  RecordProperty("psnr_db", m.all.psnrDb ? std::to_string(*m.all.psnrDb) : "inf");
+  RecordProperty("coverage_mismatch", std::to_string(m.all.coverageMismatch));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SoftwareVsGl,
@@ -90,11 +89,11 @@ TEST(SoftwareVsGl, AccurateGlslPowRemovesTheHighExponentResidual) {
   options.glslPow = scene::GlslPow::Accurate;
   gl().prepare(s, options);
   const compare::Metrics accurate = compare::compare(a, gl().render()).metrics;
-  ASSERT_TRUE(builtin.all.psnr_db && accurate.all.psnr_db);
-  EXPECT_LT(*builtin.all.psnr_db, 100.0) << "llvmpipe's pow no longer deviates: update the docs";
-  EXPECT_GT(builtin.all.max_abs_error, 1e-3);
-  EXPECT_GT(*accurate.all.psnr_db, 160.0);
-  EXPECT_LT(accurate.all.max_abs_error, 1e-6);
+  ASSERT_TRUE(builtin.all.psnrDb && accurate.all.psnrDb);
+  EXPECT_LT(*builtin.all.psnrDb, 100.0) << "llvmpipe's pow no longer deviates: update the docs";
+  EXPECT_GT(builtin.all.maxAbsError, 1e-3);
+  EXPECT_GT(*accurate.all.psnrDb, 160.0);
+  EXPECT_LT(accurate.all.maxAbsError, 1e-6);
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TEST(CliPictures, ColormapOptionChoosesTheColours) {
   const core::Image im = compare::readImage(heat);
   const compare::HeatmapLayout l = compare::heatmapLayout(20, 16);
   const float* px = im.pixel(15 * l.zoom + l.zoom / 2, 12 * l.zoom + l.zoom / 2);
-  const compare::Rgb8 top = compare::colormapTable(compare::Colormap::kViridis)[255];
+  const compare::Rgb8 top = compare::colormapTable(compare::Colormap::Viridis)[255];
   EXPECT_FLOAT_EQ(px[0], top.r / 255.0f);
   EXPECT_FLOAT_EQ(px[1], top.g / 255.0f);
   EXPECT_FLOAT_EQ(px[2], top.b / 255.0f);

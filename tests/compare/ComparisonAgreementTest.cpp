@@ -33,24 +33,24 @@ TEST(ComparisonAgreement, EveryFigureMatchesNumpyAndScikitImageOnPhotographPairs
     const core::Image b = readImage(kPairs + pair["b"].get<std::string>());
     const Metrics m = compare(a, b).metrics;
     EXPECT_NEAR(m.all.mse, pair["mse"].get<double>(), 1e-9);
-    ASSERT_TRUE(m.all.psnr_db.has_value());
-    EXPECT_NEAR(*m.all.psnr_db, pair["psnr_db"].get<double>(), 1e-9);
-    EXPECT_NEAR(m.all.max_abs_error, pair["max_abs_error"].get<double>(), 1e-9);
-    EXPECT_NEAR(m.all.mean_abs_error, pair["mean_abs_error"].get<double>(), 1e-9);
-    EXPECT_EQ(m.all.over_threshold_pixels, pair["over_threshold_pixels"].get<long>());
+    ASSERT_TRUE(m.all.psnrDb.has_value());
+    EXPECT_NEAR(*m.all.psnrDb, pair["psnr_db"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.all.maxAbsError, pair["max_abs_error"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.all.meanAbsError, pair["mean_abs_error"].get<double>(), 1e-9);
+    EXPECT_EQ(m.all.overThresholdPixels, pair["over_threshold_pixels"].get<long>());
     ASSERT_TRUE(m.percentiles.has_value());
     // Nearest rank picks one pixel's float error: exactly numpy's value.
     EXPECT_EQ(m.percentiles->p50, pair["percentiles"]["p50"].get<double>());
     EXPECT_EQ(m.percentiles->p90, pair["percentiles"]["p90"].get<double>());
     EXPECT_EQ(m.percentiles->p99, pair["percentiles"]["p99"].get<double>());
-    EXPECT_EQ(m.percentiles->p99_9, pair["percentiles"]["p99_9"].get<double>());
+    EXPECT_EQ(m.percentiles->p999, pair["percentiles"]["p99_9"].get<double>());
     ASSERT_TRUE(m.ssim.has_value());
     EXPECT_NEAR(*m.ssim, pair["ssim"].get<double>(), 1e-4);
     worst_ssim = std::max(worst_ssim, std::abs(*m.ssim - pair["ssim"].get<double>()));
-    worst_psnr = std::max(worst_psnr, std::abs(*m.all.psnr_db - pair["psnr_db"].get<double>()));
+    worst_psnr = std::max(worst_psnr, std::abs(*m.all.psnrDb - pair["psnr_db"].get<double>()));
     worst_mse = std::max(worst_mse, std::abs(m.all.mse - pair["mse"].get<double>()));
     worst_max =
-        std::max(worst_max, std::abs(m.all.max_abs_error - pair["max_abs_error"].get<double>()));
+        std::max(worst_max, std::abs(m.all.maxAbsError - pair["max_abs_error"].get<double>()));
   }
   // Printed for docs/metrics.md: the measured agreement, not just the bound.
   std::printf("max |ours - reference|: SSIM %.3g, PSNR %.3g dB, MSE %.3g, max error %.3g\n",

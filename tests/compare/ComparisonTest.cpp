@@ -50,7 +50,7 @@ TEST(Comparison, FiguresAndErrorMapAreBitIdenticalForEveryThreadCount) {
   const auto [a, b] = randomPair(97, 131, 7);
   core::Image mask = filled(97, 131, 0, 0, 0);
   for (int x = 10; x < 30; ++x) mask.pixel(x, 40)[0] = 1.0f;
-  CompareOptions options{.edge_tolerance_px = 2, .mask = &mask, .threads = 1};
+  CompareOptions options{.edgeTolerancePx = 2, .mask = &mask, .threads = 1};
   const Comparison one = compare(a, b, options);
   ASSERT_GT(one.metrics.classes.visibility.pixels, 0);
   ASSERT_GT(one.metrics.classes.coverage.pixels, 0);
@@ -59,7 +59,7 @@ TEST(Comparison, FiguresAndErrorMapAreBitIdenticalForEveryThreadCount) {
     const Comparison c = compare(a, b, options);
     EXPECT_EQ(c.toJson().dump(), one.toJson().dump()) << threads << " threads";
     EXPECT_EQ(c.errors.error, one.errors.error);
-    EXPECT_EQ(c.errors.signed_error, one.errors.signed_error);  // empty: the signs are flags
+    EXPECT_EQ(c.errors.signedErrors, one.errors.signedErrors);  // empty: the signs are flags
     EXPECT_EQ(c.errors.flags, one.errors.flags);
   }
 }
@@ -80,16 +80,16 @@ TEST(Comparison, ClassesAddUpToAllAndCoveredBothIsTheirCoveredPart) {
         for (int c = 0; c < 3; ++c)
           max_both = std::max(max_both, std::fabs(double(a.pixel(x, y)[c]) - b.pixel(x, y)[c]));
       }
-  EXPECT_EQ(d.covered_both.pixels, both);
-  EXPECT_EQ(d.covered_both.max_abs_error, max_both);
-  EXPECT_EQ(d.coverage.coverage_mismatch, d.coverage.pixels);
-  EXPECT_EQ(m.all.coverage_mismatch, d.coverage.pixels);
+  EXPECT_EQ(d.coveredBoth.pixels, both);
+  EXPECT_EQ(d.coveredBoth.maxAbsError, max_both);
+  EXPECT_EQ(d.coverage.coverageMismatch, d.coverage.pixels);
+  EXPECT_EQ(m.all.coverageMismatch, d.coverage.pixels);
   // The all-pixel maximum is the largest of the classes' maxima, at the same place.
   double max_class = 0.0;
   for (const Figures* f :
        {&d.coverage, &d.visibility, &d.shading, &d.quantization, &d.background, &d.equal})
-    max_class = std::max(max_class, f->max_abs_error);
-  EXPECT_EQ(m.all.max_abs_error, max_class);
+    max_class = std::max(max_class, f->maxAbsError);
+  EXPECT_EQ(m.all.maxAbsError, max_class);
 }
 
 TEST(Comparison, PercentilesAreTheNearestRankOfThePixelErrors) {
@@ -102,7 +102,7 @@ TEST(Comparison, PercentilesAreTheNearestRankOfThePixelErrors) {
   EXPECT_EQ(m.percentiles->p50, 49 / 128.0);
   EXPECT_EQ(m.percentiles->p90, 89 / 128.0);
   EXPECT_EQ(m.percentiles->p99, 98 / 128.0);
-  EXPECT_EQ(m.percentiles->p99_9, 99 / 128.0);
+  EXPECT_EQ(m.percentiles->p999, 99 / 128.0);
   const nlohmann::json j = m.toJson()["percentiles"];
   EXPECT_EQ(j["p99_9"], 99 / 128.0);
 }
@@ -118,7 +118,7 @@ TEST(Comparison, PercentilesAgreeWithSortingThePixelErrors) {
   EXPECT_EQ(c.metrics.percentiles->p50, sorted[rank(500)]);
   EXPECT_EQ(c.metrics.percentiles->p90, sorted[rank(900)]);
   EXPECT_EQ(c.metrics.percentiles->p99, sorted[rank(990)]);
-  EXPECT_EQ(c.metrics.percentiles->p99_9, sorted[rank(999)]);
+  EXPECT_EQ(c.metrics.percentiles->p999, sorted[rank(999)]);
 }
 
 TEST(Comparison, OverThresholdCountsPixelsStrictlyAboveIt) {
@@ -127,13 +127,13 @@ TEST(Comparison, OverThresholdCountsPixelsStrictlyAboveIt) {
   b.pixel(1, 0)[2] = 0.5f + 1.0f / 255;  // a whole step: above
   b.pixel(2, 0)[0] = 0.5f - 0.25f;       // above
   Metrics m = compare(a, b).metrics;
-  EXPECT_EQ(m.over_threshold, kHalfStep);
-  EXPECT_EQ(m.all.over_threshold_pixels, 2);
+  EXPECT_EQ(m.overThreshold, kHalfStep);
+  EXPECT_EQ(m.all.overThresholdPixels, 2);
   EXPECT_DOUBLE_EQ(m.toJson()["over_threshold_percent"].get<double>(), 50.0);
-  m = compare(a, b, {.over_threshold = 0.1}).metrics;
-  EXPECT_EQ(m.all.over_threshold_pixels, 1);
-  EXPECT_THROW(compare(a, b, {.over_threshold = -1.0}), core::InputError);
-  EXPECT_THROW(compare(a, b, {.over_threshold = std::numeric_limits<double>::quiet_NaN()}),
+  m = compare(a, b, {.overThreshold = 0.1}).metrics;
+  EXPECT_EQ(m.all.overThresholdPixels, 1);
+  EXPECT_THROW(compare(a, b, {.overThreshold = -1.0}), core::InputError);
+  EXPECT_THROW(compare(a, b, {.overThreshold = std::numeric_limits<double>::quiet_NaN()}),
                core::InputError);
 }
 
@@ -145,14 +145,14 @@ TEST(Comparison, SignedFiguresSayWhichImageIsBrighter) {
   a.pixel(3, 0)[1] = 0.875f;                              // A brighter by 3/8 in G
   const Comparison c = compare(a, b);
   const Figures& f = c.metrics.all;
-  EXPECT_EQ(f.differing_pixels, 3);
-  EXPECT_EQ(f.a_brighter_pixels, 2);
+  EXPECT_EQ(f.differingPixels, 3);
+  EXPECT_EQ(f.aBrighterPixels, 2);
   ASSERT_TRUE(f.aBrighterShare().has_value());
   EXPECT_DOUBLE_EQ(*f.aBrighterShare(), 2.0 / 3.0);
-  EXPECT_EQ(f.per_channel[0].mean_signed_error, (0.125 - 0.25) / 4);
-  EXPECT_EQ(f.per_channel[1].mean_signed_error, (0.125 + 0.375) / 4);
-  EXPECT_EQ(f.per_channel[2].mean_signed_error, 0.125 / 4);
-  EXPECT_EQ(f.mean_signed_error, (3 * 0.125 - 0.25 + 0.375) / 12);
+  EXPECT_EQ(f.perChannel[0].meanSignedError, (0.125 - 0.25) / 4);
+  EXPECT_EQ(f.perChannel[1].meanSignedError, (0.125 + 0.375) / 4);
+  EXPECT_EQ(f.perChannel[2].meanSignedError, 0.125 / 4);
+  EXPECT_EQ(f.meanSignedError, (3 * 0.125 - 0.25 + 0.375) / 12);
   // The error map keeps the sign of the largest channel difference.
   ASSERT_TRUE(c.errors.hasSignedErrors());
   EXPECT_EQ(c.errors.signedError(0), 0.125f);
@@ -188,16 +188,16 @@ TEST(Comparison, PerClassFiguresSayWhereTheirLargestErrorIs) {
   b.pixel(4, 2)[1] = 0.625f;  // (4, 2): shading, 0.125 in G
   const DifferenceClasses d = compare(a, b).metrics.classes;
   EXPECT_EQ(d.visibility.pixels, 1);
-  EXPECT_EQ(d.visibility.max_abs_error, 0.25);
-  EXPECT_EQ(d.visibility.max_abs_error_x, 2);
-  EXPECT_EQ(d.visibility.max_abs_error_y, 1);
-  EXPECT_EQ(d.visibility.max_abs_error_channel, 2);
-  EXPECT_EQ(d.shading.max_abs_error_x, 4);
-  EXPECT_EQ(d.shading.max_abs_error_y, 2);
-  EXPECT_EQ(d.shading.max_abs_error_channel, 1);
-  EXPECT_EQ(d.covered_both.max_abs_error, 0.25);
-  EXPECT_EQ(d.same_triangle.max_abs_error, 0.125);
-  EXPECT_EQ(d.same_triangle.pixels, 14);
+  EXPECT_EQ(d.visibility.maxAbsError, 0.25);
+  EXPECT_EQ(d.visibility.maxAbsErrorX, 2);
+  EXPECT_EQ(d.visibility.maxAbsErrorY, 1);
+  EXPECT_EQ(d.visibility.maxAbsErrorChannel, 2);
+  EXPECT_EQ(d.shading.maxAbsErrorX, 4);
+  EXPECT_EQ(d.shading.maxAbsErrorY, 2);
+  EXPECT_EQ(d.shading.maxAbsErrorChannel, 1);
+  EXPECT_EQ(d.coveredBoth.maxAbsError, 0.25);
+  EXPECT_EQ(d.sameTriangle.maxAbsError, 0.125);
+  EXPECT_EQ(d.sameTriangle.pixels, 14);
 }
 
 TEST(Comparison, MaskedPixelsAreLeftOutOfEveryFigure) {
@@ -215,10 +215,10 @@ TEST(Comparison, MaskedPixelsAreLeftOutOfEveryFigure) {
   const Comparison masked = compare(a, b, {.ssim = false, .mask = &mask});
   const Metrics plain = compare(a, without, {.ssim = false}).metrics;
   const Metrics& m = masked.metrics;
-  EXPECT_EQ(m.masked_pixels, 30);
+  EXPECT_EQ(m.maskedPixels, 30);
   EXPECT_EQ(m.all.pixels, 40 * 30 - 30);
-  EXPECT_EQ(m.all.non_finite, 0);
-  EXPECT_EQ(m.all.max_abs_error, plain.all.max_abs_error);
+  EXPECT_EQ(m.all.nonFinite, 0);
+  EXPECT_EQ(m.all.maxAbsError, plain.all.maxAbsError);
   EXPECT_NEAR(m.all.mse * m.all.pixels, plain.all.mse * plain.all.pixels, 1e-12);
   const DifferenceClasses& d = m.classes;
   EXPECT_EQ(d.coverage.pixels + d.visibility.pixels + d.shading.pixels + d.quantization.pixels +
@@ -276,8 +276,8 @@ TEST(Comparison, ErrorMapFlagsFollowTheClassOfEachPixel) {
     for (int x = 0; x < 50; ++x) {
       const std::uint8_t f = c.errors.flags[static_cast<std::size_t>(y) * 50 + x];
       const PixelClass k = classifyPixel(a, b, x, y, ids);
-      EXPECT_EQ((f & ErrorMap::kVisibility) != 0, k == PixelClass::kVisibility);
-      EXPECT_EQ((f & ErrorMap::kQuantization) != 0, k == PixelClass::kQuantization);
+      EXPECT_EQ((f & ErrorMap::kVisibility) != 0, k == PixelClass::Visibility);
+      EXPECT_EQ((f & ErrorMap::kQuantization) != 0, k == PixelClass::Quantization);
       EXPECT_EQ((f & ErrorMap::kCoveredA) != 0, a.pixel(x, y)[3] > 0.5f);
     }
 }

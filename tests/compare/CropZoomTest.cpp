@@ -21,13 +21,13 @@ ErrorMap gradient() {
   map.height = 30;
   const std::size_t n = 40 * 30;
   map.error.resize(n);
-  map.signed_error.resize(n);
+  map.signedErrors.resize(n);
   map.flags.assign(n, ErrorMap::kCoveredA | ErrorMap::kCoveredB);
   for (int y = 0; y < 30; ++y)
     for (int x = 0; x < 40; ++x) {
       const float e = 1e-4f * static_cast<float>((x + 1) * (y + 1));
       map.error[y * 40 + x] = e;
-      map.signed_error[y * 40 + x] = (x % 2) ? e : -e;
+      map.signedErrors[y * 40 + x] = (x % 2) ? e : -e;
     }
   return map;
 }
@@ -127,8 +127,8 @@ TEST(CropZoom, CropShowsTheSamePixelsEnlargedAsBlocks) {
         for (int dx = 0; dx < 9; ++dx)
           ASSERT_EQ(test::colourAt(part, (x - 10) * 9 + dx, (y - 5) * 9 + dy), c) << x << "," << y;
     }
-  EXPECT_EQ(lp.map_width, 108);
-  EXPECT_EQ(lp.map_height, 63);
+  EXPECT_EQ(lp.mapWidth, 108);
+  EXPECT_EQ(lp.mapHeight, 63);
 }
 
 // Strip: margins of 10 around and between, a 34-pixel caption band, the panels
@@ -139,12 +139,12 @@ TEST(CropZoom, CroppedStripHasPanelsOfTheCropSize) {
   b.pixel(20, 10)[0] = 0.25f;
   const core::Image strip =
       renderTriptych(a, b, errorMap(a, b), {"A", "B", "|A - B|"}, cropped(16, 8, 10, 6, 12));
-  const int panel_w = 10 * 12;
-  EXPECT_EQ(strip.width, 10 * 4 + panel_w * 2 + panel_w + kHeatmapPanelWidth);
+  const int panelW = 10 * 12;
+  EXPECT_EQ(strip.width, 10 * 4 + panelW * 2 + panelW + kHeatmapPanelWidth);
   EXPECT_EQ(strip.height, 34 + kHeatmapMinHeight + 10);
   // Pixel (17, 8) of A at the top-left of the first panel, B's darker (20, 10) in the second.
   EXPECT_EQ(test::colourAt(strip, 10 + 12 + 1, 34 + 1), (Rgb8{128, 128, 128}));
-  const int bx = 20 + panel_w + (20 - 16) * 12, by = 34 + (10 - 8) * 12;
+  const int bx = 20 + panelW + (20 - 16) * 12, by = 34 + (10 - 8) * 12;
   EXPECT_EQ(test::colourAt(strip, bx + 6, by + 6), (Rgb8{64, 128, 128}));
   EXPECT_THROW(renderTriptych(a, b, errorMap(a, b), {"A", "B", "C"}, cropped(35, 0, 10, 5, 2)),
                core::InputError);

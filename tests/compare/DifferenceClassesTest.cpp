@@ -56,12 +56,12 @@ Pair onePixelOfEachClass() {
 
 TEST(DifferenceClasses, OnePixelOfEachClassIsCountedInItsClass) {
   const auto [a, b] = onePixelOfEachClass();
-  EXPECT_EQ(classifyPixel(a, b, 0, 0, true), PixelClass::kCoverage);
-  EXPECT_EQ(classifyPixel(a, b, 1, 0, true), PixelClass::kVisibility);
-  EXPECT_EQ(classifyPixel(a, b, 2, 0, true), PixelClass::kShading);
-  EXPECT_EQ(classifyPixel(a, b, 3, 0, true), PixelClass::kQuantization);
-  EXPECT_EQ(classifyPixel(a, b, 4, 0, true), PixelClass::kBackground);
-  EXPECT_EQ(classifyPixel(a, b, 2, 1, true), PixelClass::kEqual);
+  EXPECT_EQ(classifyPixel(a, b, 0, 0, true), PixelClass::Coverage);
+  EXPECT_EQ(classifyPixel(a, b, 1, 0, true), PixelClass::Visibility);
+  EXPECT_EQ(classifyPixel(a, b, 2, 0, true), PixelClass::Shading);
+  EXPECT_EQ(classifyPixel(a, b, 3, 0, true), PixelClass::Quantization);
+  EXPECT_EQ(classifyPixel(a, b, 4, 0, true), PixelClass::Background);
+  EXPECT_EQ(classifyPixel(a, b, 2, 1, true), PixelClass::Equal);
   const DifferenceClasses d = compare(a, b).metrics.classes;
   EXPECT_TRUE(d.ids);
   EXPECT_EQ(d.coverage.pixels, 2);
@@ -70,15 +70,15 @@ TEST(DifferenceClasses, OnePixelOfEachClassIsCountedInItsClass) {
   EXPECT_EQ(d.quantization.pixels, 1);
   EXPECT_EQ(d.background.pixels, 1);
   EXPECT_EQ(d.equal.pixels, 3);
-  EXPECT_EQ(d.same_triangle.pixels, 4);  // (2,0), (3,0), (2,1), (3,1)
+  EXPECT_EQ(d.sameTriangle.pixels, 4);  // (2,0), (3,0), (2,1), (3,1)
 }
 
 TEST(DifferenceClasses, CoverageComesBeforeVisibilityAndVisibilityBeforeColour) {
   const auto [a, b] = onePixelOfEachClass();
   // (0,1): covered in a only and on another triangle, colours equal: coverage.
-  EXPECT_EQ(classifyPixel(a, b, 0, 1, true), PixelClass::kCoverage);
+  EXPECT_EQ(classifyPixel(a, b, 0, 1, true), PixelClass::Coverage);
   // (1,1): other triangle with the same colour is still a visibility difference.
-  EXPECT_EQ(classifyPixel(a, b, 1, 1, true), PixelClass::kVisibility);
+  EXPECT_EQ(classifyPixel(a, b, 1, 1, true), PixelClass::Visibility);
 }
 
 TEST(DifferenceClasses, PerClassFiguresAreOverThatClassOnly) {
@@ -86,41 +86,41 @@ TEST(DifferenceClasses, PerClassFiguresAreOverThatClassOnly) {
   const DifferenceClasses d = compare(a, b).metrics.classes;
   // Coverage: (0,0) 0.5 x 3 and (0,1) 0: mse = 3 x 0.25 / 6.
   EXPECT_DOUBLE_EQ(d.coverage.mse, 0.125);
-  EXPECT_NEAR(*d.coverage.psnr_db, 9.0308998699, 1e-9);  // 10 log10(8)
-  EXPECT_DOUBLE_EQ(d.coverage.max_abs_error, 0.5);
-  EXPECT_EQ(d.coverage.max_abs_error_x, 0);
-  EXPECT_EQ(d.coverage.max_abs_error_y, 0);
-  EXPECT_EQ(d.coverage.max_abs_error_channel, 0);
-  EXPECT_DOUBLE_EQ(d.coverage.mean_abs_error, 0.25);
+  EXPECT_NEAR(*d.coverage.psnrDb, 9.0308998699, 1e-9);  // 10 log10(8)
+  EXPECT_DOUBLE_EQ(d.coverage.maxAbsError, 0.5);
+  EXPECT_EQ(d.coverage.maxAbsErrorX, 0);
+  EXPECT_EQ(d.coverage.maxAbsErrorY, 0);
+  EXPECT_EQ(d.coverage.maxAbsErrorChannel, 0);
+  EXPECT_DOUBLE_EQ(d.coverage.meanAbsError, 0.25);
   // Visibility: 0.25 in R of (1,0), nothing at (1,1).
   EXPECT_DOUBLE_EQ(d.visibility.mse, 0.0625 / 6.0);
-  EXPECT_DOUBLE_EQ(d.visibility.max_abs_error, 0.25);
-  EXPECT_EQ(d.visibility.max_abs_error_x, 1);
-  EXPECT_EQ(d.visibility.max_abs_error_channel, 0);
-  EXPECT_DOUBLE_EQ(d.visibility.mean_abs_error, 0.25 / 6.0);
+  EXPECT_DOUBLE_EQ(d.visibility.maxAbsError, 0.25);
+  EXPECT_EQ(d.visibility.maxAbsErrorX, 1);
+  EXPECT_EQ(d.visibility.maxAbsErrorChannel, 0);
+  EXPECT_DOUBLE_EQ(d.visibility.meanAbsError, 0.25 / 6.0);
   // Shading: 0.125 in G of one pixel.
   EXPECT_DOUBLE_EQ(d.shading.mse, 0.015625 / 3.0);
-  EXPECT_NEAR(*d.shading.psnr_db, 22.8330122870, 1e-9);  // 10 log10(192)
-  EXPECT_EQ(d.shading.max_abs_error_x, 2);
-  EXPECT_EQ(d.shading.max_abs_error_y, 0);
-  EXPECT_EQ(d.shading.max_abs_error_channel, 1);
+  EXPECT_NEAR(*d.shading.psnrDb, 22.8330122870, 1e-9);  // 10 log10(192)
+  EXPECT_EQ(d.shading.maxAbsErrorX, 2);
+  EXPECT_EQ(d.shading.maxAbsErrorY, 0);
+  EXPECT_EQ(d.shading.maxAbsErrorChannel, 1);
   // Quantization: 2^-10 in B.
   EXPECT_DOUBLE_EQ(d.quantization.mse, std::ldexp(1.0, -20) / 3.0);
-  EXPECT_DOUBLE_EQ(d.quantization.max_abs_error, 0.0009765625);
-  EXPECT_EQ(d.quantization.max_abs_error_x, 3);
-  EXPECT_EQ(d.quantization.max_abs_error_channel, 2);
+  EXPECT_DOUBLE_EQ(d.quantization.maxAbsError, 0.0009765625);
+  EXPECT_EQ(d.quantization.maxAbsErrorX, 3);
+  EXPECT_EQ(d.quantization.maxAbsErrorChannel, 2);
   // Background: 0.25 in each channel of (4,0).
   EXPECT_DOUBLE_EQ(d.background.mse, 0.0625);
-  EXPECT_EQ(d.background.max_abs_error_x, 4);
+  EXPECT_EQ(d.background.maxAbsErrorX, 4);
   // Equal: nothing.
   EXPECT_EQ(d.equal.mse, 0.0);
-  EXPECT_FALSE(d.equal.psnr_db.has_value());
-  EXPECT_EQ(d.equal.max_abs_error_channel, -1);
+  EXPECT_FALSE(d.equal.psnrDb.has_value());
+  EXPECT_EQ(d.equal.maxAbsErrorChannel, -1);
   // Same triangle: the shading and the quantization pixel over 4 pixels.
-  EXPECT_DOUBLE_EQ(d.same_triangle.mse, (0.015625 + std::ldexp(1.0, -20)) / 12.0);
-  EXPECT_NEAR(*d.same_triangle.psnr_db, 28.8533471361, 1e-9);
-  EXPECT_DOUBLE_EQ(d.same_triangle.max_abs_error, 0.125);
-  EXPECT_EQ(d.same_triangle.max_abs_error_x, 2);
+  EXPECT_DOUBLE_EQ(d.sameTriangle.mse, (0.015625 + std::ldexp(1.0, -20)) / 12.0);
+  EXPECT_NEAR(*d.sameTriangle.psnrDb, 28.8533471361, 1e-9);
+  EXPECT_DOUBLE_EQ(d.sameTriangle.maxAbsError, 0.125);
+  EXPECT_EQ(d.sameTriangle.maxAbsErrorX, 2);
 }
 
 TEST(DifferenceClasses, WithoutIdsVisibilityFallsIntoColourClasses) {
@@ -135,7 +135,7 @@ TEST(DifferenceClasses, WithoutIdsVisibilityFallsIntoColourClasses) {
   EXPECT_EQ(d.quantization.pixels, 1);
   EXPECT_EQ(d.background.pixels, 1);
   EXPECT_EQ(d.equal.pixels, 4);  // (1,1) now too
-  EXPECT_EQ(d.same_triangle.pixels, 0);
+  EXPECT_EQ(d.sameTriangle.pixels, 0);
   const nlohmann::json j = d.toJson();
   EXPECT_FALSE(j["ids"].get<bool>());
   EXPECT_TRUE(j["visibility"].is_null());
@@ -149,8 +149,8 @@ TEST(DifferenceClasses, HalfAnEightBitStepSeparatesShadingFromQuantization) {
   core::Image b = a;
   b.pixel(0, 0)[0] = 0.0020f;  // above 0.5 / 255 = 0.00196
   b.pixel(1, 0)[0] = 0.0019f;  // below
-  EXPECT_EQ(classifyPixel(a, b, 0, 0, true), PixelClass::kShading);
-  EXPECT_EQ(classifyPixel(a, b, 1, 0, true), PixelClass::kQuantization);
+  EXPECT_EQ(classifyPixel(a, b, 0, 0, true), PixelClass::Shading);
+  EXPECT_EQ(classifyPixel(a, b, 1, 0, true), PixelClass::Quantization);
 }
 
 TEST(DifferenceClasses, SameTrianglePsnrIgnoresCoverageAndVisibility) {
@@ -163,17 +163,17 @@ TEST(DifferenceClasses, SameTrianglePsnrIgnoresCoverageAndVisibility) {
   b.pixel(10, 10)[1] = 1.0f;
   b.pixel(20, 20)[3] = 0.0f;  // one coverage pixel
   const Metrics m = compare(a, b).metrics;
-  const Figures& same = m.classes.same_triangle;
+  const Figures& same = m.classes.sameTriangle;
   EXPECT_EQ(same.pixels, 9998);
   // mse = 2^-40 / 3: PSNR = 10 log10(3 x 2^40) = 125.18 dB.
   EXPECT_DOUBLE_EQ(same.mse, std::ldexp(1.0, -40) / 3.0);
-  EXPECT_NEAR(*same.psnr_db, 125.1832108128, 1e-8);
-  EXPECT_DOUBLE_EQ(same.max_abs_error, std::ldexp(1.0, -20));
+  EXPECT_NEAR(*same.psnrDb, 125.1832108128, 1e-8);
+  EXPECT_DOUBLE_EQ(same.maxAbsError, std::ldexp(1.0, -20));
   EXPECT_EQ(m.classes.quantization.pixels, 9998);
   EXPECT_EQ(m.classes.visibility.pixels, 1);
   EXPECT_EQ(m.classes.coverage.pixels, 1);
   // All pixels: mse = (0.25 + 10^4 x 2^-40) / 30000, dominated by the visibility pixel.
-  EXPECT_NEAR(*m.all.psnr_db, 50.7918, 1e-4);
+  EXPECT_NEAR(*m.all.psnrDb, 50.7918, 1e-4);
 }
 
 TEST(DifferenceClasses, MetricsJsonCarriesTheClasses) {

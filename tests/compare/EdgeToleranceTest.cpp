@@ -61,22 +61,22 @@ TEST(Metrics, EdgeToleranceReportsBothAllAndTolerantFigures) {
   const core::Image a = test::leftCovered(10, 10, 5);
   core::Image b = test::leftCovered(10, 10, 6);  // column 5: shaded 0.5 vs background 1
   b.pixel(1, 1)[0] = 0.5f + 0.125f;              // an interior error, away from the edge
-  const Metrics m = compare(a, b, {.edge_tolerance_px = 1}).metrics;
-  EXPECT_EQ(m.edge_tolerance_px, 1);
-  EXPECT_EQ(m.excluded_pixels, 30);
+  const Metrics m = compare(a, b, {.edgeTolerancePx = 1}).metrics;
+  EXPECT_EQ(m.edgeTolerancePx, 1);
+  EXPECT_EQ(m.excludedPixels, 30);
   // All pixels: column 5 has 10 pixels x 3 channels off by 0.5, plus the interior one.
-  EXPECT_EQ(m.all.coverage_mismatch, 10);
+  EXPECT_EQ(m.all.coverageMismatch, 10);
   EXPECT_DOUBLE_EQ(m.all.mse, (30 * 0.25 + 0.015625) / 300.0);
-  EXPECT_DOUBLE_EQ(m.all.max_abs_error, 0.5);
-  EXPECT_EQ(m.all.max_abs_error_x, 5);
-  EXPECT_EQ(m.all.max_abs_error_y, 0);
+  EXPECT_DOUBLE_EQ(m.all.maxAbsError, 0.5);
+  EXPECT_EQ(m.all.maxAbsErrorX, 5);
+  EXPECT_EQ(m.all.maxAbsErrorY, 0);
   // Tolerant: the edge columns are gone, the interior error remains.
   EXPECT_EQ(m.tolerant.pixels, 70);
-  EXPECT_EQ(m.tolerant.coverage_mismatch, 0);
+  EXPECT_EQ(m.tolerant.coverageMismatch, 0);
   EXPECT_DOUBLE_EQ(m.tolerant.mse, 0.015625 / 210.0);
-  EXPECT_DOUBLE_EQ(m.tolerant.max_abs_error, 0.125);
-  EXPECT_EQ(m.tolerant.max_abs_error_x, 1);
-  EXPECT_EQ(m.tolerant.max_abs_error_y, 1);
+  EXPECT_DOUBLE_EQ(m.tolerant.maxAbsError, 0.125);
+  EXPECT_EQ(m.tolerant.maxAbsErrorX, 1);
+  EXPECT_EQ(m.tolerant.maxAbsErrorY, 1);
   const nlohmann::json j = m.toJson();
   EXPECT_EQ(j["excluded_pixels"], 30);
   EXPECT_EQ(j["tolerant"]["pixels"], 70);
@@ -87,10 +87,10 @@ TEST(Metrics, WithoutToleranceTolerantEqualsAll) {
   const core::Image a = test::leftCovered(10, 10, 5);
   const core::Image b = test::leftCovered(10, 10, 6);
   const Metrics m = compare(a, b).metrics;
-  EXPECT_EQ(m.excluded_pixels, 0);
+  EXPECT_EQ(m.excludedPixels, 0);
   EXPECT_EQ(m.tolerant.pixels, 100);
   EXPECT_EQ(m.tolerant.mse, m.all.mse);
-  EXPECT_EQ(m.tolerant.coverage_mismatch, m.all.coverage_mismatch);
+  EXPECT_EQ(m.tolerant.coverageMismatch, m.all.coverageMismatch);
   EXPECT_EQ(m.all.pixels, 100);
 }
 
@@ -100,11 +100,11 @@ TEST(Metrics, LargeCoverageDifferenceIsNotExcusedByTolerance) {
   core::Image b = a;
   for (int y = 4; y < 8; ++y)
     for (int x = 4; x < 8; ++x) b.pixel(x, y)[3] = 0.0f;
-  const Metrics m = compare(a, b, {.edge_tolerance_px = 1}).metrics;
-  EXPECT_EQ(m.all.coverage_mismatch, 16);
+  const Metrics m = compare(a, b, {.edgeTolerancePx = 1}).metrics;
+  EXPECT_EQ(m.all.coverageMismatch, 16);
   // The block's ring of 12 and the 16 pixels around it are edge pixels; its 2x2 core is not.
-  EXPECT_EQ(m.excluded_pixels, 28);
-  EXPECT_EQ(m.tolerant.coverage_mismatch, 4);
+  EXPECT_EQ(m.excludedPixels, 28);
+  EXPECT_EQ(m.tolerant.coverageMismatch, 4);
 }
 
 }  // namespace

@@ -279,7 +279,7 @@ TEST(Triptych, ShowsBothImagesAndTheHeatmapSideBySide) {
   writeTriptych(dir.file("t.png"), a, b, map, {"software", "gl", "|diff|"});
   const core::Image t = readImage(dir.file("t.png"));
   const HeatmapLayout l = heatmapLayout(10, 10);
-  EXPECT_GT(t.width, 2 * l.map_width + l.width);
+  EXPECT_GT(t.width, 2 * l.mapWidth + l.width);
   EXPECT_GT(t.height, l.height);
   // Somewhere in the first panel is pure red, in the second pure blue.
   auto has = [&](float r, float g, float bl, int x0, int x1) {
@@ -291,8 +291,8 @@ TEST(Triptych, ShowsBothImagesAndTheHeatmapSideBySide) {
     return false;
   };
   EXPECT_TRUE(has(1, 0, 0, 0, t.width / 3));
-  EXPECT_FALSE(has(1, 0, 0, l.map_width + 20, t.width));
-  EXPECT_TRUE(has(0, 0, 1, l.map_width, 2 * l.map_width + 30));
+  EXPECT_FALSE(has(1, 0, 0, l.mapWidth + 20, t.width));
+  EXPECT_TRUE(has(0, 0, 1, l.mapWidth, 2 * l.mapWidth + 30));
   EXPECT_THROW(writeTriptych(dir.file("u.png"), a, test::filled(5, 5, 0, 0, 0), map),
                core::InputError);
 }

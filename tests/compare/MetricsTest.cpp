@@ -22,15 +22,15 @@ TEST(Metrics, OnePixelOffByATenthInOneChannel) {
   // 300 channel values, one off by 0.1: MSE = 0.01 / 300; 0.6f - 0.5f is 0.1 within 2.4e-8.
   EXPECT_NEAR(m.all.mse, 0.01 / 300.0, 1e-6 * 0.01 / 300.0);
   EXPECT_NEAR(m.all.rmse, std::sqrt(0.01 / 300.0), 1e-8);
-  ASSERT_TRUE(m.all.psnr_db.has_value());
-  EXPECT_NEAR(*m.all.psnr_db, 44.7712125, 1e-4);  // 10 log10(30000)
-  EXPECT_NEAR(m.all.max_abs_error, 0.1, 1e-7);
-  EXPECT_EQ(m.all.max_abs_error_x, 3);
-  EXPECT_EQ(m.all.max_abs_error_y, 7);
-  EXPECT_EQ(m.all.max_abs_error_channel, 1);
-  EXPECT_NEAR(m.all.mean_abs_error, 0.1 / 300.0, 1e-9);
+  ASSERT_TRUE(m.all.psnrDb.has_value());
+  EXPECT_NEAR(*m.all.psnrDb, 44.7712125, 1e-4);  // 10 log10(30000)
+  EXPECT_NEAR(m.all.maxAbsError, 0.1, 1e-7);
+  EXPECT_EQ(m.all.maxAbsErrorX, 3);
+  EXPECT_EQ(m.all.maxAbsErrorY, 7);
+  EXPECT_EQ(m.all.maxAbsErrorChannel, 1);
+  EXPECT_NEAR(m.all.meanAbsError, 0.1 / 300.0, 1e-9);
   EXPECT_FALSE(m.identical);
-  EXPECT_EQ(m.all.coverage_mismatch, 0);
+  EXPECT_EQ(m.all.coverageMismatch, 0);
   EXPECT_EQ(m.all.pixels, 100);
   EXPECT_EQ(m.width, 10);
   EXPECT_EQ(m.height, 10);
@@ -42,15 +42,15 @@ TEST(Metrics, PerChannelFiguresAreOverThatChannelOnly) {
   b.pixel(3, 7)[1] = 0.625f;  // exactly representable: error 0.125
   const Metrics m = compare(a, b).metrics;
   EXPECT_DOUBLE_EQ(m.all.mse, 0.015625 / 300.0);
-  EXPECT_DOUBLE_EQ(m.all.per_channel[1].mse, 0.015625 / 100.0);
-  EXPECT_DOUBLE_EQ(m.all.per_channel[1].rmse, 0.0125);
-  EXPECT_NEAR(*m.all.per_channel[1].psnr_db, 10.0 * std::log10(6400.0), 1e-12);
-  EXPECT_DOUBLE_EQ(m.all.per_channel[1].max_abs_error, 0.125);
-  EXPECT_DOUBLE_EQ(m.all.per_channel[1].mean_abs_error, 0.00125);
+  EXPECT_DOUBLE_EQ(m.all.perChannel[1].mse, 0.015625 / 100.0);
+  EXPECT_DOUBLE_EQ(m.all.perChannel[1].rmse, 0.0125);
+  EXPECT_NEAR(*m.all.perChannel[1].psnrDb, 10.0 * std::log10(6400.0), 1e-12);
+  EXPECT_DOUBLE_EQ(m.all.perChannel[1].maxAbsError, 0.125);
+  EXPECT_DOUBLE_EQ(m.all.perChannel[1].meanAbsError, 0.00125);
   for (int c : {0, 2}) {
-    EXPECT_EQ(m.all.per_channel[c].mse, 0.0);
-    EXPECT_FALSE(m.all.per_channel[c].psnr_db.has_value());
-    EXPECT_EQ(m.all.per_channel[c].max_abs_error, 0.0);
+    EXPECT_EQ(m.all.perChannel[c].mse, 0.0);
+    EXPECT_FALSE(m.all.perChannel[c].psnrDb.has_value());
+    EXPECT_EQ(m.all.perChannel[c].maxAbsError, 0.0);
   }
   const nlohmann::json j = m.toJson();
   EXPECT_TRUE(j["per_channel"]["r"]["psnr_db"].is_null());
@@ -61,9 +61,9 @@ TEST(Metrics, IdenticalImagesHaveNullPsnr) {
   const core::Image a = filled(8, 6, 0.2f, 0.4f, 0.6f);
   const Metrics m = compare(a, a).metrics;
   EXPECT_TRUE(m.identical);
-  EXPECT_FALSE(m.all.psnr_db.has_value());
+  EXPECT_FALSE(m.all.psnrDb.has_value());
   EXPECT_EQ(m.all.mse, 0.0);
-  EXPECT_EQ(m.all.max_abs_error_channel, -1);
+  EXPECT_EQ(m.all.maxAbsErrorChannel, -1);
   const nlohmann::json j = m.toJson();
   EXPECT_TRUE(j["identical"].get<bool>());
   EXPECT_TRUE(j["psnr_db"].is_null());
@@ -81,9 +81,9 @@ TEST(Metrics, CoverageMismatchIsAlphaAboveHalfInOnlyOne) {
   b.pixel(5, 5)[3] = 0.5f;   // not > 0.5: uncovered
   b.pixel(6, 6)[3] = 0.51f;  // covered
   const Metrics m = compare(a, b).metrics;
-  EXPECT_EQ(m.all.coverage_mismatch, 4);
-  EXPECT_EQ(m.covered_a, 100);
-  EXPECT_EQ(m.covered_b, 96);
+  EXPECT_EQ(m.all.coverageMismatch, 4);
+  EXPECT_EQ(m.coveredA, 100);
+  EXPECT_EQ(m.coveredB, 96);
   EXPECT_EQ(m.all.mse, 0.0);  // same RGB
   EXPECT_FALSE(m.identical);  // but the coverage differs
   EXPECT_EQ(m.toJson()["coverage_mismatch"], 4);
@@ -96,9 +96,9 @@ TEST(Metrics, FirstMaximumInRowMajorOrderIsReported) {
   b.pixel(1, 3)[0] = 0.5f;
   b.pixel(2, 1)[2] = 0.25f;
   const Metrics m = compare(a, b).metrics;
-  EXPECT_EQ(m.all.max_abs_error_x, 4);
-  EXPECT_EQ(m.all.max_abs_error_y, 1);
-  EXPECT_EQ(m.all.max_abs_error_channel, 2);
+  EXPECT_EQ(m.all.maxAbsErrorX, 4);
+  EXPECT_EQ(m.all.maxAbsErrorY, 1);
+  EXPECT_EQ(m.all.maxAbsErrorChannel, 2);
   const nlohmann::json at = m.toJson()["max_abs_error_at"];
   EXPECT_EQ(at["x"], 4);
   EXPECT_EQ(at["y"], 1);
@@ -120,14 +120,14 @@ TEST(Metrics, NonFiniteValuesCountAsMaximalErrorAndNeverNaN) {
   b.pixel(2, 3)[0] = std::numeric_limits<float>::quiet_NaN();
   b.pixel(4, 4)[3] = std::numeric_limits<float>::infinity();  // alpha only: counted, no RGB error
   const Metrics m = compare(a, b).metrics;
-  EXPECT_EQ(m.all.non_finite, 2);
+  EXPECT_EQ(m.all.nonFinite, 2);
   EXPECT_DOUBLE_EQ(m.all.mse, 1.0 / 300.0);
-  EXPECT_DOUBLE_EQ(m.all.max_abs_error, 1.0);
-  EXPECT_EQ(m.all.max_abs_error_x, 2);
-  EXPECT_EQ(m.all.max_abs_error_y, 3);
+  EXPECT_DOUBLE_EQ(m.all.maxAbsError, 1.0);
+  EXPECT_EQ(m.all.maxAbsErrorX, 2);
+  EXPECT_EQ(m.all.maxAbsErrorY, 3);
   EXPECT_FALSE(m.identical);
-  ASSERT_TRUE(m.all.psnr_db.has_value());
-  EXPECT_TRUE(std::isfinite(*m.all.psnr_db));
+  ASSERT_TRUE(m.all.psnrDb.has_value());
+  EXPECT_TRUE(std::isfinite(*m.all.psnrDb));
   const std::string text = m.toJson().dump();
   EXPECT_EQ(text.find("nan"), std::string::npos);
   EXPECT_EQ(text.find("NaN"), std::string::npos);
@@ -136,7 +136,7 @@ TEST(Metrics, NonFiniteValuesCountAsMaximalErrorAndNeverNaN) {
 
 TEST(Metrics, NegativeEdgeToleranceThrows) {
   const core::Image a = filled(4, 4, 0, 0, 0);
-  EXPECT_THROW(compare(a, a, {.edge_tolerance_px = -1}), core::InputError);
+  EXPECT_THROW(compare(a, a, {.edgeTolerancePx = -1}), core::InputError);
 }
 
 TEST(Metrics, JsonCarriesAllTopLevelKeys) {

@@ -85,7 +85,7 @@ TEST(SignedHeatmap, ScaleBarRunsFromBlueThroughWhiteToRed) {
   const HeatmapLayout l = heatmapLayout(6, 1);
   // The bar as SignedHeatmap.cpp draws it: x from map_width + 16, 22 wide; top 92 (below
   // the title, range and colour lines), bottom height - 102 (above the legend).
-  const int x = l.map_width + 27, top = 92, bottom = l.height - 102;
+  const int x = l.mapWidth + 27, top = 92, bottom = l.height - 102;
   EXPECT_TRUE(near(test::colourAt(heat, x, top), divergingColour(1.0)));
   EXPECT_TRUE(near(test::colourAt(heat, x, bottom), divergingColour(-1.0)));
   EXPECT_TRUE(near(test::colourAt(heat, x, (top + bottom) / 2), divergingColour(0.0)));
@@ -95,7 +95,7 @@ TEST(SignedHeatmap, LogScaleIsSymmetricWithANeutralFloor) {
   ErrorMap map;
   map.width = 4;
   map.height = 1;
-  map.signed_error = {1e-2f, -1e-3f, 1e-7f, -1e-2f};
+  map.signedErrors = {1e-2f, -1e-3f, 1e-7f, -1e-2f};
   map.error = {1e-2f, 1e-3f, 1e-7f, 1e-2f};
   map.flags.assign(4, ErrorMap::kCoveredA | ErrorMap::kCoveredB);
   HeatmapOptions o;
@@ -126,7 +126,7 @@ TEST(SignedHeatmap, FixedRangeSaturatesAndUncoveredIsDark) {
 TEST(SignedHeatmap, NeedsTheSignedErrors) {
   const auto [a, b] = signedPair();
   ErrorMap map = errorMap(a, b);
-  map.signed_error.clear();
+  map.signedErrors.clear();
   map.signs = false;  // neither the errors nor the sign bits
   EXPECT_THROW(renderSignedHeatmap(map), std::invalid_argument);
 }

@@ -76,7 +76,7 @@ double checkAgainstReference(const std::string& dir) {
     EXPECT_LE(diff, 1e-4) << name;
     for (int c = 0; c < 3; ++c) {
       const double channel = pair["per_channel"][static_cast<std::size_t>(c)];
-      const double d = std::fabs(ours.per_channel[static_cast<std::size_t>(c)] - channel);
+      const double d = std::fabs(ours.perChannel[static_cast<std::size_t>(c)] - channel);
       max_diff = std::max(max_diff, d);
       EXPECT_LE(d, 1e-4) << name << " channel " << c;
     }
@@ -135,7 +135,7 @@ TEST(StructuralSimilarity, IdenticalImagesGiveExactlyOne) {
   const core::Image a = noise(40, 30, 1);
   const SsimResult r = structuralSimilarityDetailed(a, a, {.map = true});
   EXPECT_EQ(r.ssim, 1.0);
-  for (double c : r.per_channel) EXPECT_EQ(c, 1.0);
+  for (double c : r.perChannel) EXPECT_EQ(c, 1.0);
   for (float s : r.map) ASSERT_FLOAT_EQ(s, 1.0f);
 }
 
@@ -161,13 +161,13 @@ TEST(StructuralSimilarity, ConstantImagesFollowTheZeroVarianceFormula) {
   for (int c = 0; c < 3; ++c) {
     const double ma = va[c], mb = vb[c];
     const double expected = (2 * ma * mb + c1) / (ma * ma + mb * mb + c1);
-    EXPECT_NEAR(r.per_channel[static_cast<std::size_t>(c)], expected, 1e-12) << c;
+    EXPECT_NEAR(r.perChannel[static_cast<std::size_t>(c)], expected, 1e-12) << c;
     mean += expected / 3.0;
   }
   // By hand: R 0.2401 / 0.4001, G 0.1001 / 0.2601, B 1.
-  EXPECT_NEAR(r.per_channel[0], 0.2401 / 0.4001, 1e-7);
-  EXPECT_NEAR(r.per_channel[1], 0.1001 / 0.2601, 1e-7);
-  EXPECT_NEAR(r.per_channel[2], 1.0, 1e-12);
+  EXPECT_NEAR(r.perChannel[0], 0.2401 / 0.4001, 1e-7);
+  EXPECT_NEAR(r.perChannel[1], 0.1001 / 0.2601, 1e-7);
+  EXPECT_NEAR(r.perChannel[2], 1.0, 1e-12);
   EXPECT_NEAR(r.ssim, mean, 1e-12);
 }
 
@@ -186,7 +186,7 @@ TEST(StructuralSimilarity, ResultAndMapDoNotDependOnThreadCount) {
   for (int threads : {2, 3, 4}) {
     const SsimResult r = structuralSimilarityDetailed(a, b, {.threads = threads, .map = true});
     EXPECT_EQ(r.ssim, one.ssim) << threads;
-    EXPECT_EQ(r.per_channel, one.per_channel) << threads;
+    EXPECT_EQ(r.perChannel, one.perChannel) << threads;
     EXPECT_EQ(r.map, one.map) << threads;
   }
 }

@@ -44,16 +44,16 @@ TEST(WorstPixels, FirstIsTheLargestErrorCoveredInBothNotTheCoverageMismatch) {
   const auto [a, b] = coverageBeatsShading();
   const Comparison c = compare(a, b);
   // The all-pixel maximum is the coverage pixel ...
-  EXPECT_EQ(c.metrics.all.max_abs_error_x, 3);
-  EXPECT_EQ(c.metrics.all.max_abs_error_y, 4);
+  EXPECT_EQ(c.metrics.all.maxAbsErrorX, 3);
+  EXPECT_EQ(c.metrics.all.maxAbsErrorY, 4);
   // ... the mark is the shading error, as the classes' headline says.
   const std::vector<MarkedPixel> worst = worstPixels(c.errors);
   ASSERT_EQ(worst.size(), 2u);  // (16, 12) lies within the spacing of (15, 12)
   EXPECT_EQ(worst[0].x, 15);
   EXPECT_EQ(worst[0].y, 12);
   EXPECT_EQ(worst[0].error, 0.25f);
-  EXPECT_EQ(worst[0].x, c.metrics.classes.shading.max_abs_error_x);
-  EXPECT_EQ(worst[0].y, c.metrics.classes.shading.max_abs_error_y);
+  EXPECT_EQ(worst[0].x, c.metrics.classes.shading.maxAbsErrorX);
+  EXPECT_EQ(worst[0].y, c.metrics.classes.shading.maxAbsErrorY);
   EXPECT_EQ(worst[1].x, 2);
   EXPECT_EQ(worst[1].y, 17);
   // Without spacing the neighbour is the second.
@@ -118,7 +118,7 @@ TEST(WorstPixels, HeatmapAndStripCircleTheMarkedPixel) {
   EXPECT_TRUE(ringAround(heat, 0, 0, 2, 17));
   EXPECT_FALSE(ringAround(heat, 0, 0, 3, 4));
   const core::Image strip = renderTriptych(a, b, map);
-  for (int ox : {10, 20 + l.map_width, 30 + 2 * l.map_width}) {
+  for (int ox : {10, 20 + l.mapWidth, 30 + 2 * l.mapWidth}) {
     EXPECT_TRUE(ringAround(strip, ox, 34, 15, 12)) << ox;
     EXPECT_FALSE(ringAround(strip, ox, 34, 3, 4)) << ox;
   }

@@ -25,14 +25,14 @@ TEST(Diagnosis, OwnRenderIsCorrectAndTiesWithUnclampedPhong) {
   const Diagnosis d = diagnose(s, renderer.render(Variant()));
   EXPECT_EQ(d.finding, Finding::Correct);
   EXPECT_EQ(d.best().variant.name(), "correct");
-  EXPECT_FALSE(d.best().metrics.all.psnr_db.has_value());  // identical
+  EXPECT_FALSE(d.best().metrics.all.psnrDb.has_value());  // identical
   EXPECT_EQ(d.best().matchedPixels, 80 * 60);
   // Phong's unclamped values, saturated by the writer, are correct's very image: a tie
   // that the ranking breaks toward correct.
   ASSERT_GE(d.ranking.size(), 2u);
   EXPECT_EQ(d.ranking[1].variant.name(), "unclamped");
-  EXPECT_FALSE(d.ranking[1].metrics.all.psnr_db.has_value());
-  EXPECT_EQ(d.residual.metrics.all.max_abs_error, 0.0);
+  EXPECT_FALSE(d.ranking[1].metrics.all.psnrDb.has_value());
+  EXPECT_EQ(d.residual.metrics.all.maxAbsError, 0.0);
   const std::vector<std::string> tied = d.tiedWithBest();
   ASSERT_FALSE(tied.empty());
   EXPECT_EQ(tied.front(), "unclamped");

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Every file that README.md and docs/*.md point at is in the repository.
+"""Every file that README.md, CONTRIBUTING.md and docs/**/*.md point at is in the repository.
 
 Usage: check_links.py REPO_ROOT. Checks, in each document:
 - relative Markdown links and images, [text](path) and ![alt](path): the file exists
@@ -91,9 +91,11 @@ def check(root, doc, names, tops, folders):
 def main():
     root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
     names, tops, folders = repository_files(root)
-    docs = [os.path.join(root, "README.md")]
-    docs += sorted(os.path.join(root, "docs", f) for f in os.listdir(os.path.join(root, "docs"))
-                   if f.endswith(".md"))
+    docs = [os.path.join(root, f) for f in ("README.md", "CONTRIBUTING.md")
+            if os.path.exists(os.path.join(root, f))]
+    docs += sorted(os.path.join(folder, f)
+                   for folder, _, files in os.walk(os.path.join(root, "docs"))
+                   for f in files if f.endswith(".md"))
     faults = [fault for doc in docs for fault in check(root, doc, names, tops, folders)]
     for fault in faults:
         print(fault)

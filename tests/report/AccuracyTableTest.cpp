@@ -32,13 +32,13 @@ TEST(AccuracyBounds, SceneEntryElseDefaultElseNone) {
 TEST(AccuracyBounds, EachBoundFailsOnlyBeyondItsLimit) {
   AccuracyRow r;
   r.name = "s";
-  r.swGl.all.coverage_mismatch = 3;
-  r.swOracle.all.psnr_db = 59.5;
+  r.swGl.all.coverageMismatch = 3;
+  r.swOracle.all.psnrDb = 59.5;
   r.bound = {{"max_coverage_px_vs_gl", 3}, {"min_psnr_vs_oracle_db", 59.5}};
   checkAccuracyBounds(r);
   EXPECT_TRUE(r.failures.empty());
-  r.swGl.all.coverage_mismatch = 4;
-  r.swOracle.all.psnr_db = 59.4;
+  r.swGl.all.coverageMismatch = 4;
+  r.swOracle.all.psnrDb = 59.4;
   r.nonFinite[1] = 2;
   checkAccuracyBounds(r);
   ASSERT_EQ(r.failures.size(), 3u);

@@ -32,9 +32,9 @@ TEST(CompareReport, WritesTheReportOverThePictureSetBeforeCommit) {
   const core::Image a = grey(6, 4, 0.2f), b = grey(6, 4, 0.6f);
   const compare::Comparison c = compare::compare(a, b);
   Tolerance t;
-  t.min_psnr_db = 50.0;
+  t.minPsnrDb = 50.0;
   const Verdict v = judge(c, a, b, t);
-  ASSERT_EQ(v.outcome, Outcome::kFail);
+  ASSERT_EQ(v.outcome, Outcome::Fail);
   {
     core::OutputDirectory out(dir.file("o"),
                               {"a.png", "b.png", "heatmap.png", "signed.png", kReportName});
@@ -57,15 +57,15 @@ TEST(CompareReport, WritesTheReportOverThePictureSetBeforeCommit) {
 TEST(CompareReport, ComparisonCaseJudgesTheComparison) {
   const core::Image a = grey(6, 4, 0.2f), b = grey(6, 4, 0.6f);
   Tolerance t;
-  t.min_psnr_db = 50.0;
+  t.minPsnrDb = 50.0;
   const CaseResult differ = comparisonCase("d", compare::compare(a, b), a, b, t, {}, 1.5);
-  EXPECT_EQ(differ.verdict.outcome, Outcome::kFail);
+  EXPECT_EQ(differ.verdict.outcome, Outcome::Fail);
   EXPECT_TRUE(differ.failed());
   EXPECT_DOUBLE_EQ(differ.seconds, 1.5);
   EXPECT_NEAR(differ.metrics.at("max_abs_error").get<double>(), 0.4, 1e-6);
   const CaseResult same = comparisonCase("s", compare::compare(a, a), a, a, t, {});
-  EXPECT_EQ(same.verdict.outcome, Outcome::kPass);
-  EXPECT_EQ(same.tolerance.min_psnr_db, 50.0);
+  EXPECT_EQ(same.verdict.outcome, Outcome::Pass);
+  EXPECT_EQ(same.tolerance.minPsnrDb, 50.0);
 }
 
 }  // namespace

@@ -87,22 +87,22 @@ Report writeReport(const test::TempDir& dir, bool embed) {
   compare::writeHeatmap(dir.file("grey_heatmap.png"), same.errors);
 
   Verdict fail;
-  fail.outcome = Outcome::kFail;
-  fail.checks = {{"min_psnr_db", *differ.metrics.all.psnr_db, 50.0, false, false, "PSNR low"}};
+  fail.outcome = Outcome::Fail;
+  fail.checks = {{"min_psnr_db", *differ.metrics.all.psnrDb, 50.0, false, false, "PSNR low"}};
   Verdict pass;
   pass.checks = {{"min_psnr_db", 200.0, 50.0, true, false, ""}};
   Tolerance t;
-  t.min_psnr_db = 50.0;
+  t.minPsnrDb = 50.0;
   CaseResult passing = caseResultFrom("same grey", same.toJson(), pass, t,
                                       {"grey.png", "grey.png", "grey_heatmap.png", "", "A", "B"});
   CaseResult failing =
       caseResultFrom("bright square", differ.toJson(), fail, t,
                      {"square.png", "grey.png", "square_heatmap.png", "", "software", "GL"});
-  failing.update_command = "phongdiff regress suite.json --update 'bright square'";
+  failing.updateCommand = "phongdiff regress suite.json --update 'bright square'";
   const std::string path = dir.file(embed ? "embedded.html" : "report.html");
   writeHtmlReport(path, "browser test suite", {passing, failing}, {embed, ""});
   char psnr[32];
-  std::snprintf(psnr, sizeof psnr, "%.2f dB", *differ.metrics.all.psnr_db);
+  std::snprintf(psnr, sizeof psnr, "%.2f dB", *differ.metrics.all.psnrDb);
   return {path, psnr};
 }
 

@@ -27,8 +27,8 @@ std::size_t position(const std::string& page, const std::string& text) {
 }
 
 TEST(HtmlReport, CaseNameWithScriptTagIsEscaped) {
-  CaseResult c = named("<script>alert('x')</script>", Outcome::kFail);
-  c.update_command = "phongdiff regress --update \"a&b\" <in>";
+  CaseResult c = named("<script>alert('x')</script>", Outcome::Fail);
+  c.updateCommand = "phongdiff regress --update \"a&b\" <in>";
   c.error = "cannot read <file>";
   const std::string page = htmlReport("suite <b>", {c});
   EXPECT_EQ(page.find("<script>alert"), std::string::npos);
@@ -41,11 +41,11 @@ TEST(HtmlReport, CaseNameWithScriptTagIsEscaped) {
 }
 
 TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
-  CaseResult crashed = named("case-crashed", Outcome::kPass);
+  CaseResult crashed = named("case-crashed", Outcome::Pass);
   crashed.error = "renderer could not run";
   const std::string page = htmlReport(
-      "suite", {named("case-pass-1", Outcome::kPass), named("case-warn", Outcome::kWarn),
-                named("case-fail", Outcome::kFail), named("case-pass-2", Outcome::kPass), crashed});
+      "suite", {named("case-pass-1", Outcome::Pass), named("case-warn", Outcome::Warn),
+                named("case-fail", Outcome::Fail), named("case-pass-2", Outcome::Pass), crashed});
   const std::size_t main = position(page, "<main>");
   const auto at = [&](const std::string& name) {
     return page.find("<span class=\"name\">" + name + "</span>", main);
@@ -65,7 +65,7 @@ TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
 }
 
 TEST(HtmlReport, HasNoNetworkReference) {
-  CaseResult c = named("x", Outcome::kPass);
+  CaseResult c = named("x", Outcome::Pass);
   c.metrics = {{"psnr_db", 40.0}};
   const std::string page = htmlReport("suite", {c});
   EXPECT_EQ(page.find("http:"), std::string::npos);
@@ -76,7 +76,7 @@ TEST(HtmlReport, HasNoNetworkReference) {
 }
 
 TEST(HtmlReport, MetricsTableReadsFiguresAndSurvivesMissingKeys) {
-  CaseResult full = named("full", Outcome::kFail);
+  CaseResult full = named("full", Outcome::Fail);
   full.metrics = {{"psnr_db", 37.254},
                   {"max_abs_error", 0.25},
                   {"max_abs_error_at", {{"x", 3}, {"y", 4}, {"channel", 1}}},
@@ -87,9 +87,9 @@ TEST(HtmlReport, MetricsTableReadsFiguresAndSurvivesMissingKeys) {
                    {{"coverage", {{"pixels", 12}, {"psnr_db", 10.0}, {"max_abs_error", 1.0}}},
                     {"visibility", nullptr},
                     {"background", {{"pixels", 0}, {"psnr_db", nullptr}, {"max_abs_error", 0}}}}}};
-  CaseResult sparse = named("sparse", Outcome::kPass);
+  CaseResult sparse = named("sparse", Outcome::Pass);
   sparse.metrics = {{"max_abs_error_at", nullptr}, {"classes", "not an object"}};
-  CaseResult identical = named("identical", Outcome::kPass);
+  CaseResult identical = named("identical", Outcome::Pass);
   identical.metrics = {{"psnr_db", nullptr}, {"identical", true}};
   const std::string page = htmlReport("suite", {full, sparse, identical});
   EXPECT_NE(page.find("37.25 dB"), std::string::npos);
@@ -106,7 +106,7 @@ TEST(HtmlReport, MetricsTableReadsFiguresAndSurvivesMissingKeys) {
 }
 
 TEST(HtmlReport, ChecksShowValueLimitAndResult) {
-  CaseResult c = named("c", Outcome::kWarn);
+  CaseResult c = named("c", Outcome::Warn);
   c.verdict.checks = {{"min_psnr_db", 41.5, 50.0, false, false, "PSNR 41.5 dB < 50 dB", true},
                       {"warn", 0.01, 0.004, false, true, "warn text"},
                       {"max_error", 0.001, 0.01, true, false, ""},
@@ -125,9 +125,9 @@ TEST(HtmlReport, ChecksShowValueLimitAndResult) {
 }
 
 TEST(HtmlReport, ToleranceShowsTheLimitsInUseAndTheTightestPassing) {
-  CaseResult c = named("c", Outcome::kPass);
+  CaseResult c = named("c", Outcome::Pass);
   c.tolerance = presetTolerance("piglit");
-  c.tolerance.min_psnr_db = 45.0;
+  c.tolerance.minPsnrDb = 45.0;
   c.verdict.tightest = {{"min_psnr_db", 51.25}};
   const std::string page = htmlReport("suite", {c});
   const std::size_t table =
@@ -147,8 +147,8 @@ TEST(HtmlReport, ToleranceShowsTheLimitsInUseAndTheTightestPassing) {
 
 TEST(HtmlReport, MissingImageIsShownAsMissingNotAsABrokenLink) {
   test::TempDir dir;
-  CaseResult c = named("c", Outcome::kFail);
-  c.image_a = "nowhere.png";
+  CaseResult c = named("c", Outcome::Fail);
+  c.imageA = "nowhere.png";
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
   EXPECT_EQ(page.find("<img"), std::string::npos);
   EXPECT_NE(page.find("missing: nowhere.png"), std::string::npos);
@@ -158,9 +158,9 @@ TEST(HtmlReport, RelativeImagesArePercentEncodedAndGetSliderAndFlip) {
   test::TempDir dir;
   dir.write("my pic#1.png", "not decoded here");
   dir.write("b.png", "b");
-  CaseResult c = named("c", Outcome::kPass);
-  c.image_a = "my pic#1.png";
-  c.image_b = "b.png";
+  CaseResult c = named("c", Outcome::Pass);
+  c.imageA = "my pic#1.png";
+  c.imageB = "b.png";
   c.metrics = {{"width", 8}, {"height", 4}};
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
   EXPECT_NE(page.find("src=\"my%20pic%231.png\""), std::string::npos);
@@ -177,9 +177,9 @@ TEST(HtmlReport, EmbeddedImagesAreBase64DataUrisOfTheFiles) {
   dir.write("a.png", "Man");
   dir.write("b.png", "Ma");
   dir.write("h.png", std::string("\xff\xfe\x00", 3));
-  CaseResult c = named("c", Outcome::kPass);
-  c.image_a = "a.png";
-  c.image_b = "b.png";
+  CaseResult c = named("c", Outcome::Pass);
+  c.imageA = "a.png";
+  c.imageB = "b.png";
   c.heatmap = "h.png";
   const std::string page = htmlReport("suite", {c}, {true, dir.path().string()});
   EXPECT_NE(page.find("src=\"data:image/png;base64,TWFu\""), std::string::npos);
@@ -192,8 +192,8 @@ TEST(HtmlReport, WriterLooksImagesUpBesideTheReportAndReplacesItWhole) {
   test::TempDir dir;
   dir.write("a.png", "a");
   dir.write("report.html", "old");
-  CaseResult c = named("c", Outcome::kPass);
-  c.image_a = "a.png";
+  CaseResult c = named("c", Outcome::Pass);
+  c.imageA = "a.png";
   writeHtmlReport(dir.file("report.html"), "suite", {c});
   std::ifstream in(dir.file("report.html"));
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -203,9 +203,9 @@ TEST(HtmlReport, WriterLooksImagesUpBesideTheReportAndReplacesItWhole) {
 }
 
 TEST(HtmlReport, UpdateCommandIsShownOnlyWhenSet) {
-  CaseResult with = named("with", Outcome::kFail);
-  with.update_command = "phongdiff regress suite.json --update with";
-  const std::string page = htmlReport("suite", {with, named("without", Outcome::kPass)});
+  CaseResult with = named("with", Outcome::Fail);
+  with.updateCommand = "phongdiff regress suite.json --update with";
+  const std::string page = htmlReport("suite", {with, named("without", Outcome::Pass)});
   EXPECT_NE(page.find("<pre><code>phongdiff regress suite.json --update with</code></pre>"),
             std::string::npos);
   EXPECT_EQ(page.find("<pre>", page.find("<span class=\"name\">without</span>")),
@@ -214,21 +214,21 @@ TEST(HtmlReport, UpdateCommandIsShownOnlyWhenSet) {
 
 TEST(HtmlReport, CaseResultFromCarriesEveryPart) {
   Verdict v;
-  v.outcome = Outcome::kWarn;
+  v.outcome = Outcome::Warn;
   Tolerance t;
-  t.min_psnr_db = 45.0;
+  t.minPsnrDb = 45.0;
   const CaseResult c = caseResultFrom("n", {{"psnr_db", 1.0}}, v, t,
                                       {"a.png", "b.png", "h.png", "s.png", "software", "GL"});
   EXPECT_EQ(c.name, "n");
-  EXPECT_EQ(c.verdict.outcome, Outcome::kWarn);
-  EXPECT_EQ(c.tolerance.min_psnr_db, 45.0);
+  EXPECT_EQ(c.verdict.outcome, Outcome::Warn);
+  EXPECT_EQ(c.tolerance.minPsnrDb, 45.0);
   EXPECT_EQ(c.metrics["psnr_db"], 1.0);
-  EXPECT_EQ(c.image_a, "a.png");
-  EXPECT_EQ(c.image_b, "b.png");
+  EXPECT_EQ(c.imageA, "a.png");
+  EXPECT_EQ(c.imageB, "b.png");
   EXPECT_EQ(c.heatmap, "h.png");
-  EXPECT_EQ(c.signed_heatmap, "s.png");
-  EXPECT_EQ(c.label_a, "software");
-  EXPECT_EQ(c.label_b, "GL");
+  EXPECT_EQ(c.signedHeatmap, "s.png");
+  EXPECT_EQ(c.labelA, "software");
+  EXPECT_EQ(c.labelB, "GL");
   EXPECT_FALSE(c.failed());
 }
 

@@ -30,7 +30,7 @@ CaseResult differingCase(const std::string& name) {
   r.tolerance = presetTolerance("exact");
   r.metrics = c.toJson();
   r.verdict = judge(c, a, b, r.tolerance);
-  r.update_command = "phongdiff regress s.json --out o --case " + name + " --update";
+  r.updateCommand = "phongdiff regress s.json --out o --case " + name + " --update";
   r.seconds = 0.25;
   return r;
 }

@@ -30,14 +30,14 @@ Tolerance everyFieldSet() {
   t.hardfail = 0.2;
   t.warn = 0.005;
   t.warnpercent = 7;
-  t.max_bad_pixels = 12;
-  t.bad_threshold = 0.03;
-  t.position_radius = 2;
-  t.position_threshold = 0.04;
-  t.min_psnr_db = 45.5;
-  t.max_error = 0.3;
-  t.max_coverage_mismatch = 0.002;
-  t.edge_tolerance_px = 3;
+  t.maxBadPixels = 12;
+  t.badThreshold = 0.03;
+  t.positionRadius = 2;
+  t.positionThreshold = 0.04;
+  t.minPsnrDb = 45.5;
+  t.maxError = 0.3;
+  t.maxCoverageMismatch = 0.002;
+  t.edgeTolerancePx = 3;
   return t;
 }
 
@@ -51,9 +51,9 @@ TEST(Tolerance, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.preset, "piglit");
   EXPECT_EQ(*back.fail, 0.01);
   EXPECT_EQ(back.failpercent, 2.5);
-  EXPECT_EQ(*back.max_bad_pixels, 12);
-  EXPECT_EQ(*back.position_radius, 2);
-  EXPECT_EQ(back.edge_tolerance_px, 3);
+  EXPECT_EQ(*back.maxBadPixels, 12);
+  EXPECT_EQ(*back.positionRadius, 2);
+  EXPECT_EQ(back.edgeTolerancePx, 3);
 }
 
 TEST(Tolerance, UnsetLimitsAreNullAndReadBackUnset) {
@@ -62,9 +62,8 @@ TEST(Tolerance, UnsetLimitsAreNullAndReadBackUnset) {
                           "min_psnr_db", "max_error", "max_coverage_mismatch"})
     EXPECT_TRUE(j.at(key).is_null()) << key;
   const Tolerance back = Tolerance::fromJson(j, "here");
-  EXPECT_FALSE(back.fail || back.hardfail || back.warn || back.max_bad_pixels ||
-               back.position_radius || back.min_psnr_db || back.max_error ||
-               back.max_coverage_mismatch);
+  EXPECT_FALSE(back.fail || back.hardfail || back.warn || back.maxBadPixels ||
+               back.positionRadius || back.minPsnrDb || back.maxError || back.maxCoverageMismatch);
   EXPECT_EQ(back.preset, "");
 }
 
@@ -171,7 +170,7 @@ TEST(Tolerance, PresetValues) {
   EXPECT_EQ(presetNames(), (std::vector<std::string>{"exact", "piglit", "blender", "deqp"}));
   const Tolerance exact = presetTolerance("exact");
   EXPECT_EQ(*exact.hardfail, 0.0);
-  EXPECT_EQ(*exact.max_coverage_mismatch, 0.0);
+  EXPECT_EQ(*exact.maxCoverageMismatch, 0.0);
   EXPECT_FALSE(exact.fail);
   const Tolerance piglit = presetTolerance("piglit");
   EXPECT_EQ(*piglit.fail, 0.01171875);  // 3 / 2^8
@@ -182,8 +181,8 @@ TEST(Tolerance, PresetValues) {
   EXPECT_EQ(blender.failpercent, 1.0);
   EXPECT_FALSE(blender.hardfail);
   const Tolerance deqp = presetTolerance("deqp");
-  EXPECT_EQ(*deqp.position_radius, 1);
-  EXPECT_EQ(deqp.position_threshold, 0.05);
+  EXPECT_EQ(*deqp.positionRadius, 1);
+  EXPECT_EQ(deqp.positionThreshold, 0.05);
   for (const std::string& name : presetNames()) EXPECT_EQ(presetTolerance(name).preset, name);
 }
 

@@ -32,7 +32,7 @@ struct ThreeOff {
     for (int x = 0; x < count; ++x) b.pixel(x, 0)[0] = 0.75f;
   }
   Verdict judged(const Tolerance& t) const {
-    return judge(compare::compare(a, b, {t.edge_tolerance_px}), a, b, t);
+    return judge(compare::compare(a, b, {t.edgeTolerancePx}), a, b, t);
   }
 };
 
@@ -47,7 +47,7 @@ TEST(Verdict, FailpercentIsTheShareOfPixelsAboveFail) {
   t.fail = 0.1;
   t.failpercent = 5;
   const Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   EXPECT_EQ(check(v, "failpercent").value, 3.0);
   EXPECT_EQ(check(v, "failpercent").limit, 5.0);
   EXPECT_EQ(check(v, "failpercent").margin(), 2.0);
@@ -59,7 +59,7 @@ TEST(Verdict, FailsWhenMoreThanFailPercentAboveFail) {
   t.fail = 0.1;
   t.failpercent = 2;
   const Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_FALSE(check(v, "failpercent").pass);
   EXPECT_EQ(check(v, "failpercent").margin(), -1.0);
   EXPECT_EQ(v.exitCode(), 1);
@@ -76,11 +76,11 @@ TEST(Verdict, HardfailFailsOnOnePixelAboveIt) {
   Tolerance t;
   t.hardfail = 0.4;
   const Verdict v = ThreeOff(1).judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "hardfail").value, 0.5);
   EXPECT_EQ(check(v, "hardfail").text, "max error 0.5 > 0.4 (hardfail)");
   t.hardfail = 0.5;
-  EXPECT_EQ(ThreeOff(1).judged(t).outcome, Outcome::kPass);
+  EXPECT_EQ(ThreeOff(1).judged(t).outcome, Outcome::Pass);
 }
 
 TEST(Verdict, WarnGivesWarnAndExitZero) {
@@ -90,7 +90,7 @@ TEST(Verdict, WarnGivesWarnAndExitZero) {
   t.warn = 0.1;
   t.warnpercent = 1;
   const Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kWarn);
+  EXPECT_EQ(v.outcome, Outcome::Warn);
   EXPECT_EQ(v.exitCode(), 0);
   EXPECT_TRUE(check(v, "warnpercent").warnOnly);
   EXPECT_FALSE(check(v, "warnpercent").pass);
@@ -103,23 +103,23 @@ TEST(Verdict, FailOutranksWarn) {
   t.fail = 0.1;
   t.warn = 0.1;
   const Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(v.summaryLines().at(0), "  FAIL (custom): 3% of pixels above 0.1 > 0%");
 }
 
 TEST(Verdict, MaxBadPixelsCountsPixelsAboveBadThreshold) {
   Tolerance t;
-  t.max_bad_pixels = 3;
-  t.bad_threshold = 0.25;
+  t.maxBadPixels = 3;
+  t.badThreshold = 0.25;
   Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   EXPECT_EQ(check(v, "max_bad_pixels").value, 3.0);
-  t.max_bad_pixels = 2;
+  t.maxBadPixels = 2;
   v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "max_bad_pixels").text, "3 pixels above 0.25 > 2");
-  t.bad_threshold = 0.5;  // not above
-  EXPECT_EQ(ThreeOff().judged(t).outcome, Outcome::kPass);
+  t.badThreshold = 0.5;  // not above
+  EXPECT_EQ(ThreeOff().judged(t).outcome, Outcome::Pass);
 }
 
 // A vertical step from 0 to 1 at x = 5 in a and at x = 6 in b: column 5 differs by 1, but
@@ -137,21 +137,21 @@ struct ShiftedStep {
   }
   Verdict judged(int radius, double threshold = 0.05) const {
     Tolerance t;
-    t.position_radius = radius;
-    t.position_threshold = threshold;
+    t.positionRadius = radius;
+    t.positionThreshold = threshold;
     return judge(compare::compare(a, b), a, b, t);
   }
 };
 
 TEST(Verdict, ImageShiftedByOnePixelPassesWithRadiusOne) {
   const Verdict v = ShiftedStep().judged(1);
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   EXPECT_EQ(check(v, "position_deviation").value, 0.0);
 }
 
 TEST(Verdict, ImageShiftedByOnePixelFailsWithRadiusZero) {
   const Verdict v = ShiftedStep().judged(0);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "position_deviation").value, 10.0);  // column 5
   EXPECT_EQ(check(v, "position_deviation").text,
             "10 pixels without a match within 0 px and 0.05 > 0");
@@ -159,7 +159,7 @@ TEST(Verdict, ImageShiftedByOnePixelFailsWithRadiusZero) {
 
 TEST(Verdict, PositionThresholdBoundsEveryChannel) {
   // Radius 0, the step of 1 is within a threshold of 1 (dEQP: |a - b| <= threshold).
-  EXPECT_EQ(ShiftedStep().judged(0, 1.0).outcome, Outcome::kPass);
+  EXPECT_EQ(ShiftedStep().judged(0, 1.0).outcome, Outcome::Pass);
   EXPECT_EQ(check(ShiftedStep().judged(0, 0.999), "position_deviation").value, 10.0);
 }
 
@@ -183,14 +183,14 @@ TEST(Verdict, NonFinitePixelAlwaysFails) {
   ThreeOff s(0);
   s.a.pixel(4, 4)[2] = std::numeric_limits<float>::quiet_NaN();
   const Verdict v = s.judged(Tolerance{});
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "non_finite").value, 1.0);
   EXPECT_EQ(v.summaryLines().at(0), "  FAIL (custom): 1 non-finite pixels");
 }
 
 TEST(Verdict, NoLimitsPassesAndSaysSo) {
   const Verdict v = ThreeOff().judged(Tolerance{});
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   ASSERT_EQ(v.checks.size(), 1u);
   EXPECT_EQ(v.summaryLines(), std::vector<std::string>{"  PASS (custom): no non-finite pixels"});
 }
@@ -199,22 +199,22 @@ TEST(Verdict, MinPsnrComparesThePooledPsnr) {
   // MSE = 3 * 0.5^2 / (100 pixels * 3 channels) = 0.0025: PSNR = 10 log10(400).
   const double psnr = 10 * std::log10(400.0);
   Tolerance t;
-  t.min_psnr_db = 26.0;
+  t.minPsnrDb = 26.0;
   Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   EXPECT_NEAR(check(v, "min_psnr_db").value, psnr, 1e-9);
   EXPECT_NEAR(check(v, "min_psnr_db").margin(), psnr - 26.0, 1e-9);
-  t.min_psnr_db = 26.1;
+  t.minPsnrDb = 26.1;
   v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "min_psnr_db").text, "PSNR 26 dB < 26.1 dB");
 }
 
 TEST(Verdict, EqualColoursMeetAnyPsnrAndWriteNull) {
   Tolerance t;
-  t.min_psnr_db = 1000;
+  t.minPsnrDb = 1000;
   const Verdict v = ThreeOff(0).judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   EXPECT_TRUE(std::isinf(check(v, "min_psnr_db").value));
   EXPECT_TRUE(v.toJson()["checks"][1]["value"].is_null());
   EXPECT_EQ(v.tightest["min_psnr_db"], 1000.0);  // nothing tighter to say
@@ -222,20 +222,20 @@ TEST(Verdict, EqualColoursMeetAnyPsnrAndWriteNull) {
 
 TEST(Verdict, TextsShowEnoughDigitsToTellValueFromLimit) {
   Tolerance t;
-  t.max_error = 0.4999;
-  t.min_psnr_db = 26.03;  // the PSNR is 26.0206
+  t.maxError = 0.4999;
+  t.minPsnrDb = 26.03;  // the PSNR is 26.0206
   const Verdict v = ThreeOff().judged(t);
   EXPECT_EQ(check(v, "max_error").text, "max error 0.5 > 0.4999");
   EXPECT_EQ(check(v, "min_psnr_db").text, "PSNR 26.02 dB < 26.03 dB");
-  t.max_error = 0.5;
+  t.maxError = 0.5;
   EXPECT_EQ(check(ThreeOff().judged(t), "max_error").text, "max error 0.5 <= 0.5");
 }
 
 TEST(Verdict, MaxErrorIsTheLargestChannelError) {
   Tolerance t;
-  t.max_error = 0.49;
+  t.maxError = 0.49;
   const Verdict v = ThreeOff().judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "max_error").value, 0.5);
   EXPECT_EQ(check(v, "max_error").text, "max error 0.5 > 0.49");
 }
@@ -245,13 +245,13 @@ TEST(Verdict, CoverageMismatchIsAFractionOfTheLargerCoverage) {
   s.b.pixel(0, 9)[3] = 0.0f;
   s.b.pixel(1, 9)[3] = 0.0f;  // 2 of a's 100 covered pixels: 0.02
   Tolerance t;
-  t.max_coverage_mismatch = 0.01;
+  t.maxCoverageMismatch = 0.01;
   Verdict v = s.judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(check(v, "max_coverage_mismatch").value, 0.02);
   EXPECT_EQ(check(v, "max_coverage_mismatch").text, "coverage mismatch 2% > 1%");
-  t.max_coverage_mismatch = 0.02;
-  EXPECT_EQ(s.judged(t).outcome, Outcome::kPass);
+  t.maxCoverageMismatch = 0.02;
+  EXPECT_EQ(s.judged(t).outcome, Outcome::Pass);
 }
 
 // Left half covered in both images; column 4, next to the silhouette, differs by 0.5.
@@ -264,9 +264,9 @@ TEST(Verdict, EdgeToleranceLeavesEdgePixelsOutOfTheCounts) {
   t.fail = 0.1;
   t.hardfail = 0.1;
   EXPECT_EQ(check(s.judged(t), "failpercent").value, 10.0);
-  t.edge_tolerance_px = 1;  // columns 4 and 5 are edge pixels
+  t.edgeTolerancePx = 1;  // columns 4 and 5 are edge pixels
   const Verdict v = s.judged(t);
-  EXPECT_EQ(v.outcome, Outcome::kPass);
+  EXPECT_EQ(v.outcome, Outcome::Pass);
   EXPECT_EQ(check(v, "failpercent").value, 0.0);
   EXPECT_EQ(check(v, "hardfail").value, 0.0);
 }
@@ -274,7 +274,7 @@ TEST(Verdict, EdgeToleranceLeavesEdgePixelsOutOfTheCounts) {
 TEST(Verdict, RefusesAComparisonMadeWithAnotherEdgeTolerance) {
   const ThreeOff s;
   Tolerance t;
-  t.edge_tolerance_px = 2;
+  t.edgeTolerancePx = 2;
   EXPECT_THROW(judge(compare::compare(s.a, s.b), s.a, s.b, t), std::invalid_argument);
   EXPECT_THROW(judge(compare::compare(s.a, s.a), s.a, uniform(3, 3, 0.0f), Tolerance{}),
                std::invalid_argument);
@@ -283,26 +283,26 @@ TEST(Verdict, RefusesAComparisonMadeWithAnotherEdgeTolerance) {
 TEST(Verdict, PiglitPassesTwoEightBitStepsAndFailsThree) {
   ThreeOff s(0);
   s.b.pixel(5, 5)[1] = 0.25f + 2.0f / 255.0f;
-  EXPECT_EQ(s.judged(presetTolerance("piglit")).outcome, Outcome::kPass);
+  EXPECT_EQ(s.judged(presetTolerance("piglit")).outcome, Outcome::Pass);
   s.b.pixel(5, 5)[1] = 0.25f + 3.0f / 255.0f;
   const Verdict v = s.judged(presetTolerance("piglit"));
-  EXPECT_EQ(v.outcome, Outcome::kFail);
+  EXPECT_EQ(v.outcome, Outcome::Fail);
   EXPECT_EQ(v.summaryLines(), std::vector<std::string>{"  FAIL (piglit): 1% of pixels above "
                                                        "0.0117 > 0%; max error 0.0118 > 0.0117 "
                                                        "(hardfail)"});
 }
 
 TEST(Verdict, ExactFailsOnAnyDifference) {
-  EXPECT_EQ(ThreeOff(0).judged(presetTolerance("exact")).outcome, Outcome::kPass);
-  EXPECT_EQ(ThreeOff(1).judged(presetTolerance("exact")).outcome, Outcome::kFail);
+  EXPECT_EQ(ThreeOff(0).judged(presetTolerance("exact")).outcome, Outcome::Pass);
+  EXPECT_EQ(ThreeOff(1).judged(presetTolerance("exact")).outcome, Outcome::Fail);
   ThreeOff coverage(0);
   coverage.b.pixel(3, 3)[3] = 0.0f;
-  EXPECT_EQ(coverage.judged(presetTolerance("exact")).outcome, Outcome::kFail);
+  EXPECT_EQ(coverage.judged(presetTolerance("exact")).outcome, Outcome::Fail);
 }
 
 TEST(Verdict, BlenderAllowsOnePercentAboveFail) {
-  EXPECT_EQ(ThreeOff(1).judged(presetTolerance("blender")).outcome, Outcome::kPass);
-  EXPECT_EQ(ThreeOff(2).judged(presetTolerance("blender")).outcome, Outcome::kFail);
+  EXPECT_EQ(ThreeOff(1).judged(presetTolerance("blender")).outcome, Outcome::Pass);
+  EXPECT_EQ(ThreeOff(2).judged(presetTolerance("blender")).outcome, Outcome::Fail);
 }
 
 TEST(Verdict, TightestGivesTheMeasuredFigures) {
@@ -310,11 +310,11 @@ TEST(Verdict, TightestGivesTheMeasuredFigures) {
   t.fail = 0.1;
   t.failpercent = 10;
   t.hardfail = 0.9;
-  t.max_bad_pixels = 50;
-  t.bad_threshold = 0.2;
-  t.min_psnr_db = 20;
-  t.max_error = 1;
-  t.max_coverage_mismatch = 0.5;
+  t.maxBadPixels = 50;
+  t.badThreshold = 0.2;
+  t.minPsnrDb = 20;
+  t.maxError = 1;
+  t.maxCoverageMismatch = 0.5;
   const Verdict v = ThreeOff().judged(t);
   const nlohmann::json& j = v.tightest;
   EXPECT_EQ(j["fail"], 0.1);  // thresholds stay; the share above them tightens
@@ -337,14 +337,14 @@ TEST(Verdict, TightestToleranceStillPasses) {
   t.hardfail = 1;
   t.warn = 0.01;
   t.warnpercent = 50;
-  t.position_radius = 2;
-  t.position_threshold = 0.6;
-  t.min_psnr_db = 10;
+  t.positionRadius = 2;
+  t.positionThreshold = 0.6;
+  t.minPsnrDb = 10;
   const ThreeOff s(1);
   const Verdict loose = s.judged(t);
-  ASSERT_EQ(loose.outcome, Outcome::kPass);
+  ASSERT_EQ(loose.outcome, Outcome::Pass);
   const Verdict tight = s.judged(Tolerance::fromJson(loose.tightest, "tightest"));
-  EXPECT_EQ(tight.outcome, Outcome::kPass);
+  EXPECT_EQ(tight.outcome, Outcome::Pass);
   for (const Check& c : tight.checks) {
     if (c.name != "non_finite" && c.name != "position_deviation") {
       EXPECT_EQ(c.margin(), 0.0) << c.name;

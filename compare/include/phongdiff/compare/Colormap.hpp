@@ -8,7 +8,7 @@ namespace phongdiff::compare {
 
 // magma (the default) and viridis: perceptually uniform, lightness rising with the
 // error, readable in grey; turbo: more distinct hues, but its lightness is not monotonic.
-enum class Colormap { kMagma, kViridis, kTurbo };
+enum class Colormap { Magma, Viridis, Turbo };
 
 struct Rgb8 {
   unsigned char r = 0, g = 0, b = 0;

@@ -17,12 +17,12 @@ constexpr double kHalfStep = 0.5 / 255.0;
 // In priority order: the first that applies wins. With e = max over R, G, B of the
 // channel error (NaN/Inf -> 1) and "covered" = alpha > 0.5:
 enum class PixelClass : std::uint8_t {
-  kCoverage,      // covered in one image only (fill rule, snapping, clipping)
-  kVisibility,    // covered in both, different triangle id (depth plane, ties); ids only
-  kShading,       // covered in both, same triangle (or ids unknown), e >= kHalfStep
-  kQuantization,  // covered in both, same triangle (or ids unknown), 0 < e < kHalfStep
-  kBackground,    // covered in neither, e > 0 (the backgrounds differ)
-  kEqual,         // e == 0 (and not coverage or visibility)
+  Coverage,      // covered in one image only (fill rule, snapping, clipping)
+  Visibility,    // covered in both, different triangle id (depth plane, ties); ids only
+  Shading,       // covered in both, same triangle (or ids unknown), e >= kHalfStep
+  Quantization,  // covered in both, same triangle (or ids unknown), 0 < e < kHalfStep
+  Background,    // covered in neither, e > 0 (the backgrounds differ)
+  Equal,         // e == 0 (and not coverage or visibility)
 };
 constexpr int kPixelClassCount = 6;
 
@@ -31,12 +31,12 @@ bool hasTriangleIds(const core::Image& a, const core::Image& b);
 
 // The rules above for one pixel: its coverage in a and b, whether the ids differ (false
 // without ids) and e. The one place the rules are written; compare() and classifyPixel use it.
-constexpr PixelClass classify(bool covered_a, bool covered_b, bool other_triangle, double e) {
-  if (covered_a != covered_b) return PixelClass::kCoverage;
-  if (covered_a && other_triangle) return PixelClass::kVisibility;
-  if (e == 0.0) return PixelClass::kEqual;
-  if (!covered_a) return PixelClass::kBackground;
-  return e >= kHalfStep ? PixelClass::kShading : PixelClass::kQuantization;
+constexpr PixelClass classify(bool coveredA, bool coveredB, bool otherTriangle, double e) {
+  if (coveredA != coveredB) return PixelClass::Coverage;
+  if (coveredA && otherTriangle) return PixelClass::Visibility;
+  if (e == 0.0) return PixelClass::Equal;
+  if (!coveredA) return PixelClass::Background;
+  return e >= kHalfStep ? PixelClass::Shading : PixelClass::Quantization;
 }
 
 // `ids`: compare the triangle ids (pass hasTriangleIds(a, b)); without them a
@@ -56,10 +56,10 @@ struct DifferenceClasses {
   Figures equal;
   // Covered in both with the same triangle id, equal pixels included: the shading
   // accuracy of the pixels both renderers drew from the same triangle.
-  Figures same_triangle;
+  Figures sameTriangle;
   // Covered in both, whatever the ids (visibility, shading, quantization and the covered
   // equal pixels): the shading error when the ids are unknown, the headline of a summary.
-  Figures covered_both;
+  Figures coveredBoth;
 
   const Figures& of(PixelClass c) const;
 

@@ -29,19 +29,19 @@ struct ErrorMap {
   // per pixel, a - b of the channel with the largest |a - b| (0 where equal, +-1 where
   // non-finite, + when a is brighter); may be empty: compare() leaves it so and gives the
   // sign in `flags` instead (kNegative; |a - b| is `error`), 64 MB less at 4096x4096
-  std::vector<float> signed_error;
+  std::vector<float> signedErrors;
   std::vector<std::uint8_t> flags;  // per pixel; may be empty (a hand-made map: nothing marked)
   bool signs = false;               // flags carry kNegative (compare() sets it)
 
   float maxError() const;  // 0 for an empty map
-  // The signed errors are known: signed_error is filled, or flags with `signs`.
+  // The signed errors are known: signedErrors is filled, or flags with `signs`.
   bool hasSignedErrors() const {
     const std::size_t n = error.size();
-    return signed_error.size() == n || (signs && flags.size() == n);
+    return signedErrors.size() == n || (signs && flags.size() == n);
   }
-  // a - b of pixel i as signed_error holds it; hasSignedErrors() must hold.
+  // a - b of pixel i as signedErrors holds it; hasSignedErrors() must hold.
   float signedError(std::size_t i) const {
-    if (!signed_error.empty()) return signed_error[i];
+    if (!signedErrors.empty()) return signedErrors[i];
     return (flags[i] & kNegative) ? -error[i] : error[i];
   }
 };

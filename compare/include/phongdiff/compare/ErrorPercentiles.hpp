@@ -11,10 +11,10 @@ struct ErrorPercentiles {
   double p50 = 0.0;
   double p90 = 0.0;
   double p99 = 0.0;
-  double p99_9 = 0.0;
+  double p999 = 0.0;
 
   nlohmann::json toJson() const {
-    return {{"p50", p50}, {"p90", p90}, {"p99", p99}, {"p99_9", p99_9}};
+    return {{"p50", p50}, {"p90", p90}, {"p99", p99}, {"p99_9", p999}};
   }
 };
 

@@ -14,10 +14,10 @@ nlohmann::json maxAbsErrorAtJson(int x, int y, int channel);
 struct ChannelMetrics {
   double mse = 0.0;
   double rmse = 0.0;
-  std::optional<double> psnr_db;  // 10 log10(1 / mse); nullopt when mse == 0
-  double max_abs_error = 0.0;
-  double mean_abs_error = 0.0;
-  double mean_signed_error = 0.0;  // mean of a - b (NaN/Inf: +1 in a, -1 in b only)
+  std::optional<double> psnrDb;  // 10 log10(1 / mse); nullopt when mse == 0
+  double maxAbsError = 0.0;
+  double meanAbsError = 0.0;
+  double meanSignedError = 0.0;  // mean of a - b (NaN/Inf: +1 in a, -1 in b only)
 
   // {mse, rmse, psnr_db (null when mse 0), max_abs_error, mean_abs_error, mean_signed_error}
   nlohmann::json toJson() const;
@@ -27,24 +27,24 @@ struct Figures {
   long pixels = 0;   // pixels these figures are taken over
   double mse = 0.0;  // pooled over R, G, B and all the pixels; 0 for no pixels
   double rmse = 0.0;
-  std::optional<double> psnr_db;  // nullopt when mse == 0 (JSON null)
-  double max_abs_error = 0.0;
+  std::optional<double> psnrDb;  // nullopt when mse == 0 (JSON null)
+  double maxAbsError = 0.0;
   // First pixel (row-major, row 0 at the top) and channel (0 R, 1 G, 2 B) with the
   // largest |a - b|; -1 when max_abs_error is 0.
-  int max_abs_error_x = -1;
-  int max_abs_error_y = -1;
-  int max_abs_error_channel = -1;
-  double mean_abs_error = 0.0;    // over R, G, B and all the pixels
-  ChannelMetrics per_channel[3];  // R, G, B
-  long coverage_mismatch = 0;     // alpha > 0.5 in one image and not in the other
-  long non_finite = 0;  // pixels with a NaN/Inf value in either image (counted as error 1)
+  int maxAbsErrorX = -1;
+  int maxAbsErrorY = -1;
+  int maxAbsErrorChannel = -1;
+  double meanAbsError = 0.0;     // over R, G, B and all the pixels
+  ChannelMetrics perChannel[3];  // R, G, B
+  long coverageMismatch = 0;     // alpha > 0.5 in one image and not in the other
+  long nonFinite = 0;            // pixels with a NaN/Inf value in either image (counted as error 1)
   // Signed: the mean of a - b over R, G, B and all the pixels (+: A brighter), the pixels
   // with a pixel error > 0 and those of them where the sum over R, G, B of a - b is > 0.
-  double mean_signed_error = 0.0;
-  long differing_pixels = 0;
-  long a_brighter_pixels = 0;
+  double meanSignedError = 0.0;
+  long differingPixels = 0;
+  long aBrighterPixels = 0;
   // Pixels whose pixel error (max over R, G, B) is above CompareOptions::over_threshold.
-  long over_threshold_pixels = 0;
+  long overThresholdPixels = 0;
 
   // a_brighter_pixels / differing_pixels; nullopt when no pixel differs.
   std::optional<double> aBrighterShare() const;

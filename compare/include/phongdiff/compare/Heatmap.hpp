@@ -24,7 +24,7 @@ struct HeatmapOptions {
   // Log scale only: the bottom of the scale (errors at or below it get the bottom
   // colour). Default: max(smallest unmarked error > 0, full / 1e6).
   std::optional<double> min;
-  Colormap colormap = Colormap::kMagma;
+  Colormap colormap = Colormap::Magma;
   // The region drawn (default: the whole image) and its zoom (default: autoZoom of the
   // region). A crop is a window onto the whole picture: the scale, the legend counts
   // and the marked pixels are those of the whole image.
@@ -38,10 +38,10 @@ struct HeatmapOptions {
 // covers output pixels [x*zoom, (x+1)*zoom) x [y*zoom, (y+1)*zoom).
 struct HeatmapLayout {
   PictureRegion region;
-  int zoom = 1;                       // region.zoom
-  int map_width = 0, map_height = 0;  // region.width * zoom, region.height * zoom
-  int panel_width = 0;                // legend panel to the right of the map
-  int width = 0, height = 0;          // map_width + panel_width, max(map_height, kMinHeight)
+  int zoom = 1;                     // region.zoom
+  int mapWidth = 0, mapHeight = 0;  // region.width * zoom, region.height * zoom
+  int panelWidth = 0;               // legend panel to the right of the map
+  int width = 0, height = 0;        // map_width + panel_width, max(map_height, kMinHeight)
 };
 constexpr int kHeatmapPanelWidth = 190;
 constexpr int kHeatmapMinHeight = 360;

@@ -17,9 +17,9 @@ struct CompareOptions {
   // 0: off. PX > 0: pixels whose centre lies within PX pixels of a coverage edge of
   // either image (Chebyshev distance <= PX - 1 from an edge pixel, see EdgeMask.hpp)
   // are left out of the `tolerant` figures.
-  int edge_tolerance_px = 0;
+  int edgeTolerancePx = 0;
   // Pixels whose error (max over R, G, B) is above it are counted (over_threshold_pixels).
-  double over_threshold = kHalfStep;
+  double overThreshold = kHalfStep;
   bool ssim = true;  // false: Metrics::ssim stays empty (it is the slowest figure)
   // Same size as the images, or nullptr: pixels whose R is > 0.5 are left out of every
   // figure (and of the error map's figures: flagged ErrorMap::kMasked).
@@ -33,15 +33,15 @@ struct Metrics {
   // all.mse == 0, all.coverage_mismatch == 0, all.non_finite == 0 (triangle ids are
   // not compared: see classes.visibility).
   bool identical = false;
-  long covered_a = 0;  // pixels with alpha > 0.5 in a (masked pixels left out)
-  long covered_b = 0;
-  long masked_pixels = 0;  // left out of every figure by CompareOptions::mask
-  int edge_tolerance_px = 0;
-  long excluded_pixels = 0;           // left out of `tolerant` (masked pixels not counted)
-  double over_threshold = kHalfStep;  // CompareOptions::over_threshold
-  Figures all;                        // over all pixels (but masked ones)
-  Figures tolerant;                   // over the pixels not excluded; equals `all` when PX == 0
-  DifferenceClasses classes;          // all pixels, sorted by the cause of their difference
+  long coveredA = 0;  // pixels with alpha > 0.5 in a (masked pixels left out)
+  long coveredB = 0;
+  long maskedPixels = 0;  // left out of every figure by CompareOptions::mask
+  int edgeTolerancePx = 0;
+  long excludedPixels = 0;           // left out of `tolerant` (masked pixels not counted)
+  double overThreshold = kHalfStep;  // CompareOptions::over_threshold
+  Figures all;                       // over all pixels (but masked ones)
+  Figures tolerant;                  // over the pixels not excluded; equals `all` when PX == 0
+  DifferenceClasses classes;         // all pixels, sorted by the cause of their difference
   // Of the per-pixel error over the pixels of `all`; empty when there is none.
   std::optional<ErrorPercentiles> percentiles;
   // structuralSimilarity(a, b) (StructuralSimilarity.hpp); empty when switched off, when a

@@ -31,8 +31,8 @@ struct SsimOptions {
 };
 
 struct SsimResult {
-  double ssim = 0.0;                    // mean of per_channel
-  std::array<double, 3> per_channel{};  // R, G, B
+  double ssim = 0.0;                   // mean of per_channel
+  std::array<double, 3> perChannel{};  // R, G, B
   // With SsimOptions::map: width x height values, row-major, row 0 at the top; each the mean
   // over R, G, B of S at that pixel (border pixels included, though the means leave them out).
   std::vector<float> map;

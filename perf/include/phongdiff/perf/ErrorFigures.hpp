@@ -10,12 +10,12 @@ namespace phongdiff::perf {
 
 // psnr_db empty: identical colours.
 struct ErrorFigures {
-  std::optional<double> psnr_db;
-  double max_abs_error = 0.0;
-  std::optional<double> same_triangle_psnr_db;  // empty: identical, or no triangle ids
+  std::optional<double> psnrDb;
+  double maxAbsError = 0.0;
+  std::optional<double> sameTrianglePsnrDb;  // empty: identical, or no triangle ids
   bool ids = true;  // both images had triangle ids (the GL frame timer's has none)
-  long coverage_mismatch = 0;
-  long visibility_mismatch = 0;  // covered in both, another triangle won
+  long coverageMismatch = 0;
+  long visibilityMismatch = 0;  // covered in both, another triangle won
   nlohmann::json toJson() const;
   static ErrorFigures fromJson(const nlohmann::json& j);
 };

@@ -8,12 +8,12 @@ namespace phongdiff::perf {
 
 struct FrameStats {
   int frames = 0;  // timed frames
-  double median_ms = 0.0;
-  double min_ms = 0.0;
-  double max_ms = 0.0;
-  double p25_ms = 0.0;  // the spread: interquartile range p75 - p25
-  double p75_ms = 0.0;
-  double iqr_ms() const { return p75_ms - p25_ms; }
+  double medianMs = 0.0;
+  double minMs = 0.0;
+  double maxMs = 0.0;
+  double p25Ms = 0.0;  // the spread: interquartile range p75 - p25
+  double p75Ms = 0.0;
+  double iqrMs() const { return p75Ms - p25Ms; }
   // {frames, median_ms, min_ms, max_ms, p25_ms, p75_ms, iqr_ms}
   nlohmann::json toJson() const;
   static FrameStats fromJson(const nlohmann::json& j);

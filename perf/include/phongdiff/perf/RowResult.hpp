@@ -13,8 +13,8 @@ namespace phongdiff::perf {
 struct RowResult {
   std::string description;  // the renderer's own (driver and threads)
   FrameStats times;
-  double prepare_ms = 0.0;
-  std::uint64_t peak_rss_bytes = 0;  // of the row's process (docs/performance.md)
+  double prepareMs = 0.0;
+  std::uint64_t peakRssBytes = 0;  // of the row's process (docs/performance.md)
   // Empty: not compared (the reference itself, or the reference did not run).
   std::optional<ErrorFigures> vsOracle, vsLlvmpipe;
   std::string error;  // non-empty: the row could not run, nothing else is set

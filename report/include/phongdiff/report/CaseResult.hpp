@@ -16,12 +16,12 @@ struct CaseResult {
   Tolerance tolerance;
   nlohmann::json metrics;  // compare::Comparison::toJson(); null when the case did not run
   // PNG files relative to the report's directory; "" when absent.
-  std::string image_a, image_b, heatmap, signed_heatmap;
-  std::string label_a = "A", label_b = "B";
-  std::string update_command;  // the command that rewrites this case's golden, or ""
-  std::string error;           // the one-line fault when the case could not run, else ""
-  double seconds = 0.0;        // wall time of the case
-  bool failed() const { return !error.empty() || verdict.outcome == Outcome::kFail; }
+  std::string imageA, imageB, heatmap, signedHeatmap;
+  std::string labelA = "A", labelB = "B";
+  std::string updateCommand;  // the command that rewrites this case's golden, or ""
+  std::string error;          // the one-line fault when the case could not run, else ""
+  double seconds = 0.0;       // wall time of the case
+  bool failed() const { return !error.empty() || verdict.outcome == Outcome::Fail; }
 };
 
 }  // namespace phongdiff::report

@@ -14,7 +14,7 @@
 namespace phongdiff::report {
 
 // What --update and --update-missing may rewrite.
-enum class GoldenUpdate { kNone, kFailing, kMissing };
+enum class GoldenUpdate { None, Failing, Missing };
 
 class Goldens {
  public:

@@ -17,10 +17,10 @@ struct HtmlOptions {
   // false: <img src> names the PNG relative to the report (the report must stay beside
   // its images); true: each PNG is read and embedded as a base64 data URI, so the one
   // file can be mailed or attached to a CI run on its own.
-  bool embed_images = false;
+  bool embedImages = false;
   // Where the cases' relative image paths are read from (embedding, and telling a
   // missing image); "" means the directory of the report's path.
-  std::string image_dir;
+  std::string imageDir;
 };
 
 // The page as text. Images are looked up in options.image_dir ("" = the current
@@ -35,8 +35,8 @@ void writeHtmlReport(const std::string& path, const std::string& title,
 
 // The images of one case, relative to the report's directory ("" when absent).
 struct CaseImages {
-  std::string a, b, heatmap, signed_heatmap;
-  std::string label_a = "A", label_b = "B";
+  std::string a, b, heatmap, signedHeatmap;
+  std::string labelA = "A", labelB = "B";
 };
 
 // A case that ran: its metrics (compare::Comparison::toJson()), verdict and tolerance.

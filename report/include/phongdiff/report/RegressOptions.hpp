@@ -11,7 +11,7 @@ namespace phongdiff::report {
 struct RegressOptions {
   std::string suite;  // the suite file
   std::string out;    // the output directory, replaced as a whole
-  GoldenUpdate update = GoldenUpdate::kNone;
+  GoldenUpdate update = GoldenUpdate::None;
   std::optional<Shard> shard;
   std::string caseName;               // run only this case ("" for all)
   std::string version;                // phongdiff's version, recorded with new goldens

@@ -28,18 +28,18 @@ struct Tolerance {
   double warnpercent = 0.0;
 
   // WPT / Firefox fuzzy: at most max_bad_pixels pixels with an error above bad_threshold.
-  std::optional<long> max_bad_pixels;
-  double bad_threshold = 0.0;
+  std::optional<long> maxBadPixels;
+  double badThreshold = 0.0;
 
   // dEQP: a pixel passes when some pixel within position_radius px (Chebyshev) in the
   // other image is within position_threshold of it, checked both ways.
-  std::optional<int> position_radius;
-  double position_threshold = 0.0;
+  std::optional<int> positionRadius;
+  double positionThreshold = 0.0;
 
-  std::optional<double> min_psnr_db;
-  std::optional<double> max_error;
-  std::optional<double> max_coverage_mismatch;  // a fraction of the covered pixels
-  int edge_tolerance_px = 0;  // figures taken over the edge-tolerant pixels when > 0
+  std::optional<double> minPsnrDb;
+  std::optional<double> maxError;
+  std::optional<double> maxCoverageMismatch;  // a fraction of the covered pixels
+  int edgeTolerancePx = 0;  // figures taken over the edge-tolerant pixels when > 0
 
   // Every field by its JSON name (the suite file's "tolerance" object); unset -> null.
   nlohmann::json toJson() const;

@@ -12,7 +12,7 @@
 
 namespace phongdiff::report {
 
-enum class Outcome { kPass, kWarn, kFail };
+enum class Outcome { Pass, Warn, Fail };
 const char* outcomeName(Outcome o);  // "PASS", "WARN", "FAIL"
 
 struct Check {
@@ -28,12 +28,12 @@ struct Check {
 };
 
 struct Verdict {
-  Outcome outcome = Outcome::kPass;
+  Outcome outcome = Outcome::Pass;
   std::string preset;         // Tolerance::preset, "" for a hand-made tolerance
   std::vector<Check> checks;  // every check the tolerance asked for, in a fixed order
   // The tightest limits that would still pass (same keys as Tolerance::toJson()).
   nlohmann::json tightest;
-  int exitCode() const { return outcome == Outcome::kFail ? 1 : 0; }
+  int exitCode() const { return outcome == Outcome::Fail ? 1 : 0; }
   // "  PASS (piglit): ..." then one line per failed check and "could be tightened to".
   std::vector<std::string> summaryLines() const;
   // {outcome, preset, checks [{name, value, limit, margin, pass, warn_only, text}], tightest};

@@ -75,7 +75,7 @@ struct Vec3x8 {
   Float8 x, y, z;
   Vec3x8() = default;
   explicit Vec3x8(Float8 s) : x(s), y(s), z(s) {}
-  Vec3x8(Float8 x_, Float8 y_, Float8 z_) : x(x_), y(y_), z(z_) {}
+  Vec3x8(Float8 xs, Float8 ys, Float8 zs) : x(xs), y(ys), z(zs) {}
   explicit Vec3x8(const glm::vec3& u) : x(u.x), y(u.y), z(u.z) {}
 };
 inline Vec3x8 operator+(const Vec3x8& a, const Vec3x8& b) {

@@ -115,11 +115,11 @@ L phongPower(L x, LaneScalar<L> n) {
 // NaN: GL flushes denormals) stays zero.
 template <typename T>
 Vec3<T> safeNormalizeRescaled(Vec3<T> v) {
-  constexpr T lo = std::numeric_limits<T>::min(), hi = std::numeric_limits<T>::max();
+  constexpr T kLo = std::numeric_limits<T>::min(), kHi = std::numeric_limits<T>::max();
   const T len2 = glm::dot(v, v);
   if (!(len2 >= T(0))) return Vec3<T>(T(0));  // NaN
   const T m = glm::max(glm::max(std::abs(v.x), std::abs(v.y)), std::abs(v.z));
-  if (!(m >= lo && m <= hi)) return Vec3<T>(T(0));
+  if (!(m >= kLo && m <= kHi)) return Vec3<T>(T(0));
   const Vec3<T> u = v / m;
   return u / std::sqrt(glm::dot(u, u));
 }
@@ -133,12 +133,12 @@ Vec3<T> ScalarLane<T>::rescaled(const Vec3& v, Mask, T) {
 template <typename L>
 LaneVec3<L> safeNormalizeLanes(const LaneVec3<L>& v) {
   using S = LaneScalar<L>;
-  using lanes = Lane<L>;
-  constexpr S lo = std::numeric_limits<S>::min(), hi = std::numeric_limits<S>::max();
-  const L len2 = lanes::dot(v, v);
-  const LaneMask<L> normal = len2 >= lo && len2 <= hi;
-  if (lanes::all(normal)) return v / lanes::sqrt(len2);
-  return lanes::rescaled(v, normal, len2);
+  using Lanes = Lane<L>;
+  constexpr S kLo = std::numeric_limits<S>::min(), kHi = std::numeric_limits<S>::max();
+  const L len2 = Lanes::dot(v, v);
+  const LaneMask<L> normal = len2 >= kLo && len2 <= kHi;
+  if (Lanes::all(normal)) return v / Lanes::sqrt(len2);
+  return Lanes::rescaled(v, normal, len2);
 }
 
 template <typename T>
@@ -157,7 +157,7 @@ LaneVec3<L> phongShadeLanes(const PhongTerms<LaneScalar<L>>& t, const LaneVec3<L
                             Observer&& observe = {}) {
   using S = LaneScalar<L>;
   using V = LaneVec3<L>;
-  using lanes = Lane<L>;
+  using Lanes = Lane<L>;
   const V zero(L(S(0)));
   V I = zero;
   if (t.useAmbient) I = I + V(t.ambient) * c;
@@ -166,39 +166,39 @@ LaneVec3<L> phongShadeLanes(const PhongTerms<LaneScalar<L>>& t, const LaneVec3<L
     const V toEye = safeNormalizeLanes<L>(e - p);  // eye on the surface: no highlight
     for (const PhongLight<S>& light : t.lights) {
       const V toLight = V(light.position) - p;
-      const L d = lanes::sqrt(lanes::dot(toLight, toLight));
+      const L d = Lanes::sqrt(Lanes::dot(toLight, toLight));
       // Light on the surface: direction undefined, no contribution.
       const LaneMask<L> lit = d != S(0);
-      if (!lanes::any(lit)) continue;
+      if (!Lanes::any(lit)) continue;
       const V Ldir = toLight / d;
       // The denominator is floored at 1e-20 (the factor capped at 1e20): it underflows to 0
       // in float when kc = 0 and d is tiny, and 1 / 0 would make the pixel inf or NaN.
-      const L att = S(1) / lanes::max(light.attenuation.x + light.attenuation.y * d +
+      const L att = S(1) / Lanes::max(light.attenuation.x + light.attenuation.y * d +
                                           light.attenuation.z * d * d,
                                       L(S(1e-20)));
-      const L NdotL = lanes::dot(N, Ldir);
+      const L NdotL = Lanes::dot(N, Ldir);
       V diffuse = zero, specular = zero;
       L RdotV(S(0));
-      if (t.useDiffuse) diffuse = V(t.kd) * c * lanes::max(NdotL, L(S(0)));
+      if (t.useDiffuse) diffuse = V(t.kd) * c * Lanes::max(NdotL, L(S(0)));
       const LaneMask<L> gate = NdotL > S(0) || !t.rules.specularGate;
-      if (t.useSpecular && lanes::any(gate)) {
+      if (t.useSpecular && Lanes::any(gate)) {
         if (t.rules.specular == Specular::Reflection) {
           const V R = S(2) * NdotL * N - Ldir;
-          RdotV = lanes::dot(R, toEye);
+          RdotV = Lanes::dot(R, toEye);
         } else {
-          RdotV = lanes::dot(N, safeNormalizeLanes<L>(Ldir + toEye));  // Blinn: N.H
+          RdotV = Lanes::dot(N, safeNormalizeLanes<L>(Ldir + toEye));  // Blinn: N.H
         }
-        RdotV = lanes::select(gate, RdotV, L(S(0)));
+        RdotV = Lanes::select(gate, RdotV, L(S(0)));
         specular =
-            lanes::select(gate, V(t.ks) * phongPower<L>(lanes::max(RdotV, L(S(0))), t.n), zero);
+            Lanes::select(gate, V(t.ks) * phongPower<L>(Lanes::max(RdotV, L(S(0))), t.n), zero);
       }
       observe.light(light, Ldir, NdotL, RdotV, att, diffuse, specular);
-      I = lanes::select(lit, I + att * V(light.intensity) * (diffuse + specular), I);
+      I = Lanes::select(lit, I + att * V(light.intensity) * (diffuse + specular), I);
     }
   }
   observe.unclamped(I);
   if (!t.rules.clamp) return I;
-  return lanes::clamp01(I);
+  return Lanes::clamp01(I);
 }
 
 // The model in T, one point: the software renderer's float, the oracle's double.
