@@ -7,8 +7,8 @@
 
 #include "phongdiff/compare/ByteImage.hpp"
 #include "phongdiff/core/Image.hpp"
-#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::compare {
 
@@ -82,7 +82,7 @@ inline void requireSameSize(const ByteImage& a, const ByteImage& b) {
       throw std::invalid_argument("image: rgba size does not match width x height x 4");
   if (a.width != b.width || a.height != b.height)
     throw core::InputError("image sizes differ: " + core::sizeText(a.width, a.height) + " vs " +
-                            core::sizeText(b.width, b.height));
+                           core::sizeText(b.width, b.height));
 }
 
 }  // namespace phongdiff::compare

@@ -123,10 +123,9 @@ void requirePngDecodeMemory(std::uint64_t width, std::uint64_t height, int bitDe
   // The decoded RGBA rows and our float RGBA image, before either is allocated.
   const std::uint64_t bytesPerPixel = bitDepth == 16 ? 8 : 4;
   core::MemoryBudget::require(core::MemoryBudget::product(width, height, bytesPerPixel + 16),
-                               "decoding " + std::to_string(width) + "x" + std::to_string(height) +
-                                   " pixels (" + std::to_string(bytesPerPixel + 16) +
-                                   " bytes each)",
-                               path);
+                              "decoding " + std::to_string(width) + "x" + std::to_string(height) +
+                                  " pixels (" + std::to_string(bytesPerPixel + 16) + " bytes each)",
+                              path);
 }
 
 core::Image decodePng(std::string_view bytes, const std::string& path) {

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "phongdiff/core/ParallelBands.hpp"
 #include "PngCodec.hpp"
+#include "phongdiff/core/ParallelBands.hpp"
 
 namespace phongdiff::compare {
 

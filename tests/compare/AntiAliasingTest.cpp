@@ -53,8 +53,8 @@ TEST(AntiAliasing, IgnoreAaLeavesTheRampOutAndCountsItButKeepsARealDifference) {
   p[0] = p[1] = p[2] = 60;
   const Comparison plain = compare(a, b, {.ssim = false});
   const Comparison aa = compare(a, b, {.ssim = false, .ignoreAa = true});
-  EXPECT_EQ(plain.metrics.all.over_threshold_pixels, 8 + 1);  // the ramp column and the dot
-  EXPECT_EQ(aa.metrics.all.over_threshold_pixels, 1);         // the dot only
+  EXPECT_EQ(plain.metrics.all.overThresholdPixels, 8 + 1);  // the ramp column and the dot
+  EXPECT_EQ(aa.metrics.all.overThresholdPixels, 1);         // the dot only
   EXPECT_EQ(aa.metrics.antiAliasedPixels, 8);
   EXPECT_EQ(plain.metrics.antiAliasedPixels, 0);
   // Every other figure is the same: only the counts change.

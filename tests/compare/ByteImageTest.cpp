@@ -42,7 +42,7 @@ TEST(ByteImage, ComparedAsBytesGivesTheFloatImagesFiguresBitForBit) {
     const ByteImage a = render(w, h, 1), b = render(w, h, 2);
     const core::Image fa = toImage(a), fb = toImage(b);
     for (const double threshold : {kHalfStep, 0.05}) {
-      const CompareOptions options{.over_threshold = threshold};
+      const CompareOptions options{.overThreshold = threshold};
       const Comparison bytes = compare(a, b, options);
       const Comparison floats = compare(fa, fb, options);
       EXPECT_EQ(bytes.toJson().dump(), floats.toJson().dump()) << w << "x" << h;
@@ -60,7 +60,7 @@ TEST(ByteImage, SsimOfBytesIsSsimOfTheirFloats) {
   const ByteImage a = render(130, 90, 3), b = render(130, 90, 4);
   const SsimResult bytes = structuralSimilarityDetailed(a, b, {.map = true});
   const SsimResult floats = structuralSimilarityDetailed(toImage(a), toImage(b), {.map = true});
-  EXPECT_EQ(bytes.per_channel, floats.per_channel);
+  EXPECT_EQ(bytes.perChannel, floats.perChannel);
   EXPECT_EQ(bytes.map, floats.map);
 }
 
