@@ -16,6 +16,7 @@
 #include "ReferenceRender.hpp"
 #include "RendererFactory.hpp"
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/compare/ComparisonInputs.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ComparisonPictures.hpp"
 #include "phongdiff/compare/ComparisonSummary.hpp"
@@ -137,13 +138,18 @@ int runCompare(const CompareArgs& args) {
                       {args.a, args.b, sceneFile});
     outDir.emplace(args.outDir, names);
   }
-  // Two files are read at the same time: each read's serial parts (header, allocation)
-  // overlap the other's decoding. A reference is rendered after A, at A's size.
-  std::future<core::Image> readB;
-  if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
-  const core::Image a = compare::readImage(args.a);
-  const core::Image b =
-      args.reference ? renderReference(*args.reference, a.width, a.height, args.a) : readB.get();
+  // Two files are read at the same time, as bytes when they are 8-bit PNGs and nothing below
+  // needs their floats. A reference is rendered after A, at A's size.
+  compare::ComparisonInputs in;
+  if (args.reference) {
+    in.a = compare::readImage(args.a);
+    in.b = renderReference(*args.reference, in.a.width, in.a.height, args.a);
+  } else {
+    in = compare::readComparisonInputs(args.a, args.b,
+                                       outDir || report::judgeReadsPixels(args.tolerance));
+  }
+  core::Image& a = in.a;
+  core::Image& b = in.b;
   const std::string bName = args.reference ? referenceName(*args.reference) : args.b;
   core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
                                   compare::imageNeed(b.width, b.height) +
@@ -154,10 +160,12 @@ int runCompare(const CompareArgs& args) {
     (void)compare::heatmapLayout(a.width, a.height, args.pictures);
   std::optional<core::Image> mask;
   if (!args.mask.empty()) mask = compare::readImage(args.mask);
-  const compare::Comparison c = compare::compare(a, b,
-                                                 {.edgeTolerancePx = args.tolerance.edgeTolerancePx,
-                                                  .overThreshold = args.overThreshold,
-                                                  .mask = mask ? &*mask : nullptr});
+  const compare::Comparison c = in.compareWith({.edgeTolerancePx = args.tolerance.edgeTolerancePx,
+                                                .overThreshold = args.overThreshold,
+                                                .mask = mask ? &*mask : nullptr,
+                                                .ignoreAa = args.ignoreAa});
+  in.bytesA.reset();
+  in.bytesB.reset();
   std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), bName.c_str(), a.width,
               a.height);
   printSummary(c);
@@ -180,6 +188,9 @@ int runCompare(const CompareArgs& args) {
                       {"renderer", args.reference->renderer},
                       {"shading", shadingName(args.reference->options.shading)}};
   if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  // Without --out the images are done with: the heatmap's picture takes their memory, which
+  // costs less than fresh memory (docs/compare-speed.md).
+  if (!outDir) a = b = core::Image{};
   if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, c.errors, args.pictures);
   if (outDir) {
     const auto labels = pictureLabels(args.a, bName);

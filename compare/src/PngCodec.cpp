@@ -1,17 +1,19 @@
 #include "PngCodec.hpp"
 
 #include <png.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "HugePages.hpp"
+#include "PngFastDecoder.hpp"
 #include "Printable.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
@@ -85,7 +87,7 @@ bool readRows(png_structp png, png_bytepp rows) {
 // libpng reads each chunk other than IDAT whole, allocating what its length field
 // claims: a chunk that claims more than the file holds is refused before libpng sees it.
 // (IDAT is streamed, and a truncated one is libpng's to report.)
-void checkChunkLengths(const std::string& bytes, const std::string& path) {
+void checkChunkLengths(std::string_view bytes, const std::string& path) {
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
@@ -94,7 +96,7 @@ void checkChunkLengths(const std::string& bytes, const std::string& path) {
   std::size_t at = 8;  // after the signature
   while (at + 8 <= bytes.size()) {
     const std::uint64_t length = u32(at);
-    const std::string type = bytes.substr(at + 4, 4);
+    const std::string type(bytes.substr(at + 4, 4));
     const std::uint64_t left = bytes.size() - at - 8;
     if (type == "IEND") return;
     if (length + 4 > left) {
@@ -114,84 +116,24 @@ struct PngReader {
   ~PngReader() { png_destroy_read_struct(&png, info != nullptr ? &info : nullptr, nullptr); }
 };
 
-struct PngWriter {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~PngWriter() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
-};
-
-// Where the encoded bytes go. A failed append becomes libpng's error (no exception through
-// libpng's C frames); the callback holds no object with a destructor when png_error jumps.
-struct PngSink {
-  std::vector<unsigned char>* bytes = nullptr;
-};
-
-void appendBytes(png_structp png, png_bytep data, png_size_t n) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  bool appended = true;
-  try {
-    sink->bytes->insert(sink->bytes->end(), data, data + n);
-  } catch (const std::bad_alloc&) {
-    appended = false;
-  }
-  if (!appended) png_error(png, "out of memory");
-}
-
-void flushNothing(png_structp) {}
-
-struct Bgr8Rows {
-  const unsigned char* data;
-  int width;
-  int height;
-  std::size_t stride;
-};
-
-// OpenCV 4's PNG encoder without parameters: filter Sub, zlib level 1 (Z_BEST_SPEED),
-// the RLE strategy, BGR swapped by libpng. False when libpng failed.
-bool writeRows(png_structp png, png_infop info, const Bgr8Rows& rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_level(png, Z_BEST_SPEED);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(rows.width),
-               static_cast<png_uint_32>(rows.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_set_bgr(png);
-  // libpng filters a copy of each row: the picture is not written to.
-  for (int y = 0; y < rows.height; ++y)
-    png_write_row(png,
-                  const_cast<png_bytep>(rows.data + static_cast<std::size_t>(y) * rows.stride));
-  png_write_end(png, info);
-  return true;
-}
-
 }  // namespace
 
-std::vector<unsigned char> encodeBgr8Png(const unsigned char* bgr, int width, int height,
-                                         std::size_t stride, const std::string& path) {
-  if (width <= 0 || height <= 0) throw std::runtime_error(path + ": cannot encode an empty PNG");
-  std::vector<unsigned char> bytes;
-  // Room for the rows as they are: reserved pages that are never written cost nothing, and
-  // the encoded bytes are not copied over and over as the vector grows.
-  bytes.reserve(static_cast<std::size_t>(height) * (3 * static_cast<std::size_t>(width) + 1) +
-                (std::size_t{1} << 16));
-  adviseHugePages(bytes.data(), bytes.capacity());
-  PngState state;
-  PngSink sink{&bytes};
-  PngWriter writer;
-  writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, &onError, &onWarning);
-  if (writer.png == nullptr) throw std::bad_alloc();
-  writer.info = png_create_info_struct(writer.png);
-  if (writer.info == nullptr) throw std::bad_alloc();
-  png_set_write_fn(writer.png, &sink, &appendBytes, &flushNothing);
-  if (!writeRows(writer.png, writer.info, {bgr, width, height, stride}))
-    throw std::runtime_error(path +
-                             ": cannot encode PNG (libpng: " + printable(state.message, 200) + ")");
-  return bytes;
+void requirePngDecodeMemory(std::uint64_t width, std::uint64_t height, int bitDepth,
+                            const std::string& path) {
+  // The decoded RGBA rows and our float RGBA image, before either is allocated.
+  const std::uint64_t bytesPerPixel = bitDepth == 16 ? 8 : 4;
+  core::MemoryBudget::require(core::MemoryBudget::product(width, height, bytesPerPixel + 16),
+                              "decoding " + std::to_string(width) + "x" + std::to_string(height) +
+                                  " pixels (" + std::to_string(bytesPerPixel + 16) + " bytes each)",
+                              path);
 }
 
-core::Image decodePng(const std::string& bytes, const std::string& path) {
+core::Image decodePng(std::string_view bytes, const std::string& path) {
+  if (std::optional<core::Image> image = decodePngFast(bytes, path)) return std::move(*image);
+  return decodePngWithLibpng(bytes, path);
+}
+
+core::Image decodePngWithLibpng(std::string_view bytes, const std::string& path) {
   checkChunkLengths(bytes, path);
   PngState state;
   state.data = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -215,13 +157,9 @@ core::Image decodePng(const std::string& bytes, const std::string& path) {
   if ((layout.bitDepth != 8 && layout.bitDepth != 16) ||
       layout.rowBytes != layout.width * bytesPerPixel)
     throw core::InputError(path, "", "cannot decode image (unexpected layout after expansion)");
-  // The decoded RGBA rows and our float RGBA image, before either is allocated.
-  core::MemoryBudget::require(
-      core::MemoryBudget::product(layout.width, layout.height, bytesPerPixel + 16),
-      "decoding " + std::to_string(layout.width) + "x" + std::to_string(layout.height) +
-          " pixels (" + std::to_string(bytesPerPixel + 16) + " bytes each)",
-      path);
-  std::vector<unsigned char> pixels(static_cast<std::size_t>(layout.height) * layout.rowBytes);
+  requirePngDecodeMemory(layout.width, layout.height, layout.bitDepth, path);
+  std::vector<unsigned char> pixels;
+  resizeWithHugePages(pixels, static_cast<std::size_t>(layout.height) * layout.rowBytes);
   std::vector<png_bytep> rows(layout.height);
   for (png_uint_32 y = 0; y < layout.height; ++y) rows[y] = pixels.data() + y * layout.rowBytes;
   if (!readRows(reader.png, rows.data()))
@@ -229,7 +167,10 @@ core::Image decodePng(const std::string& bytes, const std::string& path) {
         path, "",
         std::string("cannot decode image (libpng: ") + printable(state.message, 200) + ")");
 
-  core::Image image(static_cast<int>(layout.width), static_cast<int>(layout.height));
+  core::Image image;
+  image.width = static_cast<int>(layout.width);
+  image.height = static_cast<int>(layout.height);
+  resizeWithHugePages(image.rgba, static_cast<std::size_t>(layout.width) * layout.height * 4);
   const std::size_t values = image.rgba.size();
   if (layout.bitDepth == 8) {
     for (std::size_t i = 0; i < values; ++i) image.rgba[i] = static_cast<float>(pixels[i] / 255.0);

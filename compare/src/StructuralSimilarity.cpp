@@ -68,21 +68,17 @@ PHONGDIFF_SSIM_CLONES void filterRow(const double* in, double* out, int n, const
 }
 
 // The column filter of one output row: out[i] = sum_k w[k] rows[k][i], for the kFields rows
-// of a slot at once (they are contiguous). Tap by tap over short chunks, which the compiler
-// vectorises and which stay in L1; the sum is taken in the same order as in filterRow.
-PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* out, int n,
+// of a slot at once (they are contiguous). All taps of a pixel in registers, summed in the
+// same order as in filterRow (tap by tap over the row, it was three loads and a store per
+// tap and pixel).
+PHONGDIFF_SSIM_CLONES void filterColumns(const double* const* rows, double* __restrict out, int n,
                                          const Weights& g) {
-  constexpr int kChunk = 512;
-  for (int x0 = 0; x0 < n; x0 += kChunk) {
-    const int x1 = std::min(n, x0 + kChunk);
-    const double* mid = rows[kRadius];
-    for (int x = x0; x < x1; ++x) out[x] = g.w[kRadius] * mid[x];
-    for (int k = 0; k < kRadius; ++k) {
-      const double* lo = rows[k];
-      const double* hi = rows[kTaps - 1 - k];
-      const double wk = g.w[k];
-      for (int x = x0; x < x1; ++x) out[x] += wk * (lo[x] + hi[x]);
-    }
+  const double* __restrict r[kTaps];
+  for (int k = 0; k < kTaps; ++k) r[k] = rows[k];
+  for (int x = 0; x < n; ++x) {
+    double s = g.w[kRadius] * r[kRadius][x];
+    for (int k = 0; k < kRadius; ++k) s += g.w[k] * (r[k][x] + r[kTaps - 1 - k][x]);
+    out[x] = s;
   }
 }
 
@@ -103,10 +99,55 @@ PHONGDIFF_SSIM_CLONES void structureRow(const double* moments, int n, double* ss
   }
 }
 
+// The five fields of one channel of a source row (n pixels from RGBA floats) into
+// fields[0 .. 5n): a, b, a*a, b*b, a*b, each a row of n.
+PHONGDIFF_SSIM_CLONES void loadFields(const float* __restrict ra, const float* __restrict rb, int n,
+                                      double* __restrict fields) {
+  double* pa = fields;
+  double* pb = pa + n;
+  double* paa = pb + n;
+  double* pbb = paa + n;
+  double* pab = pbb + n;
+  for (int i = 0; i < n; ++i) {
+    const double va = ra[4 * i];
+    const double vb = rb[4 * i];
+    pa[i] = va;
+    pb[i] = vb;
+    paa[i] = va * va;
+    pbb[i] = vb * vb;
+    pab[i] = va * vb;
+  }
+}
+
+// The same from RGBA bytes, each read as float(v / 255.0) (ByteImage.hpp).
+PHONGDIFF_SSIM_CLONES void loadByteFields(const std::uint8_t* __restrict ra,
+                                          const std::uint8_t* __restrict rb, int n,
+                                          double* __restrict fields) {
+  static const float* const value = [] {
+    static float v[256];
+    for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
+    return v;
+  }();
+  double* pa = fields;
+  double* pb = pa + n;
+  double* paa = pb + n;
+  double* pbb = paa + n;
+  double* pab = pbb + n;
+  for (int i = 0; i < n; ++i) {
+    const double va = value[ra[4 * i]];
+    const double vb = value[rb[4 * i]];
+    pa[i] = va;
+    pb[i] = vb;
+    paa[i] = va * va;
+    pbb[i] = vb * vb;
+    pab[i] = va * vb;
+  }
+}
+
 // Columns are filtered in strips of this width, so that the ring of one strip (kTaps slots x
 // kFields rows, 230 KB) stays in the core's cache: over the whole width (1.8 MB at 4096
 // pixels) the column filter waited on memory. Every output is the same sum in the same order.
-constexpr int kStripWidth = 512;
+constexpr int kStripWidth = 64;
 
 // Buffers of one thread, allocated before the threads start so that they cannot throw.
 struct Workspace {
@@ -116,9 +157,32 @@ struct Workspace {
   std::vector<double> ssim;     // strip width: S of one output row
 };
 
+// One image's RGBA samples: floats, or bytes read as float(v / 255.0) (ByteImage.hpp), which
+// are the floats the float image of the same file holds: the same sums either way.
+struct Source {
+  const float* floats = nullptr;
+  const std::uint8_t* bytes = nullptr;
+  int width = 0;
+  int height = 0;
+  float at(int x, int y, int c) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4 + c;
+    return floats ? floats[i] : byteValue(bytes[i]);
+  }
+  static float byteValue(std::uint8_t v) {
+    static const ByteFloats table;
+    return table.v[v];
+  }
+  struct ByteFloats {
+    float v[256];
+    ByteFloats() {
+      for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
+    }
+  };
+};
+
 struct Job {
-  const core::Image* a;
-  const core::Image* b;
+  Source a;
+  Source b;
   Weights g;
   std::vector<double>* rowSums;  // [channel][y]: sum of S over the cropped columns of row y
   std::vector<long>* rowCounts;  // [y]: the pixels of row y in those sums
@@ -134,7 +198,7 @@ struct Strip {
 
 // Row-filters columns `s` of source row `y` of channel `c` into ring slot `slot`.
 void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y, int slot) {
-  const int w = job.a->width;
+  const int w = job.a.width;
   const int paddedW = s.n + 2 * kRadius;
   double* pa = ws.padded.data();
   double* pb = pa + paddedW;
@@ -143,22 +207,16 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
   double* pab = pbb + paddedW;
   const int first = s.x0 - kRadius;
   if (first >= 0 && first + paddedW <= w) {  // inside the image: no reflection
-    const float* ra = job.a->pixel(first, y) + c;
-    const float* rb = job.b->pixel(first, y) + c;
-    for (int i = 0; i < paddedW; ++i) {
-      const double va = ra[4 * i];
-      const double vb = rb[4 * i];
-      pa[i] = va;
-      pb[i] = vb;
-      paa[i] = va * va;
-      pbb[i] = vb * vb;
-      pab[i] = va * vb;
-    }
+    const std::size_t at = (static_cast<std::size_t>(y) * w + first) * 4 + c;
+    if (job.a.floats && job.b.floats)
+      loadFields(job.a.floats + at, job.b.floats + at, paddedW, pa);
+    else
+      loadByteFields(job.a.bytes + at, job.b.bytes + at, paddedW, pa);
   } else {
     for (int i = 0; i < paddedW; ++i) {
       const int x = reflect(first + i, w);
-      const double va = job.a->pixel(x, y)[c];
-      const double vb = job.b->pixel(x, y)[c];
+      const double va = job.a.at(x, y, c);
+      const double vb = job.b.at(x, y, c);
       pa[i] = va;
       pb[i] = vb;
       paa[i] = va * va;
@@ -177,8 +235,8 @@ void filterSourceRow(const Job& job, Workspace& ws, const Strip& s, int c, int y
 // full-size intermediate. The strips of a row are taken left to right and each row's sum
 // carried from one to the next: the same additions in the same order as over the whole row.
 void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
-  const int w = job.a->width;
-  const int h = job.a->height;
+  const int w = job.a.width;
+  const int h = job.a.height;
   const int n = s.n;
   const auto slotOf = [](int j) { return ((j % kTaps) + kTaps) % kTaps; };
   for (int c = 0; c < 3; ++c) {
@@ -219,7 +277,7 @@ void runStrip(const Job& job, Workspace& ws, const Strip& s, int y0, int y1) {
 }
 
 void runBand(const Job& job, Workspace& ws, int y0, int y1) {
-  const int w = job.a->width;
+  const int w = job.a.width;
   for (int x0 = 0; x0 < w; x0 += kStripWidth)
     runStrip(job, ws, {x0, std::min(kStripWidth, w - x0)}, y0, y1);
 }
@@ -230,11 +288,8 @@ int threadCount(int requested, int height) {
   return std::clamp(n, 1, std::max(1, height / 32));
 }
 
-}  // namespace
-
-SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image& b,
-                                        const SsimOptions& options) {
-  requireSameSize(a, b);
+// Both sources of one kind (floats or bytes), of the same size.
+SsimResult ssimOf(const Source& a, const Source& b, const SsimOptions& options) {
   if (a.width < kSsimMinSide || a.height < kSsimMinSide)
     throw core::InputError(
         "SSIM needs images of at least " + core::sizeText(kSsimMinSide, kSsimMinSide) +
@@ -251,11 +306,16 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
         "mask size differs: " + core::sizeText(options.mask->width, options.mask->height) +
         " vs the images' " + core::sizeText(w, h));
   std::vector<long> rowCounts(static_cast<std::size_t>(h), 0);
-  const Job job{&a,          &b,         gaussianWeights(),
+  const Job job{a,           b,          gaussianWeights(),
                 rowSums,     &rowCounts, options.map ? result.map.data() : nullptr,
                 options.mask};
 
+  // Bands of at least kBandRows rows taken in turn by `n` threads: a thread that loses its core
+  // to another process holds up one band, not half the image. Each band re-filters 2 kRadius
+  // rows (4% at 256); the sums do not depend on the split.
+  constexpr int kBandRows = 256;
   const int n = threadCount(options.threads, h);
+  const int bands = std::max(n, h / kBandRows);
   std::vector<Workspace> workspaces(static_cast<std::size_t>(n));
   for (Workspace& ws : workspaces) {
     const int strip = std::min(kStripWidth, w);
@@ -264,11 +324,11 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
     ws.moments.resize(static_cast<std::size_t>(kFields) * strip);
     ws.ssim.resize(static_cast<std::size_t>(strip));
   }
-  const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / n); };
+  const auto bandStart = [&](int i) { return static_cast<int>(static_cast<long>(h) * i / bands); };
   core::forEachBand(
-      n,
-      [&](int i) {
-        runBand(job, workspaces[static_cast<std::size_t>(i)], bandStart(i), bandStart(i + 1));
+      bands,
+      [&](int i, int worker) {
+        runBand(job, workspaces[static_cast<std::size_t>(worker)], bandStart(i), bandStart(i + 1));
       },
       n);
 
@@ -284,6 +344,26 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
   }
   result.ssim = (result.perChannel[0] + result.perChannel[1] + result.perChannel[2]) / 3.0;
   return result;
+}
+
+}  // namespace
+
+SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image& b,
+                                        const SsimOptions& options) {
+  requireSameSize(a, b);
+  return ssimOf({a.rgba.data(), nullptr, a.width, a.height},
+                {b.rgba.data(), nullptr, b.width, b.height}, options);
+}
+
+SsimResult structuralSimilarityDetailed(const ByteImage& a, const ByteImage& b,
+                                        const SsimOptions& options) {
+  requireSameSize(a, b);
+  return ssimOf({nullptr, a.rgba.data(), a.width, a.height},
+                {nullptr, b.rgba.data(), b.width, b.height}, options);
+}
+
+double structuralSimilarity(const ByteImage& a, const ByteImage& b, const SsimOptions& options) {
+  return structuralSimilarityDetailed(a, b, options).ssim;
 }
 
 double structuralSimilarity(const core::Image& a, const core::Image& b,
