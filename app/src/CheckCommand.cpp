@@ -68,7 +68,7 @@ CheckRun renderAndCompare(const scene::Scene& s, const CheckArgs& args) {
   run.software = renderWith(RendererKind::Software, s, args.render);
   run.gl = renderWith(RendererKind::Gl, s, args.render);
   run.comparison = compare::compare(run.software.image, run.gl.image,
-                                    {.edge_tolerance_px = args.tolerance.edge_tolerance_px});
+                                    {.edgeTolerancePx = args.tolerance.edgeTolerancePx});
   // Ground truth for the model: which of the two is closer to it.
   run.oracle = renderWith(RendererKind::Oracle, s, args.render);
   // Only the figures against the oracle are printed: no SSIM.
@@ -105,8 +105,8 @@ void writePictures(core::OutputDirectory& out, const CheckRun& run, const CheckA
 // "48.21 dB (max 0.0123)", or "equal".
 std::string vsOracleText(const compare::Metrics& m) {
   char buf[64];
-  if (!m.all.psnr_db) return "equal";
-  std::snprintf(buf, sizeof buf, "%.2f dB (max %.3g)", *m.all.psnr_db, m.all.max_abs_error);
+  if (!m.all.psnrDb) return "equal";
+  std::snprintf(buf, sizeof buf, "%.2f dB (max %.3g)", *m.all.psnrDb, m.all.maxAbsError);
   return buf;
 }
 

@@ -3,7 +3,6 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +13,7 @@
 #include "ReferenceRender.hpp"
 #include "VerdictPrint.hpp"
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/compare/ComparisonInputs.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ComparisonPictures.hpp"
 #include "phongdiff/compare/ComparisonSummary.hpp"
@@ -40,6 +40,9 @@ CLI::App& CompareCommand::addTo(CLI::App& cli) {
   cmd.add_option("--over-threshold", args_.overThreshold,
                  "count the pixels whose error is above T (default: half an 8-bit step)")
       ->check(finiteNumber(0.0, 1e6, ">= 0"));
+  cmd.add_flag("--ignore-aa", args_.ignoreAa,
+               "leave anti-aliased pixels (pixelmatch's test) out of the counts of "
+               "pixels above a threshold; they are counted apart and drawn yellow");
   tolerance_.addTo(cmd);
   cmd.add_option("--out", args_.outDir,
                  "write the picture set and comparison.json into DIR (replaced as a whole)");
@@ -77,47 +80,52 @@ std::optional<core::OutputDirectory> prepareOutputs(const CompareArgs& args) {
 }
 
 struct ImagePair {
-  core::Image a, b;
-  std::string bName;  // B's file, or what rendered it
+  compare::ComparisonInputs in;  // A and B, as bytes too when both are 8-bit PNGs
+  std::string bName;             // B's file, or what rendered it
 };
 
-// Two files are read at the same time: each read's serial parts (header, allocation)
-// overlap the other's decoding. A reference is rendered after A, at A's size.
-ImagePair readPair(const CompareArgs& args) {
-  std::future<core::Image> readB;
-  if (!args.reference) readB = std::async(std::launch::async, compare::readImage, args.b);
+// Two files are read at the same time, as bytes when they are 8-bit PNGs and nothing below
+// needs their floats. A reference is rendered after A, at A's size.
+ImagePair readPair(const CompareArgs& args, bool floats) {
   ImagePair p;
-  p.a = compare::readImage(args.a);
-  p.b = args.reference ? renderReference(*args.reference, p.a.width, p.a.height, args.a)
-                       : readB.get();
+  if (args.reference) {
+    p.in.a = compare::readImage(args.a);
+    p.in.b = renderReference(*args.reference, p.in.a.width, p.in.a.height, args.a);
+  } else {
+    p.in = compare::readComparisonInputs(args.a, args.b, floats);
+  }
   p.bName = args.reference ? referenceName(*args.reference) : args.b;
   return p;
 }
 
-compare::Comparison comparePair(const CompareArgs& args, const ImagePair& p, bool pictures) {
-  const core::Image& a = p.a;
+compare::Comparison comparePair(const CompareArgs& args, ImagePair& p, bool pictures) {
+  const core::Image& a = p.in.a;
   core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
-                                  compare::imageNeed(p.b.width, p.b.height) +
+                                  compare::imageNeed(p.in.b.width, p.in.b.height) +
                                   compare::comparisonNeed(a.width, a.height),
                               "comparing two " + core::sizeText(a.width, a.height) + " images");
   // A crop outside the image is refused before any output is written.
   if (pictures) (void)compare::heatmapLayout(a.width, a.height, args.pictures);
   std::optional<core::Image> mask;
   if (!args.mask.empty()) mask = compare::readImage(args.mask);
-  return compare::compare(a, p.b,
-                          {.edge_tolerance_px = args.tolerance.edge_tolerance_px,
-                           .over_threshold = args.overThreshold,
-                           .mask = mask ? &*mask : nullptr});
+  compare::Comparison c = p.in.compareWith({.edgeTolerancePx = args.tolerance.edgeTolerancePx,
+                                            .overThreshold = args.overThreshold,
+                                            .mask = mask ? &*mask : nullptr,
+                                            .ignoreAa = args.ignoreAa});
+  p.in.bytesA.reset();
+  p.in.bytesB.reset();
+  return c;
 }
 
 void printComparison(const CompareArgs& args, const ImagePair& p, const compare::Comparison& c) {
-  std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), p.bName.c_str(), p.a.width,
-              p.a.height);
+  const core::Image& a = p.in.a;
+  std::printf("phongdiff compare: %s vs %s (%dx%d)\n", args.a.c_str(), p.bName.c_str(), a.width,
+              a.height);
   printSummary(c);
   const auto worst = compare::worstShadingPixel(c);
   if (args.reference && worst) {  // without a scene there is nothing to explain
     RenderArgs at = *args.reference;
-    at.size = std::pair{p.a.width, p.a.height};
+    at.size = std::pair{a.width, a.height};
     std::printf(
         "  %s\n",
         compare::explainLine(*worst, explainCommand(at, worst->x, worst->y, args.a)).c_str());
@@ -145,7 +153,7 @@ std::array<std::string, 2> pictureLabels(const std::string& a, const std::string
 void writeOutDir(core::OutputDirectory& out, const CompareArgs& args, const ImagePair& p,
                  const compare::Comparison& c, const report::Verdict& v, const nlohmann::json& j) {
   const auto labels = pictureLabels(args.a, p.bName);
-  compare::writeComparisonPictures(out, p.a, p.b, c, {args.pictures, labels});
+  compare::writeComparisonPictures(out, p.in.a, p.in.b, c, {args.pictures, labels});
   out.write(kComparisonJson,
             [&j](const std::string& path) { core::writeTextFileAtomic(path, j.dump(2) + "\n"); });
   report::writeCompareReport(out, "compare: " + args.a + " vs " + p.bName,
@@ -158,13 +166,16 @@ void writeOutDir(core::OutputDirectory& out, const CompareArgs& args, const Imag
 
 int runCompare(const CompareArgs& args) {
   std::optional<core::OutputDirectory> outDir = prepareOutputs(args);
-  const ImagePair p = readPair(args);
+  ImagePair p = readPair(args, outDir || report::judgeReadsPixels(args.tolerance));
   const compare::Comparison c = comparePair(args, p, !args.heatmap.empty() || outDir);
   printComparison(args, p, c);
-  const report::Verdict v = report::judge(c, p.a, p.b, args.tolerance);
+  const report::Verdict v = report::judge(c, p.in.a, p.in.b, args.tolerance);
   const int code = printVerdict(v);
   const nlohmann::json j = compareJson(args, c, v);
   if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
+  // Without --out the images are done with: the heatmap's picture takes their memory, which
+  // costs less than fresh memory (docs/compare-speed.md).
+  if (!outDir) p.in.a = p.in.b = core::Image{};
   if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, c.errors, args.pictures);
   if (outDir) writeOutDir(*outDir, args, p, c, v, j);
   return code;

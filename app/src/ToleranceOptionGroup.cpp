@@ -97,14 +97,14 @@ report::Tolerance ToleranceOptionGroup::tolerance(const report::Tolerance& fallb
   if (hardfail_) t.hardfail = hardfail_;
   if (warn_) t.warn = warn_;
   if (warnpercent_) t.warnpercent = *warnpercent_;
-  if (maxBadPixels_) t.max_bad_pixels = maxBadPixels_;
-  if (badThreshold_) t.bad_threshold = *badThreshold_;
-  if (positionRadius_) t.position_radius = positionRadius_;
-  if (positionThreshold_) t.position_threshold = *positionThreshold_;
-  if (minPsnrDb_) t.min_psnr_db = minPsnrDb_;
-  if (maxError_) t.max_error = maxError_;
-  if (maxCoverageMismatch_) t.max_coverage_mismatch = maxCoverageMismatch_;
-  if (edgeTolerancePx_) t.edge_tolerance_px = *edgeTolerancePx_;
+  if (maxBadPixels_) t.maxBadPixels = maxBadPixels_;
+  if (badThreshold_) t.badThreshold = *badThreshold_;
+  if (positionRadius_) t.positionRadius = positionRadius_;
+  if (positionThreshold_) t.positionThreshold = *positionThreshold_;
+  if (minPsnrDb_) t.minPsnrDb = minPsnrDb_;
+  if (maxError_) t.maxError = maxError_;
+  if (maxCoverageMismatch_) t.maxCoverageMismatch = maxCoverageMismatch_;
+  if (edgeTolerancePx_) t.edgeTolerancePx = *edgeTolerancePx_;
   return t;
 }
 

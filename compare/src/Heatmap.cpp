@@ -27,14 +27,16 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 // The scale and whether its top was given (HeatmapOptions::max).
 struct Scale : ErrorScale {
-  bool fixed_full = false;
+  bool fixedFull = false;
 };
 
 // Every class but shading has its own colour; leaving them out of the automatic
 // range keeps a few silhouette pixels from flattening the whole map.
 bool marked(std::uint8_t f) {
   const bool a = f & ErrorMap::kCoveredA, b = f & ErrorMap::kCoveredB;
-  return (f & (ErrorMap::kNonFinite | ErrorMap::kVisibility | ErrorMap::kQuantization)) || a != b;
+  return (f & (ErrorMap::kNonFinite | ErrorMap::kVisibility | ErrorMap::kQuantization |
+               ErrorMap::kAntiAliased)) ||
+         a != b;
 }
 
 // Rows of the legend, in the order drawn.
@@ -44,11 +46,15 @@ enum Row {
   kRowShading,
   kRowQuantization,
   kRowNonFinite,
-  kRowUncovered
+  kRowUncovered,
+  kRowAntiAliased  // only when the anti-aliasing test ran
 };
-constexpr int kRows = 6;
+constexpr int kRows = 7;
 constexpr int kRowHeight = 19;
-constexpr int kLegendHeight = 26 + kRowHeight * (kRows + 1);  // the rows and the ring
+// The rows and the ring; `rows` is kRows, or kRows - 1 without the anti-aliased row.
+constexpr int legendHeight(int rows) {
+  return 26 + kRowHeight * (rows + 1);
+}
 
 // The automatic range in row bands on every core: the largest error and the smallest non-zero
 // one of the pixels not marked (a max and a min: the same whatever the split).
@@ -75,7 +81,7 @@ Scale makeScale(const ErrorMap& map, const HeatmapOptions& o, int bandRows) {
     all.smallest = std::min(all.smallest, r.smallest);
   }
   Scale s{errorScaleFor(all.largest, all.smallest, o)};
-  s.fixed_full = o.max.has_value();
+  s.fixedFull = o.max.has_value();
   return s;
 }
 
@@ -94,18 +100,21 @@ void swatch(cv::Mat& out, int x, int y, const std::vector<cv::Vec3b>& colours) {
 }
 
 void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap colormap,
-               double max_error, bool ids, const long (&counts)[kRows], int marks, bool cropped) {
+               double maxError, bool ids, bool aa, const long (&counts)[kRows], int marks,
+               bool cropped) {
+  const int rows = aa ? kRows : kRows - 1;
+  const int legend = legendHeight(rows);
   const PictureRegion& r = l.region;
-  const int x0 = l.map_width;
-  out(cv::Rect(x0, 0, l.panel_width, l.height)).setTo(kPanelColour);
+  const int x0 = l.mapWidth;
+  out(cv::Rect(x0, 0, l.panelWidth, l.height)).setTo(kPanelColour);
   text(out, "|error|", x0 + 14, 22, 0.6);
   // Without shading differences the bar has nothing to show; say so rather than a made-up range.
   const std::string range =
-      counts[kRowShading] > 0 || s.fixed_full
+      counts[kRowShading] > 0 || s.fixedFull
           ? std::string(s.log ? "log" : "linear") + ", full " + formatTick(s.full)
           : std::string("no shading diffs");
   text(out, range, x0 + 14, 42, 0.4);
-  text(out, "max " + formatTick(max_error), x0 + 14, 58, 0.4);
+  text(out, "max " + formatTick(maxError), x0 + 14, 58, 0.4);
   // A crop says where it is; its scale, counts and marks are the whole image's.
   int top = 76;
   if (cropped) {
@@ -113,7 +122,7 @@ void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap co
     top += 16;
   }
   // Bar: top = full scale, bottom = 0 (linear) or lo (log).
-  const int bx = x0 + 16, bw = 22, bottom = l.height - kLegendHeight;
+  const int bx = x0 + 16, bw = 22, bottom = l.height - legend;
   std::vector<cv::Vec3b> colours;
   for (const Rgb8& c : colormapTable(colormap)) colours.push_back(bgr(c));
   for (int y = top; y <= bottom; ++y) {
@@ -140,18 +149,18 @@ void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap co
   std::vector<cv::Vec3b> grey;
   for (int g = kQuantizationGrey[0]; g <= kQuantizationGrey[1]; ++g) grey.emplace_back(g, g, g);
   const std::vector<cv::Vec3b> swatches[kRows] = {
-      {bgr(kMismatchColour)},  {bgr(kVisibilityColour)}, colours, grey,
-      {bgr(kNonFiniteColour)}, {bgr(kUncoveredColour)}};
-  const char* name[kRows] = {"coverage",     "visibility", "shading",
-                             "quantization", "NaN/Inf",    "uncovered"};
-  for (int i = 0; i < kRows; ++i) {
+      {bgr(kMismatchColour)},  {bgr(kVisibilityColour)}, colours, grey, {bgr(kNonFiniteColour)},
+      {bgr(kUncoveredColour)}, {bgr(kAntiAliasedColour)}};
+  const char* name[kRows] = {"coverage", "visibility", "shading",     "quantization",
+                             "NaN/Inf",  "uncovered",  "anti-aliased"};
+  for (int i = 0; i < rows; ++i) {
     const int y = bottom + 26 + kRowHeight * i;
     swatch(out, bx, y - 11, swatches[i]);
     const std::string count =
         i == kRowVisibility && !ids ? std::string("n/a (no ids)") : std::to_string(counts[i]);
     text(out, std::string(name[i]) + " " + count, bx + 22, y, 0.4);
   }
-  const int y = bottom + 26 + kRowHeight * kRows;
+  const int y = bottom + 26 + kRowHeight * rows;
   cv::circle(out, cv::Point(bx + 7, y - 4), 6, kRingColour, 2, cv::LINE_AA);
   text(out, marks > 0 ? std::string("worst, in both") : std::string("no error in both"), bx + 22, y,
        0.4);
@@ -163,11 +172,11 @@ HeatmapLayout heatmapLayout(const PictureRegion& region) {
   HeatmapLayout l;
   l.region = region;
   l.zoom = region.zoom;
-  l.map_width = region.width * l.zoom;
-  l.map_height = region.height * l.zoom;
-  l.panel_width = kHeatmapPanelWidth;
-  l.width = l.map_width + l.panel_width;
-  l.height = std::max(l.map_height, kHeatmapMinHeight);
+  l.mapWidth = region.width * l.zoom;
+  l.mapHeight = region.height * l.zoom;
+  l.panelWidth = kHeatmapPanelWidth;
+  l.width = l.mapWidth + l.panelWidth;
+  l.height = std::max(l.mapHeight, kHeatmapMinHeight);
   return l;
 }
 
@@ -209,9 +218,9 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
   // Its pages in 2 MiB, faulted in by all cores, as for the images (HugePages.hpp).
   adviseHugePages(out.data, out.total() * out.elemSize());
   populateInParallel(out.data, out.total() * out.elemSize());
-  if (l.height > l.map_height)
-    out(cv::Rect(0, l.map_height, l.map_width, l.height - l.map_height)).setTo(kPanelColour);
-  cv::Mat small = r.zoom == 1 ? out(cv::Rect(0, 0, l.map_width, l.map_height))
+  if (l.height > l.mapHeight)
+    out(cv::Rect(0, l.mapHeight, l.mapWidth, l.height - l.mapHeight)).setTo(kPanelColour);
+  cv::Mat small = r.zoom == 1 ? out(cv::Rect(0, 0, l.mapWidth, l.mapHeight))
                               : cv::Mat(r.height, r.width, CV_8UC3);
   const int bands = (map.height + kBandRows - 1) / kBandRows;
   std::vector<std::array<long, kRows>> bandCounts(static_cast<std::size_t>(bands));
@@ -231,6 +240,9 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
         if (f & ErrorMap::kNonFinite) {
           c = bgr(kNonFiniteColour);
           ++counts[kRowNonFinite];
+        } else if (f & ErrorMap::kAntiAliased) {
+          c = bgr(kAntiAliasedColour);
+          ++counts[kRowAntiAliased];
         } else if (a != b) {
           c = bgr(kMismatchColour);
           ++counts[kRowCoverage];
@@ -258,12 +270,12 @@ cv::Mat heatmapPicture(const ErrorMap& map, const HeatmapOptions& options) {
     for (int k = 0; k < kRows; ++k) counts[k] += band[static_cast<std::size_t>(k)];
   const std::vector<MarkedPixel> marks = worstPixels(map, options.marks);
   if (r.width > 0 && r.height > 0) {
-    cv::Mat picture = out(cv::Rect(0, 0, l.map_width, l.map_height));
+    cv::Mat picture = out(cv::Rect(0, 0, l.mapWidth, l.mapHeight));
     if (r.zoom != 1) enlarge(small, r.zoom).copyTo(picture);
     drawMarks(picture, r, marks);
   }
   const bool cropped = r.x != 0 || r.y != 0 || r.width != map.width || r.height != map.height;
-  drawPanel(out, l, s, options.colormap, map.maxError(), map.ids, counts,
+  drawPanel(out, l, s, options.colormap, map.maxError(), map.ids, map.antiAliasing, counts,
             static_cast<int>(marks.size()), cropped);
   return out;
 }

@@ -24,7 +24,7 @@ struct HeatmapOptions {
   // Log scale only: the bottom of the scale (errors at or below it get the bottom
   // colour). Default: max(smallest unmarked error > 0, full / 1e6).
   std::optional<double> min;
-  Colormap colormap = Colormap::kMagma;
+  Colormap colormap = Colormap::Magma;
   // The region drawn (default: the whole image) and its zoom (default: autoZoom of the
   // region). A crop is a window onto the whole picture: the scale, the legend counts
   // and the marked pixels are those of the whole image.
@@ -38,10 +38,10 @@ struct HeatmapOptions {
 // covers output pixels [x*zoom, (x+1)*zoom) x [y*zoom, (y+1)*zoom).
 struct HeatmapLayout {
   PictureRegion region;
-  int zoom = 1;                       // region.zoom
-  int map_width = 0, map_height = 0;  // region.width * zoom, region.height * zoom
-  int panel_width = 0;                // legend panel to the right of the map
-  int width = 0, height = 0;          // map_width + panel_width, max(map_height, kMinHeight)
+  int zoom = 1;                     // region.zoom
+  int mapWidth = 0, mapHeight = 0;  // region.width * zoom, region.height * zoom
+  int panelWidth = 0;               // legend panel to the right of the map
+  int width = 0, height = 0;        // map_width + panel_width, max(map_height, kMinHeight)
 };
 constexpr int kHeatmapPanelWidth = 190;
 constexpr int kHeatmapMinHeight = 360;
@@ -67,6 +67,9 @@ constexpr unsigned char kNonFiniteColour[3] = {0, 80, 255};  // NaN/Inf: blue
 constexpr unsigned char kMismatchColour[3] = {0, 255, 255};  // coverage mismatch: cyan
 constexpr unsigned char kVisibilityColour[3] = {0, 255, 0};  // other triangle: green
 constexpr unsigned char kUncoveredColour[3] = {40, 40, 40};  // uncovered in both: dark grey
+// Over the threshold but anti-aliased (ErrorMap::kAntiAliased), pixelmatch's colour; it comes
+// right after NaN/Inf, and has its legend row only when the anti-aliasing test ran.
+constexpr unsigned char kAntiAliasedColour[3] = {255, 255, 0};  // yellow
 // Quantization: a dim grey ramp, log scale from kQuantizationLow (and below) to
 // kHalfStep, grey level kQuantizationGrey[0] .. kQuantizationGrey[1].
 constexpr double kQuantizationLow = 1e-7;

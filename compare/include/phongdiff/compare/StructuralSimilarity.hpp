@@ -15,6 +15,7 @@
 #include <array>
 #include <vector>
 
+#include "phongdiff/compare/ByteImage.hpp"
 #include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
@@ -31,8 +32,8 @@ struct SsimOptions {
 };
 
 struct SsimResult {
-  double ssim = 0.0;                    // mean of per_channel
-  std::array<double, 3> per_channel{};  // R, G, B
+  double ssim = 0.0;                   // mean of per_channel
+  std::array<double, 3> perChannel{};  // R, G, B
   // With SsimOptions::map: width x height values, row-major, row 0 at the top; each the mean
   // over R, G, B of S at that pixel (border pixels included, though the means leave them out).
   std::vector<float> map;
@@ -45,6 +46,12 @@ SsimResult structuralSimilarityDetailed(const core::Image& a, const core::Image&
 
 // structuralSimilarityDetailed(a, b, options).ssim
 double structuralSimilarity(const core::Image& a, const core::Image& b,
+                            const SsimOptions& options = {});
+
+// The same of two 8-bit images: bit for bit the result on toImage() of them.
+SsimResult structuralSimilarityDetailed(const ByteImage& a, const ByteImage& b,
+                                        const SsimOptions& options = {});
+double structuralSimilarity(const ByteImage& a, const ByteImage& b,
                             const SsimOptions& options = {});
 
 }  // namespace phongdiff::compare
