@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/report/Goldens.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
@@ -38,7 +40,7 @@ struct Rendered {
   std::string description;
 };
 
-Rendered renderCase(const SuiteCase& c, const scene::Scene& s, const std::string& renderer,
+Rendered renderCase(const SuiteCase& c, const scene::Scene& s, scene::RendererKind renderer,
                     const RendererMaker& make) {
   auto r = make(renderer, c.backend);
   r->prepare(s, c.options);
@@ -53,11 +55,6 @@ std::vector<std::string> outputNames(const Suite& suite) {
          {".rendered.exr", ".rendered.png", ".golden.png", ".heatmap.png", ".signed.png"})
       names.push_back(c.name + suffix);
   return names;
-}
-
-std::string updateCommand(const RegressOptions& o, const SuiteCase& c) {
-  return o.program + " regress " + shellQuote(o.suite) + " --out " + shellQuote(o.out) +
-         " --case " + shellQuote(c.name) + " --update";
 }
 
 // A private directory for an outside command's {out}, removed afterwards.
@@ -79,16 +76,22 @@ struct CommandDir {
 // The tested image of a command case: runs the command and reads its {out}. A failing
 // command or an unreadable output is the case's error, not the suite's.
 std::optional<core::Image> runCommandCase(const SuiteCase& c, const scene::Scene& s,
-                                          const Suite& suite, RegressRecord& rec) {
+                                          const Suite& suite, const RegressOptions& o,
+                                          RegressRecord& rec) {
   CommandDir dir;
   const std::string out = (dir.path / (c.name + c.outExtension)).string();
   rec.command = substitutePlaceholders(c.command, {{"scene", fs::absolute(c.scene).string()},
                                                    {"out", out},
                                                    {"width", std::to_string(s.image.width)},
-                                                   {"height", std::to_string(s.image.height)}});
+                                                   {"height", std::to_string(s.image.height)},
+                                                   {"phongdiff", o.executable}});
   rec.description = "command: " + c.command;
   const fs::path suiteDir = fs::absolute(suite.file).parent_path();
-  const CommandOutcome outcome = runShellCommand(rec.command, suiteDir.string(), c.timeoutSeconds);
+  // The command's phongdiff is the one running it, not whichever is on PATH.
+  std::map<std::string, std::string> environment;
+  if (!o.executable.empty()) environment["PHONGDIFF"] = o.executable;
+  const CommandOutcome outcome =
+      runShellCommand(rec.command, suiteDir.string(), c.timeoutSeconds, environment);
   if (!outcome.ok()) {
     rec.result.error = "the command " + outcome.describe();
     return std::nullopt;
@@ -141,10 +144,10 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     for (const SuiteCase& c : suite.cases) names += (names.empty() ? "" : ", ") + c.name;
     bool exists = false;
     for (const SuiteCase& c : suite.cases) exists = exists || c.name == o.caseName;
-    throw core::InputError("--case: " +
-                           (exists ? "case '" + o.caseName + "' is not in shard " + o.shard->text()
+    throw core::OptionError("case",
+                            exists ? "case '" + o.caseName + "' is not in shard " + o.shard->text()
                                    : "no case '" + o.caseName.substr(0, 40) + "' in " + o.suite +
-                                         " (its cases: " + names + ")"));
+                                         " (its cases: " + names + ")");
   }
 
   core::OutputDirectory out(o.out, outputNames(suite));
@@ -173,9 +176,10 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     CaseResult& r = rec.result;
     r.name = c.name;
     r.tolerance = c.tolerance;
-    r.updateCommand = updateCommand(o, c);
-    r.labelA = "golden (" + c.goldenMaker() + ")";
-    r.labelB = c.command.empty() ? "rendered (" + c.renderer + ")" : "outside command";
+    if (o.updateCommand) r.updateCommand = o.updateCommand(c.name);
+    r.labelA = "golden (" + scene::rendererKindName(c.goldenMaker()) + ")";
+    r.labelB = c.command.empty() ? "rendered (" + scene::rendererKindName(c.renderer) + ")"
+                                 : "outside command";
 
     std::optional<core::Image> tested;
     if (c.command.empty()) {
@@ -183,7 +187,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       rec.description = rendered.description;
       tested = std::move(rendered.image);
     } else {
-      tested = runCommandCase(c, s, suite, rec);
+      tested = runCommandCase(c, s, suite, o, rec);
     }
     // The golden's maker: the case's own render, or for a command case golden_renderer.
     const auto makeGolden = [&]() -> Rendered {
@@ -207,7 +211,9 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
       if (!tested) return;  // the command's error stays the case's error
       r.error.clear();
       if (!Goldens::exists(c)) {
-        r.error = "no golden: run with --update-missing (" + c.golden + ")";
+        r.error = "no golden" +
+                  (o.missingGoldenAdvice.empty() ? "" : ": " + o.missingGoldenAdvice) + " (" +
+                  c.golden + ")";
         return;
       }
       try {
