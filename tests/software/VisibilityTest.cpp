@@ -19,7 +19,17 @@ TEST(Coverage, FullScreenQuadCoversEveryPixelOnce) {
   int first = 0, second = 0;
   for (std::int32_t p : im.primitive) (p == 0 ? first : second) += (p == 0 || p == 1) ? 1 : 0;
   EXPECT_EQ(first + second, 80 * 60);
-  EXPECT_NEAR(first, 2400, 80);  // the diagonal splits the screen in half
+  // Worked by hand: fovy 90 and aspect 4/3 put the quad's corners at window x = 40 +- 45,
+  // y = 30 +- 45, so the diagonal runs from (-5, -15) to (85, 75): y = x - 10. Triangle 0
+  // (corners 0, 1, 2) lies below and right of it: the pixels whose centre (i + 0.5,
+  // j + 0.5) has j < i - 10, and the 60 centres on it (j == i - 10), since the diagonal is
+  // its left edge, which the fill rule includes (and triangle 1's right edge, which it
+  // excludes): 2370 + 60.
+  int below = 0;
+  for (int j = 0; j < 60; ++j)
+    for (int i = 0; i < 80; ++i) below += j <= i - 10 ? 1 : 0;
+  ASSERT_EQ(below, 2430);
+  EXPECT_EQ(first, below);
 }
 
 TEST(Depth, NearerTriangleWinsInEitherDrawOrder) {
