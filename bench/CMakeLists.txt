@@ -15,11 +15,10 @@ target_compile_definitions(gl_frame_timer PRIVATE
   PHONGDIFF_SHADER_DIR="${CMAKE_SOURCE_DIR}/gl_reference/shaders")
 phongdiff_warnings(gl_frame_timer)
 
-# Per-stage benchmarks of the software pipeline: setup, binning, rasterization, shading.
+# Per-stage benchmarks of the software pipeline (software::StageTimer): vertex stage,
+# binning, rasterization, shading.
 add_executable(stage_bench StageBench.cpp)
 target_link_libraries(stage_bench PRIVATE phongdiff::scene phongdiff::software benchmark::benchmark)
-# BM_SetupEdges8 and BM_VertexTransform* call the library's private kernels (software/src).
-target_include_directories(stage_bench PRIVATE ${CMAKE_SOURCE_DIR}/software/src)
 target_compile_definitions(stage_bench PRIVATE PHONGDIFF_SHARED_DATA="${PHONGDIFF_SHARED_DATA}"
   PHONGDIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 phongdiff_warnings(stage_bench)

@@ -7,10 +7,14 @@ add_library(phongdiff_software
   src/MemoryNeed.cpp
   src/Pipeline.cpp
   src/PipelineBand.cpp
+  src/PipelineBinning.cpp
+  src/PipelineShade.cpp
   src/PipelineTrace.cpp
   src/PlaneSetupAvx2.cpp
-  src/ShadingKernel.cpp
+  src/RenderThreads.cpp
+  src/SimdKernel.cpp
   src/SoftwareRenderer.cpp
+  src/StageTimer.cpp
   src/TileRasterizer.cpp
   src/TileRasterizerAvx2.cpp
   src/TriangleSetup.cpp

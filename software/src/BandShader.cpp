@@ -1,10 +1,9 @@
-#include "phongdiff/software/BandShader.hpp"
+#include "BandShader.hpp"
 
 #include <type_traits>
 
 #include "BandShaderAvx2.hpp"
-#include "phongdiff/software/FillConvention.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
+#include "FillConvention.hpp"
 
 namespace phongdiff::software {
 
@@ -71,16 +70,15 @@ void shadeRows(const ShadeInputs<T>& in, int y0, int y1, const std::int32_t* win
 }  // namespace
 
 template <typename T>
+template <SimdKernel Kernel>
 void BandShader<T>::shade(const ShadeInputs<T>& in, Shading shading,
                           scene::Interpolation interpolation, int y0, int y1,
                           const std::int32_t* winner, core::Image& image) {
-  if constexpr (std::is_same_v<T, float>) {
-    if (shadingKernel() == ShadingKernel::Avx2) {
-      if (shading == Shading::Phong)
-        return shadePhongRowsAvx2(in, interpolation, y0, y1, winner, image);
-      if (shading == Shading::Gouraud)
-        return shadeGouraudRowsAvx2(in, interpolation, y0, y1, winner, image);
-    }
+  if constexpr (std::is_same_v<T, float> && Kernel == SimdKernel::Avx2) {
+    if (shading == Shading::Phong)
+      return shadePhongRowsAvx2(in, interpolation, y0, y1, winner, image);
+    if (shading == Shading::Gouraud)
+      return shadeGouraudRowsAvx2(in, interpolation, y0, y1, winner, image);
   }
   const bool persp = interpolation == scene::Interpolation::Perspective;
   switch (shading) {
@@ -95,7 +93,17 @@ void BandShader<T>::shade(const ShadeInputs<T>& in, Shading shading,
   }
 }
 
-template class BandShader<float>;
-template class BandShader<double>;
+template void BandShader<float>::shade<SimdKernel::Scalar>(const ShadeInputs<float>&, Shading,
+                                                           scene::Interpolation, int, int,
+                                                           const std::int32_t*, core::Image&);
+template void BandShader<float>::shade<SimdKernel::Avx2>(const ShadeInputs<float>&, Shading,
+                                                         scene::Interpolation, int, int,
+                                                         const std::int32_t*, core::Image&);
+template void BandShader<double>::shade<SimdKernel::Scalar>(const ShadeInputs<double>&, Shading,
+                                                            scene::Interpolation, int, int,
+                                                            const std::int32_t*, core::Image&);
+template void BandShader<double>::shade<SimdKernel::Avx2>(const ShadeInputs<double>&, Shading,
+                                                          scene::Interpolation, int, int,
+                                                          const std::int32_t*, core::Image&);
 
 }  // namespace phongdiff::software

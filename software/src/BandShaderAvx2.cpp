@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <cstring>
 
+#include "FillConvention.hpp"
 #include "LaneTranspose.hpp"
 #include "phongdiff/scene/Float8.hpp"
-#include "phongdiff/software/FillConvention.hpp"
 
 namespace phongdiff::software {
 

@@ -4,9 +4,9 @@
 // only where avx2Supported().
 #include <cstdint>
 
+#include "BandShader.hpp"
 #include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
-#include "phongdiff/software/BandShader.hpp"
 
 namespace phongdiff::software {
 

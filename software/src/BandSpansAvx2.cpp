@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "phongdiff/software/FillConvention.hpp"
+#include "FillConvention.hpp"
 
 namespace phongdiff::software {
 

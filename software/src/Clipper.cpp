@@ -1,4 +1,4 @@
-#include "phongdiff/software/Clipper.hpp"
+#include "Clipper.hpp"
 
 #include <cmath>
 

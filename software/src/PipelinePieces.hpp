@@ -3,9 +3,9 @@
 // (Pipeline.cpp) and explain (PipelineTrace.cpp), which must see the very same pieces.
 #include <array>
 
-#include "phongdiff/software/Clipper.hpp"
-#include "phongdiff/software/Pipeline.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "Clipper.hpp"
+#include "Pipeline.hpp"
+#include "TriangleSetup.hpp"
 
 namespace phongdiff::software {
 
@@ -25,14 +25,7 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
     for (int k = 0; k < 3; ++k) {
       const unsigned i = idx[k];
       v[k].screen = o.screen[i];
-      v[k].attr = {};
-      if (gouraud) {
-        v[k].attr[kColour] = &o.lit[i];
-      } else {
-        v[k].attr[kPosition] = &o.positions[i];
-        v[k].attr[kNormal] = &o.normals[i];
-        v[k].attr[kColour] = &o.colour(i);
-      }
+      v[k].attr = o.varyings(i, gouraud);
     }
     f(v, false);
     return;
@@ -44,13 +37,9 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
     const ClipPositions p = clipPositions(o, v);
     cv.clip = p.clip;
     cv.clipT = p.clipT;
-    if (gouraud) {
-      cv.attr[kColour] = o.lit[v];
-    } else {
-      cv.attr[kPosition] = o.positions[v];
-      cv.attr[kNormal] = o.normals[v];
-      cv.attr[kColour] = o.colour(v);
-    }
+    // The clipper carries every slot: an unused one as 0.
+    const std::array<const V3*, 3> attr = o.varyings(v, gouraud);
+    for (std::size_t a = 0; a < attr.size(); ++a) cv.attr[a] = attr[a] ? *attr[a] : V3(T(0));
   }
   const bool screenLinear = options_.interpolation == scene::Interpolation::Affine;
   const int n = clipPolygon(poly, 3, c0 | c1 | c2, screenLinear);

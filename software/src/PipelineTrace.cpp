@@ -3,13 +3,12 @@
 // planePoint/varyingAt and phongShade as BandShader, so `value` is the image's pixel.
 #include <algorithm>
 
+#include "BandShader.hpp"
+#include "FillConvention.hpp"
+#include "Pipeline.hpp"
 #include "PipelinePieces.hpp"
 #include "VertexTransform.hpp"
-
 #include "phongdiff/scene/TermRecorder.hpp"
-#include "phongdiff/software/BandShader.hpp"
-#include "phongdiff/software/FillConvention.hpp"
-#include "phongdiff/software/Pipeline.hpp"
 
 namespace phongdiff::software {
 
@@ -53,7 +52,8 @@ scene::RendererExplanation Pipeline<T>::explain(int x, int y) const {
   // The frame keeps no visibility buffers: the pixel's band is drawn again, by the same
   // code from the same inputs, hence to the same depth and winner.
   BandBuffers band;
-  rasterizeBand(py / kBandRows, band);
+  withKernel(kernel_,
+             [&](auto kernel) { rasterizeBand<decltype(kernel)::value>(py / kBandRows, band); });
   const std::size_t at = static_cast<std::size_t>(py % kBandRows) * width_ + px;
   const std::int32_t local = band.winner[at];
   const std::int32_t winner = local < 0 ? -1 : band.ids[static_cast<std::size_t>(local)];

@@ -2,8 +2,8 @@
 // Interpolation planes in eight AVX2 lanes (PlaneSetupAvx2.cpp, compiled with -mavx2): what
 // Pipeline<float>::planes builds with PlaneSetup<float>, bit for bit, for eight triangles at
 // once. Call only where avx2Supported().
-#include "phongdiff/software/ShadeTriangle.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "ShadeTriangle.hpp"
+#include "TriangleSetup.hpp"
 
 namespace phongdiff::software {
 

@@ -1,44 +1,27 @@
 #include "phongdiff/software/SoftwareRenderer.hpp"
-#include "phongdiff/core/TextFormat.hpp"
 
-#include <algorithm>
 #include <stdexcept>
-#include <thread>
 
+#include "Pipeline.hpp"
+#include "RenderThreads.hpp"
 #include "phongdiff/core/InputError.hpp"
-#include "phongdiff/core/OptionError.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/core/ThreadPool.hpp"
-#include "phongdiff/software/Pipeline.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
 
-namespace {
-// More threads than this cannot help (a 512-row image has 32 bands) and would only
-// exhaust resources on a mistyped --threads.
-constexpr int kMaxThreads = 256;
-}  // namespace
-
-SoftwareRenderer::SoftwareRenderer(Precision precision) : precision_(precision) {}
+SoftwareRenderer::SoftwareRenderer(Precision precision, SimdKernel kernel)
+    : precision_(precision), kernel_(usableSimdKernel(kernel)) {}
 
 SoftwareRenderer::~SoftwareRenderer() = default;
 
 void SoftwareRenderer::prepare(const scene::Scene& scene, const scene::RenderOptions& options) {
-  if (options.threads < 0)
-    throw core::OptionError("threads",
-                            "expected a thread count >= 0 (0: all hardware threads), got " +
-                                std::to_string(options.threads));
-  int threads = options.threads;
-  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, kMaxThreads);
+  const int threads = renderThreads(options.threads);
   pipeline_.reset();
   rendered_ = false;
   width_ = scene.image.width;
   height_ = scene.image.height;
-  if (precision_ == Precision::Float)
-    pipeline_ = std::make_unique<Pipeline<float>>(scene, options);
-  else
-    pipeline_ = std::make_unique<Pipeline<double>>(scene, options);
+  pipeline_ = makePipeline(scene, options, precision_, kernel_);
   if (!pool_ || pool_->size() != threads) {
     pool_.reset();
     pool_ = std::make_unique<core::ThreadPool>(threads);
@@ -72,8 +55,8 @@ scene::RendererExplanation SoftwareRenderer::explain(int x, int y) const {
 std::string SoftwareRenderer::description() const {
   const std::string kind = precision_ == Precision::Float ? "software float" : "oracle double";
   if (threads_ == 0) return kind;
-  // The kernels chosen at run time (ShadingKernel.hpp): the build itself is baseline x86-64.
-  const char* kernels = shadingKernel() == ShadingKernel::Scalar ? "scalar" : "AVX2 lanes";
+  // The kernels chosen at run time (SimdKernel.hpp): the build itself is baseline x86-64.
+  const char* kernels = kernel_ == SimdKernel::Scalar ? "scalar" : "AVX2 lanes";
   return kind + ", " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads") + ", " +
          kernels;
 }

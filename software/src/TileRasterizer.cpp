@@ -1,9 +1,8 @@
-#include "phongdiff/software/TileRasterizer.hpp"
+#include "TileRasterizer.hpp"
 
 #include <algorithm>
 
 #include "TileRasterizerAvx2.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
 
 namespace phongdiff::software {
 
@@ -66,16 +65,17 @@ void TileRasterizer::clear(const BandTarget& target) {
   std::fill(target.winner, target.winner + n, -1);
 }
 
-void TileRasterizer::rasterize(std::span<const RasterTriangle> tris,
-                               std::span<const std::int32_t> ids, bool depthTest,
-                               const BandTarget& target) {
-  if (shadingKernel() == ShadingKernel::Avx2) return rasterizeAvx2(tris, ids, depthTest, target);
-  rasterizeScalar(tris, ids, depthTest, target);
+template <>
+void TileRasterizer::rasterize<SimdKernel::Avx2>(std::span<const RasterTriangle> tris,
+                                                 std::span<const std::int32_t> ids, bool depthTest,
+                                                 const BandTarget& target) {
+  rasterizeAvx2(tris, ids, depthTest, target);
 }
 
-void TileRasterizer::rasterizeScalar(std::span<const RasterTriangle> tris,
-                                     std::span<const std::int32_t> ids, bool depthTest,
-                                     const BandTarget& target) {
+template <>
+void TileRasterizer::rasterize<SimdKernel::Scalar>(std::span<const RasterTriangle> tris,
+                                                   std::span<const std::int32_t> ids,
+                                                   bool depthTest, const BandTarget& target) {
   for (std::size_t i = 0; i < tris.size(); ++i) {
     if (depthTest)
       drawScalar<true>(tris[i], ids[i], target);

@@ -1,12 +1,12 @@
 #pragma once
 // The visibility pass in eight AVX2 lanes (TileRasterizerAvx2.cpp, compiled with -mavx2):
-// what TileRasterizer::rasterizeScalar does, with the same depth and winner bits. Call only
-// where avx2Supported().
+// what TileRasterizer::rasterize<SimdKernel::Scalar> does, with the same depth and winner bits.
+// Call only where avx2Supported().
 #include <cstdint>
 #include <span>
 
+#include "TileRasterizer.hpp"
 #include "TriangleSetupAvx2.hpp"
-#include "phongdiff/software/TileRasterizer.hpp"
 
 namespace phongdiff::software {
 

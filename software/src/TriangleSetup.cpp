@@ -1,4 +1,4 @@
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "TriangleSetup.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Triangle setup in eight AVX2 lanes (TriangleSetupAvx2.cpp, compiled with -mavx2): what
 // setupTriangle writes, bit for bit, for eight triangles at once. Call only where
 // avx2Supported().
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "TriangleSetup.hpp"
 
 namespace phongdiff::software {
 

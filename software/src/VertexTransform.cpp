@@ -1,6 +1,6 @@
 #include "VertexTransform.hpp"
 
-#include "phongdiff/software/Clipper.hpp"
+#include "Clipper.hpp"
 
 namespace phongdiff::software {
 

@@ -12,8 +12,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "phongdiff/software/FillConvention.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "FillConvention.hpp"
+#include "TriangleSetup.hpp"
 
 namespace phongdiff::software {
 

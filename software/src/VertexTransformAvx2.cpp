@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "FillConvention.hpp"
 #include "LaneTranspose.hpp"
-#include "phongdiff/software/FillConvention.hpp"
 
 namespace phongdiff::software {
 

@@ -3,6 +3,8 @@ phongdiff_test(agreement_tests SoftwareVsGl.cpp CoverageVsLlvmpipe.cpp ExtremeSc
   ManyLights.cpp)
 target_link_libraries(agreement_tests PRIVATE
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare)
+# CoverageVsLlvmpipe sets triangles up with the software library's own clipper and setup.
+target_include_directories(agreement_tests PRIVATE ${CMAKE_SOURCE_DIR}/software/src)
 
 # Every hard case is a test: software, oracle and GL rendered by `phongdiff accuracy`
 # and held to the bounds in data/accuracy-bounds.json (the same command makes docs/accuracy.md).

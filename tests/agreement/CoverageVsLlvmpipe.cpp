@@ -6,9 +6,9 @@
 
 #include <random>
 
+#include "Clipper.hpp"
+#include "TriangleSetup.hpp"
 #include "phongdiff/gl_reference/GlProbe.hpp"
-#include "phongdiff/software/Clipper.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
 
 namespace phongdiff {
 namespace {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "BandSpansAvx2.hpp"
-#include "phongdiff/software/FillConvention.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "FillConvention.hpp"
+#include "TriangleSetup.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "BandWinners.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {

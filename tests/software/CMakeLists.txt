@@ -10,7 +10,7 @@ phongdiff_test(software_tests
   AttenuationCapTest.cpp
   SafeNormalizeTest.cpp
   ExplainTest.cpp
-  ShadingKernelTest.cpp
+  SimdKernelTest.cpp
   RasterKernelTest.cpp
   BandSpansAvx2Test.cpp
   BandWinnersAvx2Test.cpp
@@ -26,3 +26,4 @@ target_include_directories(software_tests PRIVATE ${CMAKE_SOURCE_DIR}/software/s
 # Its own binary: it replaces the global operator new to count allocations.
 phongdiff_test(software_allocation_tests FrameAllocationTest.cpp)
 target_link_libraries(software_allocation_tests PRIVATE phongdiff::software)
+

@@ -5,8 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "Clipper.hpp"
 #include "TestScenes.hpp"
-#include "phongdiff/software/Clipper.hpp"
 
 namespace phongdiff::software {
 namespace {

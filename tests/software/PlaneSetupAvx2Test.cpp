@@ -23,10 +23,10 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include "PlaneSetup.hpp"
 #include "PlaneSetupAvx2.hpp"
-#include "phongdiff/software/PlaneSetup.hpp"
-#include "phongdiff/software/ShadeTriangle.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
+#include "ShadeTriangle.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {

@@ -16,12 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "KernelGuard.hpp"
+#include "Clipper.hpp"
 #include "TestScenes.hpp"
+#include "TileRasterizer.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
-#include "phongdiff/software/Clipper.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
-#include "phongdiff/software/TileRasterizer.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {
@@ -83,12 +82,10 @@ Frame draw(Kernel kernel, const std::vector<RasterTriangle>& tris, int width, in
         band.push_back(tris[i]);
         ids.push_back(static_cast<std::int32_t>(i));
       }
-      if (kernel == Kernel::Scalar) {
-        TileRasterizer::rasterizeScalar(band, ids, depthTest, b);
-      } else {
-        setShadingKernel(ShadingKernel::Avx2);
-        TileRasterizer::rasterize(band, ids, depthTest, b);
-      }
+      if (kernel == Kernel::Scalar)
+        TileRasterizer::rasterize<SimdKernel::Scalar>(band, ids, depthTest, b);
+      else
+        TileRasterizer::rasterize<SimdKernel::Avx2>(band, ids, depthTest, b);
     }
     for (std::size_t k = n; k < depth.size(); ++k)
       f.guardsIntact =
@@ -113,11 +110,10 @@ long drawn(const Frame& f) {
       std::count_if(f.winner.begin(), f.winner.end(), [](std::int32_t w) { return w >= 0; }));
 }
 
-// Both kernels and the definition, both visibility modes, bands of 16 rows (the
+// Both kernels and the definition, both visibility modes, bands of 16 rows (half the
 // pipeline's) and, with oddBands, of 7 too.
 void expectSameEverywhere(const std::vector<RasterTriangle>& tris, int width, int height,
                           const std::string& what, bool oddBands = false) {
-  const KernelGuard guard;
   for (const bool depthTest : {true, false})
     for (const int bandRows : {16, 7}) {
       if (bandRows == 7 && !oddBands) continue;
@@ -175,16 +171,17 @@ std::size_t triangleCount(const scene::Scene& s) {
 
 // The whole renderer (clipping included) through both kernels: same ids, same colour bits.
 void expectSameRender(const scene::Scene& s, const std::string& name) {
-  const KernelGuard guard;
   for (const scene::Visibility v : {scene::Visibility::ZBuffer, scene::Visibility::Painter}) {
     scene::RenderOptions o;
     o.shading = scene::Shading::Flat;  // the winners are what is compared
     o.visibility = v;
     o.threads = 2;
-    setShadingKernel(ShadingKernel::Scalar);
-    const core::Image scalar = test::renderScene(s, o);
-    setShadingKernel(ShadingKernel::Avx2);
-    const core::Image avx2 = test::renderScene(s, o);
+    SoftwareRenderer scalarRenderer(Precision::Float, SimdKernel::Scalar);
+    scalarRenderer.prepare(s, o);
+    const core::Image scalar = scalarRenderer.render();
+    SoftwareRenderer avx2Renderer(Precision::Float, SimdKernel::Avx2);
+    avx2Renderer.prepare(s, o);
+    const core::Image avx2 = avx2Renderer.render();
     EXPECT_EQ(scalar.primitive, avx2.primitive) << name << " visibility " << int(v);
     EXPECT_EQ(std::memcmp(scalar.rgba.data(), avx2.rgba.data(), scalar.rgba.size() * sizeof(float)),
               0)

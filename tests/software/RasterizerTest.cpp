@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "TriangleSetup.hpp"
 
 namespace phongdiff::software {
 namespace {

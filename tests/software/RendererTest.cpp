@@ -8,21 +8,22 @@
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {
 
-TEST(SoftwareRenderer, DescribesPrecisionAndThreads) {
+// The kernel named is the one that runs: AVX2 only where the CPU has it.
+TEST(SoftwareRenderer, DescribesPrecisionThreadsAndKernel) {
   scene::Scene s = test::makeScene(8, 8);
   scene::RenderOptions o;
   o.threads = 2;
-  SoftwareRenderer f(Precision::Float), d(Precision::Double);
+  SoftwareRenderer f(Precision::Float, SimdKernel::Avx2), d(Precision::Double, SimdKernel::Scalar);
   f.prepare(s, o);
   d.prepare(s, o);
-  const std::string kernels = shadingKernel() == ShadingKernel::Scalar ? "scalar" : "AVX2 lanes";
-  EXPECT_EQ(f.description(), "software float, 2 threads, " + kernels);
-  EXPECT_EQ(d.description(), "oracle double, 2 threads, " + kernels);
+  EXPECT_EQ(f.description(), std::string("software float, 2 threads, ") +
+                                 (avx2Supported() ? "AVX2 lanes" : "scalar"));
+  EXPECT_EQ(d.description(), "oracle double, 2 threads, scalar");
 }
 
 // Bad input in an option, not in a file: the option is named as the library knows it,

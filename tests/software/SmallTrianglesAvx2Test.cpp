@@ -12,9 +12,9 @@
 #include <random>
 #include <utility>
 
+#include "TriangleSetup.hpp"
 #include "TriangleSetupAvx2.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {

@@ -19,9 +19,9 @@
 #include <utility>
 #include <vector>
 
+#include "TriangleSetup.hpp"
 #include "TriangleSetupAvx2.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {

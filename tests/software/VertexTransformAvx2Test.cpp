@@ -17,7 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "VertexTransform.hpp"
-#include "phongdiff/software/ShadingKernel.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 namespace {

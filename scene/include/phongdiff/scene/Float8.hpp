@@ -1,7 +1,7 @@
 #pragma once
 // Eight float lanes in one AVX2 register, the lane type of the vector shading pass.
 // Only for code compiled with -mavx2 and called after a runtime check of the CPU
-// (software/src/ShadingKernel.cpp). Every operation rounds each lane exactly as the
+// (software/src/SimdKernel.cpp). Every operation rounds each lane exactly as the
 // scalar float operation does (no FMA, division and sqrt correctly rounded, glm's max
 // and min), so phongShadeLanes<Float8> gives the bits of phongShadeLanes<float> per lane.
 // The types are in an unnamed namespace: what a translation unit instantiates with them

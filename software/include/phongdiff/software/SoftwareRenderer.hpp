@@ -6,6 +6,7 @@
 
 #include "phongdiff/scene/PixelExplanation.hpp"
 #include "phongdiff/scene/Renderer.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::core {
 class ThreadPool;
@@ -20,7 +21,9 @@ class PipelineBase;
 
 class SoftwareRenderer final : public scene::Renderer {
  public:
-  explicit SoftwareRenderer(Precision precision = Precision::Float);
+  // `kernel` where the CPU can run it, else the scalar one (usableSimdKernel).
+  explicit SoftwareRenderer(Precision precision = Precision::Float,
+                            SimdKernel kernel = defaultSimdKernel());
   ~SoftwareRenderer() override;
 
   // Converts the scene once and starts RenderOptions::threads threads (0: one per
@@ -38,6 +41,7 @@ class SoftwareRenderer final : public scene::Renderer {
 
  private:
   Precision precision_;
+  SimdKernel kernel_;
   int threads_ = 0;
   std::unique_ptr<core::ThreadPool> pool_;
   std::unique_ptr<PipelineBase> pipeline_;

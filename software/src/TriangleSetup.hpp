@@ -7,7 +7,7 @@
 
 #include <glm/vec4.hpp>
 
-#include "phongdiff/software/FillConvention.hpp"
+#include "FillConvention.hpp"
 
 namespace phongdiff::software {
 

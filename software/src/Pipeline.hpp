@@ -1,7 +1,8 @@
 #pragma once
 // One frame of the software renderer in shading arithmetic T (float: the product;
 // double: the oracle). Coverage and depth are float in both, so both see the same
-// pixels and the same visible triangle; only the shading arithmetic differs.
+// pixels and the same visible triangle; only the shading arithmetic differs. Private to
+// the library: SoftwareRenderer renders frames with it, StageTimer runs its stages.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -9,6 +10,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "Clipper.hpp"
+#include "ShadeTriangle.hpp"
+#include "TriangleSetup.hpp"
 #include "phongdiff/core/Image.hpp"
 #include "phongdiff/core/ThreadPool.hpp"
 #include "phongdiff/scene/Limits.hpp"
@@ -17,9 +21,8 @@
 #include "phongdiff/scene/PixelExplanation.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
-#include "phongdiff/software/Clipper.hpp"
-#include "phongdiff/software/ShadeTriangle.hpp"
-#include "phongdiff/software/TriangleSetup.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
+#include "phongdiff/software/SoftwareRenderer.hpp"
 
 namespace phongdiff::software {
 
@@ -32,18 +35,43 @@ inline constexpr std::size_t kChunkSize = 1024;
 class PipelineBase {
  public:
   virtual ~PipelineBase() = default;
-  // One frame into `out`, reusing its storage when it has the frame's size.
+  // One frame into `out`, reusing its storage when it has the frame's size: the vertex
+  // stage, binning and the bands, in that order.
   virtual void render(core::ThreadPool& pool, core::Image& out) = 0;
+  // The same stages one at a time (StageTimer), each from what the stages before it last
+  // made. rasterizeBands is the bands' setup and rasterization without their shading.
+  virtual void vertexStage(core::ThreadPool& pool) = 0;
+  virtual void binning(core::ThreadPool& pool) = 0;
+  virtual void bands(core::ThreadPool& pool, core::Image& out) = 0;
+  virtual void rasterizeBands(core::ThreadPool& pool) = 0;
   // What the last render() did at image pixel (x, y), row 0 at the top (PipelineTrace.cpp,
   // docs/explain.md). Call only after render(), with a pixel inside the image.
   virtual scene::RendererExplanation explain(int x, int y) const = 0;
 };
 
+// The pipeline of `precision`, running `kernel` (usableSimdKernel's: Avx2 only where the
+// CPU has it). Throws core::InputError for a scene it cannot render.
+std::unique_ptr<PipelineBase> makePipeline(const scene::Scene& scene,
+                                           const scene::RenderOptions& options, Precision precision,
+                                           SimdKernel kernel);
+
+// Calls f with the kernel as a compile-time constant (std::integral_constant): the one
+// place where the choice becomes a template argument, once per stage call.
+template <typename F>
+decltype(auto) withKernel(SimdKernel kernel, F&& f) {
+  if (kernel == SimdKernel::Avx2) return f(std::integral_constant<SimdKernel, SimdKernel::Avx2>{});
+  return f(std::integral_constant<SimdKernel, SimdKernel::Scalar>{});
+}
+
 template <typename T>
 class Pipeline final : public PipelineBase {
  public:
-  Pipeline(const scene::Scene& scene, const scene::RenderOptions& options);
+  Pipeline(const scene::Scene& scene, const scene::RenderOptions& options, SimdKernel kernel);
   void render(core::ThreadPool& pool, core::Image& out) override;
+  void vertexStage(core::ThreadPool& pool) override;
+  void binning(core::ThreadPool& pool) override;
+  void bands(core::ThreadPool& pool, core::Image& out) override;
+  void rasterizeBands(core::ThreadPool& pool) override;
   scene::RendererExplanation explain(int x, int y) const override;
 
  private:
@@ -65,6 +93,20 @@ class Pipeline final : public PipelineBase {
     std::vector<V3> colours;  // empty when the mesh has none: every vertex is white
     V3 white{T(1)};
     const V3& colour(std::size_t v) const { return colours.empty() ? white : colours[v]; }
+    // Vertex v's varyings by slot (ShadeTriangle.hpp), the one gather of them for setup,
+    // clipping and the planes: gouraud interpolates the lit colour alone (the other slots
+    // null), phong (and flat, which reads none) the colour, position and normal.
+    std::array<const V3*, 3> varyings(std::size_t v, bool gouraud) const {
+      std::array<const V3*, 3> a{};
+      if (gouraud) {
+        a[kColour] = &lit[v];
+      } else {
+        a[kColour] = &colour(v);
+        a[kPosition] = &positions[v];
+        a[kNormal] = &normals[v];
+      }
+      return a;
+    }
     // The scene's own index list: the scene outlives its frames (scene::Renderer).
     std::span<const glm::uvec3> triangles;
     std::int32_t firstPrimitive = 0;
@@ -118,8 +160,19 @@ class Pipeline final : public PipelineBase {
   static int spanFirst(std::uint32_t s) { return static_cast<int>(s & 0xFFFFu); }
   static int spanLast(std::uint32_t s) { return static_cast<int>(s >> 16 & 0x7FFFu); }
 
-  void vertexStage(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
+  // The three stages of a frame (Pipeline.cpp), with the kernel as a template argument.
+  template <SimdKernel K>
+  void vertexPass(core::ThreadPool& pool);
+  template <SimdKernel K>
+  void binningPass(core::ThreadPool& pool);
+  // Each band rasterized, then shaded into *image unless it is null.
+  template <SimdKernel K>
+  void bandPass(core::ThreadPool& pool, core::Image* image);
+  template <SimdKernel K>
+  void vertexRange(ObjectData& o, const scene::PhongTerms<T>& terms, std::size_t begin,
                    std::size_t end);
+  // bandOrder_: the bands with the most triangles first.
+  void orderBands();
   // Calls f(vertices, clipped) for each triangle draw order entry `draw` becomes:
   // itself, or the fan of its clipped polygon; none when it cannot be seen.
   template <typename F>
@@ -131,13 +184,17 @@ class Pipeline final : public PipelineBase {
   // The rows [first, last] the pieces of clipped triangle `draw` cover; false for none.
   [[gnu::noinline]] bool clippedRowSpan(std::uint32_t draw, int& first, int& last) const;
   std::uint32_t bandSpan(std::uint32_t draw) const;  // the scalar reference of the lanes
-  void binChunk(std::size_t c);
+  template <SimdKernel K>
+  void binChunk(std::size_t c);  // PipelineBinning.cpp
   // Triangles per block: the unit in which a band picks its triangles from the spans.
   static constexpr std::size_t kBlock = 64;
   // The shading planes of the triangle with winner id `id`, as llvmpipe's setup makes them.
   void shadeTriangle(std::int32_t id, ShadeTriangle<T>& out) const;
   // shadeTriangle of each of a band's winners, into out[0 .. ids.size()).
+  template <SimdKernel K>
   void shadeWinners(std::span<const std::int32_t> ids, ShadeTriangle<T>* out) const;
+  // The same, for float and the AVX2 kernel: the unclipped ones' planes in lanes.
+  void planesInLanes(std::span<const std::int32_t> ids, ShadeTriangle<T>* out) const;
   void planes(const std::array<SetupVertex, 3>& v, const std::array<int, 3>& order,
               const scene::TriangleRef& ref, ShadeTriangle<T>& out) const;
   V3 flatColour(const scene::TriangleRef& ref) const;
@@ -154,14 +211,20 @@ class Pipeline final : public PipelineBase {
     std::vector<std::int32_t> winner;
     std::vector<std::int32_t> ids;
   };
-  // The band pass (PipelineBand.cpp).
+  // One band's setup and rasterization (PipelineBand.cpp), then its shading
+  // (PipelineShade.cpp).
+  template <SimdKernel K>
+  class BandRasterizer;
+  template <SimdKernel K>
   void rasterizeBand(int band, BandBuffers& out) const;
+  template <SimdKernel K>
   void shadeBand(int band, BandBuffers& in, core::Image& image) const;
   // explain's pieces (PipelineTrace.cpp).
   void explainVisible(std::int32_t winner, int px, int py, scene::RendererExplanation& e) const;
   glm::dvec3 barycentrics(std::int32_t winner, int px, int py) const;
 
   scene::RenderOptions options_;
+  SimdKernel kernel_;
   int width_, height_;
   glm::vec3 background_;
   glm::mat4 mvpF_;

@@ -6,9 +6,10 @@
 #include <span>
 #include <vector>
 
+#include "ShadeTriangle.hpp"
 #include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
-#include "phongdiff/software/ShadeTriangle.hpp"
+#include "phongdiff/software/SimdKernel.hpp"
 
 namespace phongdiff::software {
 
@@ -38,7 +39,10 @@ template <typename T>
 class BandShader {
  public:
   // Writes framebuffer rows [y0, y1) into `image` (flipped to image rows) from the
-  // winners of those rows (row y0 first).
+  // winners of those rows (row y0 first). Kernel Avx2 (only where avx2Supported()) runs
+  // phong and gouraud in float in eight lanes; flat, and every shading in double, have
+  // the scalar pass only.
+  template <SimdKernel Kernel>
   static void shade(const ShadeInputs<T>& in, scene::Shading shading,
                     scene::Interpolation interpolation, int y0, int y1, const std::int32_t* winner,
                     core::Image& image);

@@ -4,8 +4,8 @@
 #include <array>
 #include <cstdint>
 
+#include "PlaneSetup.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
-#include "phongdiff/software/PlaneSetup.hpp"
 
 namespace phongdiff::software {
 
