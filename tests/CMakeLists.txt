@@ -32,6 +32,9 @@ foreach(dir core scene software gl_reference renderers compare report perf app a
 endforeach()
 add_subdirectory(docs)  # docs_links: README.md and docs/ cite only files in the repository
 add_subdirectory(diagnose)  # phongdiff diagnose against an independent renderer
+if(PHONGDIFF_PYTHON AND TARGET phongdiff)
+  add_subdirectory(python)  # import phongdiff, and its pytest plugin
+endif()
 
 # The project's own image regression suite (docs/regress.md), run as docs/regress.md says;
 # its outside-command case runs data/regress/outside_renderer.sh, which finds phongdiff
