@@ -18,6 +18,10 @@ packages=(
   zlib1g-dev  # the PNG pictures, in strips on every core (compare/src/PngEncoder.cpp)
   clang libclang-rt-14-dev
   python3-numpy  # the independent course renderer of tests/diagnose (course_renderer.py)
+  # import phongdiff (python/): pybind11 is the usual small header-only binding layer, and
+  # what numpy-facing C++ projects ship with; python3-dev has the headers it builds against.
+  # python3-pytest runs tests/python and hosts the phongdiff_image plugin.
+  pybind11-dev python3-pybind11 python3-dev python3-pytest
   chromium  # the HTML report's browser test (tests/report/HtmlReportBrowserTest.cpp)
 )
 
