@@ -2,6 +2,11 @@
 # found. It links the static libraries into a shared object, so python/CMakeLists.txt
 # builds those as position-independent code (the executables are unchanged). A sanitizer build leaves it off by default: an ASan
 # module needs libasan preloaded into the interpreter.
+# The module is for the system's interpreter (install-python.sh installs it there), not
+# another python3 earlier on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 CONFIG QUIET)
 set(_phongdiff_python_default OFF)

@@ -1,5 +1,7 @@
 # The Python module's tests (pytest), one CTest test per file, against the module of this
 # build (PYTHONPATH) and the phongdiff executable of this build (the CLI they agree with).
+# pytest makes --basetemp itself, not its parent.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(GLOB python_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(file ${python_test_files})
   get_filename_component(name ${file} NAME_WE)

@@ -80,7 +80,7 @@ def test_missing_file_raises_the_cli_message(cli, tmp_path):
 
 
 def test_bad_scene_dict_names_the_place(cli, tmp_path):
-    with pytest.raises(phongdiff.InputError, match="camera|objects"):
+    with pytest.raises(phongdiff.InputError, match="scene dict: .*missing key"):
         phongdiff.load_scene({"objects": "nope"})
     with pytest.raises(phongdiff.InputError, match="JSON"):
         phongdiff.load_scene({"objects": [], "x": float("nan")})

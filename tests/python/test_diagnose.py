@@ -77,4 +77,4 @@ def test_explain_with_an_image_says_what_it_matches(cli, tmp_path):
         check_codes=(0,))
     theirs = load_json(out)
     ours = phongdiff.explain(SCENES / "sphere.json", 40, 30, image=exr)
-    assert "match" in theirs and ours["match"] == theirs["match"]
+    assert theirs["image"]["equal_to"] and ours["image"] == theirs["image"]
