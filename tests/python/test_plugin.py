@@ -23,8 +23,15 @@ def write_test(pytester, shader):
                                                             scene=SCENES / "sphere.json"))
 
 
+def plugin_installed():
+    """Whether an installed phongdiff registers the plugin already (install-python.sh)."""
+    from importlib.metadata import entry_points
+    return any(e.name == "phongdiff" for e in entry_points(group="pytest11"))
+
+
 def run(pytester, *args):
-    return pytester.runpytest_subprocess("-p", "phongdiff.pytest_phongdiff", *args)
+    load = [] if plugin_installed() else ["-p", "phongdiff.pytest_phongdiff"]
+    return pytester.runpytest_subprocess(*load, *args)
 
 
 def golden(pytester):
