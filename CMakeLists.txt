@@ -15,6 +15,9 @@ option(PHONGDIFF_BUILD_BENCH "Build the benchmarks" ON)
 # The libFuzzer targets in fuzz/ as well (clang only; implies PHONGDIFF_SANITIZE): one
 # sanitizer build serves the tests and the fuzzers (scripts/test.sh, scripts/fuzz.sh).
 option(PHONGDIFF_FUZZ "Also build the libFuzzer targets (clang)" OFF)
+# The GL reference's OSMesa platform (gl_reference/CMakeLists.txt): OFF, or OSMesa not
+# found (Mesa 25.1 removed it), builds the GL reference on EGL alone.
+option(PHONGDIFF_OSMESA "Build the GL reference's OSMesa platform (libosmesa6-dev)" ON)
 
 if(PHONGDIFF_SANITIZE OR PHONGDIFF_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -49,7 +52,6 @@ include(cmake/OpenCVModules.cmake)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 # A library folder joins the build once it has its CMakeLists.txt.

@@ -7,12 +7,21 @@ target_compile_definitions(render_bench PRIVATE PHONGDIFF_SHARED_DATA="${PHONGDI
 phongdiff_warnings(render_bench)
 
 # The independent GL timing program of `phongdiff bench` (docs/performance.md): its own
-# OSMesa context and shaders around the model's GLSL, read from the source tree.
+# OSMesa or EGL context and shaders around the model's GLSL, read from the source tree.
+# Linked, not opened at run time: it exists to draw with GL.
 add_executable(gl_frame_timer gl_frame_timer.cpp)
 target_link_libraries(gl_frame_timer PRIVATE phongdiff::scene phongdiff::perf phongdiff_glad
-  PkgConfig::OSMESA nlohmann_json::nlohmann_json)
+  ${PHONGDIFF_EGL_LIBRARY} nlohmann_json::nlohmann_json)
+target_include_directories(gl_frame_timer SYSTEM PRIVATE ${PHONGDIFF_EGL_INCLUDE_DIR})
 target_compile_definitions(gl_frame_timer PRIVATE
   PHONGDIFF_SHADER_DIR="${CMAKE_SOURCE_DIR}/gl_reference/shaders")
+if(PHONGDIFF_HAVE_OSMESA)
+  target_link_libraries(gl_frame_timer PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(gl_frame_timer PRIVATE PHONGDIFF_HAVE_OSMESA=1
+    PHONGDIFF_DEFAULT_PLATFORM="osmesa")
+else()
+  target_compile_definitions(gl_frame_timer PRIVATE PHONGDIFF_DEFAULT_PLATFORM="egl")
+endif()
 phongdiff_warnings(gl_frame_timer)
 
 # Per-stage benchmarks of the software pipeline (software::StageTimer): vertex stage,

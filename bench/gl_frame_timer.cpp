@@ -1,17 +1,22 @@
 // gl_frame_timer: an independent GL timing of one scene, for `phongdiff bench`'s
 // "gl_frame_timer" row (docs/performance.md). It shares nothing with phongdiff's GL
 // renderer but the scene loader and the model's GLSL (gl_reference/shaders/phong_model.glsl,
-// the one GLSL statement of the formula): its own OSMesa context, buffers and minimal
-// vertex/fragment shaders. One frame = clear + draw + glFinish + float glReadPixels.
+// the one GLSL statement of the formula): its own OSMesa or EGL context (EGL: Mesa's
+// software device, surfaceless), buffers and minimal vertex/fragment shaders. One frame =
+// clear + draw + glFinish + float glReadPixels.
 // Prints {"renderer", "prepare_ms", "frames_ms": [...]} on stdout; --image writes the last
 // frame (perf/RawImageFile.hpp, no triangle ids) for bench to compare with the oracle.
 //   gl_frame_timer SCENE|default [--shader phong|gouraud] [--terms a,d,s] [--size WxH]
-//                  [--backend llvmpipe|softpipe] [--frames N] [--warmup N] [--max-seconds S]
-//                  [--image OUT.raw]
+//                  [--backend llvmpipe|softpipe] [--platform osmesa|egl] [--frames N]
+//                  [--warmup N] [--max-seconds S] [--image OUT.raw]
 // LP_NUM_THREADS is the caller's to set.
 #include <glad/gl.h>
 
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#ifdef PHONGDIFF_HAVE_OSMESA
 #include <GL/osmesa.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -38,6 +43,7 @@ using Clock = std::chrono::steady_clock;
 struct Args {
   std::string scene, shader = "phong", terms = "ambient,diffuse,specular", size;
   std::string backend = "llvmpipe";
+  std::string platform = PHONGDIFF_DEFAULT_PLATFORM;
   std::string image;
   int frames = 10, warmup = 1;
   double maxSeconds = 20.0;
@@ -59,6 +65,8 @@ Args parse(int argc, char** argv) {
       a.size = value();
     else if (w == "--backend")
       a.backend = value();
+    else if (w == "--platform")
+      a.platform = value();
     else if (w == "--image")
       a.image = value();
     else if (w == "--frames")
@@ -75,6 +83,8 @@ Args parse(int argc, char** argv) {
   if (a.scene.empty()) throw std::invalid_argument("expected a scene file or 'default'");
   if (a.shader != "phong" && a.shader != "gouraud")
     throw std::invalid_argument("--shader: expected phong or gouraud");
+  if (a.platform != "osmesa" && a.platform != "egl")
+    throw std::invalid_argument("--platform: expected osmesa or egl");
   return a;
 }
 
@@ -138,6 +148,80 @@ GLuint compile(GLenum type, const std::string& source) {
   return s;
 }
 
+std::string rendererText() {
+  return std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + " / " +
+         reinterpret_cast<const char*>(glGetString(GL_VERSION));
+}
+
+// Made current for the rest of the process.
+std::string makeOsmesaContext() {
+#ifdef PHONGDIFF_HAVE_OSMESA
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!context) throw std::runtime_error("OSMesaCreateContextAttribs failed");
+  static unsigned char dummy[4];
+  if (!OSMesaMakeCurrent(context, dummy, GL_UNSIGNED_BYTE, 1, 1) ||
+      gladLoadGL(OSMesaGetProcAddress) == 0)
+    throw std::runtime_error("cannot make an OSMesa GL 3.3 core context current");
+  return rendererText();
+#else
+  throw std::runtime_error("built without OSMesa: use --platform egl");
+#endif
+}
+
+// Mesa's software device, or the surfaceless platform without device enumeration.
+EGLDisplay softwareDisplay() {
+  const auto getDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  const auto queryDevices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  const auto deviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+      eglGetProcAddress("eglQueryDeviceStringEXT"));
+  if (!getDisplay) throw std::runtime_error("no eglGetPlatformDisplayEXT");
+  EGLDeviceEXT devices[16];
+  EGLint count = 0;
+  if (queryDevices && deviceString && queryDevices(16, devices, &count))
+    for (EGLint i = 0; i < count; ++i) {
+      const char* e = deviceString(devices[i], EGL_EXTENSIONS);
+      if (e && std::string(" ").append(e).append(" ").find(" EGL_MESA_device_software ") !=
+                   std::string::npos)
+        return getDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+    }
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+  return getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+}
+
+std::string makeEglContext() {
+  const EGLDisplay display = softwareDisplay();
+  EGLint major = 0, minor = 0;
+  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor) ||
+      !eglBindAPI(EGL_OPENGL_API))
+    throw std::runtime_error("cannot initialise an EGL display of Mesa's software renderer");
+  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                            3,
+                            EGL_CONTEXT_MINOR_VERSION,
+                            3,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                            EGL_NONE};
+  const EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+  if (context == EGL_NO_CONTEXT ||
+      !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) ||
+      gladLoadGL(eglGetProcAddress) == 0)
+    throw std::runtime_error("cannot make an EGL GL 3.3 core context current");
+  return rendererText();
+}
+
 struct Object {
   GLuint vao = 0;
   GLsizei indices = 0;
@@ -154,27 +238,7 @@ int run(const Args& a) {
   }
   const int width = s.image.width, height = s.image.height;
   setenv("GALLIUM_DRIVER", a.backend.c_str(), 1);
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         0,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         3,
-                         0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!context) throw std::runtime_error("OSMesaCreateContextAttribs failed");
-  unsigned char dummy[4];
-  if (!OSMesaMakeCurrent(context, dummy, GL_UNSIGNED_BYTE, 1, 1) ||
-      gladLoadGL(OSMesaGetProcAddress) == 0)
-    throw std::runtime_error("cannot make an OSMesa GL 3.3 core context current");
-  const std::string renderer =
-      std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + " / " +
-      reinterpret_cast<const char*>(glGetString(GL_VERSION));
-
+  const std::string renderer = a.platform == "egl" ? makeEglContext() : makeOsmesaContext();
   const auto prepareStart = Clock::now();
   const int lights = std::max<int>(1, static_cast<int>(s.lights.size()));
   const std::string header = "#version 330 core\n#define PHONGDIFF_MAX_LIGHTS " +
@@ -305,7 +369,6 @@ int run(const Args& a) {
               nlohmann::json{{"renderer", renderer}, {"prepare_ms", prepareMs}, {"frames_ms", ms}}
                   .dump()
                   .c_str());
-  OSMesaDestroyContext(context);
   return 0;
 }
 

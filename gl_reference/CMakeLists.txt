@@ -1,4 +1,5 @@
-# GLSL reference renderer on OSMesa (llvmpipe / softpipe), see docs/gl_reference.md.
+# GLSL reference renderer on OSMesa or EGL (llvmpipe / softpipe, or a GPU), see
+# docs/gl_reference.md.
 
 # GLAD 2 loader for GL 3.3 core, generated into the build tree at configure time and
 # never committed. --reproducible uses the specification bundled with glad: no network.
@@ -49,8 +50,16 @@ add_library(phongdiff_gl_reference
   src/GlRendererExplain.cpp
   src/GlProbe.cpp
   src/GlMemoryNeed.cpp
+  src/GlOptions.cpp
   src/GlContext.cpp
-  src/OsmesaLibrary.cpp
+  src/GlContextInfo.cpp
+  src/MakeGlContext.cpp
+  src/GalliumScreen.cpp
+  src/ScopedEnvironment.cpp
+  src/EglLibrary.cpp
+  src/EglDisplays.cpp
+  src/EglContext.cpp
+  src/GlSurvey.cpp
   src/GlProgram.cpp
   src/Framebuffer.cpp
   src/GlMesh.cpp
@@ -60,17 +69,47 @@ add_library(phongdiff::gl_reference ALIAS phongdiff_gl_reference)
 target_include_directories(phongdiff_gl_reference
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# libOSMesa is opened on first use (src/OsmesaLibrary.cpp), not linked: only its header
-# is needed here, and its soname, read from the library found now.
-find_library(PHONGDIFF_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
-execute_process(COMMAND objdump -p ${PHONGDIFF_OSMESA_LIBRARY} OUTPUT_VARIABLE osmesa_headers)
-string(REGEX MATCH "SONAME +([^\n ]+)" osmesa_soname "${osmesa_headers}")
-if(NOT CMAKE_MATCH_1)
-  message(FATAL_ERROR "cannot read the soname of ${PHONGDIFF_OSMESA_LIBRARY} (objdump -p)")
+
+# The soname of a library found now, for dlopen at run time.
+function(phongdiff_soname library out)
+  execute_process(COMMAND objdump -p ${library} OUTPUT_VARIABLE headers)
+  string(REGEX MATCH "SONAME +([^\n ]+)" ignored "${headers}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "cannot read the soname of ${library} (objdump -p)")
+  endif()
+  set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
+endfunction()
+
+# libOSMesa and libEGL are opened on first use (src/OsmesaLibrary.cpp, src/EglLibrary.cpp),
+# not linked: they bring Mesa's LLVM, about 400,000 relocations, which every phongdiff
+# process would pay for at start-up. Only their headers are needed here, and their sonames.
+find_path(PHONGDIFF_EGL_INCLUDE_DIR EGL/egl.h REQUIRED DOC "EGL headers (libegl-dev)")
+find_library(PHONGDIFF_EGL_LIBRARY NAMES EGL REQUIRED DOC "libEGL (libegl-dev)")
+phongdiff_soname(${PHONGDIFF_EGL_LIBRARY} egl_soname)
+target_compile_definitions(phongdiff_gl_reference PRIVATE PHONGDIFF_EGL_SONAME="${egl_soname}")
+target_include_directories(phongdiff_gl_reference SYSTEM PRIVATE ${PHONGDIFF_EGL_INCLUDE_DIR})
+
+# OSMesa is optional: Mesa 25.1 removed it. Without it the GL reference runs on EGL alone,
+# and no source file includes <GL/osmesa.h>.
+set(PHONGDIFF_HAVE_OSMESA OFF)
+if(PHONGDIFF_OSMESA)
+  pkg_check_modules(OSMESA IMPORTED_TARGET GLOBAL osmesa)
+  if(OSMESA_FOUND)
+    set(PHONGDIFF_HAVE_OSMESA ON)
+  else()
+    message(STATUS "OSMesa not found: the GL reference is built for EGL only")
+  endif()
 endif()
-target_compile_definitions(phongdiff_gl_reference PRIVATE
-  PHONGDIFF_OSMESA_SONAME="${CMAKE_MATCH_1}")
-target_include_directories(phongdiff_gl_reference PRIVATE ${OSMESA_INCLUDE_DIRS})
+# For bench/ and tests/ (a cache entry, so that every directory sees it).
+set(PHONGDIFF_HAVE_OSMESA ${PHONGDIFF_HAVE_OSMESA} CACHE INTERNAL "OSMesa is built in")
+if(PHONGDIFF_HAVE_OSMESA)
+  find_library(PHONGDIFF_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+  phongdiff_soname(${PHONGDIFF_OSMESA_LIBRARY} osmesa_soname)
+  target_sources(phongdiff_gl_reference PRIVATE src/OsmesaLibrary.cpp src/OsmesaContext.cpp)
+  target_compile_definitions(phongdiff_gl_reference PRIVATE
+    PHONGDIFF_OSMESA_SONAME="${osmesa_soname}" PHONGDIFF_HAVE_OSMESA=1)
+  target_include_directories(phongdiff_gl_reference PRIVATE ${OSMESA_INCLUDE_DIRS})
+endif()
 target_link_libraries(phongdiff_gl_reference
   PUBLIC phongdiff::scene
   PRIVATE phongdiff_glad ${CMAKE_DL_LIBS})

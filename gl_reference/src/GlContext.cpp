@@ -1,13 +1,6 @@
 #include "GlContext.hpp"
 
-// glad first: it stands in for <GL/gl.h>, which <GL/osmesa.h> would include.
-#include <glad/gl.h>
-
-#include "OsmesaLibrary.hpp"
-
-#include <cstdlib>
-#include <mutex>
-#include <optional>
+#include <atomic>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,10 +14,19 @@ std::string backendName(GlBackend backend) {
 
 namespace {
 
-// OSMesa creates its gallium screen once per process, reading GALLIUM_DRIVER then;
-// later contexts reuse it whatever the variable says (measured, see docs).
-std::mutex screenMutex;
-std::optional<GlBackend> screenBackend;
+// The context this thread made current last, or none: switching to another platform
+// releases it first (EGL would otherwise take its own context for still current and
+// skip the switch, measured with glvnd 1.6 and Mesa 22.3).
+GlContext*& currentOnThread() {
+  thread_local GlContext* current = nullptr;
+  return current;
+}
+
+// The platform whose getProcAddress filled GLAD's function pointers (one set per
+// process): OSMesa's are Mesa's own dispatch, EGL's are glvnd's, which follows only
+// EGL's current context.
+constexpr int kNoPlatform = -1;
+std::atomic<int> gladPlatform{kNoPlatform};
 
 std::string glString(GLenum name) {
   const auto* s = reinterpret_cast<const char*>(glGetString(name));
@@ -33,63 +35,46 @@ std::string glString(GLenum name) {
 
 }  // namespace
 
-GlContext::GlContext(GlBackend backend) : backend_(backend) {
-  const std::lock_guard<std::mutex> lock(screenMutex);
-  if (screenBackend && *screenBackend != backend) {
-    throw GlError("GL backend " + backendName(backend) + " requested, but this process already " +
-                  "runs OSMesa on " + backendName(*screenBackend) +
-                  " (Mesa picks the gallium driver once per process): use a separate process");
+void GlContext::makeCurrent() {
+  GlContext*& current = currentOnThread();
+  if (current != nullptr && current != this && current->info_.platform != info_.platform)
+    current->release();
+  bind();
+  current = this;
+  const int mine = static_cast<int>(info_.platform);
+  if (gladPlatform.load() != mine) {
+    const Loader l = loader();
+    if (gladLoadGL(l.function) == 0)
+      throw GlError(std::string("gladLoadGL could not load OpenGL 3.3 core through ") + l.name);
+    gladPlatform = mine;
   }
-  if (!screenBackend) setenv("GALLIUM_DRIVER", backendName(backend).c_str(), 1);
+}
 
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         0,  // we render into our own FBO with its own depth buffer
-                         OSMESA_STENCIL_BITS,
-                         0,
-                         OSMESA_ACCUM_BITS,
-                         0,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         3,
-                         0};
-  const OsmesaLibrary& mesa = osmesa();
-  context_ = mesa.createContextAttribs(attribs, nullptr);
-  if (!context_) throw GlError("OSMesaCreateContextAttribs failed (core profile 3.3, RGBA)");
-  screenBackend = backend;  // the screen exists now, whatever happens below
+void GlContext::releaseIfCurrent() {
+  GlContext*& current = currentOnThread();
+  if (current != this) return;
+  release();
+  current = nullptr;
+}
 
-  if (!mesa.makeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-    mesa.destroyContext(context_);
-    throw GlError("OSMesaMakeCurrent failed");
-  }
-  if (gladLoadGL(mesa.getProcAddress) == 0) {
-    mesa.destroyContext(context_);
-    throw GlError("gladLoadGL could not load OpenGL 3.3 core through OSMesaGetProcAddress");
-  }
-  renderer_ = glString(GL_RENDERER);
-  version_ = glString(GL_VERSION);
-  GLint blockBytes = 0;
+void GlContext::finishSetup(const GlContextInfo& info) {
+  info_ = info;
+  makeCurrent();
+  info_.vendor = glString(GL_VENDOR);
+  info_.renderer = glString(GL_RENDERER);
+  info_.version = glString(GL_VERSION);
+  GLint major = 0, minor = 0, profile = 0, blockBytes = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &blockBytes);
   maxUniformBlockBytes_ = blockBytes;
-  if (renderer_.rfind(backendName(backend), 0) != 0) {
-    mesa.destroyContext(context_);
-    throw GlError("GL backend " + backendName(backend) + " requested, but GL_RENDERER is '" +
-                  renderer_ + "'");
-  }
-}
-
-GlContext::~GlContext() {
-  osmesa().destroyContext(context_);
-}
-
-void GlContext::makeCurrent() {
-  if (!osmesa().makeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-    throw GlError("OSMesaMakeCurrent failed");
-  }
+  if (major * 10 + minor < 33 || (profile & GL_CONTEXT_CORE_PROFILE_BIT) == 0)
+    throw GlError(info_.placeText() + " gives OpenGL '" + info_.version + "' (" + info_.renderer +
+                  "); the GL reference needs OpenGL 3.3 core");
+  if (info_.backend && info_.renderer.rfind(backendName(*info_.backend), 0) != 0)
+    throw GlError("GL backend " + backendName(*info_.backend) + " requested, but GL_RENDERER is '" +
+                  info_.renderer + "'");
 }
 
 void checkGl(const char* where) {

@@ -54,7 +54,9 @@ GlProgram probeProgram(const GlContext& context, const std::string& extraDefines
 
 }  // namespace
 
-GlProbe::GlProbe(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {}
+GlProbe::GlProbe(GlBackend backend) : GlProbe(glOptionsWith(backend)) {}
+
+GlProbe::GlProbe(const GlOptions& options) : context_(makeGlContext(resolveGlOptions(options))) {}
 GlProbe::~GlProbe() = default;
 
 std::vector<bool> GlProbe::coverage(int width, int height,

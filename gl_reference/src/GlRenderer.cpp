@@ -27,7 +27,10 @@ void checkMesh(const scene::Object& object, std::size_t index) {
 
 }  // namespace
 
-GlRenderer::GlRenderer(GlBackend backend) : context_(std::make_unique<GlContext>(backend)) {
+GlRenderer::GlRenderer(GlBackend backend) : GlRenderer(glOptionsWith(backend)) {}
+
+GlRenderer::GlRenderer(const GlOptions& options)
+    : context_(makeGlContext(resolveGlOptions(options))) {
   // GL 3.3 promises only 16 KiB per uniform block; llvmpipe and softpipe give 64 KiB.
   const std::size_t needed = phongLightsBlockBytes(maxLights());
   if (static_cast<std::size_t>(maxUniformBlockBytes()) < needed)
@@ -186,6 +189,12 @@ std::string GlRenderer::glRenderer() const {
 }
 std::string GlRenderer::glVersion() const {
   return context_->version();
+}
+const GlContextInfo& GlRenderer::info() const {
+  return context_->info();
+}
+std::vector<std::pair<std::string, std::string>> GlRenderer::provenance() const {
+  return context_->info().keys();
 }
 
 }  // namespace phongdiff::gl_reference

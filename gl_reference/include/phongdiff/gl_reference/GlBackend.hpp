@@ -1,6 +1,6 @@
 #pragma once
-// Which gallium driver OSMesa runs on. Mesa chooses it once per process (see
-// docs/gl_reference.md), so one process can only ever use one of them.
+// Which of Mesa's gallium software drivers OSMesa or EGL's software device runs. Mesa
+// chooses it once per OSMesa process and once per EGL display (docs/gl_reference.md).
 #include <string>
 
 namespace phongdiff::gl_reference {

@@ -11,6 +11,7 @@
 
 #include "phongdiff/gl_reference/GlBackend.hpp"
 #include "phongdiff/gl_reference/GlError.hpp"
+#include "phongdiff/gl_reference/GlOptions.hpp"
 
 namespace phongdiff::gl_reference {
 
@@ -18,7 +19,8 @@ class GlContext;
 
 class GlProbe final {
  public:
-  explicit GlProbe(GlBackend backend = GlBackend::Llvmpipe);
+  explicit GlProbe(const GlOptions& options = {});
+  explicit GlProbe(GlBackend backend);  // glOptionsWith(backend)
   ~GlProbe();
   GlProbe(const GlProbe&) = delete;
   GlProbe& operator=(const GlProbe&) = delete;

@@ -4,6 +4,8 @@
 // and is what --repeat times. The scene given to prepare() must outlive the frames
 // rendered from it: a renderer may read its meshes rather than copy them.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "phongdiff/core/Image.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
@@ -21,6 +23,9 @@ class Renderer {
   virtual void renderInto(core::Image& out) { out = render(); }
   // e.g. "software float" or "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"
   virtual std::string description() const = 0;
+  // What made the image beyond description(), as keys the JSON outputs add: the GL
+  // reference's platform, device and driver strings (docs/metrics.md); none for software.
+  virtual std::vector<std::pair<std::string, std::string>> provenance() const { return {}; }
 };
 
 }  // namespace phongdiff::scene
