@@ -6,6 +6,11 @@ target_link_libraries(agreement_tests PRIVATE
 # CoverageVsLlvmpipe sets triangles up with the software library's own clipper and setup.
 target_include_directories(agreement_tests PRIVATE ${CMAKE_SOURCE_DIR}/software/src)
 
+# EGL's llvmpipe against OSMesa's, byte for byte (docs/gl_reference.md).
+phongdiff_test(gl_platform_identity_tests PlatformIdentityTest.cpp)
+target_link_libraries(gl_platform_identity_tests PRIVATE
+  phongdiff::scene phongdiff::gl_reference phongdiff::report)
+
 # Every hard case is a test: software, oracle and GL rendered by `phongdiff accuracy`
 # and held to the bounds in data/accuracy-bounds.json (the same command makes docs/accuracy.md).
 file(GLOB hard_scenes CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/hard/*.json)

@@ -4,6 +4,8 @@ phongdiff_test(gl_tests
   GlRendererTest.cpp
   GlVisibilityTest.cpp
   GlAffineNearEyeTest.cpp
+  GlOptionsTest.cpp
+  GlEglTest.cpp
   TestScenes.cpp)
 target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene GTest::gmock)
 
