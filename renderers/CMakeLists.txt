@@ -7,6 +7,7 @@ add_library(phongdiff_renderers
 )
 add_library(phongdiff::renderers ALIAS phongdiff_renderers)
 target_include_directories(phongdiff_renderers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(phongdiff_renderers PUBLIC phongdiff::scene
-  PRIVATE phongdiff::software phongdiff::gl_reference)
+# gl_reference is public: makeRenderer takes its GlOptions (platform and device).
+target_link_libraries(phongdiff_renderers PUBLIC phongdiff::scene phongdiff::gl_reference
+  PRIVATE phongdiff::software)
 phongdiff_warnings(phongdiff_renderers)

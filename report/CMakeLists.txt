@@ -10,6 +10,7 @@ add_library(phongdiff_report
   src/HtmlText.cpp
   src/JUnitReport.cpp
   src/PositionDeviation.cpp
+  src/Provenance.cpp
   src/RegressRun.cpp
   src/ResultsJson.cpp
   src/Shard.cpp

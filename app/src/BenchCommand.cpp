@@ -129,6 +129,7 @@ int runBench(BenchArgs args) {
   if (o.scenes.empty() && !o.scaling)
     throw core::InputError("bench: expected at least one scene file (or 'default'), or --scaling");
   o.shadings = parseShaders(args.shaders);
+  o.glPlatform = gl_reference::platformName(gl_reference::resolveGlOptions(args.gl).platform);
   if (args.glTimer.empty()) {
     const fs::path built = executableDir() / ".." / "bench" / "gl_frame_timer";
     if (fs::exists(built)) o.glFrameTimer = built.lexically_normal().string();
@@ -146,10 +147,15 @@ int runBench(BenchArgs args) {
 
   perf::BenchResult result = perf::runBench(
       o,
-      [](const std::string& r, const std::string& b) {
+      [&args](const std::string& r, const std::string& b, const std::string& platform) {
         const auto kind = scene::valueOf(scene::kRendererKindWords, r);
         if (!kind) throw std::logic_error("bench: no renderer '" + r + "'");
-        return renderers::makeRenderer(*kind, b);
+        gl_reference::GlOptions gl = args.gl;
+        if (platform == "egl") {  // the row beside OSMesa: EGL's software device
+          gl.platform = gl_reference::GlPlatformChoice::Egl;
+          gl.device = gl_reference::GlDevice{};
+        }
+        return renderers::makeRenderer(*kind, b, gl);
       },
       [](const std::string& line) { std::fprintf(stderr, "bench %s\n", line.c_str()); });
   const auto writeJson = [&] {

@@ -7,6 +7,7 @@
 
 #include "Command.hpp"
 #include "MemoryOption.hpp"
+#include "phongdiff/gl_reference/GlOptions.hpp"
 #include "phongdiff/perf/BenchOptions.hpp"
 
 namespace phongdiff::app {
@@ -17,6 +18,7 @@ struct BenchArgs {
   std::string out = "phongdiff-bench";
   std::string glTimer;     // "": next to phongdiff (build tree), "none": no such row
   std::string plotScript;  // "": the one of the source tree
+  gl_reference::GlOptions gl;  // the GL rows' platform and device (--gl-platform, --gl-device)
 };
 
 class BenchCommand final : public Command {

@@ -41,6 +41,11 @@ std::vector<RowSpec> matrixRows(const BenchOptions& o, scene::Shading shading) {
   // The independent GL program right after the software rows it is the measure of, so
   // that the two are timed seconds apart on a machine whose speed drifts over minutes.
   if (!o.glFrameTimer.empty()) rows.push_back(row("gl_frame_timer", "llvmpipe", n, o, shading));
+  if (!o.quick && o.glPlatform == "osmesa") {  // the same llvmpipe through EGL
+    RowSpec egl = row("gl", "llvmpipe", n, o, shading);
+    egl.platform = "egl";
+    rows.push_back(egl);
+  }
   if (!o.quick) {
     rows.push_back(row("software", "llvmpipe", 1, o, shading));
     RowSpec precise = row("software", "llvmpipe", n, o, shading);
@@ -69,7 +74,7 @@ std::string RowSpec::label() const {
   if (renderer == "gl" && backend == "softpipe")
     s = "gl softpipe";  // softpipe draws on one thread whatever LP_NUM_THREADS says
   else if (renderer == "gl" || renderer == "gl_frame_timer")
-    s = renderer + " " + backend + " " + t;
+    s = renderer + (platform.empty() ? "" : " " + platform) + " " + backend + " " + t;
   else
     s = renderer + " " + t;
   if (options.planes == Planes::Precise) s += " precise";
@@ -85,7 +90,8 @@ bool RowSpec::isOracle() const {
 }
 
 bool RowSpec::isLlvmpipe() const {
-  return renderer == "gl" && backend == "llvmpipe" && options.visibility == Visibility::ZBuffer &&
+  return renderer == "gl" && backend == "llvmpipe" && platform.empty() &&
+         options.visibility == Visibility::ZBuffer &&
          options.interpolation == Interpolation::Perspective;
 }
 

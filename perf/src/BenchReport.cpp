@@ -33,6 +33,7 @@ json rowJson(const CaseResult& c, std::size_t i) {
     return j;
   }
   j["description"] = r.description;
+  for (const auto& [key, value] : r.provenance) j[key] = value;
   j["times"] = r.times.toJson();
   j["prepare_ms"] = r.prepareMs;
   const double ref = llvmpipeMs(c);

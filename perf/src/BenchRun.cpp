@@ -86,6 +86,7 @@ BenchResult runBench(const BenchOptions& options, const RendererFactory& factory
     ctx.oracleImage = images.oracle;
     ctx.llvmpipeImage = images.llvmpipe;
     ctx.timerImage = images.timer;
+    ctx.timerPlatform = options.glPlatform;
     {
       const scene::Scene s = c.load();  // freed before the next case forks its rows
       out.triangles = s.triangleCount();
@@ -108,8 +109,10 @@ BenchResult runBench(const BenchOptions& options, const RendererFactory& factory
                         ": %.3f ms (n=%d)", r.times.medianMs, r.times.frames);
           progress(line);
         }
-        if (spec.isLlvmpipe() && r.error.empty() && !result.machine.contains("gl"))
+        if (spec.isLlvmpipe() && r.error.empty() && !result.machine.contains("gl")) {
           result.machine["gl"] = r.description;
+          for (const auto& [key, value] : r.provenance) result.machine[key] = value;
+        }
         if (spec.renderer == "software" && r.error.empty() && !result.machine.contains("software"))
           result.machine["software"] = r.description;
         out.rows.push_back(r);

@@ -34,7 +34,7 @@ std::string termsWord(const scene::Terms& t) {
 
 RowResult runExternalTimer(const std::string& program, const std::string& sceneFile, int width,
                            int height, const RowSpec& row, const RowContext& ctx) {
-  const std::vector<std::string> args = {
+  std::vector<std::string> args = {
       program,         sceneFile,
       "--shader",      shadingWord(row.options.shading),
       "--terms",       termsWord(row.options.terms),
@@ -44,6 +44,7 @@ RowResult runExternalTimer(const std::string& program, const std::string& sceneF
       "--warmup",      std::to_string(ctx.warmup),
       "--max-seconds", std::to_string(ctx.rowSeconds),
       "--image",       ctx.timerImage};
+  if (!ctx.timerPlatform.empty()) args.insert(args.end(), {"--platform", ctx.timerPlatform});
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t pid = fork();

@@ -41,7 +41,7 @@ void defaultSignals() {
 json measure(const scene::Scene& s, const RowSpec& row, const RowContext& ctx) {
   if (row.renderer == "gl")
     setenv("LP_NUM_THREADS", std::to_string(row.options.threads).c_str(), 1);
-  auto renderer = ctx.factory(row.renderer, row.backend);
+  auto renderer = ctx.factory(row.renderer, row.backend, row.platform);
   const auto prepareStart = Clock::now();
   renderer->prepare(s, row.options);
   const double prepareMs = msSince(prepareStart);
@@ -57,7 +57,10 @@ json measure(const scene::Scene& s, const RowSpec& row, const RowContext& ctx) {
   }
   // Read before the comparisons below, which are the bench's, not the renderer's.
   const std::uint64_t peak = peakResidentBytes();
+  json provenance = json::object();
+  for (const auto& [key, value] : renderer->provenance()) provenance[key] = value;
   json out = {{"description", renderer->description()},
+              {"provenance", provenance},
               {"times", frameStats(ms).toJson()},
               {"prepare_ms", prepareMs},
               {"peak_rss_bytes", peak}};
@@ -141,6 +144,8 @@ RowResult runRowProcess(const scene::Scene& s, const RowSpec& row, const RowCont
     return r;
   }
   r.description = j.at("description").get<std::string>();
+  for (const auto& [key, value] : j.at("provenance").items())
+    r.provenance.emplace_back(key, value.get<std::string>());
   r.times = FrameStats::fromJson(j.at("times"));
   r.prepareMs = j.at("prepare_ms").get<double>();
   r.peakRssBytes = j.at("peak_rss_bytes").get<std::uint64_t>();

@@ -11,14 +11,16 @@ namespace phongdiff::renderers {
 using scene::RendererKind;
 using software::Precision;
 
-std::unique_ptr<scene::Renderer> makeRenderer(RendererKind kind, const std::string& backend) {
+std::unique_ptr<scene::Renderer> makeRenderer(RendererKind kind, const std::string& backend,
+                                              gl_reference::GlOptions gl) {
   switch (kind) {
     case RendererKind::Software:
       return std::make_unique<software::SoftwareRenderer>(Precision::Float);
     case RendererKind::Oracle:
       return std::make_unique<software::SoftwareRenderer>(Precision::Double);
     case RendererKind::Gl:
-      return std::make_unique<gl_reference::GlRenderer>(glBackendOf(backend));
+      gl.backend = glBackendOf(backend);
+      return std::make_unique<gl_reference::GlRenderer>(gl);
   }
   throw std::logic_error("renderers::makeRenderer: unknown renderer kind");
 }

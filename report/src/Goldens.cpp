@@ -75,7 +75,7 @@ std::string Goldens::fileHash(const std::string& path) {
 }
 
 nlohmann::json Goldens::metadata(const SuiteCase& c, const std::string& description,
-                                 const std::string& version) {
+                                 const std::string& version, const ProvenanceKeys& provenance) {
   nlohmann::json j = {{"case", c.name},
                       {"key", c.goldenKey()},
                       {"renderer", scene::rendererKindName(c.goldenMaker())},
@@ -86,6 +86,7 @@ nlohmann::json Goldens::metadata(const SuiteCase& c, const std::string& descript
                       {"phongdiff_version", version}};
   j["size"] =
       c.size ? nlohmann::json(core::sizeText(c.size->first, c.size->second)) : nlohmann::json();
+  addProvenance(j, provenance);
   return j;
 }
 

@@ -69,6 +69,7 @@ td.ok { color: #2e7d32; font-weight: 600; }
 td.bad { color: #c62828; font-weight: 600; }
 td.warnonly { color: #ef9a00; font-weight: 600; }
 .update { margin-top: .8em; }
+.provenance { margin: .3em 0; padding-left: 1.2em; font-size: 90%; color: #555; }
 .update pre { background: #272822; color: #f8f8f2; padding: .6em; overflow-x: auto; margin: .3em 0;
               user-select: all; }
 )CSS";
@@ -445,6 +446,12 @@ std::string caseSection(const CaseResult& c, int index, const HtmlOptions& optio
         "</span></figcaption></figure>\n";
   }
   if (!pictures.empty()) s += "<div class=\"pictures\">\n" + pictures + "</div>\n";
+
+  if (!c.provenance.empty()) {
+    s += "<ul class=\"provenance\">\n";
+    for (const std::string& line : c.provenance) s += "<li>" + htmlEscape(line) + "</li>\n";
+    s += "</ul>\n";
+  }
 
   std::string tables;
   if (c.metrics.is_object()) tables += metricsTable(c.metrics) + classesTable(c.metrics);

@@ -38,13 +38,14 @@ namespace fs = std::filesystem;
 struct Rendered {
   core::Image image;
   std::string description;
+  ProvenanceKeys provenance;
 };
 
 Rendered renderCase(const SuiteCase& c, const scene::Scene& s, scene::RendererKind renderer,
                     const RendererMaker& make) {
   auto r = make(renderer, c.backend);
   r->prepare(s, c.options);
-  Rendered out{r->render(), r->description()};
+  Rendered out{r->render(), r->description(), r->provenance()};
   return out;
 }
 
@@ -185,18 +186,19 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     if (c.command.empty()) {
       Rendered rendered = renderCase(c, s, c.renderer, make);
       rec.description = rendered.description;
+      rec.provenance = rendered.provenance;
       tested = std::move(rendered.image);
     } else {
       tested = runCommandCase(c, s, suite, o, rec);
     }
     // The golden's maker: the case's own render, or for a command case golden_renderer.
     const auto makeGolden = [&]() -> Rendered {
-      if (c.command.empty()) return {*tested, rec.description};
+      if (c.command.empty()) return {*tested, rec.description, rec.provenance};
       return renderCase(c, s, c.goldenRenderer, make);
     };
     const auto storeGolden = [&](const char* what) {
       const Rendered g = makeGolden();
-      Goldens::write(c, g.image, Goldens::metadata(c, g.description, o.version));
+      Goldens::write(c, g.image, Goldens::metadata(c, g.description, o.version, g.provenance));
       rec.goldenUpdate = what;
     };
 
@@ -249,6 +251,7 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     }
     if (const auto meta = Goldens::readMetadata(c)) {
       rec.goldenDescription = meta->value("description", "");
+      rec.goldenProvenance = provenanceIn(*meta);
       rec.goldenStale = meta->value("scene_fnv1a64", "") != Goldens::fileHash(c.scene);
     }
 
@@ -262,6 +265,10 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
                 [&](const std::string& p) { compare::writeImage(p, *golden); });
       r.imageA = c.name + ".golden.png";
     }
+    if (!rec.goldenDescription.empty())
+      r.provenance.push_back("golden: " + madeByText(rec.goldenDescription, rec.goldenProvenance));
+    if (!rec.description.empty())
+      r.provenance.push_back("rendered: " + madeByText(rec.description, rec.provenance));
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     printRecord(rec);
     records.push_back(std::move(rec));

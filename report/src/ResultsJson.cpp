@@ -44,6 +44,8 @@ nlohmann::json resultsJson(const Suite& suite, const RegressOptions& options,
           {"heatmap", orNull(r.heatmap)},
           {"signed_heatmap", orNull(r.signedHeatmap)}}},
         {"update_command", r.updateCommand}};
+    addProvenance(j, rec.provenance);
+    addProvenance(j["golden"], rec.goldenProvenance);
     cases.push_back(std::move(j));
   }
   nlohmann::json shard;

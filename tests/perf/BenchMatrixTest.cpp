@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/perf/BenchMatrix.hpp"
 
@@ -27,6 +29,37 @@ TEST(BenchMatrix, ReferencesComeFirstAndSeedChoicesAreExtraRows) {
   int references = 0;
   for (const RowSpec& r : rows) references += r.isOracle() + r.isLlvmpipe();
   EXPECT_EQ(references, 2);
+}
+
+// On OSMesa the full matrix times the same llvmpipe through EGL beside it; it is no
+// reference (the OSMesa row is), and neither the quick matrix nor a bench on EGL has it.
+TEST(BenchMatrix, OsmesaMatrixHasAnEglRowBesideIt) {
+  BenchOptions o;
+  o.scenes = {"default"};
+  o.threads = 2;
+  const auto labelsOf = [](const BenchOptions& options) {
+    std::vector<std::string> labels;
+    const std::vector<BenchCase> cases = benchCases(options);
+    for (const RowSpec& r : cases[0].rows) labels.push_back(r.label());
+    return labels;
+  };
+  const auto has = [](const std::vector<std::string>& labels, const char* label) {
+    return std::find(labels.begin(), labels.end(), label) != labels.end();
+  };
+  o.glPlatform = "osmesa";
+  EXPECT_TRUE(has(labelsOf(o), "gl egl llvmpipe 2t"));
+  const std::vector<BenchCase> cases = benchCases(o);
+  for (const RowSpec& r : cases[0].rows) {
+    if (r.platform == "egl") {
+      EXPECT_FALSE(r.isLlvmpipe());
+    }
+  }
+  o.glPlatform = "egl";
+  EXPECT_FALSE(has(labelsOf(o), "gl egl llvmpipe 2t"));
+  o.glPlatform = "osmesa";
+  o.quick = true;
+  EXPECT_FALSE(has(labelsOf(o), "gl egl llvmpipe 2t"));
+  EXPECT_TRUE(has(labelsOf(o), "gl llvmpipe 2t"));
 }
 
 TEST(BenchMatrix, SweepsDoubleTheTrianglesTwiceAndThePixelSide) {

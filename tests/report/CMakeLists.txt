@@ -10,5 +10,6 @@ phongdiff_test(report_tests
 target_link_libraries(report_tests PRIVATE phongdiff::report)
 
 # The regression-suite pieces: suite files, goldens, JUnit, outside commands.
-phongdiff_test(regress_tests GoldensTest.cpp JUnitTest.cpp ShellCommandTest.cpp SuiteTest.cpp)
+phongdiff_test(regress_tests GoldensTest.cpp JUnitTest.cpp ProvenanceTest.cpp ShellCommandTest.cpp
+  SuiteTest.cpp)
 target_link_libraries(regress_tests PRIVATE phongdiff::report phongdiff::compare)

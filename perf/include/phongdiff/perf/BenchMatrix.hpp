@@ -16,12 +16,17 @@ namespace phongdiff::perf {
 struct RowSpec {
   std::string renderer;              // software | oracle | gl | gl_frame_timer
   std::string backend = "llvmpipe";  // of gl and gl_frame_timer
-  scene::RenderOptions options;      // threads resolved (> 0)
+  // gl: "" the bench's GL platform (BenchOptions::glPlatform), or "egl" for the row on EGL
+  // beside OSMesa (docs/performance.md).
+  std::string platform;
+  scene::RenderOptions options;  // threads resolved (> 0)
   // "software 2t", "software 1t", "software 2t precise", "software 2t painter (seed)",
-  // "oracle 2t", "gl llvmpipe 2t", "gl softpipe", "gl_frame_timer llvmpipe 2t"
+  // "oracle 2t", "gl llvmpipe 2t", "gl egl llvmpipe 2t", "gl softpipe",
+  // "gl_frame_timer llvmpipe 2t"
   std::string label() const;
   bool isOracle() const;
-  bool isLlvmpipe() const;  // the gl llvmpipe row with the default options: the GL reference
+  // The gl llvmpipe row with the default options and platform: the GL reference.
+  bool isLlvmpipe() const;
 };
 
 // "matrix": a scene file x shading; "triangles" / "pixels": the scaling sweeps, whose

@@ -21,6 +21,9 @@ struct BenchOptions {
   bool quick = false;        // the small matrix (CI, tests)
   bool scaling = false;      // add the triangle and pixel sweeps
   std::string glFrameTimer;  // the independent GL timing program; "": no such row
+  // The GL rows' platform as resolved ("osmesa", "egl"; "": not known): the timer runs on
+  // it, and with "osmesa" the full matrix adds a gl row on EGL.
+  std::string glPlatform;
 };
 
 }  // namespace phongdiff::perf

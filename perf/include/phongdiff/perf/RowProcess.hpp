@@ -13,9 +13,10 @@
 
 namespace phongdiff::perf {
 
-// makeRenderer(renderer, backend) of the app: software, oracle, or gl on llvmpipe/softpipe.
-using RendererFactory = std::function<std::unique_ptr<scene::Renderer>(const std::string& renderer,
-                                                                       const std::string& backend)>;
+// The app's renderers: software, oracle, or gl on llvmpipe/softpipe, on the bench's GL
+// platform ("") or on RowSpec::platform.
+using RendererFactory = std::function<std::unique_ptr<scene::Renderer>(
+    const std::string& renderer, const std::string& backend, const std::string& platform)>;
 
 struct RowContext {
   RendererFactory factory;
@@ -25,7 +26,8 @@ struct RowContext {
   // Raw image files (RawImageFile.hpp) of the case's references: the oracle row and the
   // llvmpipe row write theirs; every row compares with those that exist.
   std::string oracleImage, llvmpipeImage;
-  std::string timerImage;  // where the GL frame timer writes its last frame
+  std::string timerImage;     // where the GL frame timer writes its last frame
+  std::string timerPlatform;  // its --platform ("": its own default)
 };
 
 RowResult runRowProcess(const scene::Scene& scene, const RowSpec& row, const RowContext& ctx);

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "phongdiff/perf/ErrorFigures.hpp"
 #include "phongdiff/perf/FrameStats.hpp"
@@ -12,6 +14,8 @@ namespace phongdiff::perf {
 
 struct RowResult {
   std::string description;  // the renderer's own (driver and threads)
+  // scene::Renderer::provenance(): a GL row's gl_platform, gl_device, ... (docs/metrics.md)
+  std::vector<std::pair<std::string, std::string>> provenance;
   FrameStats times;
   double prepareMs = 0.0;
   std::uint64_t peakRssBytes = 0;  // of the row's process (docs/performance.md)

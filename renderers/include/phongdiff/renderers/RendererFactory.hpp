@@ -5,15 +5,18 @@
 #include <memory>
 #include <string>
 
+#include "phongdiff/gl_reference/GlOptions.hpp"
 #include "phongdiff/scene/Renderer.hpp"
 #include "phongdiff/scene/RendererKind.hpp"
 
 namespace phongdiff::renderers {
 
-// A GL renderer runs on `backend` "llvmpipe" or "softpipe" (the other kinds ignore it).
-// Throws gl_reference::GlError when GL cannot run here, std::logic_error for another
-// backend word (the front ends check the word first).
-std::unique_ptr<scene::Renderer> makeRenderer(scene::RendererKind kind, const std::string& backend);
+// A GL renderer runs on `backend` "llvmpipe" or "softpipe" (the other kinds ignore it),
+// on the platform and device of `gl` (whose backend is replaced). Throws
+// gl_reference::GlError when GL cannot run here, std::logic_error for another backend word
+// (the front ends check the word first).
+std::unique_ptr<scene::Renderer> makeRenderer(scene::RendererKind kind, const std::string& backend,
+                                              gl_reference::GlOptions gl = {});
 
 // The peak memory one render of `scene` by a renderer of `kind` holds (the scene excluded).
 std::uint64_t rendererMemoryNeed(scene::RendererKind kind, const scene::Scene& scene);

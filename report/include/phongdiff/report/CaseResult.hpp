@@ -2,6 +2,7 @@
 // One compared case as the reports see it: the JUnit file, results.json and the HTML
 // report of check, compare --out and regress are all written from a list of these.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,8 +20,11 @@ struct CaseResult {
   std::string imageA, imageB, heatmap, signedHeatmap;
   std::string labelA = "A", labelB = "B";
   std::string updateCommand;  // the command that rewrites this case's golden, or ""
-  std::string error;          // the one-line fault when the case could not run, else ""
-  double seconds = 0.0;       // wall time of the case
+  // What made each image, one line each ("GL: llvmpipe (...) on egl, device software");
+  // the report shows them under the pictures (docs/report.md).
+  std::vector<std::string> provenance;
+  std::string error;     // the one-line fault when the case could not run, else ""
+  double seconds = 0.0;  // wall time of the case
   bool failed() const { return !error.empty() || verdict.outcome == Outcome::Fail; }
 };
 

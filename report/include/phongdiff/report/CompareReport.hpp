@@ -2,6 +2,7 @@
 // compare --out DIR's report.html (docs/report.md): one case over the picture set that
 // compare::writeComparisonPictures puts in DIR (a.png, b.png, heatmap.png, signed.png).
 #include <string>
+#include <vector>
 
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
@@ -18,6 +19,7 @@ constexpr const char* kReportName = "report.html";
 void writeCompareReport(const core::OutputDirectory& out, const std::string& title,
                         const std::string& caseName, const compare::Comparison& comparison,
                         const Verdict& verdict, const Tolerance& tolerance,
-                        const std::string& labelA, const std::string& labelB);
+                        const std::string& labelA, const std::string& labelB,
+                        const std::vector<std::string>& provenance = {});
 
 }  // namespace phongdiff::report

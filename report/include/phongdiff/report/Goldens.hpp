@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "phongdiff/core/Image.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/report/SuiteCase.hpp"
 
 namespace phongdiff::report {
@@ -24,8 +25,9 @@ class Goldens {
   // The metadata written with the golden, or nullopt when absent or unreadable.
   static std::optional<nlohmann::json> readMetadata(const SuiteCase& c);
   // {case, key, renderer, description, scene, scene_fnv1a64, options, size, phongdiff_version}
+  // and the renderer's provenance keys (a GL golden's gl_platform, gl_device, ...).
   static nlohmann::json metadata(const SuiteCase& c, const std::string& description,
-                                 const std::string& version);
+                                 const std::string& version, const ProvenanceKeys& provenance = {});
   // Writes the EXR and its metadata, each atomically (creating the goldens directory).
   static void write(const SuiteCase& c, const core::Image& image, const nlohmann::json& metadata);
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "phongdiff/report/CaseResult.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/report/SuiteCase.hpp"
 
 namespace phongdiff::report {
@@ -15,7 +16,9 @@ struct RegressRecord {
   bool goldenStale = false;       // the golden was made from another version of the scene file
   std::string description;        // what made the tested image (renderer description or command)
   std::string goldenDescription;  // what made the golden, from its metadata ("" if unknown)
-  std::string command;            // the outside command as run (substituted), or ""
+  ProvenanceKeys provenance;      // the tested image's renderer's (GL: platform, device)
+  ProvenanceKeys goldenProvenance;  // the golden's, from its metadata
+  std::string command;              // the outside command as run (substituted), or ""
 };
 
 }  // namespace phongdiff::report
