@@ -10,6 +10,8 @@ add_executable(phongdiff
   src/ExplainCommand.cpp
   src/ExplainCommandLine.cpp
   src/FrameTimer.cpp
+  src/GlOptionGroup.cpp
+  src/InfoCommand.cpp
   src/MemoryOption.cpp
   src/OptionParsing.cpp
   src/OutputChecks.cpp

@@ -108,7 +108,7 @@ int runAccuracy(const AccuracyArgs& args) {
   Renderers r;
   r.software = renderers::makeRenderer(RendererKind::Software, args.render.backend);
   r.oracle = renderers::makeRenderer(RendererKind::Oracle, args.render.backend);
-  r.gl = renderers::makeRenderer(RendererKind::Gl, args.render.backend);
+  r.gl = renderers::makeRenderer(RendererKind::Gl, args.render.backend, args.render.gl);
 
   std::vector<report::AccuracyRow> rows;
   json all = json::object();

@@ -50,12 +50,14 @@ CLI::App& BenchCommand::addTo(CLI::App& cli) {
                  "the independent GL timing program (default: bench/gl_frame_timer of the build; "
                  "'none': no such row)");
   cmd.add_option("--plot-script", args_.plotScript, "scripts/plot-bench.py to draw with");
+  gl_.addTo(cmd);
   memory_.addTo(cmd);
   return cmd;
 }
 
 int BenchCommand::run() {
   memory_.apply();
+  args_.gl = gl_.apply();
   args_.options.terms = parseTerms(terms_);
   if (sizeOption_->count() > 0) args_.options.size = parseSize(size_);
   return runBench(args_);

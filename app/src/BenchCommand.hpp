@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Command.hpp"
+#include "GlOptionGroup.hpp"
 #include "MemoryOption.hpp"
 #include "phongdiff/gl_reference/GlOptions.hpp"
 #include "phongdiff/perf/BenchOptions.hpp"
@@ -16,8 +17,8 @@ struct BenchArgs {
   perf::BenchOptions options;
   std::string shaders = "phong,gouraud";
   std::string out = "phongdiff-bench";
-  std::string glTimer;     // "": next to phongdiff (build tree), "none": no such row
-  std::string plotScript;  // "": the one of the source tree
+  std::string glTimer;         // "": next to phongdiff (build tree), "none": no such row
+  std::string plotScript;      // "": the one of the source tree
   gl_reference::GlOptions gl;  // the GL rows' platform and device (--gl-platform, --gl-device)
 };
 
@@ -30,6 +31,7 @@ class BenchCommand final : public Command {
   BenchArgs args_;
   std::string terms_ = "ambient,diffuse,specular", size_;
   CLI::Option* sizeOption_ = nullptr;
+  GlOptionGroup gl_;
   MemoryOption memory_;
 };
 

@@ -19,6 +19,7 @@
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/CheckJson.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 
 namespace phongdiff::app {
@@ -130,7 +131,7 @@ void printRun(const scene::Scene& s, const CheckRun& run, const CheckArgs& args)
 }
 
 report::RendererRun rendererRun(const TimedRender& r) {
-  return {r.description, r.times.median(), r.times.min(), r.times.ms.size()};
+  return {r.description, r.times.median(), r.times.min(), r.times.ms.size(), r.provenance};
 }
 
 nlohmann::json metricsJson(const scene::Scene& s, const CheckRun& run, const CheckArgs& args,
@@ -155,11 +156,13 @@ void writeReport(core::OutputDirectory& out, const scene::Scene& s, const CheckR
   out.write("report.html", [&](const std::string& path) {
     const std::string caseName = s.name + ", " + scene::shadingName(args.render.options.shading) +
                                  " shading, " + core::sizeText(s.image.width, s.image.height);
-    report::writeHtmlReport(
-        path, "phongdiff check: " + s.name,
-        {report::caseResultFrom(
-            caseName, run.comparison.toJson(), v, args.tolerance,
-            {"software.png", "gl.png", "heatmap.png", "signed.png", "software", glLabel(args)})});
+    report::CaseResult result = report::caseResultFrom(
+        caseName, run.comparison.toJson(), v, args.tolerance,
+        {"software.png", "gl.png", "heatmap.png", "signed.png", "software", glLabel(args)});
+    result.provenance = {
+        "software: " + run.software.description,
+        glLabel(args) + ": " + report::madeByText(run.gl.description, run.gl.provenance)};
+    report::writeHtmlReport(path, "phongdiff check: " + s.name, {result});
   });
 }
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,7 @@
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/CompareReport.hpp"
 #include "phongdiff/report/ComparisonJson.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 
 namespace phongdiff::app {
@@ -82,6 +84,9 @@ std::optional<core::OutputDirectory> prepareOutputs(const CompareArgs& args) {
 struct ImagePair {
   compare::ComparisonInputs in;  // A and B, as bytes too when both are 8-bit PNGs
   std::string bName;             // B's file, or what rendered it
+  // With --scene: what rendered B (its description, and GL's platform and device).
+  std::string bDescription;
+  report::ProvenanceKeys bProvenance;
 };
 
 // Two files are read at the same time, as bytes when they are 8-bit PNGs and nothing below
@@ -90,7 +95,10 @@ ImagePair readPair(const CompareArgs& args, bool floats) {
   ImagePair p;
   if (args.reference) {
     p.in.a = compare::readImage(args.a);
-    p.in.b = renderReference(*args.reference, p.in.a.width, p.in.a.height, args.a);
+    ReferenceImage b = renderReference(*args.reference, p.in.a.width, p.in.a.height, args.a);
+    p.in.b = std::move(b.image);
+    p.bDescription = std::move(b.description);
+    p.bProvenance = std::move(b.provenance);
   } else {
     p.in = compare::readComparisonInputs(args.a, args.b, floats);
   }
@@ -132,13 +140,16 @@ void printComparison(const CompareArgs& args, const ImagePair& p, const compare:
   }
 }
 
-nlohmann::json compareJson(const CompareArgs& args, const compare::Comparison& c,
-                           const report::Verdict& v) {
+nlohmann::json compareJson(const CompareArgs& args, const ImagePair& p,
+                           const compare::Comparison& c, const report::Verdict& v) {
   nlohmann::json j = report::comparisonJson(c, args.tolerance, v);
-  if (args.reference)  // what B is: compare rendered it
+  if (args.reference) {  // what B is: compare rendered it
     j["reference"] = {{"scene", sceneWord(*args.reference)},
                       {"renderer", scene::rendererKindName(args.reference->renderer)},
-                      {"shading", scene::shadingName(args.reference->options.shading)}};
+                      {"shading", scene::shadingName(args.reference->options.shading)},
+                      {"description", p.bDescription}};
+    report::addProvenance(j["reference"], p.bProvenance);
+  }
   return j;
 }
 
@@ -156,9 +167,12 @@ void writeOutDir(core::OutputDirectory& out, const CompareArgs& args, const Imag
   compare::writeComparisonPictures(out, p.in.a, p.in.b, c, {args.pictures, labels});
   out.write(kComparisonJson,
             [&j](const std::string& path) { core::writeTextFileAtomic(path, j.dump(2) + "\n"); });
+  std::vector<std::string> madeBy;
+  if (args.reference)
+    madeBy.push_back(labels[1] + ": " + report::madeByText(p.bDescription, p.bProvenance));
   report::writeCompareReport(out, "compare: " + args.a + " vs " + p.bName,
                              labels[0] + " vs " + labels[1], c, v, args.tolerance, labels[0],
-                             labels[1]);
+                             labels[1], madeBy);
   out.commit();
 }
 
@@ -171,7 +185,7 @@ int runCompare(const CompareArgs& args) {
   printComparison(args, p, c);
   const report::Verdict v = report::judge(c, p.in.a, p.in.b, args.tolerance);
   const int code = printVerdict(v);
-  const nlohmann::json j = compareJson(args, c, v);
+  const nlohmann::json j = compareJson(args, p, c, v);
   if (!args.json.empty()) core::writeTextFileAtomic(args.json, j.dump(2) + "\n");
   // Without --out the images are done with: the heatmap's picture takes their memory, which
   // costs less than fresh memory (docs/compare-speed.md).

@@ -115,7 +115,11 @@ int runExplain(const ExplainArgs& args) {
   r.height = s.image.height;
   r.scene = s.name.empty() ? sceneWord(args.render) : s.name;
   r.options = report::explainOptionsText(args.render.options);
-  r.renderers = renderers::explainPixel(s, args.render.options, args.render.backend, x, y);
+  renderers::PixelExplanations all =
+      renderers::explainPixel(s, args.render.options, args.render.backend, args.render.gl, x, y);
+  r.renderers = std::move(all.renderers);
+  r.glDescription = std::move(all.glDescription);
+  r.glProvenance = std::move(all.glProvenance);
   if (user) r.match = report::matchUserPixel(userPixel(args.image, *user, x, y), r.renderers);
   std::fputs(report::explainText(r).c_str(), stdout);
   if (!args.json.empty())

@@ -1,5 +1,6 @@
 #include "ExplainCommandLine.hpp"
 
+#include "GlOptionGroup.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/RenderOptionWords.hpp"
@@ -43,6 +44,7 @@ std::string explainCommand(const RenderArgs& r, int x, int y, const std::string&
     option("--coordinates", wordOf(scene::kCoordinatesWords, o.coordinates));
   if (o.glslPow != d.glslPow) option("--glsl-pow", wordOf(scene::kGlslPowWords, o.glslPow));
   if (r.backend != "llvmpipe") option("--backend", r.backend);
+  cmd += glOptionWords(r.gl);
   if (r.size) option("--size", core::sizeText(r.size->first, r.size->second));
   if (!image.empty()) option("--image", image);
   return cmd;

@@ -11,8 +11,8 @@
 
 namespace phongdiff::app {
 
-core::Image renderReference(const RenderArgs& args, int width, int height,
-                            const std::string& imagePath) {
+ReferenceImage renderReference(const RenderArgs& args, int width, int height,
+                               const std::string& imagePath) {
   // Before the scene is loaded: a wrong --size is the user's to fix whatever the scene.
   if (args.size && (args.size->first != width || args.size->second != height))
     throw core::InputError("--size " + core::sizeText(args.size->first, args.size->second) +
@@ -22,18 +22,18 @@ core::Image renderReference(const RenderArgs& args, int width, int height,
                            "with");
   scene::Scene s = args.scene.empty() ? scene::defaultScene() : scene::loadScene(args.scene);
   scene::setImageSize(s, width, height);
-  auto renderer = renderers::makeRenderer(args.renderer, args.backend);
+  auto renderer = renderers::makeRenderer(args.renderer, args.backend, args.gl);
   core::MemoryBudget::require(
       renderers::rendererMemoryNeed(args.renderer, s) + 2 * compare::imageNeed(width, height),
       "a " + core::sizeText(width, height) + " reference render of " +
           std::to_string(s.triangleCount()) + " triangles (" +
           scene::rendererKindName(args.renderer) + ") beside the image it is compared with");
   renderer->prepare(s, args.options);
-  core::Image image = renderer->render();
+  ReferenceImage out{renderer->render(), renderer->description(), renderer->provenance()};
   // As for render: a reference that carries a non-finite pixel would pass our bug off as
   // the user's error.
-  refuseNonFinite(image, renderer->description());
-  return image;
+  refuseNonFinite(out.image, out.description);
+  return out;
 }
 
 std::string referenceName(const RenderArgs& args) {

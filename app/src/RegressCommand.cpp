@@ -26,12 +26,14 @@ CLI::App& RegressCommand::addTo(CLI::App& cli) {
   cmd.add_option("--shard", args_.shard,
                  "run case k when k mod N = I (I/N, I from 0), for a CI matrix");
   cmd.add_option("--case", args_.caseName, "run only this case");
+  gl_.addTo(cmd);
   memory_.addTo(cmd);
   return cmd;
 }
 
 int RegressCommand::run() {
   memory_.apply();
+  args_.gl = gl_.apply();
   return runRegress(args_, program_);
 }
 
@@ -62,14 +64,19 @@ int runRegress(const RegressArgs& args, const std::string& program) {
   o.caseName = args.caseName;
   o.version = PHONGDIFF_VERSION;
   // The command that accepts one case's image, as this program was started.
-  o.updateCommand = [program, suite = args.suite, out = args.out](const std::string& name) {
+  // The GL options too, so that the golden is drawn where this run drew.
+  o.updateCommand = [program, suite = args.suite, out = args.out,
+                     gl = glOptionWords(args.gl)](const std::string& name) {
     return program + " regress " + report::shellQuote(suite) + " --out " + report::shellQuote(out) +
-           " --case " + report::shellQuote(name) + " --update";
+           " --case " + report::shellQuote(name) + " --update" + gl;
   };
   o.missingGoldenAdvice = "run with --update-missing";
   // Command cases call this phongdiff (PHONGDIFF, {phongdiff}), not one on PATH.
   o.executable = selfExecutable(program);
-  return report::runRegress(o, renderers::makeRenderer, requireCaseMemory);
+  const auto make = [&args](scene::RendererKind kind, const std::string& backend) {
+    return renderers::makeRenderer(kind, backend, args.gl);
+  };
+  return report::runRegress(o, make, requireCaseMemory);
 }
 
 }  // namespace phongdiff::app

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "Command.hpp"
+#include "GlOptionGroup.hpp"
 #include "MemoryOption.hpp"
 
 namespace phongdiff::app {
@@ -15,6 +16,7 @@ struct RegressArgs {
   bool updateMissing = false;
   std::string shard;  // "I/N" or ""
   std::string caseName;
+  gl_reference::GlOptions gl;  // where the GL cases run (--gl-platform, --gl-device)
 };
 
 class RegressCommand final : public Command {
@@ -27,6 +29,7 @@ class RegressCommand final : public Command {
  private:
   std::string program_;
   RegressArgs args_;
+  GlOptionGroup gl_;
   MemoryOption memory_;
 };
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "phongdiff/gl_reference/GlOptions.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/RendererKind.hpp"
 #include "phongdiff/scene/Scene.hpp"
@@ -15,6 +16,7 @@ struct RenderArgs {
   std::string scene;  // path, or empty for the built-in default scene
   scene::RendererKind renderer = scene::RendererKind::Software;
   std::string backend = "llvmpipe";  // GL driver: llvmpipe | softpipe
+  gl_reference::GlOptions gl;        // --gl-platform, --gl-device (its backend: `backend`)
   scene::RenderOptions options;
   std::optional<std::pair<int, int>> size;  // --size, overriding the scene's
   int repeat = 0;                           // --repeat: timed frames after a warm-up

@@ -34,7 +34,7 @@ int RenderCommand::run() {
 int runRender(const RenderArgs& args) {
   checkImageOutputPath(args.output);
   const scene::Scene s = loadFor(args);
-  auto renderer = renderers::makeRenderer(args.renderer, args.backend);
+  auto renderer = renderers::makeRenderer(args.renderer, args.backend, args.gl);
   const std::string& name = scene::rendererKindName(args.renderer);
   core::MemoryBudget::require(renderers::rendererMemoryNeed(args.renderer, s) +
                                   compare::imageWriteNeed(s.image.width, s.image.height),

@@ -32,6 +32,7 @@ std::vector<const CLI::Option*> RenderOptionGroup::addTo(CLI::App& cmd, RenderAr
       ->transform(enumTransformer(scene::kGlslPowWords))
       ->default_str("builtin");
   cmd.add_option("--backend", r.backend, "GL driver: llvmpipe | softpipe")->capture_default_str();
+  gl_.addTo(cmd);
   cmd.add_option("--threads", r.options.threads, "software threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
   sizeOption_ = cmd.add_option("--size", size_, "override the image size, WxH");
@@ -42,6 +43,7 @@ std::vector<const CLI::Option*> RenderOptionGroup::addTo(CLI::App& cmd, RenderAr
 void RenderOptionGroup::apply(RenderArgs& r) const {
   r.options.terms = parseTerms(terms_);
   if (sizeOption_->count() > 0) r.size = parseSize(size_);  // "" is refused there
+  r.gl = gl_.apply();
   if (!renderers::isGlBackend(r.backend))
     throw core::InputError("--backend: expected llvmpipe or softpipe, got '" +
                            shortText(r.backend) + "'");

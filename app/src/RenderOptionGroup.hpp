@@ -1,6 +1,7 @@
 #pragma once
 // The render options (docs/cli.md): --shader, --terms, --interp, --visibility, --planes,
-// --coordinates, --glsl-pow, --backend, --threads and --size, shared by render, compare
+// --coordinates, --glsl-pow, --backend, --gl-platform, --gl-device, --threads and --size, shared by
+// render, compare
 // --scene, check, accuracy, diagnose and explain; and --renderer, which render and
 // compare --scene have.
 #include <string>
@@ -8,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "GlOptionGroup.hpp"
 #include "RenderArgs.hpp"
 
 namespace phongdiff::app {
@@ -25,6 +27,7 @@ class RenderOptionGroup {
   std::string terms_ = "ambient,diffuse,specular";
   std::string size_;
   CLI::Option* sizeOption_ = nullptr;
+  GlOptionGroup gl_;
 };
 
 // --renderer software | gl | oracle into `kind` (whose value is the default shown).

@@ -2,6 +2,8 @@
 // A render of a scene with its frame times (--repeat) and the renderer's description,
 // for render and check.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "FrameTimer.hpp"
 #include "RenderArgs.hpp"
@@ -14,6 +16,7 @@ struct TimedRender {
   core::Image image;
   FrameTimes times;
   std::string description;
+  std::vector<std::pair<std::string, std::string>> provenance;  // GL: its platform and device
 };
 
 // Prepares `renderer` for `scene` with `args.options` and times args.repeat frames.

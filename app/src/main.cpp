@@ -16,6 +16,7 @@
 #include "DiagnoseCommand.hpp"
 #include "ExitCode.hpp"
 #include "ExplainCommand.hpp"
+#include "InfoCommand.hpp"
 #include "OptionParsing.hpp"
 #include "RegressCommand.hpp"
 #include "RenderCommand.hpp"
@@ -36,6 +37,7 @@ std::vector<std::unique_ptr<app::Command>> allCommands(const std::string& progra
   all.push_back(std::make_unique<app::DiagnoseCommand>());
   all.push_back(std::make_unique<app::ExplainCommand>());
   all.push_back(std::make_unique<app::BenchCommand>());
+  all.push_back(std::make_unique<app::InfoCommand>());
   return all;
 }
 
@@ -57,9 +59,11 @@ bool knownCommand(int argc, char** argv, const std::vector<std::string>& names) 
 
 int run(int argc, char** argv) {
   CLI::App cli{
-      "phongdiff: render a scene with a software Phong rasterizer and with GLSL on OSMesa, "
+      "phongdiff: render a scene with a software Phong rasterizer and with GLSL on OpenGL, "
       "and compare the two pixel by pixel"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", std::string("phongdiff ") + PHONGDIFF_VERSION,
+                       "print the version and exit");
   const auto commands = allCommands(argc > 0 ? argv[0] : "phongdiff");
   std::vector<CLI::App*> subcommands;
   std::vector<std::string> names;
@@ -74,6 +78,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "phongdiff: %s (see phongdiff --help)\n", core::oneLine(e.what()).c_str());

@@ -9,10 +9,11 @@
 
 namespace phongdiff::renderers {
 
-std::vector<scene::RendererExplanation> explainPixel(const scene::Scene& scene,
-                                                     const scene::RenderOptions& options,
-                                                     const std::string& backend, int x, int y) {
-  std::vector<scene::RendererExplanation> out;
+PixelExplanations explainPixel(const scene::Scene& scene, const scene::RenderOptions& options,
+                               const std::string& backend, const gl_reference::GlOptions& gl, int x,
+                               int y) {
+  PixelExplanations all;
+  std::vector<scene::RendererExplanation>& out = all.renderers;
   // Software first, then the oracle; GL's goes between them. Each renderer lives only for
   // its own explanation, so that one at a time holds memory.
   for (const auto precision : {software::Precision::Float, software::Precision::Double}) {
@@ -21,10 +22,14 @@ std::vector<scene::RendererExplanation> explainPixel(const scene::Scene& scene,
     (void)sw.render();
     out.push_back(sw.explain(x, y));
   }
-  gl_reference::GlRenderer gl(glBackendOf(backend));
-  gl.prepare(scene, options);
-  out.insert(out.begin() + 1, gl.explain(scene, x, y));
-  return out;
+  gl_reference::GlOptions where = gl;
+  where.backend = glBackendOf(backend);
+  gl_reference::GlRenderer glRenderer(where);
+  glRenderer.prepare(scene, options);
+  out.insert(out.begin() + 1, glRenderer.explain(scene, x, y));
+  all.glDescription = glRenderer.description();
+  all.glProvenance = glRenderer.provenance();
+  return all;
 }
 
 std::uint64_t explainMemoryNeed(const scene::Scene& scene) {

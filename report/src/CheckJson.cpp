@@ -7,10 +7,12 @@ namespace phongdiff::report {
 namespace {
 
 nlohmann::json runJson(const RendererRun& r) {
-  return nlohmann::json{{"description", r.description},
-                        {"frame_ms_median", r.frameMsMedian},
-                        {"frame_ms_min", r.frameMsMin},
-                        {"frames", r.frames}};
+  nlohmann::json j = {{"description", r.description},
+                      {"frame_ms_median", r.frameMsMedian},
+                      {"frame_ms_min", r.frameMsMin},
+                      {"frames", r.frames}};
+  addProvenance(j, r.provenance);
+  return j;
 }
 
 }  // namespace

@@ -67,9 +67,14 @@ TEST(CliCompareScene, PngAgainstSceneGivesTheFiguresOfTheRenderedFile) {
   EXPECT_NE(r.out.find("vs gl render of default (96x72)"), std::string::npos) << r.out;
   const json files = readJson(dir.file("files.json"));
   json scene = readJson(dir.file("scene.json"));
-  // The JSON says what B is, and is otherwise the files' JSON.
-  EXPECT_EQ(scene["reference"],
-            (json{{"scene", "default"}, {"renderer", "gl"}, {"shading", "phong"}}));
+  // The JSON says what B is, and is otherwise the files' JSON; what made the GL image
+  // (docs/metrics.md) is its description and gl_* keys.
+  json reference = scene["reference"];
+  for (const char* key : {"description", "gl_platform", "gl_device", "gl_backend", "gl_vendor",
+                          "gl_renderer", "gl_version", "gl_device_detail"})
+    reference.erase(key);
+  EXPECT_EQ(reference, (json{{"scene", "default"}, {"renderer", "gl"}, {"shading", "phong"}}));
+  EXPECT_EQ(scene["reference"]["gl_renderer"].get<std::string>().rfind("llvmpipe", 0), 0u);
   scene.erase("reference");
   EXPECT_EQ(scene, files);
   EXPECT_FALSE(files["classes"]["ids"].get<bool>());  // a PNG has none

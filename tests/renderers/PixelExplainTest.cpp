@@ -22,7 +22,8 @@ scene::Scene smallScene() {
 TEST(PixelExplain, GivesSoftwareGlOracleEachWithItsRendersValue) {
   const scene::Scene s = smallScene();
   const int x = 32, y = 24;  // the default scene's object covers the centre
-  const auto e = explainPixel(s, {}, "llvmpipe", x, y);
+  const PixelExplanations all = explainPixel(s, {}, "llvmpipe", {}, x, y);
+  const auto& e = all.renderers;
   ASSERT_EQ(e.size(), 3u);
   const RendererKind kinds[] = {RendererKind::Software, RendererKind::Gl, RendererKind::Oracle};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -33,11 +34,15 @@ TEST(PixelExplain, GivesSoftwareGlOracleEachWithItsRendersValue) {
     EXPECT_TRUE(e[i].covered) << e[i].renderer;
     for (int c = 0; c < 4; ++c)
       EXPECT_EQ(e[i].value[c], im.pixel(x, y)[c]) << e[i].renderer << " channel " << c;
+    if (kinds[i] == RendererKind::Gl) {  // and what made GL's value
+      EXPECT_EQ(all.glDescription, r->description());
+      EXPECT_EQ(all.glProvenance, r->provenance());
+    }
   }
 }
 
 TEST(PixelExplain, APixelOutsideTheImageIsBadInput) {
-  EXPECT_THROW((void)explainPixel(smallScene(), {}, "llvmpipe", 64, 0), core::InputError);
+  EXPECT_THROW((void)explainPixel(smallScene(), {}, "llvmpipe", {}, 64, 0), core::InputError);
 }
 
 TEST(PixelExplainMemory, HoldsAtLeastTheLargestRendererAndGlsAttachments) {

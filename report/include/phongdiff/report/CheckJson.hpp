@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "phongdiff/compare/Metrics.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/report/Tolerance.hpp"
 #include "phongdiff/report/Verdict.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
@@ -20,6 +21,7 @@ struct RendererRun {
   double frameMsMedian = 0.0;
   double frameMsMin = 0.0;
   std::size_t frames = 0;
+  ProvenanceKeys provenance;  // GL: its platform and device (docs/metrics.md)
 };
 
 struct CheckRecord {
@@ -33,7 +35,8 @@ struct CheckRecord {
 };
 
 // {scene {name, file, width, height, triangles, near, far}, shading, renderers {software,
-// gl, oracle: {description, frame_ms_median, frame_ms_min, frames}}, metrics, vs_oracle
+// gl, oracle: {description, frame_ms_median, frame_ms_min, frames, and the provenance
+// keys}}, metrics, vs_oracle
 // {software, gl}, tolerance, verdict, pass}.
 nlohmann::json checkJson(const CheckRecord& record);
 
