@@ -2,7 +2,8 @@
 // One bench row in a process of its own, forked after its scene is loaded: the row's
 // peak resident memory is then that of a process that loaded the scene and rendered it
 // (with this program's libraries), not a mix of every row before it; GL gets its own
-// OSMesa screen (the gallium driver and LP_NUM_THREADS are read once per process).
+// gallium screen (the driver and LP_NUM_THREADS are read once per OSMesa process or EGL
+// display).
 #include <functional>
 #include <memory>
 #include <string>
