@@ -7,6 +7,11 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format
   clang-tidy  # the naming check of CONTRIBUTING.md (scripts/lint.sh)
   libosmesa6-dev python3-glad
+  # The GL reference on EGL (gl_reference/src/EglLibrary.cpp): the EGL headers and glvnd's
+  # libEGL, Mesa's EGL driver and its DRI drivers (swrast_dri.so: llvmpipe, softpipe),
+  # which libegl-mesa0 does not pull in itself. Where Mesa >= 25.1 ships no OSMesa, EGL
+  # is the only way to its llvmpipe without a window.
+  libegl-dev libegl-mesa0 libgl1-mesa-dri
   libglm-dev
   # Three OpenCV modules, not libopencv-dev, which pulls in all of them (cmake/OpenCVModules.cmake)
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, build, run every test; then the same tests
 # again in the sanitizer build (clang, -fsanitize=address,undefined), which also holds
-# the fuzz targets, after the lint of that tree; then a brief run of the fuzzers. Each
-# phase prints its time.
+# the fuzz targets and is built without OSMesa, so that its GL reference runs on EGL,
+# after the lint of that tree; then a brief run of the fuzzers. Each phase prints its time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -18,9 +18,12 @@ ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 phase "release tests"
 
 # clang, not GCC: GCC 12 compiles with -fsanitize=address,undefined at four to eight
-# times its usual cost, clang at about one and a half (measured per file). libOSMesa
-# (and the LLVM it JITs with) keeps a few allocations for the process lifetime:
-# suppressed by library name in lsan.supp, leak checking stays on.
+# times its usual cost, clang at about one and a half (measured per file). Mesa (libOSMesa,
+# its EGL and DRI driver, and the LLVM they JIT with) keeps a few allocations for the
+# process lifetime: suppressed by library name in lsan.supp, leak checking stays on.
+# -DPHONGDIFF_OSMESA=OFF: this tree is the build of a system without OSMesa (Mesa >= 25.1
+# removed it): the whole suite runs with the GL reference on EGL here, on OSMesa in the
+# release tree above, without a third build.
 # use_tls=0: clang 14's LeakSanitizer misreads a dynamic thread-local block of the
 # dlopen'd Mesa/LLVM on Debian 12's glibc 2.36 ("DTLS 10 at 0xc9d-...") and crashes in
 # its own scan at exit ("Tracer caught signal 11", ScanRangeForPointers), depending on
@@ -29,7 +32,7 @@ phase "release tests"
 # counts as leaked): it reported GDAL's TLS caches, suppressed by name in lsan.supp.
 BUILD_DIR="$root/build-sanitize" "$root/scripts/build.sh" -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DPHONGDIFF_SANITIZE=ON -DPHONGDIFF_FUZZ=ON \
-  -DPHONGDIFF_BUILD_BENCH=OFF
+  -DPHONGDIFF_BUILD_BENCH=OFF -DPHONGDIFF_OSMESA=OFF
 phase "sanitizer build"
 # The convention (CONTRIBUTING.md): clang-format, and clang-tidy's naming check on the
 # libraries, with the compile commands of the clang tree just built.

@@ -10,9 +10,13 @@ namespace phongdiff::gl_reference {
 
 namespace {
 
+// dlerror()'s message; the second call frees glibc's copy of it (a thread-local buffer
+// that LeakSanitizer without thread-local roots, scripts/test.sh, reports as a leak).
 std::string reason() {
   const char* e = dlerror();
-  return e ? e : "unknown reason";
+  const std::string text = e ? e : "unknown reason";
+  (void)dlerror();
+  return text;
 }
 
 template <typename F>
