@@ -73,6 +73,7 @@ EglContext::~EglContext() {
 
 void EglContext::bind() {
   const EglLibrary& l = egl();
+  (void)l.bindApi(EGL_OPENGL_API);  // per thread: this thread may not have bound it yet
   if (!l.makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
     throw GlError("eglMakeCurrent failed: " + eglErrorName(l.getError()));
 }
