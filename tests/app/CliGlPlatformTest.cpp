@@ -74,15 +74,20 @@ TEST(CliGlPlatform, EglRenderIsOsmesasRenderByteForByte) {
   EXPECT_TRUE(a == b);
 }
 
-// On EGL the process never opens libOSMesa (nor does a build without it, on any platform).
+// On EGL the process never opens libOSMesa; a build without OSMesa runs its GL reference
+// on EGL by default and opens no libOSMesa either.
 TEST(CliGlPlatform, EglLoadsNoOsmesa) {
   TempDir dir;
-  const CliResult r = runPhongdiff(
-      "render --renderer gl --gl-platform egl --size 32x32 -o '" + (dir / "a.png").string() + "'",
-      "LD_DEBUG=libs");
-  ASSERT_EQ(r.exitCode, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
-  EXPECT_THAT(r.err, HasSubstr("libEGL_mesa.so"));
-  EXPECT_THAT(r.err, Not(HasSubstr("libOSMesa")));
+  std::vector<std::string> platforms = {" --gl-platform egl"};
+  if (!gl_reference::osmesaBuiltIn()) platforms.push_back("");  // the default: auto
+  for (const std::string& platform : platforms) {
+    const CliResult r = runPhongdiff(
+        "render --renderer gl" + platform + " --size 32x32 -o '" + (dir / "a.png").string() + "'",
+        "LD_DEBUG=libs");
+    ASSERT_EQ(r.exitCode, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+    EXPECT_THAT(r.err, HasSubstr("libEGL_mesa.so")) << "platform:" << platform;
+    EXPECT_THAT(r.err, Not(HasSubstr("libOSMesa"))) << "platform:" << platform;
+  }
 }
 
 TEST(CliGlPlatform, CheckCompareAndAccuracyRecordThePlatform) {
