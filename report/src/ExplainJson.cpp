@@ -71,6 +71,10 @@ json explainJson(const ExplainReport& r) {
   j["options"] = r.options;
   json renderers = json::object();
   for (const scene::RendererExplanation& e : r.renderers) renderers[e.renderer] = rendererJson(e);
+  if (renderers.contains("gl") && !r.glDescription.empty()) {
+    renderers["gl"]["description"] = r.glDescription;
+    addProvenance(renderers["gl"], r.glProvenance);
+  }
   j["renderers"] = renderers;
   j["image"] = nullptr;
   if (r.match) {

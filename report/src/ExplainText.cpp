@@ -4,6 +4,7 @@
 
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/report/ExplainReport.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/scene/RenderOptionWords.hpp"
 
 namespace phongdiff::report {
@@ -163,6 +164,8 @@ std::string explainText(const ExplainReport& r) {
   std::string out = formatText("phongdiff explain: pixel (%d, %d) of %s, %dx%d, row 0 at the top\n",
                                r.x, r.y, r.scene.c_str(), r.width, r.height);
   out += "  " + r.options + "\n";
+  if (!r.glDescription.empty())
+    out += "  GL: " + madeByText(r.glDescription, r.glProvenance) + "\n";
   for (const scene::RendererExplanation& e : r.renderers) rendererText(e, out);
   return out + agreementText(r);
 }

@@ -114,6 +114,23 @@ TEST(CliGlPlatform, CheckCompareAndAccuracyRecordThePlatform) {
   EXPECT_EQ(readJson(dir / "a.json")["sphere"]["gl_platform"], "egl");
 }
 
+// explain's GL values say where they were drawn, as the other outputs do; the values are
+// the same on both platforms (PlatformIdentity), so only the provenance differs.
+TEST(CliGlPlatform, ExplainRecordsThePlatform) {
+  TempDir dir;
+  const CliResult r = runPhongdiff("explain '" + kSphere +
+                                   "' --pixel 48,36 --size 96x72 --gl-platform egl --json '" +
+                                   (dir / "e.json").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("on egl, device software"));
+  const json gl = readJson(dir / "e.json")["renderers"]["gl"];
+  EXPECT_EQ(gl["gl_platform"], "egl");
+  EXPECT_EQ(gl["gl_device"], "software");
+  EXPECT_THAT(gl["description"].get<std::string>(), testing::StartsWith("llvmpipe"));
+  EXPECT_EQ(gl["covered"], true);
+  EXPECT_EQ(readJson(dir / "e.json")["renderers"]["software"].count("gl_platform"), 0u);
+}
+
 TEST(CliGlPlatform, RegressRecordsThePlatformInResultsAndGoldens) {
   TempDir dir;
   dir.write("suite.json", R"({"name": "s", "goldens": "goldens", "cases": [

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "phongdiff/report/PixelMatch.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/scene/PixelExplanation.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 
@@ -20,6 +21,10 @@ struct ExplainReport {
   std::string options;                                // e.g. "phong shading, z-buffer, perspective"
   std::vector<scene::RendererExplanation> renderers;  // software, gl, oracle (those run)
   std::optional<PixelMatch> match;                    // --image
+  // What made the GL values: the GL renderer's description and provenance keys (its
+  // platform and device), "" and none when GL did not run.
+  std::string glDescription;
+  ProvenanceKeys glProvenance;
 };
 
 // ExplainReport::options for a render with `options`: "phong shading, z-buffer,
@@ -34,7 +39,8 @@ std::string explainText(const ExplainReport& report);
 // history, winner, why, triangle, object, object_index, vertices, barycentrics, depth,
 // position, normal, normal_unnormalized, color, ambient, lights: [{light, L, n_dot_l,
 // r_dot_v, attenuation, diffuse, specular}], unclamped, vertex_terms, notes, value}},
-// "image": {file, value, equal_to, distances, closest}}; absent values are null.
+// "image": {file, value, equal_to, distances, closest}}; absent values are null. The gl
+// entry also has "description" and the provenance keys (gl_platform, gl_device, ...).
 nlohmann::json explainJson(const ExplainReport& report);
 
 }  // namespace phongdiff::report
