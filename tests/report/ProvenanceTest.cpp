@@ -24,7 +24,7 @@ TEST(Provenance, GoldenMetadataCarriesTheKeysAndGivesThemBack) {
   test::TempDir dir;
   SuiteCase c;
   c.name = "ball";
-  c.renderer = "gl";
+  c.renderer = scene::RendererKind::Gl;
   c.scene = dir.write("scene.json", "{}");
   c.golden = (dir.path() / "ball.gl.exr").string();
   const nlohmann::json m = Goldens::metadata(c, "AMD Radeon / 4.6", "0.1.0", kEgl);
