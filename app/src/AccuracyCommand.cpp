@@ -15,6 +15,7 @@
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/report/AccuracyTable.hpp"
+#include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 #include "phongdiff/scene/SceneLoader.hpp"
 
@@ -117,6 +118,7 @@ int runAccuracy(const AccuracyArgs& args) {
     std::printf("%-20s %s\n", row.name.c_str(), row.failures.empty() ? "ok" : "FAILED");
     for (const auto& f : row.failures) std::printf("  FAIL: %s\n", f.c_str());
     all[row.name] = rowJson(row);
+    report::addProvenance(all[row.name], r.gl->provenance());  // what made the GL image
     rows.push_back(std::move(row));
   }
   const std::string table = report::accuracyMarkdownTable(rows);
