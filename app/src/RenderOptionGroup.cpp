@@ -24,7 +24,7 @@ std::vector<const CLI::Option*> RenderOptionGroup::addTo(CLI::App& cmd, RenderAr
       ->transform(enumTransformer(scene::kPlanesWords))
       ->default_str("llvmpipe");
   cmd.add_option("--coordinates", r.options.coordinates,
-                 "origin of the float frame: world | eye | lookat (docs/accuracy-stability.md)")
+                 "origin of the float frame: world | eye | lookat (docs/accuracy.md)")
       ->transform(enumTransformer(scene::kCoordinatesWords))
       ->default_str("lookat");
   cmd.add_option("--glsl-pow", r.options.glslPow,

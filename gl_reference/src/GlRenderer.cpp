@@ -63,7 +63,7 @@ void GlRenderer::prepare(const scene::Scene& world, const scene::RenderOptions& 
   context_->makeCurrent();
   state_.reset();
   // The frame's camera, lights, terms, ids and order, and the meshes checked
-  // (scene::prepareFrame, docs/accuracy-stability.md); each mesh is moved as it is
+  // (scene::prepareFrame, docs/accuracy.md, appendix B); each mesh is moved as it is
   // uploaded, so that the scene is not copied.
   const scene::PreparedFrame frame = scene::prepareFrame(world, options);
   const scene::Scene& scene = frame.shell;

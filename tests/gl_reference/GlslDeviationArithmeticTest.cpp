@@ -1,4 +1,4 @@
-// Basic float arithmetic in GLSL vs C++ (docs/accuracy-glsl.md): division, sqrt,
+// Basic float arithmetic in GLSL vs C++ (docs/accuracy.md, appendix A): division, sqrt,
 // inversesqrt, normalize, dot, FMA contraction and denormals, on llvmpipe and (in a
 // child process) softpipe. The C++ float path is IEEE: correctly rounded + - * / sqrt,
 // no contraction (x86-64 baseline, no -mfma), denormals kept.

@@ -1,4 +1,4 @@
-// NaN through GLSL built-ins vs C++ (docs/accuracy-glsl.md, "NaN"). In the model a NaN
+// NaN through GLSL built-ins vs C++ (docs/accuracy.md, appendix A, "NaN"). In the model a NaN
 // can only come from its inputs (safeNormalize keeps a zero vector zero, a light at
 // d == 0 is skipped): then max(NdotL, 0) and clamp(I, 0, 1) decide what the pixel shows.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// pow in GLSL vs C++ (docs/accuracy-glsl.md, "pow"): llvmpipe evaluates pow(x, y) as
+// pow in GLSL vs C++ (docs/accuracy.md, appendix A, "pow"): llvmpipe evaluates pow(x, y) as
 // exp2(y * log2(x)) with polynomials; the float software path calls powf; the oracle
 // calls std::pow in double. Measured over the model's range x = max(dot(R, V), 0) in
 // [0, 1] for the exponents below, 4096 samples per exponent in one draw.

@@ -1,4 +1,4 @@
-// GlProbe::evaluateMany, the method behind docs/accuracy-glsl.md: every fragment must
+// GlProbe::evaluateMany, the method behind docs/accuracy.md, appendix A: every fragment must
 // see its own input unchanged, whatever the bits (NaN, denormals, infinities).
 #include <bit>
 #include <cstdint>

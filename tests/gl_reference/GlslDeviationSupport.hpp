@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the GlslDeviation*Test.cpp files (docs/accuracy-glsl.md): error statistics
+// Shared by the GlslDeviation*Test.cpp files (docs/accuracy.md, appendix A): error statistics
 // in float ulps and relative terms, reproducible samples, and running a measurement on
 // softpipe in a child process (Mesa picks the gallium driver once per process).
 #include <bit>

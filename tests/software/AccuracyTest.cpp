@@ -1,4 +1,4 @@
-// How close the float path and the oracle are to the exact model (docs/accuracy-stability.md).
+// How close the float path and the oracle are to the exact model (docs/accuracy.md, appendix B).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -6,11 +6,11 @@ namespace phongdiff::scene {
 enum class Shading { Gouraud, Phong, Flat };
 enum class Interpolation { Perspective, Affine };
 enum class Visibility { ZBuffer, Painter };
-// Interpolation planes of the float path (docs/accuracy-stability.md). Llvmpipe: the
+// Interpolation planes of the float path (docs/accuracy.md, appendix B). Llvmpipe: the
 // plane refers to pixel (0, 0) as lp_state_setup.c builds it (agrees with GL best).
 // Precise: the same float gradients, referred to the triangle's first vertex.
 enum class Planes { Llvmpipe, Precise };
-// Origin of the frame the vertex stage and shading work in (docs/accuracy-stability.md):
+// Origin of the frame the vertex stage and shading work in (docs/accuracy.md, appendix B):
 // positions, lights and the eye minus that origin in double before the cast to float, the
 // view matrix with the same rotation. World: 0; CameraRelative: the eye; LookAtRelative:
 // the camera's lookat point. Every renderer honours it, so coverage still matches.

@@ -1,6 +1,6 @@
 #pragma once
 // The frame of reference of the vertex stage and shading (RenderOptions::coordinates,
-// docs/accuracy-stability.md): float keeps its absolute precision near the frame's origin.
+// docs/accuracy.md, appendix B): float keeps its absolute precision near the frame's origin.
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
