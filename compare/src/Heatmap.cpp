@@ -20,10 +20,9 @@ namespace phongdiff::compare {
 
 namespace {
 
-const cv::Scalar kPanelColour(24, 24, 24);
-const cv::Scalar kTextColour(235, 235, 235);
+const cv::Scalar& kPanelColour = kLegendPanelColour;
+const cv::Scalar& kTextColour = kLegendTextColour;
 const cv::Scalar kRingColour(255, 255, 255);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 // The scale and whether its top was given (HeatmapOptions::max).
 struct Scale : ErrorScale {
@@ -86,7 +85,7 @@ Scale makeScale(const ErrorMap& map, const HeatmapOptions& o, int bandRows) {
 }
 
 void text(cv::Mat& m, const std::string& s, int x, int y, double scale = 0.45) {
-  cv::putText(m, s, cv::Point(x, y), kFont, scale, kTextColour, 1, cv::LINE_AA);
+  legendText(m, s, x, y, scale);
 }
 
 // A swatch: one colour, or (colours.size() > 1) a left-to-right ramp.
@@ -122,29 +121,10 @@ void drawPanel(cv::Mat& out, const HeatmapLayout& l, const Scale& s, Colormap co
     top += 16;
   }
   // Bar: top = full scale, bottom = 0 (linear) or lo (log).
-  const int bx = x0 + 16, bw = 22, bottom = l.height - legend;
+  const int bx = x0 + 16, bottom = l.height - legend;
+  drawScaleBar(out, bx, top, bottom, s, colormap);
   std::vector<cv::Vec3b> colours;
   for (const Rgb8& c : colormapTable(colormap)) colours.push_back(bgr(c));
-  for (int y = top; y <= bottom; ++y) {
-    const double t = static_cast<double>(bottom - y) / (bottom - top);
-    out(cv::Rect(bx, y, bw, 1)).setTo(cv::Scalar(colours[std::lround(t * 255)]));
-  }
-  cv::rectangle(out, cv::Rect(bx - 1, top - 1, bw + 2, bottom - top + 3), kTextColour, 1);
-  auto yOf = [&](double v) {
-    return bottom - static_cast<int>(std::lround(s.t(v) * (bottom - top)));
-  };
-  std::vector<double> ticks = s.log ? logTicks(s.lo, s.full) : linearTicks(s.full);
-  // The ends of the bar are labelled too, unless a tick label is already close.
-  for (double end : {s.log ? s.lo : 0.0, s.full}) {
-    const bool clear = std::all_of(ticks.begin(), ticks.end(),
-                                   [&](double v) { return std::abs(yOf(v) - yOf(end)) >= 16; });
-    if (clear) ticks.push_back(end);
-  }
-  for (double v : ticks) {
-    const int y = yOf(v);
-    cv::line(out, cv::Point(bx + bw, y), cv::Point(bx + bw + 5, y), kTextColour, 1);
-    text(out, formatTick(v), bx + bw + 9, y + 5);
-  }
   // Legend: every class with how many pixels it has.
   std::vector<cv::Vec3b> grey;
   for (int g = kQuantizationGrey[0]; g <= kQuantizationGrey[1]; ++g) grey.emplace_back(g, g, g);

@@ -2,8 +2,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "CvImage.hpp"
+#include "ErrorScale.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
+#include "phongdiff/compare/ScaleBar.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::compare {
@@ -13,6 +18,38 @@ namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 }  // namespace
+
+void legendText(cv::Mat& m, const std::string& s, int x, int y, double scale) {
+  cv::putText(m, s, cv::Point(x, y), kFont, scale, kLegendTextColour, 1, cv::LINE_AA);
+}
+
+void drawScaleBar(cv::Mat& out, int bx, int top, int bottom, const ErrorScale& s,
+                  Colormap colormap) {
+  constexpr int kBarWidth = 22;
+  const auto& table = colormapTable(colormap);
+  for (int y = top; y <= bottom; ++y) {
+    const double t = static_cast<double>(bottom - y) / (bottom - top);
+    out(cv::Rect(bx, y, kBarWidth, 1)).setTo(cv::Scalar(bgr(table[std::lround(t * 255)])));
+  }
+  cv::rectangle(out, cv::Rect(bx - 1, top - 1, kBarWidth + 2, bottom - top + 3), kLegendTextColour,
+                1);
+  auto yOf = [&](double v) {
+    return bottom - static_cast<int>(std::lround(s.t(v) * (bottom - top)));
+  };
+  std::vector<double> ticks = s.log ? logTicks(s.lo, s.full) : linearTicks(s.full);
+  // The ends of the bar are labelled too, unless a tick label is already close.
+  for (double end : {s.log ? s.lo : 0.0, s.full}) {
+    const bool clear = std::all_of(ticks.begin(), ticks.end(),
+                                   [&](double v) { return std::abs(yOf(v) - yOf(end)) >= 16; });
+    if (clear) ticks.push_back(end);
+  }
+  for (double v : ticks) {
+    const int y = yOf(v);
+    cv::line(out, cv::Point(bx + kBarWidth, y), cv::Point(bx + kBarWidth + 5, y), kLegendTextColour,
+             1);
+    legendText(out, formatTick(v), bx + kBarWidth + 9, y + 5);
+  }
+}
 
 cv::Mat enlarge(const cv::Mat& small, int zoom) {
   cv::Mat out(small.rows * zoom, small.cols * zoom, small.type());

@@ -12,6 +12,18 @@
 
 namespace phongdiff::compare {
 
+struct ErrorScale;
+
+// The legend panels' colours (BGR) and their text: Hershey simplex, anti-aliased.
+inline const cv::Scalar kLegendPanelColour(24, 24, 24);
+inline const cv::Scalar kLegendTextColour(235, 235, 235);
+void legendText(cv::Mat& m, const std::string& s, int x, int y, double scale = 0.45);
+
+// A vertical colour bar at x with its frame, from `top` (full scale) to `bottom` (0, or lo on a
+// log scale), 22 pixels wide, with tick marks and labels on its right.
+void drawScaleBar(cv::Mat& out, int x, int top, int bottom, const ErrorScale& scale,
+                  Colormap colormap);
+
 inline cv::Vec3b bgr(const Rgb8& c) {
   return cv::Vec3b(c.b, c.g, c.r);
 }
