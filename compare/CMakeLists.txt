@@ -11,6 +11,18 @@ add_library(phongdiff_compare
   src/DifferenceClasses.cpp
   src/EdgeMask.cpp
   src/Figures.cpp
+  src/Flip.cpp
+  src/FlipPictures.cpp
+  src/FlipExposureRange.cpp
+  src/FlipFigures.cpp
+  src/FlipFilters.cpp
+  src/FlipKernelAvx2.cpp
+  src/FlipKernelScalar.cpp
+  src/FlipKernels.cpp
+  src/FlipOptions.cpp
+  src/FlipPass.cpp
+  src/FlipPooling.cpp
+  src/FlipSrgb.cpp
   src/ErrorMap.cpp
   src/ExrCodec.cpp
   src/ExrHeader.cpp
@@ -22,6 +34,7 @@ add_library(phongdiff_compare
   src/NonFinite.cpp
   src/PictureDrawing.cpp
   src/PictureRegion.cpp
+  src/PixelEncoding.cpp
   src/PngCodec.cpp
   src/PngEncoder.cpp
   src/PngFastDecoder.cpp
@@ -54,3 +67,6 @@ target_link_libraries(phongdiff_compare
           PkgConfig::LIBDEFLATE PkgConfig::ZLIB
           Threads::Threads)
 phongdiff_warnings(phongdiff_compare)
+# The eight-lane ꟻLIP kernel alone is built for AVX2 and FMA; FlipKernels.cpp picks it at run
+# time where the CPU has both (docs/flip.md).
+set_source_files_properties(src/FlipKernelAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

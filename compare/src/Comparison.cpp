@@ -9,6 +9,8 @@
 #include "AntiAliasing.hpp"
 #include "ErrorHistogram.hpp"
 #include "FigureAccumulator.hpp"
+#include "FlipFilters.hpp"
+#include "FlipPooling.hpp"
 #include "HugePages.hpp"
 #include "PixelError.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
@@ -183,6 +185,19 @@ void validate(const Image& a, const Image& b, const CompareOptions& options) {
       throw core::InputError("mask size differs: " + core::sizeText(m->width, m->height) +
                              " vs the images' " + core::sizeText(a.width, a.height));
   }
+  if (options.flip) (void)flipFilters(options.flip->options.ppd);  // a bad ppd before the work
+}
+
+// ꟻLIP of the pair, the reference as the request says, pooled over the unmasked pixels.
+void addFlip(const core::Image& a, const core::Image& b, const CompareOptions& options,
+             Comparison& result) {
+  const FlipRequest& r = *options.flip;
+  const FlipImage fa{a, r.encodingA, r.labelA}, fb{b, r.encodingB, r.labelB};
+  const bool referenceIsB = r.reference == FlipReference::B;
+  FlipResult f = flip(referenceIsB ? fb : fa, referenceIsB ? fa : fb, r.options);
+  if (options.mask != nullptr) poolFlipMap(f.map, f.figures, options.mask);
+  result.metrics.flip = f.figures;
+  result.flip = std::move(f.map);
 }
 
 // The one pass and every figure but SSIM, which the caller adds, into `result` (whose error
@@ -308,6 +323,7 @@ Comparison compare(const core::Image& a, const core::Image& b, const CompareOpti
                result.errors};
   walkInto(w, false, result);
   addSsim(a, b, options, result.metrics);
+  if (options.flip) addFlip(a, b, options, result);
   return result;
 }
 
@@ -321,6 +337,7 @@ Comparison compare(const ByteImage& a, const ByteImage& b, const CompareOptions&
                a.width, a.height, options,       false,         none,    result.errors};
   walkInto(w, true, result);
   addSsim(a, b, options, result.metrics);
+  if (options.flip) addFlip(toImage(a), toImage(b), options, result);
   return result;
 }
 

@@ -1,6 +1,7 @@
 #include "phongdiff/compare/ComparisonPictures.hpp"
 
 #include "PixelError.hpp"
+#include "phongdiff/compare/FlipPictures.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/compare/Triptych.hpp"
@@ -9,8 +10,8 @@
 namespace phongdiff::compare {
 
 const std::vector<std::string>& comparisonPictureNames() {
-  static const std::vector<std::string> kNames = {"a.png", "b.png", "heatmap.png", "signed.png",
-                                                  "summary.png"};
+  static const std::vector<std::string> kNames = {"a.png",      "b.png",       "heatmap.png",
+                                                  "signed.png", "summary.png", "flip.png"};
   return kNames;
 }
 
@@ -34,6 +35,10 @@ void writeComparisonPictures(const core::OutputDirectory& out, const core::Image
     writeTriptych(path, a, b, c.errors, {options.labels[0], options.labels[1], "|A - B|"},
                   options.heatmap);
   });
+  if (c.flip && c.metrics.flip)
+    out.write("flip.png", [&](const std::string& path) {
+      writeFlipMap(path, *c.flip, *c.metrics.flip, options.heatmap);
+    });
 }
 
 }  // namespace phongdiff::compare

@@ -80,6 +80,23 @@ std::string thresholdLine(const Metrics& m) {
                     percent(m.all.overThresholdPixels, m.all.pixels).c_str());
 }
 
+// "ꟻLIP (ldr, 67.02 ppd): mean 0.0123, weighted median 0.2, quartiles 0.1 0.3, max 0.9".
+std::string flipLine(const FlipFigures& f) {
+  std::string mode = flipModeName(f.mode);
+  if (f.exposures) {
+    mode += formatText(" %s, ", toneMapperName(f.toneMapper));
+    mode += f.exposures->count > 0
+                ? formatText("%d exposures %.4g to %.4g", f.exposures->count,
+                             static_cast<double>(f.exposures->start),
+                             static_cast<double>(f.exposures->stop))
+                : std::string("no exposure: the reference's median luminance is not positive");
+  }
+  return formatText(
+      "ꟻLIP (%s, %.2f ppd): mean %.6f, weighted median %.6f, quartiles %.6f %.6f, max %.6f",
+      mode.c_str(), static_cast<double>(f.ppd), f.mean, f.weightedMedian, f.weightedQ1,
+      f.weightedQ3, f.max);
+}
+
 }  // namespace
 
 std::vector<std::string> summaryLines(const Comparison& comparison) {
@@ -106,6 +123,7 @@ std::vector<std::string> summaryLines(const Comparison& comparison) {
     lines.push_back(text);
   }
   if (m.ssim) lines.push_back(formatText("SSIM %.6f (1 - SSIM %.3g)", *m.ssim, 1.0 - *m.ssim));
+  if (m.flip) lines.push_back(flipLine(*m.flip));
   if (m.all.nonFinite > 0)
     lines.push_back(formatText("non-finite pixels: %ld (each NaN/Inf value counted as error 1)",
                                m.all.nonFinite));

@@ -47,10 +47,7 @@ nlohmann::json DifferenceClasses::toJson() const {
   j["equal"] = equal.toJson();
   j["same_triangle"] = ids ? sameTriangle.toJson() : nlohmann::json(nullptr);
   j["covered_both"] = coveredBoth.toJson();
-  if (!ids)
-    j["note"] =
-        "no triangle ids in one or both images: visibility differences are counted under "
-        "shading or quantization";
+  if (!ids) j["note"] = kNoIdsNote;
   return j;
 }
 

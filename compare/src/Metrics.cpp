@@ -23,6 +23,7 @@ nlohmann::json Metrics::toJson() const {
   j["ssim"] = ssim ? nlohmann::json(*ssim) : nlohmann::json(nullptr);
   j["tolerant"] = tolerant.toJson();
   j["classes"] = classes.toJson();
+  if (flip) j["flip"] = flip->toJson();
   return j;
 }
 

@@ -22,6 +22,12 @@ phongdiff_test(compare_tests
   AntiAliasingTest.cpp
   SsimLocalityTest.cpp
   ScaleIndexTest.cpp
+  FlipTest.cpp
+  FlipExposureTest.cpp
+  FlipInputTest.cpp
+  FlipKernelTest.cpp
+  FlipPicturesTest.cpp
+  FlipPoolingTest.cpp
 )
 # ScaleIndexTest checks a private helper of the heatmap against its definition.
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/compare/src)

@@ -24,7 +24,8 @@ const std::vector<std::string>& comparisonPictureNames();
 //   a.png, b.png      the whole of a and b as 8-bit PNG (round(clamp(v, 0, 1) x 255));
 //   heatmap.png       renderHeatmap(c.errors, options.heatmap);
 //   signed.png        renderSignedHeatmap(c.errors, options.heatmap, options.labels);
-//   summary.png       renderTriptych(a, b, c.errors, {labels, "|A - B|"}, options.heatmap).
+//   summary.png       renderTriptych(a, b, c.errors, {labels, "|A - B|"}, options.heatmap);
+//   flip.png          with ꟻLIP: renderFlipMap(*c.flip, *c.metrics.flip, options.heatmap).
 // compare --out adds comparison.json (the figures with the verdict) and report.html.
 // Sizes of a, b and c.errors must match (InputError); crop and zoom are checked
 // before anything is written.

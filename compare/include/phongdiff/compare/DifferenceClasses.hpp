@@ -63,6 +63,11 @@ struct DifferenceClasses {
 
   const Figures& of(PixelClass c) const;
 
+  // What a reader is told when there are no ids (toJson's "note", the report's).
+  static constexpr const char* kNoIdsNote =
+      "no triangle ids in one or both images: visibility differences are counted under "
+      "shading or quantization";
+
   // {"ids", "coverage", "visibility", "shading", "quantization", "background", "equal",
   //  "same_triangle", "covered_both"}, each Figures::toJson(); without ids "visibility"
   //  and "same_triangle" are null and "note" says why.

@@ -9,6 +9,8 @@
 #include "phongdiff/compare/DifferenceClasses.hpp"
 #include "phongdiff/compare/ErrorPercentiles.hpp"
 #include "phongdiff/compare/Figures.hpp"
+#include "phongdiff/compare/FlipFigures.hpp"
+#include "phongdiff/compare/FlipRequest.hpp"
 #include "phongdiff/core/Image.hpp"
 
 namespace phongdiff::compare {
@@ -29,6 +31,9 @@ struct CompareOptions {
   // left out of over_threshold_pixels, counted in Metrics::antiAliasedPixels and flagged
   // ErrorMap::kAntiAliased.
   bool ignoreAa = false;
+  // Also ꟻLIP (Flip.hpp): Metrics::flip and Comparison::flip. Its pooled figures leave the
+  // masked pixels out; its map sees them, as the filters see every pixel.
+  std::optional<FlipRequest> flip = std::nullopt;
 };
 
 struct Metrics {
@@ -53,12 +58,14 @@ struct Metrics {
   // structuralSimilarity(a, b) (StructuralSimilarity.hpp); empty when switched off, when a
   // side is below kSsimMinSide or an RGB value is NaN/Inf (JSON null).
   std::optional<double> ssim;
+  std::optional<FlipFigures> flip;  // with CompareOptions::flip
 
   // all's Figures keys at the top level, plus width, height, identical, covered_a,
   // covered_b, masked_pixels, edge_tolerance_px, excluded_pixels, over_threshold,
   // over_threshold_percent, percentiles {p50, p90, p99, p99_9} (or null), ssim, tolerant
   // {Figures keys} and classes {DifferenceClasses::toJson()}; with ignoreAa also ignore_aa
-  // (true) and anti_aliased_pixels.
+  // (true) and anti_aliased_pixels; with ꟻLIP, flip {FlipFigures::toJson()} (absent without,
+  // so that such runs keep their bytes).
   nlohmann::json toJson() const;
 };
 
