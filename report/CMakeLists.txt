@@ -1,5 +1,19 @@
+# The HTML report's CSS and JS live in report/assets and are embedded at build time.
+set(PHONGDIFF_REPORT_ASSETS
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/report.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/report.js)
+set(PHONGDIFF_EMBEDDED_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedAssets.cpp)
+add_custom_command(
+  OUTPUT ${PHONGDIFF_EMBEDDED_ASSETS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PHONGDIFF_EMBEDDED_ASSETS} "-DSOURCES=${PHONGDIFF_REPORT_ASSETS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+  DEPENDS ${PHONGDIFF_REPORT_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+  COMMENT "Embedding the HTML report's assets"
+  VERBATIM)
+
 add_library(phongdiff_report
   src/CheckJson.cpp
+  ${PHONGDIFF_EMBEDDED_ASSETS}
   src/CompareReport.cpp
   src/ComparisonJson.cpp
   src/ExplainJson.cpp
@@ -7,6 +21,7 @@ add_library(phongdiff_report
   src/PixelMatch.cpp
   src/Goldens.cpp
   src/HtmlReport.cpp
+  src/HtmlTables.cpp
   src/HtmlText.cpp
   src/JUnitReport.cpp
   src/PositionDeviation.cpp
@@ -20,7 +35,8 @@ add_library(phongdiff_report
   src/Verdict.cpp
 )
 add_library(phongdiff::report ALIAS phongdiff_report)
-target_include_directories(phongdiff_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(phongdiff_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(phongdiff_report PUBLIC phongdiff::compare phongdiff::scene
   nlohmann_json::nlohmann_json)
 phongdiff_warnings(phongdiff_report)

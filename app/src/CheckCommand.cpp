@@ -158,7 +158,7 @@ void writeReport(core::OutputDirectory& out, const scene::Scene& s, const CheckR
     report::writeHtmlReport(
         path, "phongdiff check: " + s.name,
         {report::caseResultFrom(
-            caseName, run.comparison.toJson(), v, args.tolerance,
+            caseName, run.comparison.metrics, v, args.tolerance,
             {"software.png", "gl.png", "heatmap.png", "signed.png", "software", glLabel(args)})});
   });
 }

@@ -9,10 +9,16 @@ void writeCompareReport(const core::OutputDirectory& out, const std::string& tit
                         const Verdict& verdict, const Tolerance& tolerance,
                         const std::string& labelA, const std::string& labelB) {
   // The names of the set compare::writeComparisonPictures writes.
-  const CaseImages images{"a.png", "b.png", "heatmap.png", "signed.png", labelA, labelB};
+  const CaseImages images{"a.png",
+                          "b.png",
+                          "heatmap.png",
+                          "signed.png",
+                          labelA,
+                          labelB,
+                          comparison.flip ? "flip.png" : ""};
   out.write(kReportName, [&](const std::string& path) {
     writeHtmlReport(path, title,
-                    {caseResultFrom(caseName, comparison.toJson(), verdict, tolerance, images)});
+                    {caseResultFrom(caseName, comparison.metrics, verdict, tolerance, images)});
   });
 }
 

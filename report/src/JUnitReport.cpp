@@ -18,33 +18,28 @@ std::string xmlEscape(const std::string& text) {
   return htmlEscape(clean);
 }
 
-std::string figuresText(const nlohmann::json& m) {
-  if (!m.is_object()) return "";
+std::string figuresText(const compare::Metrics& m) {
+  if (m.identical) return "identical images";
+  const compare::Figures& f = m.all;
   char buf[256];
   std::string s;
-  if (m.value("identical", false)) return "identical images";
-  if (m.contains("psnr_db") && m["psnr_db"].is_number()) {
-    std::snprintf(buf, sizeof buf, "PSNR %.2f dB, ", m["psnr_db"].get<double>());
+  if (f.psnrDb) {
+    std::snprintf(buf, sizeof buf, "PSNR %.2f dB, ", *f.psnrDb);
     s += buf;
   }
-  if (m.contains("max_abs_error") && m["max_abs_error"].is_number()) {
-    std::snprintf(buf, sizeof buf, "max error %.3g", m["max_abs_error"].get<double>());
+  std::snprintf(buf, sizeof buf, "max error %.3g", f.maxAbsError);
+  s += buf;
+  if (f.maxAbsErrorChannel >= 0) {
+    std::snprintf(buf, sizeof buf, " at (%d, %d)", f.maxAbsErrorX, f.maxAbsErrorY);
     s += buf;
-    const auto& at = m.value("max_abs_error_at", nlohmann::json());
-    if (at.is_object() && at.contains("x") && at.contains("y")) {
-      std::snprintf(buf, sizeof buf, " at (%d, %d)", at["x"].get<int>(), at["y"].get<int>());
-      s += buf;
-    }
-    s += ", ";
   }
-  s += "coverage mismatch " + std::to_string(m.value("coverage_mismatch", 0L)) + " px";
-  return s;
+  return s + ", coverage mismatch " + std::to_string(f.coverageMismatch) + " px";
 }
 
 std::string failureMessage(const CaseResult& r) {
   std::string msg;
   if (!r.error.empty()) msg = r.error;
-  const std::string figures = figuresText(r.metrics);
+  const std::string figures = r.metrics ? figuresText(*r.metrics) : std::string();
   if (!figures.empty()) msg += (msg.empty() ? "" : "; ") + figures;
   if (r.error.empty())
     for (const std::string& line : r.verdict.summaryLines()) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/compare/FlipPictures.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
@@ -51,8 +52,8 @@ Rendered renderCase(const SuiteCase& c, const scene::Scene& s, scene::RendererKi
 std::vector<std::string> outputNames(const Suite& suite) {
   std::vector<std::string> names = {"junit.xml", "results.json", "report.html"};
   for (const SuiteCase& c : suite.cases)
-    for (const char* suffix :
-         {".rendered.exr", ".rendered.png", ".golden.png", ".heatmap.png", ".signed.png"})
+    for (const char* suffix : {".rendered.exr", ".rendered.png", ".golden.png", ".heatmap.png",
+                               ".signed.png", ".flip.png"})
       names.push_back(c.name + suffix);
   return names;
 }
@@ -102,7 +103,9 @@ std::optional<core::Image> runCommandCase(const SuiteCase& c, const scene::Scene
     return std::nullopt;
   }
   try {
-    return compare::readImage(out);
+    core::Image image = compare::readImage(out);
+    rec.testedEncoding = compare::pixelEncodingOf(out);
+    return image;
   } catch (const core::InputError& e) {
     rec.result.error = std::string("the command's {out} image is unreadable: ") + e.what();
     return std::nullopt;
@@ -113,7 +116,7 @@ void printRecord(const RegressRecord& rec) {
   const CaseResult& r = rec.result;
   std::printf("%s %s (%.2f s)", r.failed() ? "FAIL" : outcomeName(r.verdict.outcome),
               r.name.c_str(), r.seconds);
-  const std::string figures = figuresText(r.metrics);
+  const std::string figures = r.metrics ? figuresText(*r.metrics) : std::string();
   if (!figures.empty()) std::printf(": %s", figures.c_str());
   std::printf("\n");
   if (!rec.goldenUpdate.empty())
@@ -125,6 +128,21 @@ void printRecord(const RegressRecord& rec) {
     std::printf("  note: the golden was made from another version of the scene file\n");
   if (r.failed() && !r.updateCommand.empty())
     std::printf("  to accept this image as the golden: %s\n", r.updateCommand.c_str());
+}
+
+// compare()'s options for a case: its edge tolerance, and ꟻLIP when asked for, the golden
+// (linear, an EXR) as its reference.
+compare::CompareOptions compareOptions(const RegressOptions& o, const SuiteCase& c,
+                                       const RegressRecord& rec) {
+  compare::CompareOptions options{c.tolerance.edgeTolerancePx};
+  if (o.flip || c.tolerance.needsFlip())
+    options.flip = compare::FlipRequest{o.flip.value_or(compare::FlipOptions{}),
+                                        compare::FlipReference::A,
+                                        compare::PixelEncoding::Linear,
+                                        rec.testedEncoding,
+                                        c.golden,
+                                        "the tested image"};
+  return options;
 }
 
 }  // namespace
@@ -206,7 +224,8 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
     std::optional<core::Image> golden;
     const auto judgeNow = [&]() {
       golden.reset();
-      r.metrics = nullptr;
+      r.metrics.reset();
+      r.flip.clear();
       r.verdict = Verdict{};
       if (!tested) return;  // the command's error stays the case's error
       r.error.clear();
@@ -227,9 +246,15 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
                   " vs " + core::sizeText(tested->width, tested->height);
         return;
       }
-      const compare::Comparison cmp =
-          compare::compare(*golden, *tested, {c.tolerance.edgeTolerancePx});
-      r.metrics = cmp.toJson();
+      std::optional<compare::Comparison> compared;
+      try {
+        compared = compare::compare(*golden, *tested, compareOptions(o, c, rec));
+      } catch (const core::InputError& e) {  // ꟻLIP of a command's non-finite image
+        r.error = e.what();
+        return;
+      }
+      const compare::Comparison& cmp = *compared;
+      r.metrics = cmp.metrics;
       r.verdict = judge(cmp, *golden, *tested, c.tolerance);
       out.write(c.name + ".heatmap.png",
                 [&](const std::string& path) { compare::writeHeatmap(path, cmp.errors); });
@@ -239,6 +264,12 @@ int runRegress(const RegressOptions& o, const RendererMaker& make,
         compare::writeSignedHeatmap(path, cmp.errors, {}, {r.labelA, r.labelB});
       });
       r.signedHeatmap = c.name + ".signed.png";
+      if (cmp.flip) {
+        out.write(c.name + ".flip.png", [&](const std::string& path) {
+          compare::writeFlipMap(path, *cmp.flip, *cmp.metrics.flip);
+        });
+        r.flip = c.name + ".flip.png";
+      }
     };
     judgeNow();
     // --update accepts the new image of a failing case (not of one whose command

@@ -29,7 +29,7 @@ nlohmann::json resultsJson(const Suite& suite, const RegressOptions& options,
         {"options", Goldens::optionsJson(c)},
         {"tolerance", r.tolerance.toJson()},
         {"verdict", r.error.empty() ? r.verdict.toJson() : nlohmann::json()},
-        {"metrics", r.metrics},
+        {"metrics", r.metrics ? r.metrics->toJson() : nlohmann::json()},
         {"golden",
          {{"path", c.golden},
           {"metadata", Goldens::metadataPath(c)},
@@ -44,6 +44,7 @@ nlohmann::json resultsJson(const Suite& suite, const RegressOptions& options,
           {"heatmap", orNull(r.heatmap)},
           {"signed_heatmap", orNull(r.signedHeatmap)}}},
         {"update_command", r.updateCommand}};
+    if (!r.flip.empty()) j["images"]["flip"] = r.flip;  // absent without ꟻLIP
     cases.push_back(std::move(j));
   }
   nlohmann::json shard;

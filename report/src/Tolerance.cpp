@@ -103,6 +103,14 @@ const std::map<std::string, Setter>& setters() {
        [](Tolerance& t, const FieldReader& r) {
          t.edgeTolerancePx = static_cast<int>(r.integer());
        }},
+      {"max_flip_mean",
+       [](Tolerance& t, const FieldReader& r) {
+         t.maxFlipMean = r.isNull() ? std::nullopt : std::optional(r.number());
+       }},
+      {"max_flip_max",
+       [](Tolerance& t, const FieldReader& r) {
+         t.maxFlipMax = r.isNull() ? std::nullopt : std::optional(r.number());
+       }},
   };
   return kAll;
 }
@@ -142,6 +150,8 @@ const ToleranceRange& toleranceRange(const std::string& key) {
       {"max_error", {0, kBig, ">= 0"}},
       {"max_coverage_mismatch", {0, 1, "in [0, 1]"}},
       {"edge_tolerance_px", {0, 64, "in [0, 64]", true}},
+      {"max_flip_mean", {0, 1, "in [0, 1]"}},
+      {"max_flip_max", {0, 1, "in [0, 1]"}},
   };
   return kRanges.at(key);
 }
@@ -163,20 +173,23 @@ Tolerance Tolerance::checkDefault() {
 }
 
 json Tolerance::toJson() const {
-  return json{{"preset", preset.empty() ? json() : json(preset)},
-              {"fail", optionalJson(fail)},
-              {"failpercent", failpercent},
-              {"hardfail", optionalJson(hardfail)},
-              {"warn", optionalJson(warn)},
-              {"warnpercent", warnpercent},
-              {"max_bad_pixels", optionalJson(maxBadPixels)},
-              {"bad_threshold", badThreshold},
-              {"position_radius", optionalJson(positionRadius)},
-              {"position_threshold", positionThreshold},
-              {"min_psnr_db", optionalJson(minPsnrDb)},
-              {"max_error", optionalJson(maxError)},
-              {"max_coverage_mismatch", optionalJson(maxCoverageMismatch)},
-              {"edge_tolerance_px", edgeTolerancePx}};
+  json j{{"preset", preset.empty() ? json() : json(preset)},
+         {"fail", optionalJson(fail)},
+         {"failpercent", failpercent},
+         {"hardfail", optionalJson(hardfail)},
+         {"warn", optionalJson(warn)},
+         {"warnpercent", warnpercent},
+         {"max_bad_pixels", optionalJson(maxBadPixels)},
+         {"bad_threshold", badThreshold},
+         {"position_radius", optionalJson(positionRadius)},
+         {"position_threshold", positionThreshold},
+         {"min_psnr_db", optionalJson(minPsnrDb)},
+         {"max_error", optionalJson(maxError)},
+         {"max_coverage_mismatch", optionalJson(maxCoverageMismatch)},
+         {"edge_tolerance_px", edgeTolerancePx}};
+  if (maxFlipMean) j["max_flip_mean"] = *maxFlipMean;
+  if (maxFlipMax) j["max_flip_max"] = *maxFlipMax;
+  return j;
 }
 
 Tolerance Tolerance::fromJson(const json& j, const std::string& where) {

@@ -202,6 +202,23 @@ Verdict judge(const compare::Comparison& c, const core::Image& a, const core::Im
     tight.maxCoverageMismatch = frac;
   }
 
+  if (t.needsFlip() && !m.flip)
+    throw std::invalid_argument("judge: the tolerance has a FLIP limit, the comparison no FLIP");
+  if (t.maxFlipMean) {
+    const double mean = m.flip->mean, limit = *t.maxFlipMean;
+    v.checks.push_back(atMost("max_flip_mean", mean, limit,
+                              "ꟻLIP mean " + shown(mean, limit).first + atMostSign(mean, limit) +
+                                  shown(mean, limit).second));
+    tight.maxFlipMean = mean;
+  }
+  if (t.maxFlipMax) {
+    const double largest = m.flip->max, limit = *t.maxFlipMax;
+    v.checks.push_back(atMost("max_flip_max", largest, limit,
+                              "ꟻLIP max " + shown(largest, limit).first +
+                                  atMostSign(largest, limit) + shown(largest, limit).second));
+    tight.maxFlipMax = largest;
+  }
+
   bool failed = false, warned = false;
   for (const Check& k : v.checks) {
     if (k.pass) continue;
@@ -234,7 +251,9 @@ std::vector<std::string> Verdict::summaryLines() const {
       {"position_deviation", "position_radius"},
       {"min_psnr_db", "min_psnr_db"},
       {"max_error", "max_error"},
-      {"max_coverage_mismatch", "max_coverage_mismatch"}};
+      {"max_coverage_mismatch", "max_coverage_mismatch"},
+      {"max_flip_mean", "max_flip_mean"},
+      {"max_flip_max", "max_flip_max"}};
   std::string tighter;
   for (const Check& k : checks)
     for (const auto& [check, key] : kTightened) {

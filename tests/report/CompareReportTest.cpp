@@ -62,7 +62,7 @@ TEST(CompareReport, ComparisonCaseJudgesTheComparison) {
   EXPECT_EQ(differ.verdict.outcome, Outcome::Fail);
   EXPECT_TRUE(differ.failed());
   EXPECT_DOUBLE_EQ(differ.seconds, 1.5);
-  EXPECT_NEAR(differ.metrics.at("max_abs_error").get<double>(), 0.4, 1e-6);
+  EXPECT_NEAR(differ.metrics->all.maxAbsError, 0.4, 1e-6);
   const CaseResult same = comparisonCase("s", compare::compare(a, a), a, a, t, {});
   EXPECT_EQ(same.verdict.outcome, Outcome::Pass);
   EXPECT_EQ(same.tolerance.minPsnrDb, 50.0);

@@ -93,10 +93,10 @@ Report writeReport(const test::TempDir& dir, bool embed) {
   pass.checks = {{"min_psnr_db", 200.0, 50.0, true, false, ""}};
   Tolerance t;
   t.minPsnrDb = 50.0;
-  CaseResult passing = caseResultFrom("same grey", same.toJson(), pass, t,
+  CaseResult passing = caseResultFrom("same grey", same.metrics, pass, t,
                                       {"grey.png", "grey.png", "grey_heatmap.png", "", "A", "B"});
   CaseResult failing =
-      caseResultFrom("bright square", differ.toJson(), fail, t,
+      caseResultFrom("bright square", differ.metrics, fail, t,
                      {"square.png", "grey.png", "square_heatmap.png", "", "software", "GL"});
   failing.updateCommand = "phongdiff regress suite.json --update 'bright square'";
   const std::string path = dir.file(embed ? "embedded.html" : "report.html");

@@ -66,7 +66,8 @@ TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
 
 TEST(HtmlReport, HasNoNetworkReference) {
   CaseResult c = named("x", Outcome::Pass);
-  c.metrics = {{"psnr_db", 40.0}};
+  c.metrics = compare::Metrics{};
+  c.metrics->all.psnrDb = 40.0;
   const std::string page = htmlReport("suite", {c});
   EXPECT_EQ(page.find("http:"), std::string::npos);
   EXPECT_EQ(page.find("https:"), std::string::npos);
@@ -75,34 +76,62 @@ TEST(HtmlReport, HasNoNetworkReference) {
   EXPECT_EQ(page.find("<link"), std::string::npos);
 }
 
-TEST(HtmlReport, MetricsTableReadsFiguresAndSurvivesMissingKeys) {
+TEST(HtmlReport, MetricsTableShowsTheFigures) {
   CaseResult full = named("full", Outcome::Fail);
-  full.metrics = {{"psnr_db", 37.254},
-                  {"max_abs_error", 0.25},
-                  {"max_abs_error_at", {{"x", 3}, {"y", 4}, {"channel", 1}}},
-                  {"coverage_mismatch", 12},
-                  {"covered_a", 100},
-                  {"covered_b", 90},
-                  {"classes",
-                   {{"coverage", {{"pixels", 12}, {"psnr_db", 10.0}, {"max_abs_error", 1.0}}},
-                    {"visibility", nullptr},
-                    {"background", {{"pixels", 0}, {"psnr_db", nullptr}, {"max_abs_error", 0}}}}}};
-  CaseResult sparse = named("sparse", Outcome::Pass);
-  sparse.metrics = {{"max_abs_error_at", nullptr}, {"classes", "not an object"}};
+  compare::Metrics& m = full.metrics.emplace();
+  m.all.psnrDb = 37.254;
+  m.all.maxAbsError = 0.25;
+  m.all.maxAbsErrorX = 3;
+  m.all.maxAbsErrorY = 4;
+  m.all.maxAbsErrorChannel = 1;
+  m.all.coverageMismatch = 12;
+  m.coveredA = 100;
+  m.coveredB = 90;
+  m.classes.coverage.pixels = 12;
+  m.classes.coverage.psnrDb = 10.0;
+  m.classes.coverage.maxAbsError = 1.0;
+  m.classes.ids = false;  // visibility and same_triangle unknown
   CaseResult identical = named("identical", Outcome::Pass);
-  identical.metrics = {{"psnr_db", nullptr}, {"identical", true}};
-  const std::string page = htmlReport("suite", {full, sparse, identical});
+  identical.metrics.emplace().identical = true;  // no PSNR: mse 0
+  CaseResult notRun = named("not-run", Outcome::Fail);
+  notRun.error = "the golden is unreadable";
+  const std::string page = htmlReport("suite", {full, identical, notRun});
   EXPECT_NE(page.find("37.25 dB"), std::string::npos);
   EXPECT_NE(page.find("0.25 at (3, 4, G)"), std::string::npos);
   EXPECT_NE(page.find("12 (covered 100 / 90)"), std::string::npos);
   EXPECT_NE(page.find("<th>visibility</th><td colspan=\"3\">n/a (no ids)</td>"), std::string::npos);
+  EXPECT_NE(page.find(compare::DifferenceClasses::kNoIdsNote), std::string::npos);
   EXPECT_NE(page.find("&infin; (mse 0)"), std::string::npos);
   // A class without pixels has no figures (not an infinite PSNR).
   EXPECT_NE(page.find("<th>background</th><td class=\"num\">0</td><td class=\"num\">&mdash;</td>"),
             std::string::npos);
-  // Unknown figures are a dash, not a zero.
-  const std::size_t sparseAt = position(page, "<span class=\"name\">sparse</span>");
-  EXPECT_NE(page.find("<th>PSNR</th><td class=\"num\">&mdash;</td>", sparseAt), std::string::npos);
+  EXPECT_NE(page.find("<th>SSIM</th><td class=\"num\">&mdash;</td>"), std::string::npos);
+  // A case that did not run has no figures at all.
+  const std::size_t notRunAt = position(page, "<span class=\"name\">not-run</span>");
+  EXPECT_GT(page.find("<caption>Metrics</caption>", notRunAt), page.find("</section>", notRunAt));
+  EXPECT_EQ(page.find("<caption>&#xA7FB;LIP</caption>"), std::string::npos);  // no FLIP here
+}
+
+// With ꟻLIP, its figures get a table and its map a place beside the heatmap.
+TEST(HtmlReport, FlipFiguresAndMapAreShownWhenComputed) {
+  test::TempDir dir;
+  dir.write("flip.png", "png");
+  CaseResult c = named("c", Outcome::Pass);
+  compare::FlipFigures& f = c.metrics.emplace().flip.emplace();
+  f.mode = compare::FlipMode::Hdr;
+  f.ppd = 67.02f;
+  f.mean = 0.1234567;
+  f.weightedMedian = 0.25;
+  f.max = 0.75;
+  f.exposures = compare::FlipExposures{-2.5f, 1.25f, 4};
+  c.flip = "flip.png";
+  const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
+  EXPECT_NE(page.find("<caption>&#xA7FB;LIP</caption>"), std::string::npos);
+  EXPECT_NE(
+      page.find("<th>mode</th><td class=\"num\">HDR-FLIP, aces, 4 exposures -2.5 to 1.25</td>"),
+      std::string::npos);
+  EXPECT_NE(page.find("<th>mean</th><td class=\"num\">0.123457</td>"), std::string::npos);
+  EXPECT_NE(page.find("<figure class=\"flip-map\"><img src=\"flip.png\""), std::string::npos);
 }
 
 TEST(HtmlReport, ChecksShowValueLimitAndResult) {
@@ -161,7 +190,9 @@ TEST(HtmlReport, RelativeImagesArePercentEncodedAndGetSliderAndFlip) {
   CaseResult c = named("c", Outcome::Pass);
   c.imageA = "my pic#1.png";
   c.imageB = "b.png";
-  c.metrics = {{"width", 8}, {"height", 4}};
+  c.metrics = compare::Metrics{};
+  c.metrics->width = 8;
+  c.metrics->height = 4;
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
   EXPECT_NE(page.find("src=\"my%20pic%231.png\""), std::string::npos);
   EXPECT_NE(page.find("<figure class=\"slider\">"), std::string::npos);
@@ -217,16 +248,19 @@ TEST(HtmlReport, CaseResultFromCarriesEveryPart) {
   v.outcome = Outcome::Warn;
   Tolerance t;
   t.minPsnrDb = 45.0;
-  const CaseResult c = caseResultFrom("n", {{"psnr_db", 1.0}}, v, t,
-                                      {"a.png", "b.png", "h.png", "s.png", "software", "GL"});
+  compare::Metrics m;
+  m.all.psnrDb = 1.0;
+  const CaseResult c =
+      caseResultFrom("n", m, v, t, {"a.png", "b.png", "h.png", "s.png", "software", "GL", "f.png"});
   EXPECT_EQ(c.name, "n");
   EXPECT_EQ(c.verdict.outcome, Outcome::Warn);
   EXPECT_EQ(c.tolerance.minPsnrDb, 45.0);
-  EXPECT_EQ(c.metrics["psnr_db"], 1.0);
+  EXPECT_EQ(c.metrics->all.psnrDb, 1.0);
   EXPECT_EQ(c.imageA, "a.png");
   EXPECT_EQ(c.imageB, "b.png");
   EXPECT_EQ(c.heatmap, "h.png");
   EXPECT_EQ(c.signedHeatmap, "s.png");
+  EXPECT_EQ(c.flip, "f.png");
   EXPECT_EQ(c.labelA, "software");
   EXPECT_EQ(c.labelB, "GL");
   EXPECT_FALSE(c.failed());

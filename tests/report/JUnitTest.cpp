@@ -28,7 +28,7 @@ CaseResult differingCase(const std::string& name) {
   CaseResult r;
   r.name = name;
   r.tolerance = presetTolerance("exact");
-  r.metrics = c.toJson();
+  r.metrics = c.metrics;
   r.verdict = judge(c, a, b, r.tolerance);
   r.updateCommand = "phongdiff regress s.json --out o --case " + name + " --update";
   r.seconds = 0.25;
@@ -41,7 +41,7 @@ CaseResult passingCase(const std::string& name) {
   CaseResult r;
   r.name = name;
   r.tolerance = presetTolerance("exact");
-  r.metrics = c.toJson();
+  r.metrics = c.metrics;
   r.verdict = judge(c, a, a, r.tolerance);
   return r;
 }

@@ -1,10 +1,10 @@
 #pragma once
 // One compared case as the reports see it: the JUnit file, results.json and the HTML
 // report of check, compare --out and regress are all written from a list of these.
+#include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "phongdiff/compare/Metrics.hpp"
 #include "phongdiff/report/Tolerance.hpp"
 #include "phongdiff/report/Verdict.hpp"
 
@@ -14,9 +14,9 @@ struct CaseResult {
   std::string name;
   Verdict verdict;
   Tolerance tolerance;
-  nlohmann::json metrics;  // compare::Comparison::toJson(); null when the case did not run
-  // PNG files relative to the report's directory; "" when absent.
-  std::string imageA, imageB, heatmap, signedHeatmap;
+  std::optional<compare::Metrics> metrics;  // empty when the case did not run
+  // PNG files relative to the report's directory; "" when absent (flip: the ꟻLIP map).
+  std::string imageA, imageB, heatmap, signedHeatmap, flip;
   std::string labelA = "A", labelB = "B";
   std::string updateCommand;  // the command that rewrites this case's golden, or ""
   std::string error;          // the one-line fault when the case could not run, else ""

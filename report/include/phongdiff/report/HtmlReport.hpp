@@ -33,14 +33,16 @@ std::string htmlReport(const std::string& title, const std::vector<CaseResult>& 
 void writeHtmlReport(const std::string& path, const std::string& title,
                      const std::vector<CaseResult>& cases, const HtmlOptions& options = {});
 
-// The images of one case, relative to the report's directory ("" when absent).
+// The images of one case, relative to the report's directory ("" when absent); flip is the
+// ꟻLIP map, shown beside the heatmap.
 struct CaseImages {
   std::string a, b, heatmap, signedHeatmap;
   std::string labelA = "A", labelB = "B";
+  std::string flip = "";
 };
 
-// A case that ran: its metrics (compare::Comparison::toJson()), verdict and tolerance.
-CaseResult caseResultFrom(const std::string& name, const nlohmann::json& metrics,
+// A case that ran: its metrics, verdict and tolerance.
+CaseResult caseResultFrom(const std::string& name, const compare::Metrics& metrics,
                           const Verdict& verdict, const Tolerance& tolerance,
                           const CaseImages& images);
 

@@ -13,9 +13,8 @@ namespace phongdiff::report {
 // hold (all below 0x20 but tab, LF, CR) replaced by '?'.
 std::string xmlEscape(const std::string& text);
 
-// "PSNR 41.20 dB, max error 0.0392 at (10, 4), coverage mismatch 3 px" from
-// compare::Comparison::toJson(); "" for null.
-std::string figuresText(const nlohmann::json& metrics);
+// "PSNR 41.20 dB, max error 0.0392 at (10, 4), coverage mismatch 3 px", or "identical images".
+std::string figuresText(const compare::Metrics& metrics);
 
 // The failure message of a case: figures, the verdict's lines, the update command.
 std::string failureMessage(const CaseResult& r);

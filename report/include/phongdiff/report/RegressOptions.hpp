@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "phongdiff/compare/FlipOptions.hpp"
 #include "phongdiff/report/Goldens.hpp"
 #include "phongdiff/report/Shard.hpp"
 
@@ -25,6 +26,9 @@ struct RegressOptions {
   // The phongdiff executable (an absolute path) that command cases are given as
   // PHONGDIFF in their environment and as {phongdiff} in their template; "" for none.
   std::string executable;
+  // ꟻLIP for every case (--flip); a case whose tolerance has a ꟻLIP limit computes it anyway,
+  // with these options or the defaults. The golden is ꟻLIP's reference.
+  std::optional<compare::FlipOptions> flip;
 };
 
 }  // namespace phongdiff::report

@@ -3,6 +3,7 @@
 // only results.json records (the case, its golden, what happened to it).
 #include <string>
 
+#include "phongdiff/compare/PixelEncoding.hpp"
 #include "phongdiff/report/CaseResult.hpp"
 #include "phongdiff/report/SuiteCase.hpp"
 
@@ -16,6 +17,9 @@ struct RegressRecord {
   std::string description;        // what made the tested image (renderer description or command)
   std::string goldenDescription;  // what made the golden, from its metadata ("" if unknown)
   std::string command;            // the outside command as run (substituted), or ""
+  // How the tested image's values are encoded: linear for a render, the {out} file's for a
+  // command (an sRGB PNG, a linear EXR), for ꟻLIP.
+  compare::PixelEncoding testedEncoding = compare::PixelEncoding::Linear;
 };
 
 }  // namespace phongdiff::report

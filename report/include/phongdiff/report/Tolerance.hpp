@@ -41,7 +41,14 @@ struct Tolerance {
   std::optional<double> maxCoverageMismatch;  // a fraction of the covered pixels
   int edgeTolerancePx = 0;  // figures taken over the edge-tolerant pixels when > 0
 
-  // Every field by its JSON name (the suite file's "tolerance" object); unset -> null.
+  // ꟻLIP (compare::FlipFigures): its mean and its largest value; a comparison judged with
+  // either must have computed ꟻLIP (needsFlip()).
+  std::optional<double> maxFlipMean;
+  std::optional<double> maxFlipMax;
+  bool needsFlip() const { return maxFlipMean.has_value() || maxFlipMax.has_value(); }
+
+  // Every field by its JSON name (the suite file's "tolerance" object); unset -> null, but
+  // max_flip_mean and max_flip_max only when set (a tolerance without them keeps its bytes).
   nlohmann::json toJson() const;
   // A preset name (string) or an object of the fields above, optionally with "preset"
   // as its base. Throws core::InputError(where, ...) on an unknown name or key, a

@@ -1,0 +1,9 @@
+#pragma once
+// The HTML report's style sheet and script (report/assets/), embedded at build time by
+// report/cmake/EmbedAssets.cmake: the report stays one self-contained file.
+namespace phongdiff::report::assets {
+
+extern const char* const report_css;
+extern const char* const report_js;
+
+}  // namespace phongdiff::report::assets
