@@ -9,6 +9,7 @@ add_executable(phongdiff
   src/ExitCode.cpp
   src/ExplainCommand.cpp
   src/ExplainCommandLine.cpp
+  src/FlipOptionGroup.cpp
   src/FrameTimer.cpp
   src/MemoryOption.cpp
   src/OptionParsing.cpp

@@ -11,6 +11,7 @@
 #include "VerdictPrint.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/ComparisonSummary.hpp"
+#include "phongdiff/compare/FlipPictures.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/SignedHeatmap.hpp"
 #include "phongdiff/compare/Triptych.hpp"
@@ -33,6 +34,7 @@ CLI::App& CheckCommand::addTo(CLI::App& cli) {
       ->capture_default_str();
   tolerance_.addTo(cmd);
   pictures_.addTo(cmd);
+  flip_.addTo(cmd, false);
   memory_.addTo(cmd);
   return cmd;
 }
@@ -42,6 +44,7 @@ int CheckCommand::run() {
   render_.apply(args_.render);
   args_.tolerance = tolerance_.tolerance(report::Tolerance::checkDefault());
   args_.pictures = pictures_.options();
+  args_.flip = flip_.args(args_.tolerance.needsFlip()).options;
   return runCheck(args_);
 }
 
@@ -51,8 +54,8 @@ using scene::RendererKind;
 
 // The names check writes into its output directory (an earlier set may be replaced).
 const std::vector<std::string> kCheckOutputs = {
-    "software.exr", "software.png", "gl.exr",       "gl.png",      "oracle.exr",
-    "heatmap.png",  "summary.png",  "metrics.json", "report.html", "signed.png"};
+    "software.exr", "software.png", "gl.exr",      "gl.png",     "oracle.exr", "heatmap.png",
+    "summary.png",  "metrics.json", "report.html", "signed.png", "flip.png"};
 
 // The three renders and their comparisons.
 struct CheckRun {
@@ -67,8 +70,17 @@ CheckRun renderAndCompare(const scene::Scene& s, const CheckArgs& args) {
   CheckRun run;
   run.software = renderWith(RendererKind::Software, s, args.render);
   run.gl = renderWith(RendererKind::Gl, s, args.render);
-  run.comparison = compare::compare(run.software.image, run.gl.image,
-                                    {.edgeTolerancePx = args.tolerance.edgeTolerancePx});
+  std::optional<compare::FlipRequest> flip;
+  if (args.flip)  // the GL image is ꟻLIP's reference; both renders are linear
+    flip = compare::FlipRequest{*args.flip,
+                                compare::FlipReference::B,
+                                compare::PixelEncoding::Linear,
+                                compare::PixelEncoding::Linear,
+                                "the software image",
+                                "the GL image"};
+  run.comparison =
+      compare::compare(run.software.image, run.gl.image,
+                       {.edgeTolerancePx = args.tolerance.edgeTolerancePx, .flip = flip});
   // Ground truth for the model: which of the two is closer to it.
   run.oracle = renderWith(RendererKind::Oracle, s, args.render);
   // Only the figures against the oracle are printed: no SSIM.
@@ -100,6 +112,11 @@ void writePictures(core::OutputDirectory& out, const CheckRun& run, const CheckA
     compare::writeTriptych(path, run.software.image, run.gl.image, errors,
                            {"software", glLabel(args), "|software - GL|"}, args.pictures);
   });
+  if (run.comparison.flip)
+    out.write("flip.png", [&](const std::string& path) {
+      compare::writeFlipMap(path, *run.comparison.flip, *run.comparison.metrics.flip,
+                            args.pictures);
+    });
 }
 
 // "48.21 dB (max 0.0123)", or "equal".
@@ -157,9 +174,9 @@ void writeReport(core::OutputDirectory& out, const scene::Scene& s, const CheckR
                                  " shading, " + core::sizeText(s.image.width, s.image.height);
     report::writeHtmlReport(
         path, "phongdiff check: " + s.name,
-        {report::caseResultFrom(
-            caseName, run.comparison.metrics, v, args.tolerance,
-            {"software.png", "gl.png", "heatmap.png", "signed.png", "software", glLabel(args)})});
+        {report::caseResultFrom(caseName, run.comparison.metrics, v, args.tolerance,
+                                {"software.png", "gl.png", "heatmap.png", "signed.png", "software",
+                                 glLabel(args), run.comparison.flip ? "flip.png" : ""})});
   });
 }
 

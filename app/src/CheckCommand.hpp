@@ -2,14 +2,17 @@
 // `phongdiff check [SCENE]`: software and GL render the scene, are compared and judged,
 // with the oracle as the model's ground truth; the set of pictures, metrics.json and
 // report.html in one output directory (docs/cli.md).
+#include <optional>
 #include <string>
 
 #include "Command.hpp"
+#include "FlipOptionGroup.hpp"
 #include "MemoryOption.hpp"
 #include "PictureOptionGroup.hpp"
 #include "RenderArgs.hpp"
 #include "RenderOptionGroup.hpp"
 #include "ToleranceOptionGroup.hpp"
+#include "phongdiff/compare/FlipOptions.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/report/Tolerance.hpp"
 
@@ -19,7 +22,8 @@ struct CheckArgs {
   RenderArgs render;  // renderer and output fields unused
   std::string outDir = "phongdiff-check";
   report::Tolerance tolerance;
-  compare::HeatmapOptions pictures;  // of heatmap.png and summary.png
+  compare::HeatmapOptions pictures;          // of heatmap.png and summary.png
+  std::optional<compare::FlipOptions> flip;  // --flip: the GL image is ꟻLIP's reference
 };
 
 class CheckCommand final : public Command {
@@ -32,6 +36,7 @@ class CheckCommand final : public Command {
   RenderOptionGroup render_;
   ToleranceOptionGroup tolerance_;
   PictureOptionGroup pictures_;
+  FlipOptionGroup flip_;
   MemoryOption memory_;
 };
 

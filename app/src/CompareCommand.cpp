@@ -17,7 +17,10 @@
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ComparisonPictures.hpp"
 #include "phongdiff/compare/ComparisonSummary.hpp"
+#include "phongdiff/compare/Flip.hpp"
+#include "phongdiff/compare/FlipPictures.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/compare/PixelEncoding.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
@@ -47,6 +50,7 @@ CLI::App& CompareCommand::addTo(CLI::App& cli) {
   cmd.add_option("--out", args_.outDir,
                  "write the picture set and comparison.json into DIR (replaced as a whole)");
   pictures_.addTo(cmd);
+  flip_.addTo(cmd, true);
   memory_.addTo(cmd);
   return cmd;
 }
@@ -55,6 +59,7 @@ int CompareCommand::run() {
   memory_.apply();
   args_.tolerance = tolerance_.tolerance({});  // without limits: only reports
   args_.pictures = pictures_.options();
+  args_.flip = flip_.args(args_.tolerance.needsFlip());
   args_.reference = reference_.reference(args_.b);
   return runCompare(args_);
 }
@@ -68,8 +73,10 @@ constexpr const char* kComparisonJson = "comparison.json";
 std::optional<core::OutputDirectory> prepareOutputs(const CompareArgs& args) {
   if (!args.heatmap.empty()) checkOutputFile(args.heatmap, {".png"});
   if (!args.json.empty()) checkOutputFile(args.json, {".json"});
+  if (!args.flip.map.empty()) checkOutputFile(args.flip.map, {".png"});
+  if (!args.flip.values.empty()) checkOutputFile(args.flip.values, {".exr"});
   const std::string sceneFile = args.reference ? args.reference->scene : "";
-  for (const std::string& out : {args.heatmap, args.json})
+  for (const std::string& out : {args.heatmap, args.json, args.flip.map, args.flip.values})
     if (!out.empty()) checkNotAnInput(out, {args.a, args.b, sceneFile, args.mask});
   if (args.outDir.empty()) return std::nullopt;
   // The set replaces the directory: it must not take an input with it.
@@ -98,6 +105,24 @@ ImagePair readPair(const CompareArgs& args, bool floats) {
   return p;
 }
 
+// ꟻLIP of the pair when asked for: A is its reference; each file's encoding from its bytes,
+// a rendered B linear.
+std::optional<compare::FlipRequest> flipRequest(const CompareArgs& args, const ImagePair& p) {
+  if (!args.flip.options) return std::nullopt;
+  const core::Image& a = p.in.a;
+  core::MemoryBudget::require(
+      compare::imageNeed(a.width, a.height) * 2 + compare::comparisonNeed(a.width, a.height) +
+          compare::flipNeed(a.width, a.height, args.flip.options->ppd),
+      "comparing two " + core::sizeText(a.width, a.height) + " images with ꟻLIP");
+  return compare::FlipRequest{
+      *args.flip.options,
+      compare::FlipReference::A,
+      compare::pixelEncodingOf(args.a),
+      args.reference ? compare::PixelEncoding::Linear : compare::pixelEncodingOf(args.b),
+      args.a,
+      p.bName};
+}
+
 compare::Comparison comparePair(const CompareArgs& args, ImagePair& p, bool pictures) {
   const core::Image& a = p.in.a;
   core::MemoryBudget::require(compare::imageNeed(a.width, a.height) +
@@ -111,7 +136,8 @@ compare::Comparison comparePair(const CompareArgs& args, ImagePair& p, bool pict
   compare::Comparison c = p.in.compareWith({.edgeTolerancePx = args.tolerance.edgeTolerancePx,
                                             .overThreshold = args.overThreshold,
                                             .mask = mask ? &*mask : nullptr,
-                                            .ignoreAa = args.ignoreAa});
+                                            .ignoreAa = args.ignoreAa,
+                                            .flip = flipRequest(args, p)});
   p.in.bytesA.reset();
   p.in.bytesB.reset();
   return c;
@@ -177,6 +203,9 @@ int runCompare(const CompareArgs& args) {
   // costs less than fresh memory (docs/compare-speed.md).
   if (!outDir) p.in.a = p.in.b = core::Image{};
   if (!args.heatmap.empty()) compare::writeHeatmap(args.heatmap, c.errors, args.pictures);
+  if (!args.flip.map.empty())
+    compare::writeFlipMap(args.flip.map, *c.flip, *c.metrics.flip, args.pictures);
+  if (!args.flip.values.empty()) compare::writeFlipValues(args.flip.values, *c.flip);
   if (outDir) writeOutDir(*outDir, args, p, c, v, j);
   return code;
 }

@@ -6,6 +6,7 @@
 
 #include "Command.hpp"
 #include "CompareSceneOptions.hpp"
+#include "FlipOptionGroup.hpp"
 #include "MemoryOption.hpp"
 #include "PictureOptionGroup.hpp"
 #include "RenderArgs.hpp"
@@ -27,6 +28,7 @@ struct CompareArgs {
   report::Tolerance tolerance;       // what the comparison must meet (docs/verdicts.md)
   std::string outDir;                // --out: the picture set (compare::writeComparisonPictures)
   compare::HeatmapOptions pictures;  // --colormap, --scale, --crop, --zoom
+  FlipArgs flip;                     // --flip and its options: A is ꟻLIP's reference
 };
 
 class CompareCommand final : public Command {
@@ -39,6 +41,7 @@ class CompareCommand final : public Command {
   CompareSceneOptions reference_;
   ToleranceOptionGroup tolerance_;
   PictureOptionGroup pictures_;
+  FlipOptionGroup flip_;
   MemoryOption memory_;
 };
 

@@ -26,12 +26,14 @@ CLI::App& RegressCommand::addTo(CLI::App& cli) {
   cmd.add_option("--shard", args_.shard,
                  "run case k when k mod N = I (I/N, I from 0), for a CI matrix");
   cmd.add_option("--case", args_.caseName, "run only this case");
+  flip_.addTo(cmd, false);
   memory_.addTo(cmd);
   return cmd;
 }
 
 int RegressCommand::run() {
   memory_.apply();
+  args_.flip = flip_.args(false).options;
   return runRegress(args_, program_);
 }
 
@@ -60,6 +62,7 @@ int runRegress(const RegressArgs& args, const std::string& program) {
                                   : report::GoldenUpdate::None;
   if (!args.shard.empty()) o.shard = report::Shard::parse(args.shard);
   o.caseName = args.caseName;
+  o.flip = args.flip;
   o.version = PHONGDIFF_VERSION;
   // The command that accepts one case's image, as this program was started.
   o.updateCommand = [program, suite = args.suite, out = args.out](const std::string& name) {

@@ -1,10 +1,13 @@
 #pragma once
 // `phongdiff regress SUITE` (docs/regress.md): the options, then report::runRegress with
 // the renderers of renderers::makeRenderer.
+#include <optional>
 #include <string>
 
 #include "Command.hpp"
+#include "FlipOptionGroup.hpp"
 #include "MemoryOption.hpp"
+#include "phongdiff/compare/FlipOptions.hpp"
 
 namespace phongdiff::app {
 
@@ -15,6 +18,7 @@ struct RegressArgs {
   bool updateMissing = false;
   std::string shard;  // "I/N" or ""
   std::string caseName;
+  std::optional<compare::FlipOptions> flip;  // --flip and its options: ꟻLIP for every case
 };
 
 class RegressCommand final : public Command {
@@ -27,6 +31,7 @@ class RegressCommand final : public Command {
  private:
   std::string program_;
   RegressArgs args_;
+  FlipOptionGroup flip_;
   MemoryOption memory_;
 };
 

@@ -88,6 +88,10 @@ void ToleranceOptionGroup::addTo(CLI::App& cmd) {
         "fail (exit 1) above this fraction of covered pixels with differing coverage");
   field("--edge-tolerance", edgeTolerancePx_, "edge_tolerance_px",
         "exclude pixels within PX of a coverage edge from the thresholds");
+  field("--max-flip-mean", maxFlipMean_, "max_flip_mean",
+        "fail (exit 1) above this mean FLIP error (computes FLIP)");
+  field("--max-flip-max", maxFlipMax_, "max_flip_max",
+        "fail (exit 1) above this largest FLIP error (computes FLIP)");
 }
 
 report::Tolerance ToleranceOptionGroup::tolerance(const report::Tolerance& fallback) const {
@@ -105,6 +109,8 @@ report::Tolerance ToleranceOptionGroup::tolerance(const report::Tolerance& fallb
   if (maxError_) t.maxError = maxError_;
   if (maxCoverageMismatch_) t.maxCoverageMismatch = maxCoverageMismatch_;
   if (edgeTolerancePx_) t.edgeTolerancePx = *edgeTolerancePx_;
+  if (maxFlipMean_) t.maxFlipMean = maxFlipMean_;
+  if (maxFlipMax_) t.maxFlipMax = maxFlipMax_;
   return t;
 }
 

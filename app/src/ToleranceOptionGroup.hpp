@@ -21,7 +21,7 @@ class ToleranceOptionGroup {
  private:
   std::string preset_;
   std::optional<double> fail_, failpercent_, hardfail_, warn_, warnpercent_, badThreshold_,
-      positionThreshold_, minPsnrDb_, maxError_, maxCoverageMismatch_;
+      positionThreshold_, minPsnrDb_, maxError_, maxCoverageMismatch_, maxFlipMean_, maxFlipMax_;
   std::optional<long> maxBadPixels_;
   std::optional<int> positionRadius_, edgeTolerancePx_;
 };

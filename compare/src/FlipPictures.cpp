@@ -41,7 +41,7 @@ void drawFlipPanel(cv::Mat& out, const HeatmapLayout& l, const FlipFigures& f, b
   legendText(out, "FLIP", x0 + 14, 22, 0.6);
   std::string mode = f.mode == FlipMode::Hdr ? std::string("HDR, ") + toneMapperName(f.toneMapper)
                                              : std::string("LDR");
-  legendText(out, mode + core::formatText(", %.1f ppd", static_cast<double>(f.ppd)), x0 + 14, 42,
+  legendText(out, mode + core::formatText(", %.4g ppd", static_cast<double>(f.ppd)), x0 + 14, 42,
              0.4);
   legendText(out, "mean " + formatTick(f.mean) + ", max " + formatTick(f.max), x0 + 14, 58, 0.4);
   int top = 76;
