@@ -113,3 +113,7 @@ ratioTo() {  # FORMAT NAME...: phongdiff's median wall over the fastest named to
 echo
 echo "EXR: phongdiff / the faster of idiff and ImageMagick: $(ratioTo exr idiff "ImageMagick compare -metric PSNR") (goal <= 0.5)"
 echo "PNG: phongdiff / odiff: $(ratioTo png odiff) (goal <= 1.0)"
+# The ꟻLIP reference as a peer when it is given (FLIP=path) or installed as `flip`: its rows
+# are printed by scripts/compare-speed-flip.sh (docs/compare-speed.md, "ꟻLIP").
+flip_tool=${FLIP:-$(command -v flip || true)}
+if [[ -n $flip_tool ]]; then "$root/scripts/compare-speed-flip.sh" "$flip_tool" "$build" "$out"; fi
