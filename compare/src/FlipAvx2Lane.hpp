@@ -15,54 +15,64 @@ namespace phongdiff::compare {
 namespace {
 
 // One value per lane; a float stands for the same value in every lane.
-struct Float8x {
+struct Float8Value {
   __m256 v;
-  Float8x() = default;
-  Float8x(float x) : v(_mm256_set1_ps(x)) {}  // NOLINT: a uniform value in every lane
-  explicit Float8x(__m256 x) : v(x) {}
+  Float8Value() = default;
+  Float8Value(float x) : v(_mm256_set1_ps(x)) {}  // NOLINT: a uniform value in every lane
+  explicit Float8Value(__m256 x) : v(x) {}
 };
-inline Float8x operator+(Float8x a, Float8x b) {
-  return Float8x(_mm256_add_ps(a.v, b.v));
+inline Float8Value operator+(Float8Value a, Float8Value b) {
+  return Float8Value(_mm256_add_ps(a.v, b.v));
 }
-inline Float8x operator-(Float8x a, Float8x b) {
-  return Float8x(_mm256_sub_ps(a.v, b.v));
+inline Float8Value operator-(Float8Value a, Float8Value b) {
+  return Float8Value(_mm256_sub_ps(a.v, b.v));
 }
-inline Float8x operator*(Float8x a, Float8x b) {
-  return Float8x(_mm256_mul_ps(a.v, b.v));
+inline Float8Value operator*(Float8Value a, Float8Value b) {
+  return Float8Value(_mm256_mul_ps(a.v, b.v));
 }
-inline Float8x operator/(Float8x a, Float8x b) {
-  return Float8x(_mm256_div_ps(a.v, b.v));
+inline Float8Value operator/(Float8Value a, Float8Value b) {
+  return Float8Value(_mm256_div_ps(a.v, b.v));
 }
 
-struct Mask8x {
+struct Float8Mask {
   __m256 m;  // all bits set where the condition holds
 };
 
 struct Avx2Lane {
-  using Value = Float8x;
-  using Mask = Mask8x;
+  using Value = Float8Value;
+  using Mask = Float8Mask;
   static constexpr int kWidth = 8;
-  static Float8x load(const float* p) { return Float8x(_mm256_loadu_ps(p)); }
-  static void store(float* p, Float8x x) { _mm256_storeu_ps(p, x.v); }
+  static Float8Value load(const float* p) { return Float8Value(_mm256_loadu_ps(p)); }
+  static void store(float* p, Float8Value x) { _mm256_storeu_ps(p, x.v); }
   // a * b + c with two roundings, as the scalar lane (and the reference's a += w * x): the
   // filtered values are the scalar kernel's bits, so two images equal in a neighbourhood
   // filter to equal values. (A fused multiply-add would not be faster here: a Zen 4 core
   // issues two multiplies and two adds a cycle.)
-  static Float8x mulAdd(Float8x a, Float8x b, Float8x c) {
-    return Float8x(_mm256_add_ps(_mm256_mul_ps(a.v, b.v), c.v));
+  static Float8Value mulAdd(Float8Value a, Float8Value b, Float8Value c) {
+    return Float8Value(_mm256_add_ps(_mm256_mul_ps(a.v, b.v), c.v));
   }
   // maxps(x, y) is x > y ? x : y, minps(y, x) is y < x ? y : x: the scalar lane's rules, NaN
   // included.
-  static Float8x max(Float8x x, Float8x y) { return Float8x(_mm256_max_ps(x.v, y.v)); }
-  static Float8x min(Float8x x, Float8x y) { return Float8x(_mm256_min_ps(y.v, x.v)); }
-  static Float8x abs(Float8x x) { return Float8x(_mm256_andnot_ps(_mm256_set1_ps(-0.0f), x.v)); }
-  static Float8x sqrt(Float8x x) { return Float8x(_mm256_sqrt_ps(x.v)); }
-  static Mask8x less(Float8x x, Float8x y) { return {_mm256_cmp_ps(x.v, y.v, _CMP_LT_OQ)}; }
-  static Mask8x greater(Float8x x, Float8x y) { return {_mm256_cmp_ps(x.v, y.v, _CMP_GT_OQ)}; }
-  static Float8x select(Mask8x m, Float8x a, Float8x b) {
-    return Float8x(_mm256_blendv_ps(b.v, a.v, m.m));
+  static Float8Value max(Float8Value x, Float8Value y) {
+    return Float8Value(_mm256_max_ps(x.v, y.v));
   }
-  static Float8x pow(Float8x x, Float8x y) { return Float8x(powPs(x.v, y.v)); }
+  static Float8Value min(Float8Value x, Float8Value y) {
+    return Float8Value(_mm256_min_ps(y.v, x.v));
+  }
+  static Float8Value abs(Float8Value x) {
+    return Float8Value(_mm256_andnot_ps(_mm256_set1_ps(-0.0f), x.v));
+  }
+  static Float8Value sqrt(Float8Value x) { return Float8Value(_mm256_sqrt_ps(x.v)); }
+  static Float8Mask less(Float8Value x, Float8Value y) {
+    return {_mm256_cmp_ps(x.v, y.v, _CMP_LT_OQ)};
+  }
+  static Float8Mask greater(Float8Value x, Float8Value y) {
+    return {_mm256_cmp_ps(x.v, y.v, _CMP_GT_OQ)};
+  }
+  static Float8Value select(Float8Mask m, Float8Value a, Float8Value b) {
+    return Float8Value(_mm256_blendv_ps(b.v, a.v, m.m));
+  }
+  static Float8Value pow(Float8Value x, Float8Value y) { return Float8Value(powPs(x.v, y.v)); }
 
   // log2 of a positive normal x: x = m 2^e with m in [sqrt(1/2), sqrt(2)), ln m by the series
   // of 2 atanh((m - 1) / (m + 1)) to the ninth power (|t| <= 0.1716: error below 2e-9).
