@@ -27,6 +27,7 @@ CLI::App& RegressCommand::addTo(CLI::App& cli) {
                  "run case k when k mod N = I (I/N, I from 0), for a CI matrix");
   cmd.add_option("--case", args_.caseName, "run only this case");
   gl_.addTo(cmd);
+  flip_.addTo(cmd, false);
   memory_.addTo(cmd);
   return cmd;
 }
@@ -34,6 +35,7 @@ CLI::App& RegressCommand::addTo(CLI::App& cli) {
 int RegressCommand::run() {
   memory_.apply();
   args_.gl = gl_.apply();
+  args_.flip = flip_.args(false).options;
   return runRegress(args_, program_);
 }
 
@@ -62,6 +64,7 @@ int runRegress(const RegressArgs& args, const std::string& program) {
                                   : report::GoldenUpdate::None;
   if (!args.shard.empty()) o.shard = report::Shard::parse(args.shard);
   o.caseName = args.caseName;
+  o.flip = args.flip;
   o.version = PHONGDIFF_VERSION;
   // The command that accepts one case's image, as this program was started.
   // The GL options too, so that the golden is drawn where this run drew.

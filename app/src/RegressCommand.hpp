@@ -1,11 +1,14 @@
 #pragma once
 // `phongdiff regress SUITE` (docs/regress.md): the options, then report::runRegress with
 // the renderers of renderers::makeRenderer.
+#include <optional>
 #include <string>
 
 #include "Command.hpp"
 #include "GlOptionGroup.hpp"
+#include "FlipOptionGroup.hpp"
 #include "MemoryOption.hpp"
+#include "phongdiff/compare/FlipOptions.hpp"
 
 namespace phongdiff::app {
 
@@ -17,6 +20,7 @@ struct RegressArgs {
   std::string shard;  // "I/N" or ""
   std::string caseName;
   gl_reference::GlOptions gl;  // where the GL cases run (--gl-platform, --gl-device)
+  std::optional<compare::FlipOptions> flip;  // --flip and its options: ꟻLIP for every case
 };
 
 class RegressCommand final : public Command {
@@ -30,6 +34,7 @@ class RegressCommand final : public Command {
   std::string program_;
   RegressArgs args_;
   GlOptionGroup gl_;
+  FlipOptionGroup flip_;
   MemoryOption memory_;
 };
 

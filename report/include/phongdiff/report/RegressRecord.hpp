@@ -3,6 +3,7 @@
 // only results.json records (the case, its golden, what happened to it).
 #include <string>
 
+#include "phongdiff/compare/PixelEncoding.hpp"
 #include "phongdiff/report/CaseResult.hpp"
 #include "phongdiff/report/Provenance.hpp"
 #include "phongdiff/report/SuiteCase.hpp"
@@ -19,6 +20,9 @@ struct RegressRecord {
   ProvenanceKeys provenance;      // the tested image's renderer's (GL: platform, device)
   ProvenanceKeys goldenProvenance;  // the golden's, from its metadata
   std::string command;              // the outside command as run (substituted), or ""
+  // How the tested image's values are encoded: linear for a render, the {out} file's for a
+  // command (an sRGB PNG, a linear EXR), for ꟻLIP.
+  compare::PixelEncoding testedEncoding = compare::PixelEncoding::Linear;
 };
 
 }  // namespace phongdiff::report
