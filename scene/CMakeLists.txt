@@ -11,10 +11,13 @@ configure_file(src/DefaultSceneText.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated
   @ONLY)
 
 add_library(phongdiff_scene
+  src/AssimpChecks.cpp
   src/AssimpImport.cpp
   src/Bounds.cpp
   src/Camera.cpp
+  src/GltfImport.cpp
   src/ImageSize.cpp
+  src/ImportSummary.cpp
   src/JsonNode.cpp
   src/JsonText.cpp
   src/MeshImport.cpp
@@ -25,10 +28,13 @@ add_library(phongdiff_scene
   src/PlyReader.cpp
   src/PainterOrder.cpp
   src/RenderOptionWords.cpp
+  src/PolygonTriangulator.cpp
   src/PreparedFrame.cpp
   src/Primitives.cpp
   src/ScalarLaneRules.cpp
   src/SceneLoader.cpp
+  src/StlReader.cpp
+  src/TextEncoding.cpp
   src/Transform.cpp
   src/SceneFrame.cpp
   src/VertexNormals.cpp

@@ -15,6 +15,7 @@
 
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/scene/TextEncoding.hpp"
 
 namespace phongdiff::scene {
 
@@ -82,24 +83,77 @@ void mergeIdenticalPositions(Mesh& mesh) {
   for (glm::uvec3& t : mesh.triangles) t = glm::uvec3(remap[t.x], remap[t.y], remap[t.z]);
 }
 
-Mesh importMesh(const std::string& path) {
+namespace {
+
+std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  Mesh mesh;
+  return ext;
+}
+
+// The one part of a format without parts: named after the file.
+MeshFile onePart(const std::string& path, Mesh mesh, ImportSummary summary) {
+  MeshFile file;
+  file.parts.push_back({std::filesystem::path(path).stem().string(), std::move(mesh)});
+  file.summary = std::move(summary);
+  return file;
+}
+
+}  // namespace
+
+bool isMeshFile(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl" || ext == ".gltf" ||
+         ext == ".glb";
+}
+
+MeshFile readMeshFile(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  ImportSummary summary;
+  MeshFile file;
   if (ext == ".obj") {
-    mesh = parseObj(readTextFile(path), path);
+    Mesh mesh = parseObj(readText(path), path, summary);
+    file = onePart(path, std::move(mesh), std::move(summary));
   } else if (ext == ".off") {
-    mesh = parseOff(readTextFile(path), path);
+    Mesh mesh = parseOff(readText(path), path, summary);
+    file = onePart(path, std::move(mesh), std::move(summary));
   } else if (ext == ".ply" || ext == ".stl") {
-    mesh = importWithAssimp(path);
+    Mesh mesh = importWithAssimp(path, summary);
+    file = onePart(path, std::move(mesh), std::move(summary));
+  } else if (ext == ".gltf" || ext == ".glb") {
+    file = importGltf(path);
   } else {
-    throw core::InputError(path, "",
-                           "unknown mesh format '" + ext + "' (expected .obj, .off, .ply or .stl)");
+    throw core::InputError(
+        path, "",
+        "unknown mesh format '" + ext + "' (expected .obj, .off, .ply, .stl, .gltf or .glb)");
   }
-  if (mesh.triangles.empty())
+  std::size_t triangles = 0;
+  for (const MeshPart& part : file.parts) triangles += part.mesh.triangles.size();
+  if (triangles == 0)
     throw core::InputError(path, "", "expected at least one triangle, found none");
-  return mesh;
+  return file;
+}
+
+Mesh importMesh(const std::string& path) {
+  MeshFile file = readMeshFile(path);
+  if (file.parts.size() == 1) return std::move(file.parts.front().mesh);
+  Mesh all;
+  bool anyColor = false;
+  for (const MeshPart& part : file.parts) anyColor = anyColor || !part.mesh.colors.empty();
+  for (const MeshPart& part : file.parts) {
+    const auto first = static_cast<unsigned>(all.positions.size());
+    all.positions.insert(all.positions.end(), part.mesh.positions.begin(),
+                         part.mesh.positions.end());
+    if (anyColor) {
+      if (part.mesh.colors.empty())
+        all.colors.resize(all.positions.size(), glm::dvec3(1.0));
+      else
+        all.colors.insert(all.colors.end(), part.mesh.colors.begin(), part.mesh.colors.end());
+    }
+    for (const glm::uvec3 t : part.mesh.triangles) all.triangles.push_back(t + first);
+  }
+  return all;
 }
 
 }  // namespace phongdiff::scene

@@ -7,6 +7,7 @@
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "phongdiff/scene/PolygonTriangulator.hpp"
 
 namespace phongdiff::scene {
 
@@ -53,21 +54,29 @@ unsigned cornerIndex(std::string_view corner, std::size_t vertexCount, const std
 // OBJ has no counts to check, but its mesh is bounded by the file: the densest
 // statements are "v 0 0 0\n" (8 bytes: a position, which a growing vector may hold
 // twice, a colour and a normal: (48 + 24 + 24) / 8 = 12 bytes per byte) and a polygon's
-// further corners (2 bytes each: a 12-byte triangle, held up to twice: 12 per byte).
-constexpr std::uint64_t kMeshBytesPerFileByte = 12;
+// further corners (2 bytes each: a 12-byte triangle, held up to twice: 12 per byte), and
+// while the largest polygon is triangulated its corners and their scratch (32 bytes per
+// corner: 16 per byte) besides.
+constexpr std::uint64_t kMeshBytesPerFileByte = 28;
 
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& file) {
+  ImportSummary summary;
+  return parseObj(text, file, summary);
+}
+
+Mesh parseObj(std::string_view text, const std::string& file, ImportSummary& summary) {
   core::MemoryBudget::require(core::MemoryBudget::product(text.size(), kMeshBytesPerFileByte),
                               "the mesh of a " + std::to_string(text.size()) +
-                                  "-byte OBJ (at most 12 bytes per byte of file)",
+                                  "-byte OBJ (at most 28 bytes per byte of file)",
                               file);
   Mesh mesh;
   bool anyColor = false;
   detail::TextLines lines(text);
   std::string_view line;
   std::vector<unsigned> corners;
+  PolygonTriangulator triangulator;
   while (lines.next(line)) {
     const std::string_view keyword = nextToken(line);
     if (keyword == "v") {
@@ -104,10 +113,13 @@ Mesh parseObj(std::string_view text, const std::string& file) {
         throw core::InputError(
             file, lines.place(),
             "expected at least 3 vertices after 'f', got " + std::to_string(corners.size()));
-      for (std::size_t k = 1; k + 1 < corners.size(); ++k)  // fan around the first corner
-        mesh.triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
+      triangulator.triangulate(mesh.positions, corners, mesh.triangles, summary);
+    } else if (keyword == "p") {
+      ++summary.points;
+    } else if (keyword == "l") {
+      ++summary.lines;
     }
-    // vt, vn, o, g, s, usemtl, mtllib, l, p, ...: not part of what we render.
+    // vt, vn, o, g, s, usemtl, mtllib, ...: not part of what we render.
   }
   if (anyColor) mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
   return mesh;

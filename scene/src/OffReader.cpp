@@ -7,6 +7,7 @@
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "phongdiff/scene/PolygonTriangulator.hpp"
 
 namespace phongdiff::scene {
 
@@ -78,6 +79,11 @@ void checkHeaderCounts(std::int64_t nv, std::int64_t nf, std::size_t fileBytes,
 }  // namespace
 
 Mesh parseOff(std::string_view text, const std::string& file) {
+  ImportSummary summary;
+  return parseOff(text, file, summary);
+}
+
+Mesh parseOff(std::string_view text, const std::string& file, ImportSummary& summary) {
   detail::TextLines lines(text);
   std::string_view line;
   if (!nextContentLine(lines, line))
@@ -139,6 +145,7 @@ Mesh parseOff(std::string_view text, const std::string& file) {
     }
   }
   std::vector<unsigned> idx;
+  PolygonTriangulator triangulator;
   for (std::int64_t i = 0; i < *nf; ++i) {
     if (!nextContentLine(lines, line))
       throw core::InputError(
@@ -162,8 +169,7 @@ Mesh parseOff(std::string_view text, const std::string& file) {
       idx.push_back(static_cast<unsigned>(*j));
     }
     // Anything after the indices is a face colour, which we do not use.
-    for (std::size_t c = 1; c + 1 < idx.size(); ++c)
-      mesh.triangles.emplace_back(idx[0], idx[c], idx[c + 1]);
+    triangulator.triangulate(mesh.positions, idx, mesh.triangles, summary);
   }
   if (anyColor) mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
   return mesh;

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "phongdiff/scene/ImportSummary.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
 namespace phongdiff::scene::detail {
@@ -53,7 +54,9 @@ struct PlyLayout {
 // count is walked. Throws InputError naming `path`, the place and what was expected.
 PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path);
 
-// The mesh of `bytes` (the whole file) laid out as `layout`, returned by checkPlyHeader.
-Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::string& path);
+// The mesh of `bytes` (the whole file) laid out as `layout`, returned by checkPlyHeader;
+// polygons triangulated, points, lines and degenerate faces counted in `summary`.
+Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::string& path,
+                 ImportSummary& summary);
 
 }  // namespace phongdiff::scene::detail

@@ -12,6 +12,7 @@
 #include "TextLines.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "phongdiff/scene/PolygonTriangulator.hpp"
 
 namespace phongdiff::scene::detail {
 
@@ -169,9 +170,16 @@ void addVertex(Mesh& mesh, const Roles& r, const PlyElement& e, const Instance& 
   mesh.colors.push_back(c);
 }
 
+// The vertex positions are all read by now: 'vertex' is the first element.
 void addFace(Mesh& mesh, const std::vector<double>& items, std::uint64_t f, std::uint64_t vertices,
-             const std::string& path) {
-  if (items.size() < 3) return;  // points and lines are of no use to a triangle renderer
+             const std::string& path, PolygonTriangulator& triangulator, ImportSummary& summary) {
+  // Points and lines are of no use to a triangle renderer: counted, not drawn.
+  if (items.size() < 3) {
+    if (items.size() == 2) ++summary.lines;
+    if (items.size() == 1) ++summary.points;
+    if (items.empty()) ++summary.degenerate;
+    return;
+  }
   std::vector<unsigned> idx(items.size());
   for (std::size_t k = 0; k < items.size(); ++k) {
     // Negative indices read as 32-bit unsigned, as assimp reported them.
@@ -184,13 +192,13 @@ void addFace(Mesh& mesh, const std::vector<double>& items, std::uint64_t f, std:
                                  std::to_string(vertices) + ")");
     idx[k] = static_cast<unsigned>(u);
   }
-  for (std::size_t c = 1; c + 1 < idx.size(); ++c)
-    mesh.triangles.emplace_back(idx[0], idx[c], idx[c + 1]);
+  triangulator.triangulate(mesh.positions, idx, mesh.triangles, summary);
 }
 
 }  // namespace
 
-Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::string& path) {
+Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::string& path,
+                 ImportSummary& summary) {
   const PlyElement& vertex = layout.elements.front();  // checked: 'vertex' comes first
   Roles r;
   for (int k = 0; k < 3; ++k) {
@@ -211,6 +219,7 @@ Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::str
   AsciiBody text(bytes, layout.bodyStart, layout.bodyLine, path);
   Mesh mesh;
   std::uint64_t faces = 0;
+  PolygonTriangulator triangulator;
   for (std::size_t ei = 0; ei < layout.elements.size(); ++ei) {
     const PlyElement& e = layout.elements[ei];
     int indices = -1;
@@ -228,8 +237,10 @@ Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::str
       else
         text.read(e, i, in);
       if (ei == 0) addVertex(mesh, r, e, in, i, path);
-      if (indices >= 0) addFace(mesh, in.lists[indices], faces++, vertex.count, path);
+      if (indices >= 0)
+        addFace(mesh, in.lists[indices], faces++, vertex.count, path, triangulator, summary);
     }
+    if (e.name == "edge") summary.lines += e.count;
   }
   if (!colored) mergeIdenticalPositions(mesh);
   return mesh;
@@ -240,7 +251,12 @@ Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::str
 namespace phongdiff::scene {
 
 Mesh parsePly(std::string_view bytes, const std::string& file) {
-  return detail::readPlyBody(detail::checkPlyHeader(bytes, file), bytes, file);
+  ImportSummary summary;
+  return parsePly(bytes, file, summary);
+}
+
+Mesh parsePly(std::string_view bytes, const std::string& file, ImportSummary& summary) {
+  return detail::readPlyBody(detail::checkPlyHeader(bytes, file), bytes, file, summary);
 }
 
 }  // namespace phongdiff::scene

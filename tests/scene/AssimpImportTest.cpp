@@ -109,11 +109,11 @@ std::string importError(const std::string& path) {
   return "";
 }
 
-TEST(AssimpImport, AssimpErrorIsPrefixedWithTheFile) {
+TEST(AssimpImport, CutAsciiStlNamesItsLastLine) {
   const phongdiff::test::TempDir dir;
   const std::string stl =
       dir.write("cut.stl", "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n");
-  EXPECT_THAT(importError(stl), StartsWith(stl + ": assimp: "));
+  EXPECT_EQ(importError(stl), stl + ": line 5: expected 'vertex' or 'endloop', file ends");
   const std::string tiny = dir.write("tiny.stl", "xyz");
   EXPECT_EQ(importError(tiny), tiny +
                                    ": file has 3 bytes; expected an ASCII STL starting with "

@@ -8,6 +8,8 @@ phongdiff_test(scene_tests
   PhongModelLanesTest.cpp
   PhongModelTest.cpp
   PlyReaderTest.cpp
+  PolygonCoverage.cpp
+  PolygonTriangulatorTest.cpp
   PreparedFrameTest.cpp
   PrimitivesTest.cpp
   SceneLoaderErrorsTest.cpp

@@ -188,19 +188,19 @@ TEST(ObjReader, H3LoadsWithColoursAndItsTopology) {
 
 TEST(ObjReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
   const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";  // 32 bytes
-  core::MemoryBudget::setLimit(383);
+  core::MemoryBudget::setLimit(895);
   std::string error;
   try {
     parseObj(text, "t.obj");
   } catch (const core::InputError& e) {
     error = e.what();
   }
-  core::MemoryBudget::setLimit(384);  // 32 x 12 bytes fit
+  core::MemoryBudget::setLimit(896);  // 32 x 28 bytes fit
   EXPECT_EQ(parseObj(text, "t.obj").triangles.size(), 1u);
   core::MemoryBudget::setLimit(0);
   EXPECT_EQ(error,
-            "t.obj: needs 384 B for the mesh of a 32-byte OBJ (at most 12 bytes per byte of "
-            "file), above the memory limit of 383 B");
+            "t.obj: needs 896 B for the mesh of a 32-byte OBJ (at most 28 bytes per byte of "
+            "file), above the memory limit of 895 B");
 }
 
 }  // namespace

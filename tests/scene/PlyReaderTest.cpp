@@ -119,13 +119,16 @@ TEST(PlyReader, FacesUnderThreeIndicesAndOtherElementsAreSkipped) {
 
 TEST(PlyReader, UncolouredVerticesAtTheSamePositionAreMerged) {
   // As STL's and as assimp's PLY path did: shared vertices give smooth normals.
-  const Mesh m = parsePly(std::string(kTriangle) +
-                              "element face 1\nproperty list uchar int vertex_indices\n"
-                              "end_header\n0 0 0\n1 0 0\n0 0 0\n3 0 1 2\n",
-                          "m.ply");
-  EXPECT_EQ(m.positions.size(), 2u);
-  ASSERT_EQ(m.triangles.size(), 1u);
-  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 0));
+  // Two triangles sharing an edge, written with a vertex each (as STL writes them).
+  const Mesh m = parsePly(
+      "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 3 4 5\n",
+      "m.ply");
+  EXPECT_EQ(m.positions.size(), 4u);
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(1, 3, 2));
 }
 
 TEST(PlyReader, MissingXIsRefused) {
