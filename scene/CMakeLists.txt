@@ -15,6 +15,7 @@ add_library(phongdiff_scene
   src/AssimpImport.cpp
   src/Bounds.cpp
   src/Camera.cpp
+  src/Framing.cpp
   src/GltfImport.cpp
   src/ImageSize.cpp
   src/ImportSummary.cpp
@@ -22,6 +23,7 @@ add_library(phongdiff_scene
   src/JsonText.cpp
   src/MeshImport.cpp
   src/MeshSpec.cpp
+  src/ModelSceneFile.cpp
   src/ObjReader.cpp
   src/OffReader.cpp
   src/PlyHeader.cpp

@@ -136,7 +136,10 @@ MeshFile readMeshFile(const std::string& path) {
 }
 
 Mesh importMesh(const std::string& path) {
-  MeshFile file = readMeshFile(path);
+  return joinParts(readMeshFile(path));
+}
+
+Mesh joinParts(MeshFile file) {
   if (file.parts.size() == 1) return std::move(file.parts.front().mesh);
   Mesh all;
   bool anyColor = false;

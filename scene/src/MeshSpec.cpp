@@ -86,7 +86,7 @@ Mesh inlineMesh(const JsonNode& node) {
 
 }  // namespace
 
-Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir) {
+Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir, ImportSummary& summary) {
   if (!node.value().is_object()) node.expectObject({});
   const int forms = int(node.has("file")) + int(node.has("primitive")) + int(node.has("vertices"));
   if (forms != 1) node.fail("expected exactly one of \"file\", \"primitive\" or \"vertices\"");
@@ -95,7 +95,9 @@ Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir) {
     node.expectObject({"file", "color"});
     const std::string file = node.at("file").string();
     if (file.empty()) node.at("file").fail("expected a file name");
-    m = importMesh((std::filesystem::path(baseDir) / file).string());
+    MeshFile read = readMeshFile((std::filesystem::path(baseDir) / file).string());
+    summary.add(read.summary);
+    m = joinParts(std::move(read));
   } else if (node.has("primitive")) {
     m = primitive(node);
   } else {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "JsonNode.hpp"
+#include "phongdiff/scene/ImportSummary.hpp"
 #include "phongdiff/scene/Scene.hpp"
 #include "phongdiff/scene/Transform.hpp"
 
@@ -10,7 +11,8 @@ namespace phongdiff::scene::detail {
 
 // {"file": ...}, {"primitive": ...} or inline {"vertices", "triangles"[, "colors"]},
 // each with an optional "color"; positions as given (no transform, no normals).
-Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir);
+// A file's ImportSummary is added to `summary`.
+Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir, ImportSummary& summary);
 
 Transform readTransform(const JsonNode& node);
 

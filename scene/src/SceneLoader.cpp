@@ -11,8 +11,10 @@
 #include "MeshSpec.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Bounds.hpp"
+#include "phongdiff/scene/Framing.hpp"
 #include "phongdiff/scene/Limits.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "phongdiff/scene/TextEncoding.hpp"
 #include "phongdiff/scene/VertexNormals.hpp"
 
 namespace phongdiff::scene {
@@ -93,7 +95,7 @@ void checkCoordinates(const Mesh& mesh, const JsonNode& place) {
 }
 
 Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material* fallback,
-                  const std::string& baseDir) {
+                  const std::string& baseDir, ImportSummary& summary) {
   Object o;
   if (const auto m = node.find("material")) {
     o.material = readMaterial(*m);
@@ -102,7 +104,7 @@ Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material
   } else {
     node.fail("missing key \"material\" (and no top-level \"material\" to default to)");
   }
-  o.mesh = detail::readMeshSpec(meshNode, baseDir);
+  o.mesh = detail::readMeshSpec(meshNode, baseDir, summary);
   const auto t = node.find("transform");
   if (t) applyTransform(o.mesh, detail::readTransform(*t));
   checkCoordinates(o.mesh, t ? *t : meshNode);
@@ -137,6 +139,20 @@ void checkHalfFovTangent(const JsonNode& node, double tangent, const std::string
     node.fail("expected " + what + " in [" + fmt(limits::kMinHalfFovTangent) + ", " +
               fmt(limits::kMaxHalfFovTangent) +
               "] (the projection's scale must stay a modest float), got " + fmt(tangent));
+}
+
+// near/far fitted to the scene's bounds (docs/scene.md), or as given.
+NearFar nearFar(const JsonNode& node, glm::dvec3 eye, glm::dvec3 lookat, const Scene& scene);
+
+// No "camera": the scene framed from the defaults' view, for the defaults' image size
+// when there is one.
+Camera framedCamera(const JsonNode& root, const Scene& scene, const SceneDefaults& defaults) {
+  const auto [w, h] = defaults.size.value_or(std::pair{scene.image.width, scene.image.height});
+  const double aspect = static_cast<double>(w) / h;
+  const Framing f = frameSphere(boundingSphere(scene), defaults.view, aspect, root.file());
+  const NearFar nf = nearFar(root, f.eye, f.lookat, scene);
+  return fovyCamera(f.eye, f.lookat, f.up, kFramingFovyDeg,
+                    static_cast<double>(scene.image.width) / scene.image.height, nf.near, nf.far);
 }
 
 // The camera needs the geometry (near/far are fitted to it), so it is read last.
@@ -181,6 +197,13 @@ Camera readCamera(const JsonNode& node, const Scene& scene) {
     }
   }
 
+  const NearFar nf = nearFar(node, eye, lookat, scene);
+  const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
+  return fovy ? fovyCamera(eye, lookat, up, fovyDeg, aspect, nf.near, nf.far)
+              : seedCamera(eye, lookat, up, focal, sensor, nf.near, nf.far);
+}
+
+NearFar nearFar(const JsonNode& node, glm::dvec3 eye, glm::dvec3 lookat, const Scene& scene) {
   const BoundingSphere bounds = boundingSphere(scene);
   NearFar nf = fitNearFar(eye, lookat, bounds.centre, bounds.radius);
   const auto nearNode = node.find("near");
@@ -211,15 +234,29 @@ Camera readCamera(const JsonNode& node, const Scene& scene) {
         .fail("expected far / near <= " + fmt(limits::kMaxFarOverNear) +
               " (float depth cannot separate surfaces beyond), got " + ratio);
   }
-  const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
-  return fovy ? fovyCamera(eye, lookat, up, fovyDeg, aspect, nf.near, nf.far)
-              : seedCamera(eye, lookat, up, focal, sensor, nf.near, nf.far);
+  return nf;
+}
+
+// A model file as a scene document: one object, the default material, the image of the
+// defaults (or 512 x 512); no camera, no lights: the loader frames it and adds the rig.
+nlohmann::json modelDocument(const std::string& path, const SceneDefaults& defaults) {
+  const Material m = defaultMaterial();
+  const auto [w, h] = defaults.size.value_or(std::pair{512, 512});
+  return {{"name", std::filesystem::path(path).stem().string()},
+          {"mesh", {{"file", std::filesystem::path(path).filename().string()}}},
+          {"material", {{"ka", m.ka.x}, {"kd", m.kd.x}, {"ks", m.ks.x}, {"n", m.n}}},
+          {"image", {{"width", w}, {"height", h}, {"background", {0.1, 0.1, 0.12}}}}};
 }
 
 }  // namespace
 
 Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
                 const std::string& sourceName) {
+  return loadScene(doc, baseDir, sourceName, SceneDefaults{});
+}
+
+Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
+                const std::string& sourceName, const SceneDefaults& defaults) {
   detail::checkJsonDepth(doc, sourceName);
   const JsonNode root(doc, "", sourceName);
   root.expectObject({"name", "description", "mesh", "material", "transform", "objects", "camera",
@@ -230,13 +267,18 @@ Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
   scene.name = root.has("name") ? root.at("name").string()
                                 : std::filesystem::path(sourceName).stem().string();
   scene.image = readImage(root.at("image"));
-  scene.ambient = root.at("ambient").rgb01();
-  const JsonNode lights = root.at("lights");
-  if (lights.arraySize() > static_cast<std::size_t>(limits::kMaxLights))
-    lights.fail("expected at most " + std::to_string(limits::kMaxLights) + " lights, got " +
-                std::to_string(lights.arraySize()) +
-                " (the GL reference carries them in one uniform block)");
-  for (std::size_t i = 0; i < lights.arraySize(); ++i) scene.lights.push_back(readLight(lights[i]));
+  const bool rig = !root.has("lights");  // the default rig, placed once the camera is
+  scene.ambient =
+      root.has("ambient") || !rig ? root.at("ambient").rgb01() : glm::dvec3(kDefaultAmbient);
+  if (!rig) {
+    const JsonNode lights = root.at("lights");
+    if (lights.arraySize() > static_cast<std::size_t>(limits::kMaxLights))
+      lights.fail("expected at most " + std::to_string(limits::kMaxLights) + " lights, got " +
+                  std::to_string(lights.arraySize()) +
+                  " (the GL reference carries them in one uniform block)");
+    for (std::size_t i = 0; i < lights.arraySize(); ++i)
+      scene.lights.push_back(readLight(lights[i]));
+  }
 
   if (root.has("objects")) {
     if (root.has("mesh")) root.at("mesh").fail("expected either \"mesh\" or \"objects\", not both");
@@ -250,23 +292,39 @@ Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
     for (std::size_t i = 0; i < objects.arraySize(); ++i) {
       const JsonNode o = objects[i];
       o.expectObject({"name", "mesh", "material", "transform"});
-      Object object = readObject(o, o.at("mesh"), fallback ? &*fallback : nullptr, baseDir);
+      Object object =
+          readObject(o, o.at("mesh"), fallback ? &*fallback : nullptr, baseDir, scene.imported);
       object.name = o.has("name") ? o.at("name").string() : "object" + std::to_string(i);
       scene.objects.push_back(std::move(object));
     }
   } else {
     if (!root.has("mesh")) root.fail("missing key \"mesh\" (or \"objects\")");
-    Object object = readObject(root, root.at("mesh"), nullptr, baseDir);
+    Object object = readObject(root, root.at("mesh"), nullptr, baseDir, scene.imported);
     object.name = scene.name;
     scene.objects.push_back(std::move(object));
   }
-  scene.camera = readCamera(root.at("camera"), scene);
+  scene.camera = root.has("camera") ? readCamera(root.at("camera"), scene)
+                                    : framedCamera(root, scene, defaults);
+  if (rig) {
+    const Framing placed{scene.camera.eye, scene.camera.lookat, scene.camera.up};
+    scene.lights = defaultLights(boundingSphere(scene), placed);
+  }
   return scene;
 }
 
 Scene loadScene(const std::string& path) {
-  const nlohmann::json doc = detail::parseSceneText(readTextFile(path), path);
-  return loadScene(doc, std::filesystem::path(path).parent_path().string(), path);
+  return loadScene(path, SceneDefaults{});
+}
+
+Scene loadScene(const std::string& path, const SceneDefaults& defaults) {
+  const std::string baseDir = std::filesystem::path(path).parent_path().string();
+  if (isMeshFile(path)) {
+    Scene s = loadScene(modelDocument(path, defaults), baseDir, path, defaults);
+    s.modelFile = path;
+    return s;
+  }
+  const nlohmann::json doc = detail::parseSceneText(readText(path), path);
+  return loadScene(doc, baseDir, path, defaults);
 }
 
 Scene defaultScene() {

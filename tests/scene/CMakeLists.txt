@@ -1,6 +1,7 @@
 phongdiff_test(scene_tests
   AssimpImportTest.cpp
   CameraTest.cpp
+  FramingTest.cpp
   MeshMutationTest.cpp
   MeshTopology.cpp
   ObjReaderTest.cpp

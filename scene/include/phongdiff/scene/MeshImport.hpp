@@ -34,7 +34,10 @@ bool isMeshFile(const std::string& path);
 // Dispatch on the extension (isMeshFile). Rejects a file without triangles.
 MeshFile readMeshFile(const std::string& path);
 
-// readMeshFile's parts in one mesh, in order (the summary is dropped).
+// The parts in one mesh, in order.
+Mesh joinParts(MeshFile file);
+
+// joinParts(readMeshFile(path)): the summary is dropped.
 Mesh importMesh(const std::string& path);
 
 // The readers on text already in memory (UTF-8; decodeText first for other encodings);

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "phongdiff/scene/Camera.hpp"
+#include "phongdiff/scene/ImportSummary.hpp"
 
 namespace phongdiff::scene {
 
@@ -58,6 +59,11 @@ struct Scene {
   ImageSpec image;
   glm::dvec3 ambient{0.0};  // Ia
   std::vector<Light> lights;
+  // What the mesh files held that is not drawn as it stands, added up over the scene.
+  ImportSummary imported;
+  // The model file when the scene was built around one (a model file given as the scene),
+  // relative to the working directory; empty for a scene file.
+  std::string modelFile;
 
   std::size_t triangleCount() const {
     std::size_t n = 0;
