@@ -2,6 +2,8 @@ phongdiff_test(scene_tests
   AssimpImportTest.cpp
   CameraTest.cpp
   FramingTest.cpp
+  GltfImportTest.cpp
+  MeshFileTest.cpp
   MeshMutationTest.cpp
   MeshTopology.cpp
   ObjReaderTest.cpp
