@@ -1,6 +1,6 @@
 # Software against the GL reference: the render-diff harness.
 phongdiff_test(agreement_tests SoftwareVsGl.cpp CoverageVsLlvmpipe.cpp ExtremeScenes.cpp
-  ManyLights.cpp)
+  ManyLights.cpp ModelFiles.cpp)
 target_link_libraries(agreement_tests PRIVATE
   phongdiff::scene phongdiff::software phongdiff::gl_reference phongdiff::compare)
 # CoverageVsLlvmpipe sets triangles up with the software library's own clipper and setup.

@@ -1,0 +1,87 @@
+// Model files as scenes (framed, lit by the default rig): software and GL draw the same
+// triangles at every pixel, concave polygons included, which the fan used to fold over
+// themselves (coplanar overlapping triangles that z-fought differently in each renderer).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "phongdiff/compare/Comparison.hpp"
+#include "phongdiff/gl_reference/GlRenderer.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
+#include "phongdiff/software/SoftwareRenderer.hpp"
+#include "support/TempDir.hpp"
+
+namespace phongdiff {
+namespace {
+
+// A prism over a five-pointed star, its caps written as one concave 10-gon each, beside
+// a comb-shaped concave 16-gon (a standing wall) and a square with a bridged square hole.
+std::string concaveModel() {
+  std::ostringstream obj;
+  int v = 0;
+  std::vector<int> bottom, top;
+  for (int k = 0; k < 10; ++k) {
+    const double a = std::numbers::pi * k / 5, r = k % 2 == 0 ? 1.0 : 0.4;
+    obj << "v " << r * std::cos(a) << " 0 " << -r * std::sin(a) << "\n";
+    bottom.push_back(++v);
+  }
+  for (int k = 0; k < 10; ++k) {
+    const double a = std::numbers::pi * k / 5, r = k % 2 == 0 ? 1.0 : 0.4;
+    obj << "v " << r * std::cos(a) << " 0.5 " << -r * std::sin(a) << "\n";
+    top.push_back(++v);
+  }
+  obj << "f";
+  for (int k = 9; k >= 0; --k) obj << " " << bottom[k];  // facing down
+  obj << "\nf";
+  for (int k = 0; k < 10; ++k) obj << " " << top[k];
+  obj << "\n";
+  for (int k = 0; k < 10; ++k)
+    obj << "f " << bottom[k] << " " << bottom[(k + 1) % 10] << " " << top[(k + 1) % 10] << " "
+        << top[k] << "\n";
+  const int comb[16][2] = {{0, 0}, {7, 0}, {7, 3}, {6, 3}, {6, 1}, {5, 1}, {5, 3}, {4, 3},
+                           {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  for (const auto& p : comb) {
+    obj << "v " << 1.5 + 0.2 * p[0] << " " << 0.2 * p[1] << " -1\n";
+    ++v;
+  }
+  obj << "f";
+  for (int k = 0; k < 16; ++k) obj << " " << v - 15 + k;
+  obj << "\n";
+  const int square[8][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {1, 3}, {3, 3}, {3, 1}};
+  for (const auto& p : square) obj << "v " << -2.5 + 0.3 * p[0] << " 0.3 " << 0.3 * p[1] << "\n";
+  const int s = v + 1;
+  obj << "f " << s << " " << s + 1 << " " << s + 2 << " " << s + 3 << " " << s << " " << s + 4
+      << " " << s + 5 << " " << s + 6 << " " << s + 7 << " " << s + 4 << "\n";
+  return obj.str();
+}
+
+TEST(ModelFiles, ConcavePolygonsRenderWithoutVisibilityOrCoverageMismatch) {
+  const test::TempDir dir;
+  const std::string path = dir.write("concave.obj", concaveModel());
+  gl_reference::GlRenderer gl(gl_reference::GlBackend::Llvmpipe);
+  for (const scene::View view : {scene::View::Iso, scene::View::Top, scene::View::Front}) {
+    scene::SceneDefaults d;
+    d.view = view;
+    d.size = std::pair{160, 120};
+    const scene::Scene s = scene::loadScene(path, d);
+    EXPECT_EQ(s.imported.fallbacks, 0u);
+    EXPECT_EQ(s.imported.polygons, 14u);  // 2 caps, 10 sides, the comb, the holed square
+    for (const scene::Shading shading : {scene::Shading::Phong, scene::Shading::Gouraud}) {
+      scene::RenderOptions options;
+      options.shading = shading;
+      software::SoftwareRenderer sw(software::Precision::Float);
+      sw.prepare(s, options);
+      gl.prepare(s, options);
+      const compare::Metrics m = compare::compare(sw.render(), gl.render()).metrics;
+      ASSERT_TRUE(m.classes.ids);
+      EXPECT_EQ(m.classes.visibility.pixels, 0) << scene::viewName(view);
+      EXPECT_EQ(m.classes.coverage.pixels, 0) << scene::viewName(view);
+      EXPECT_GT(m.classes.coveredBoth.pixels, 160 * 120 / 100) << scene::viewName(view);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace phongdiff
