@@ -62,6 +62,41 @@ PLY_COLOURS = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nprope
                "0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 255 255 255\n4 0 1 2 3\n")
 
 
+def gltf_seeds():
+    """One triangle with COLOR_0, a material and two nodes: as .gltf with a data URI,
+    and as .glb with its binary chunk."""
+    import base64
+    pos = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+    col = struct.pack("<12f", 1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1)
+    buf = pos + col + struct.pack("<3H", 0, 1, 2) + b"\0\0"
+
+    def doc(buffer):
+        return {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+                "nodes": [{"name": "parent", "translation": [1, 0, 0], "children": [1]},
+                          {"name": "leaf", "mesh": 0, "scale": [2, 2, 2]}],
+                "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "COLOR_0": 1},
+                                            "indices": 2, "material": 0}]}],
+                "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 1, 1]}}],
+                "buffers": [buffer],
+                "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                                {"buffer": 0, "byteOffset": 36, "byteLength": 48},
+                                {"buffer": 0, "byteOffset": 84, "byteLength": 6}],
+                "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3,
+                               "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                              {"bufferView": 1, "componentType": 5126, "count": 3,
+                               "type": "VEC4"},
+                              {"bufferView": 2, "componentType": 5123, "count": 3,
+                               "type": "SCALAR"}]}
+    uri = "data:application/octet-stream;base64," + base64.b64encode(buf).decode()
+    gltf = json.dumps(doc({"byteLength": len(buf), "uri": uri})).encode()
+    text = json.dumps(doc({"byteLength": len(buf)})).encode()
+    text += b" " * (-len(text) % 4)
+    body = (struct.pack("<I4s", len(text), b"JSON") + text +
+            struct.pack("<I4s", len(buf), b"BIN\0") + buf)
+    glb = struct.pack("<4sII", b"glTF", 2, 12 + len(body)) + body
+    return [("triangle.gltf", b"G" + gltf), ("triangle.glb", b"B" + glb)]
+
+
 def ply_binary(endian):
     fmt = "<" if endian == "little" else ">"
     head = ("ply\nformat binary_%s_endian 1.0\nelement vertex 3\nproperty float x\n"
@@ -321,7 +356,10 @@ def main():
         put("obj_reader", name, text)
     for name, text in OFF_SEEDS.items():
         put("off_reader", name, text)
-    # mesh_import: the first byte picks the extension, even .ply, odd .stl ('P', 'S').
+    # mesh_import: the first byte picks the extension: 'G' .gltf, 'B' .glb, else even
+    # .ply, odd .stl ('P', 'S').
+    for name, data in gltf_seeds():
+        put("mesh_import", name, data)
     plys = {"ascii.ply": PLY_ASCII, "ascii_colours.ply": PLY_COLOURS,
             "binary_le.ply": ply_binary("little"), "binary_be.ply": ply_binary("big"),
             "binary_double_rgba.ply": ply_binary_double_colours()}

@@ -1,4 +1,4 @@
-// The mesh readers: OBJ and OFF on text in memory, PLY and STL through assimp on a file.
+// The mesh readers: OBJ and OFF on text in memory; PLY, STL and glTF (.gltf, .glb) on a file.
 #include <string>
 
 #include "FuzzInputs.hpp"
@@ -42,7 +42,11 @@ Outcome offReaderInput(Bytes data) {
 
 Outcome meshImportInput(Bytes data) {
   if (data.empty()) return Outcome::kRefused;
-  const std::string name = data[0] % 2 == 0 ? "mesh.ply" : "mesh.stl";
+  // 'G' glTF, 'B' binary glTF (glb), else even PLY, odd STL.
+  const std::string name = data[0] == 'G'     ? "mesh.gltf"
+                           : data[0] == 'B'   ? "mesh.glb"
+                           : data[0] % 2 == 0 ? "mesh.ply"
+                                              : "mesh.stl";
   const std::string path = writeScratchFile(name, asText(data.subspan(1)));
   try {
     return checked(scene::importMesh(path), name);
