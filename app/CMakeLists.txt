@@ -19,6 +19,7 @@ add_executable(phongdiff
   src/RenderArgs.cpp
   src/RenderCommand.cpp
   src/RenderOptionGroup.cpp
+  src/TermsGrid.cpp
   src/RunMemory.cpp
   src/SelfExecutable.cpp
   src/TimedRender.cpp

@@ -1,5 +1,8 @@
 #include "AccuracyCommand.hpp"
 
+#include "RenderArgs.hpp"
+#include "phongdiff/scene/MeshImport.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -61,13 +64,14 @@ struct Renderers {
 // One scene's row: its three renders and their comparisons, checked against its bound.
 report::AccuracyRow measure(Renderers& r, const std::string& path, const json& bounds,
                             const AccuracyArgs& args) {
-  scene::Scene s = scene::loadScene(path);
-  if (args.render.size) scene::setImageSize(s, args.render.size->first, args.render.size->second);
+  RenderArgs one = args.render;
+  one.scene = path;
+  scene::Scene s = loadFor(one);
   requireThreeRendererRun(s, "accuracy run", true);
   report::AccuracyRow row;
   row.name = s.name;
   row.triangles = s.triangleCount();
-  row.description = readJsonFile(path).value("description", "");
+  if (!scene::isMeshFile(path)) row.description = readJsonFile(path).value("description", "");
   const auto draw = [&](scene::Renderer& renderer) {
     renderer.prepare(s, args.render.options);
     return renderer.render();

@@ -7,6 +7,7 @@
 
 #include "ExplainCommandLine.hpp"
 #include "RunMemory.hpp"
+#include "TermsGrid.hpp"
 #include "TimedRender.hpp"
 #include "VerdictPrint.hpp"
 #include "phongdiff/compare/Comparison.hpp"
@@ -32,6 +33,9 @@ CLI::App& CheckCommand::addTo(CLI::App& cli) {
   cmd.add_option("--out", args_.outDir, "output directory, replaced as a whole")
       ->capture_default_str();
   tolerance_.addTo(cmd);
+  cmd.add_flag("--terms-grid", args_.termsGrid,
+               "also terms.png (ambient, diffuse, specular, all x gouraud, phong: software, GL, "
+               "heatmap) and terms.json");
   pictures_.addTo(cmd);
   memory_.addTo(cmd);
   return cmd;
@@ -51,8 +55,8 @@ using scene::RendererKind;
 
 // The names check writes into its output directory (an earlier set may be replaced).
 const std::vector<std::string> kCheckOutputs = {
-    "software.exr", "software.png", "gl.exr",       "gl.png",      "oracle.exr",
-    "heatmap.png",  "summary.png",  "metrics.json", "report.html", "signed.png"};
+    "software.exr", "software.png", "gl.exr",      "gl.png",     "oracle.exr", "heatmap.png",
+    "summary.png",  "metrics.json", "report.html", "signed.png", "terms.png",  "terms.json"};
 
 // The three renders and their comparisons.
 struct CheckRun {
@@ -114,6 +118,7 @@ void printRun(const scene::Scene& s, const CheckRun& run, const CheckArgs& args)
   std::printf("phongdiff check: %s, %s shading, %dx%d, near %.6g far %.6g\n", s.name.c_str(),
               scene::shadingName(args.render.options.shading), s.image.width, s.image.height,
               s.camera.near, s.camera.far);
+  for (const std::string& l : s.imported.describe()) std::printf("  model: %s\n", l.c_str());
   const auto line = [](const char* name, const TimedRender& r) {
     std::printf("  %-9s %-60s %s\n", name, r.description.c_str(), r.times.summary().c_str());
   };
@@ -146,7 +151,17 @@ nlohmann::json metricsJson(const scene::Scene& s, const CheckRun& run, const Che
   record.glVsOracle = run.glVs.all;
   record.tolerance = args.tolerance;
   record.verdict = v;
-  return report::checkJson(record);
+  nlohmann::json j = report::checkJson(record);
+  // What the mesh files held that is not drawn as it stands (docs/scene.md, "Polygons").
+  if (const scene::ImportSummary& m = s.imported; !m.empty())
+    j["scene"]["imported"] = {{"polygons_triangulated", m.polygons},
+                              {"non_planar", m.nonPlanar},
+                              {"fanned_not_simple", m.fallbacks},
+                              {"degenerate_dropped", m.degenerate},
+                              {"points_ignored", m.points},
+                              {"lines_ignored", m.lines},
+                              {"notes", m.notes}};
+  return j;
 }
 
 // Last: the report looks up the pictures written before it (docs/report.md).
@@ -171,6 +186,7 @@ int runCheck(const CheckArgs& args) {
   (void)compare::heatmapLayout(s.image.width, s.image.height, args.pictures);  // --crop, --zoom
   const CheckRun run = renderAndCompare(s, args);
   writePictures(out, run, args);
+  if (args.termsGrid) writeTermsGrid(args, s, out);
   printRun(s, run, args);
   const report::Verdict v =
       report::judge(run.comparison, run.software.image, run.gl.image, args.tolerance);

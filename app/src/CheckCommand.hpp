@@ -18,6 +18,7 @@ namespace phongdiff::app {
 struct CheckArgs {
   RenderArgs render;  // renderer and output fields unused
   std::string outDir = "phongdiff-check";
+  bool termsGrid = false;  // --terms-grid: terms.png and terms.json too
   report::Tolerance tolerance;
   compare::HeatmapOptions pictures;  // of heatmap.png and summary.png
 };

@@ -8,6 +8,7 @@
 
 #include "ExitCode.hpp"
 #include "OutputChecks.hpp"
+#include "RenderArgs.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -126,8 +127,7 @@ scene::Scene sceneFor(const DiagnoseArgs& args, const core::Image& user) {
                            ": differs from the size of " + args.image + ", " +
                            core::sizeText(user.width, user.height) +
                            "; expected the scene rendered at the size of the image");
-  scene::Scene s =
-      args.render.scene.empty() ? scene::defaultScene() : scene::loadScene(args.render.scene);
+  scene::Scene s = loadFor(args.render, std::pair{user.width, user.height});
   scene::setImageSize(s, user.width, user.height);
   // The renders are kept until the end: every distinct one, beside the comparisons.
   core::MemoryBudget::require(20 * compare::imageNeed(user.width, user.height) +

@@ -65,7 +65,8 @@ bool isExr(const std::string& path) {
 // The scene at --size, else at the size of the user's image (as compare --scene), which
 // must then be the render's size.
 scene::Scene sceneFor(const ExplainArgs& args, const std::optional<core::Image>& user) {
-  scene::Scene s = loadFor(args.render);
+  scene::Scene s = loadFor(
+      args.render, user ? std::optional{std::pair{user->width, user->height}} : std::nullopt);
   if (!args.render.size && user) scene::setImageSize(s, user->width, user->height);
   if (user && (user->width != s.image.width || user->height != s.image.height))
     throw core::InputError(args.image + ": " + core::sizeText(user->width, user->height) +

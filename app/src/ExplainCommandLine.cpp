@@ -43,6 +43,7 @@ std::string explainCommand(const RenderArgs& r, int x, int y, const std::string&
     option("--coordinates", wordOf(scene::kCoordinatesWords, o.coordinates));
   if (o.glslPow != d.glslPow) option("--glsl-pow", wordOf(scene::kGlslPowWords, o.glslPow));
   if (r.backend != "llvmpipe") option("--backend", r.backend);
+  if (r.view != scene::View::Iso) option("--view", scene::viewName(r.view));
   if (r.size) option("--size", core::sizeText(r.size->first, r.size->second));
   if (!image.empty()) option("--image", image);
   return cmd;

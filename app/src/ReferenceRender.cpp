@@ -1,5 +1,6 @@
 #include "ReferenceRender.hpp"
 
+#include "RenderArgs.hpp"
 #include "TimedRender.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/core/InputError.hpp"
@@ -20,7 +21,7 @@ core::Image renderReference(const RenderArgs& args, int width, int height,
                            core::sizeText(width, height) +
                            "; expected the reference at the size of the image it is compared "
                            "with");
-  scene::Scene s = args.scene.empty() ? scene::defaultScene() : scene::loadScene(args.scene);
+  scene::Scene s = loadFor(args, std::pair{width, height});
   scene::setImageSize(s, width, height);
   auto renderer = renderers::makeRenderer(args.renderer, args.backend);
   core::MemoryBudget::require(

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "phongdiff/scene/Framing.hpp"
 #include "phongdiff/scene/RenderOptions.hpp"
 #include "phongdiff/scene/RendererKind.hpp"
 #include "phongdiff/scene/Scene.hpp"
@@ -17,12 +18,19 @@ struct RenderArgs {
   std::string backend = "llvmpipe";  // GL driver: llvmpipe | softpipe
   scene::RenderOptions options;
   std::optional<std::pair<int, int>> size;  // --size, overriding the scene's
+  scene::View view = scene::View::Iso;      // --view: for a scene without a camera
+  std::string sceneOut;                     // --scene-out: the scene built around a model
   int repeat = 0;                           // --repeat: timed frames after a warm-up
   std::string output;
 };
 
-// The scene of `args` (the built-in default scene for ""), at --size when given.
-scene::Scene loadFor(const RenderArgs& args);
+// The scene of `args` (the built-in default scene for ""; a scene file or a model file,
+// docs/scene.md), at --size when given. A scene without a camera is framed from --view
+// for `frameSize` when given (the size of the image it is compared with), else for
+// --size. With --scene-out, writes the scene built around a model file there
+// (InputError for anything else).
+scene::Scene loadFor(const RenderArgs& args,
+                     std::optional<std::pair<int, int>> frameSize = std::nullopt);
 
 // How messages and JSON name the scene of `args`: its path, or "default".
 std::string sceneWord(const RenderArgs& args);

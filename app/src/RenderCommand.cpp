@@ -34,6 +34,8 @@ int RenderCommand::run() {
 int runRender(const RenderArgs& args) {
   checkImageOutputPath(args.output);
   const scene::Scene s = loadFor(args);
+  for (const std::string& line : s.imported.describe())
+    std::fprintf(stderr, "%s: %s\n", s.sourcePath.c_str(), line.c_str());
   auto renderer = renderers::makeRenderer(args.renderer, args.backend);
   const std::string& name = scene::rendererKindName(args.renderer);
   core::MemoryBudget::require(renderers::rendererMemoryNeed(args.renderer, s) +

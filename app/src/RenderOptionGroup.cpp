@@ -35,6 +35,12 @@ std::vector<const CLI::Option*> RenderOptionGroup::addTo(CLI::App& cmd, RenderAr
   cmd.add_option("--threads", r.options.threads, "software threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
   sizeOption_ = cmd.add_option("--size", size_, "override the image size, WxH");
+  cmd.add_option("--view", view_,
+                 "where a scene without a camera (a model file) is seen from: front | back | "
+                 "left | right | top | bottom | iso")
+      ->capture_default_str();
+  cmd.add_option("--scene-out", r.sceneOut,
+                 "write the scene built around a model file to this scene file (.json)");
   const auto all = cmd.get_options();
   return {all.begin() + static_cast<std::ptrdiff_t>(before), all.end()};
 }
@@ -42,6 +48,11 @@ std::vector<const CLI::Option*> RenderOptionGroup::addTo(CLI::App& cmd, RenderAr
 void RenderOptionGroup::apply(RenderArgs& r) const {
   r.options.terms = parseTerms(terms_);
   if (sizeOption_->count() > 0) r.size = parseSize(size_);  // "" is refused there
+  const auto view = scene::viewNamed(view_);
+  if (!view)
+    throw core::InputError("--view: expected front, back, left, right, top, bottom or iso, got '" +
+                           shortText(view_) + "'");
+  r.view = *view;
   if (!renderers::isGlBackend(r.backend))
     throw core::InputError("--backend: expected llvmpipe or softpipe, got '" +
                            shortText(r.backend) + "'");

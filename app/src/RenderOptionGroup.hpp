@@ -1,6 +1,7 @@
 #pragma once
 // The render options (docs/cli.md): --shader, --terms, --interp, --visibility, --planes,
-// --coordinates, --glsl-pow, --backend, --threads and --size, shared by render, compare
+// --coordinates, --glsl-pow, --backend, --threads, --size, --view and --scene-out, shared by
+// render, compare
 // --scene, check, accuracy, diagnose and explain; and --renderer, which render and
 // compare --scene have.
 #include <string>
@@ -24,6 +25,7 @@ class RenderOptionGroup {
  private:
   std::string terms_ = "ambient,diffuse,specular";
   std::string size_;
+  std::string view_ = "iso";
   CLI::Option* sizeOption_ = nullptr;
 };
 

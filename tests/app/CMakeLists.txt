@@ -1,6 +1,6 @@
 phongdiff_test(cli_tests CliCompareSceneTest.cpp CliExitCodes.cpp CliPicturesTest.cpp
   CliBenchTest.cpp CliRegressTest.cpp CliReliabilityTest.cpp CliReportTest.cpp CliResourceTest.cpp
-  CliRun.cpp CliVerdictTest.cpp ExrTriangleIdsTest.cpp CliExplainTest.cpp CliToleranceTest.cpp
+  CliModelFileTest.cpp CliRun.cpp CliVerdictTest.cpp ExrTriangleIdsTest.cpp CliExplainTest.cpp CliToleranceTest.cpp
   CliJsonAgreementTest.cpp CliOptionNamesTest.cpp ExitCodeTest.cpp
   ${CMAKE_SOURCE_DIR}/app/src/ExitCode.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json
