@@ -93,7 +93,8 @@ const std::string kEmptyObj = "# nothing here\n";
 INSTANTIATE_TEST_SUITE_P(
     SceneFaults, CliBadScene,
     ::testing::Values(
-        BadInput{"MissingCamera", [](json& j) { j.erase("camera"); }, "", "camera"},
+        // A missing "camera" is framed (docs/scene.md), a missing "image" is refused.
+        BadInput{"MissingImage", [](json& j) { j.erase("image"); }, "", "image"},
         BadInput{"WrongType", [](json& j) { j["image"]["width"] = "wide"; }, "", "/image/width"},
         BadInput{"NonFinite", [](json& j) { j["camera"]["focal"] = "nan"; }, "", "/camera/focal"},
         BadInput{"IntensityAboveOne",
