@@ -7,6 +7,7 @@
 
 #include "ExplainCommandLine.hpp"
 #include "RunMemory.hpp"
+#include "TermsGrid.hpp"
 #include "TimedRender.hpp"
 #include "VerdictPrint.hpp"
 #include "phongdiff/compare/Comparison.hpp"
@@ -34,6 +35,9 @@ CLI::App& CheckCommand::addTo(CLI::App& cli) {
   cmd.add_option("--out", args_.outDir, "output directory, replaced as a whole")
       ->capture_default_str();
   tolerance_.addTo(cmd);
+  cmd.add_flag("--terms-grid", args_.termsGrid,
+               "also terms.png (ambient, diffuse, specular, all x gouraud, phong: software, GL, "
+               "heatmap) and terms.json");
   pictures_.addTo(cmd);
   flip_.addTo(cmd, false);
   memory_.addTo(cmd);
@@ -55,8 +59,9 @@ using scene::RendererKind;
 
 // The names check writes into its output directory (an earlier set may be replaced).
 const std::vector<std::string> kCheckOutputs = {
-    "software.exr", "software.png", "gl.exr",      "gl.png",     "oracle.exr", "heatmap.png",
-    "summary.png",  "metrics.json", "report.html", "signed.png", "flip.png"};
+    "software.exr", "software.png", "gl.exr",       "gl.png",      "oracle.exr",
+    "heatmap.png",  "summary.png",  "metrics.json", "report.html", "signed.png",
+    "flip.png",     "terms.png",    "terms.json"};
 
 // The three renders and their comparisons.
 struct CheckRun {
@@ -132,6 +137,7 @@ void printRun(const scene::Scene& s, const CheckRun& run, const CheckArgs& args)
   std::printf("phongdiff check: %s, %s shading, %dx%d, near %.6g far %.6g\n", s.name.c_str(),
               scene::shadingName(args.render.options.shading), s.image.width, s.image.height,
               s.camera.near, s.camera.far);
+  for (const std::string& l : s.imported.describe()) std::printf("  model: %s\n", l.c_str());
   const auto line = [](const char* name, const TimedRender& r) {
     std::printf("  %-9s %-60s %s\n", name, r.description.c_str(), r.times.summary().c_str());
   };
@@ -164,7 +170,17 @@ nlohmann::json metricsJson(const scene::Scene& s, const CheckRun& run, const Che
   record.glVsOracle = run.glVs.all;
   record.tolerance = args.tolerance;
   record.verdict = v;
-  return report::checkJson(record);
+  nlohmann::json j = report::checkJson(record);
+  // What the mesh files held that is not drawn as it stands (docs/scene.md, "Polygons").
+  if (const scene::ImportSummary& m = s.imported; !m.empty())
+    j["scene"]["imported"] = {{"polygons_triangulated", m.polygons},
+                              {"non_planar", m.nonPlanar},
+                              {"fanned_not_simple", m.fallbacks},
+                              {"degenerate_dropped", m.degenerate},
+                              {"points_ignored", m.points},
+                              {"lines_ignored", m.lines},
+                              {"notes", m.notes}};
+  return j;
 }
 
 // Last: the report looks up the pictures written before it (docs/report.md).
@@ -173,10 +189,10 @@ void writeReport(core::OutputDirectory& out, const scene::Scene& s, const CheckR
   out.write("report.html", [&](const std::string& path) {
     const std::string caseName = s.name + ", " + scene::shadingName(args.render.options.shading) +
                                  " shading, " + core::sizeText(s.image.width, s.image.height);
-    report::CaseResult result = report::caseResultFrom(
-        caseName, run.comparison.metrics, v, args.tolerance,
-        {"software.png", "gl.png", "heatmap.png", "signed.png", "software", glLabel(args),
-         run.comparison.flip ? "flip.png" : ""});
+    report::CaseResult result =
+        report::caseResultFrom(caseName, run.comparison.metrics, v, args.tolerance,
+                               {"software.png", "gl.png", "heatmap.png", "signed.png", "software",
+                                glLabel(args), run.comparison.flip ? "flip.png" : ""});
     result.provenance = {
         "software: " + run.software.description,
         glLabel(args) + ": " + report::madeByText(run.gl.description, run.gl.provenance)};
@@ -192,6 +208,7 @@ int runCheck(const CheckArgs& args) {
   (void)compare::heatmapLayout(s.image.width, s.image.height, args.pictures);  // --crop, --zoom
   const CheckRun run = renderAndCompare(s, args);
   writePictures(out, run, args);
+  if (args.termsGrid) writeTermsGrid(args, s, out);
   printRun(s, run, args);
   const report::Verdict v =
       report::judge(run.comparison, run.software.image, run.gl.image, args.tolerance);

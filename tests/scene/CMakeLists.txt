@@ -1,6 +1,9 @@
 phongdiff_test(scene_tests
   AssimpImportTest.cpp
   CameraTest.cpp
+  FramingTest.cpp
+  GltfImportTest.cpp
+  MeshFileTest.cpp
   MeshMutationTest.cpp
   MeshTopology.cpp
   ObjReaderTest.cpp
@@ -8,6 +11,8 @@ phongdiff_test(scene_tests
   PhongModelLanesTest.cpp
   PhongModelTest.cpp
   PlyReaderTest.cpp
+  PolygonCoverage.cpp
+  PolygonTriangulatorTest.cpp
   PreparedFrameTest.cpp
   PrimitivesTest.cpp
   SceneLoaderErrorsTest.cpp
