@@ -13,7 +13,7 @@ git ls-files '*.cpp' '*.hpp' '*.h' | xargs clang-format --dry-run --Werror
 mapfile -t units < <(python3 - "$build/compile_commands.json" "$root" <<'PY'
 import json, re, sys
 root = sys.argv[2]
-pattern = re.compile(re.escape(root) + r"/(core|scene|software|gl_reference|compare|report|"
+pattern = re.compile(re.escape(root) + r"/(core|scene|software|gl_reference|renderers|compare|report|python|"
                      r"diagnose|perf|app)/src/[^/]+\.cpp$")
 for entry in json.load(open(sys.argv[1])):
     if pattern.match(entry["file"]):
