@@ -6,9 +6,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include "ExternalTimer.hpp"
+#include "MachineInfo.hpp"
 #include "phongdiff/compare/Comparison.hpp"
-#include "phongdiff/perf/ExternalTimer.hpp"
-#include "phongdiff/perf/MachineInfo.hpp"
 #include "phongdiff/perf/RawImageFile.hpp"
 
 namespace phongdiff::perf {

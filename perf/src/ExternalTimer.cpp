@@ -1,4 +1,4 @@
-#include "phongdiff/perf/ExternalTimer.hpp"
+#include "ExternalTimer.hpp"
 
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/perf/RawImageFile.hpp"

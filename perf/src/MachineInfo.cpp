@@ -1,4 +1,4 @@
-#include "phongdiff/perf/MachineInfo.hpp"
+#include "MachineInfo.hpp"
 
 #include <sys/utsname.h>
 

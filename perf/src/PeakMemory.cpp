@@ -1,4 +1,4 @@
-#include "phongdiff/perf/PeakMemory.hpp"
+#include "PeakMemory.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "PeakMemory.hpp"
 #include "phongdiff/compare/Comparison.hpp"
-#include "phongdiff/perf/PeakMemory.hpp"
 #include "phongdiff/perf/RawImageFile.hpp"
 
 namespace phongdiff::perf {

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "RegressRecord.hpp"
+#include "ResultsJson.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -21,8 +23,6 @@
 #include "phongdiff/report/Goldens.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
 #include "phongdiff/report/JUnitReport.hpp"
-#include "phongdiff/report/RegressRecord.hpp"
-#include "phongdiff/report/ResultsJson.hpp"
 #include "phongdiff/report/ShellCommand.hpp"
 #include "phongdiff/report/Suite.hpp"
 #include "phongdiff/report/Verdict.hpp"

@@ -1,4 +1,4 @@
-#include "phongdiff/report/ResultsJson.hpp"
+#include "ResultsJson.hpp"
 
 #include "phongdiff/report/Goldens.hpp"
 

@@ -3,8 +3,8 @@
 #include <limits>
 #include <string>
 
+#include "SceneFrame.hpp"
 #include "phongdiff/core/InputError.hpp"
-#include "phongdiff/scene/SceneFrame.hpp"
 
 namespace phongdiff::scene {
 

@@ -1,4 +1,4 @@
-#include "phongdiff/scene/SceneFrame.hpp"
+#include "SceneFrame.hpp"
 
 namespace phongdiff::scene {
 

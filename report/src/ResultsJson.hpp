@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "RegressRecord.hpp"
 #include "phongdiff/report/RegressOptions.hpp"
-#include "phongdiff/report/RegressRecord.hpp"
 #include "phongdiff/report/Suite.hpp"
 
 namespace phongdiff::report {
