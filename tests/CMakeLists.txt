@@ -63,4 +63,19 @@ if(TARGET phongdiff)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake-package-install
             -P ${CMAKE_SOURCE_DIR}/cmake/phongdiffInstallTest.cmake)
   set_tests_properties(cmake_package_install PROPERTIES TIMEOUT 300)
+  # The installed C++ API: examples/compare-psnr links phongdiff::compare from the same
+  # kind of install. A sanitizer build's archives need its compiler and runtime.
+  set(example_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+  if(PHONGDIFF_SANITIZE OR PHONGDIFF_FUZZ)
+    list(APPEND example_args "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+         "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  endif()
+  string(REPLACE ";" "\\;" example_args "${example_args}")
+  add_test(NAME cmake_package_cpp_api
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DEXAMPLE_DIR=${CMAKE_SOURCE_DIR}/examples/compare-psnr
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake-package-cpp-api
+            "-DEXAMPLE_ARGS=${example_args}"
+            -P ${CMAKE_SOURCE_DIR}/cmake/phongdiffInstallTest.cmake)
+  set_tests_properties(cmake_package_cpp_api PROPERTIES TIMEOUT 300)
 endif()
