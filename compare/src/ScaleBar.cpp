@@ -2,18 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::compare {
 
 std::string formatTick(double value) {
   if (value == 0.0) return "0";
-  char buf[32];
   const double mag = std::fabs(value);
-  if (mag >= 1e-3 && mag < 1000.0) {
-    std::snprintf(buf, sizeof buf, "%.3g", value);
-    return buf;
-  }
+  if (mag >= 1e-3 && mag < 1000.0) return core::formatText("%.3g", value);
   int exponent = static_cast<int>(std::floor(std::log10(mag)));
   double mantissa = value / std::pow(10.0, exponent);
   mantissa = std::round(mantissa * 10.0) / 10.0;  // two significant digits
@@ -21,8 +18,7 @@ std::string formatTick(double value) {
     mantissa /= 10.0;
     ++exponent;
   }
-  std::snprintf(buf, sizeof buf, "%.1f", mantissa);
-  std::string m = buf;
+  std::string m = core::formatText("%.1f", mantissa);
   if (m.size() > 2 && m.compare(m.size() - 2, 2, ".0") == 0) m.resize(m.size() - 2);
   return m + "e" + std::to_string(exponent);
 }

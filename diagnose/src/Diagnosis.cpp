@@ -2,7 +2,6 @@
 #include "phongdiff/core/TextFormat.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/diagnose/VariantRenderer.hpp"
@@ -49,17 +48,10 @@ compare::Comparison compareWith(const core::Image& user, const core::Image& vari
   return compare::compare(user, variant, {.overThreshold = kMatchedError, .ssim = false});
 }
 
-// One number in a printf format ("%.1f dB").
-std::string format(const char* fmt, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, value);
-  return buf;
-}
-
 }  // namespace
 
 std::string psnrText(const compare::Metrics& m) {
-  return m.all.psnrDb ? format("%.1f dB", *m.all.psnrDb) : "identical";
+  return m.all.psnrDb ? core::formatText("%.1f dB", *m.all.psnrDb) : "identical";
 }
 
 const char* findingName(Finding f) {
@@ -89,7 +81,8 @@ std::vector<std::string> Diagnosis::tiedWithBest() const {
 
 std::string Diagnosis::headline() const {
   const VariantResult& b = best();
-  const std::string matched = format("%.1f%% of pixels within 1/255", 100.0 * b.score.matchedShare);
+  const std::string matched =
+      core::formatText("%.1f%% of pixels within 1/255", 100.0 * b.score.matchedShare);
   switch (finding) {
     case Finding::Mistake:
       return "your image matches " + b.variant.phrase() + " (" + b.variant.name() +

@@ -1,7 +1,8 @@
 #include "phongdiff/perf/BenchReport.hpp"
 
-#include <cstdio>
 #include <sstream>
+
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::perf {
 
@@ -44,14 +45,8 @@ json rowJson(const CaseResult& c, std::size_t i) {
   return j;
 }
 
-std::string number(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 std::string optionalNumber(const char* format, const std::optional<double>& v, const char* none) {
-  return v ? number(format, *v) : none;
+  return v ? core::formatText(format, *v) : none;
 }
 
 std::string csvText(std::string s) {
@@ -111,16 +106,20 @@ std::string benchCsv(const BenchResult& result) {
       }
       const auto errors = [](const std::optional<ErrorFigures>& e) {
         if (!e) return std::string(",,");
-        return optionalNumber("%.3f", e->psnrDb, "inf") + ',' + number("%.6g", e->maxAbsError) +
-               ',' + (e->ids ? optionalNumber("%.3f", e->sameTrianglePsnrDb, "inf") : "");
+        return optionalNumber("%.3f", e->psnrDb, "inf") + ',' +
+               core::formatText("%.6g", e->maxAbsError) + ',' +
+               (e->ids ? optionalNumber("%.3f", e->sameTrianglePsnrDb, "inf") : "");
       };
-      out << r.times.frames << ',' << number("%.4f", r.times.medianMs) << ','
-          << number("%.4f", r.times.p25Ms) << ',' << number("%.4f", r.times.p75Ms) << ','
-          << number("%.4f", r.times.minMs) << ',' << number("%.4f", r.times.maxMs) << ','
-          << number("%.3f", r.prepareMs) << ','
-          << (ref > 0.0 ? number("%.4f", r.times.medianMs / ref) : "") << ',' << errors(r.vsOracle)
-          << ',' << errors(r.vsLlvmpipe) << ',' << number("%.1f", mib(r.peakRssBytes)) << ','
-          << number("%.1f", mib(c.memoryBoundBytes)) << ',' << csvText(r.description) << ",\n";
+      out << r.times.frames << ',' << core::formatText("%.4f", r.times.medianMs) << ','
+          << core::formatText("%.4f", r.times.p25Ms) << ','
+          << core::formatText("%.4f", r.times.p75Ms) << ','
+          << core::formatText("%.4f", r.times.minMs) << ','
+          << core::formatText("%.4f", r.times.maxMs) << ',' << core::formatText("%.3f", r.prepareMs)
+          << ',' << (ref > 0.0 ? core::formatText("%.4f", r.times.medianMs / ref) : "") << ','
+          << errors(r.vsOracle) << ',' << errors(r.vsLlvmpipe) << ','
+          << core::formatText("%.1f", mib(r.peakRssBytes)) << ','
+          << core::formatText("%.1f", mib(c.memoryBoundBytes)) << ',' << csvText(r.description)
+          << ",\n";
     }
   }
   return out.str();
@@ -159,17 +158,18 @@ std::string benchMarkdown(const BenchResult& result) {
         return optionalNumber("%.2f", sameTriangle ? e->sameTrianglePsnrDb : e->psnrDb, "inf");
       };
       const auto maxError = [](const std::optional<ErrorFigures>& e) {
-        return e ? number("%.3g", e->maxAbsError) : std::string("—");
+        return e ? core::formatText("%.3g", e->maxAbsError) : std::string("—");
       };
-      out << number("%.2f", r.times.medianMs) << " ± " << number("%.2f", r.times.iqrMs() / 2)
-          << " | " << (ref > 0.0 ? number("%.2f", r.times.medianMs / ref) : "") << " | "
+      out << core::formatText("%.2f", r.times.medianMs) << " ± "
+          << core::formatText("%.2f", r.times.iqrMs() / 2) << " | "
+          << (ref > 0.0 ? core::formatText("%.2f", r.times.medianMs / ref) : "") << " | "
           << psnr(r.vsOracle, false) << " | " << maxError(r.vsOracle) << " | "
           << psnr(r.vsOracle, true) << " | " << psnr(r.vsLlvmpipe, false) << " | "
-          << maxError(r.vsLlvmpipe) << " | " << number("%.0f", mib(r.peakRssBytes))
+          << maxError(r.vsLlvmpipe) << " | " << core::formatText("%.0f", mib(r.peakRssBytes))
           << (r.peakRssBytes < c.memoryBoundBytes ? "" : " (above bound)") << " |\n";
     }
     out << "\nMemory bound (mesh + 2 × framebuffer + 64 MiB): "
-        << number("%.0f", mib(c.memoryBoundBytes)) << " MiB.\n";
+        << core::formatText("%.0f", mib(c.memoryBoundBytes)) << " MiB.\n";
   }
   if (!result.plots.empty()) {
     out << "\n## Plots\n\n";

@@ -1,10 +1,10 @@
 #include "phongdiff/report/AccuracyTable.hpp"
 
-#include <cstdio>
 #include <set>
 #include <sstream>
 
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::report {
 
@@ -13,16 +13,11 @@ using nlohmann::json;
 namespace {
 
 std::string db(const std::optional<double>& psnr) {
-  if (!psnr) return "equal";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", *psnr);
-  return buf;
+  return psnr ? core::formatText("%.1f", *psnr) : "equal";
 }
 
 std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, v == 0.0 ? "0" : "%.1e", v);
-  return buf;
+  return v == 0.0 ? "0" : core::formatText("%.1e", v);
 }
 
 }  // namespace

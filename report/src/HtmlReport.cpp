@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -10,6 +9,7 @@
 
 #include "HtmlText.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::report {
 
@@ -183,16 +183,10 @@ std::optional<double> number(const json& j, const std::string& path) {
   return v->get<double>();
 }
 
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
 constexpr const char* kNone = "&mdash;";
 
 std::string num(const std::optional<double>& v, const char* fmt = "%.4g") {
-  return v ? format(fmt, *v) : kNone;
+  return v ? core::formatText(fmt, *v) : kNone;
 }
 
 std::string count(const std::optional<double>& v) {
@@ -204,7 +198,7 @@ std::string psnr(const json& m, const std::string& prefix) {
   const json* v = at(m, prefix + "psnr_db");
   if (v == nullptr) return kNone;
   if (v->is_null()) return "&infin; (mse 0)";
-  return v->is_number() ? format("%.2f dB", v->get<double>()) : kNone;
+  return v->is_number() ? core::formatText("%.2f dB", v->get<double>()) : kNone;
 }
 
 std::string where(const json& m, const std::string& prefix) {
@@ -213,7 +207,7 @@ std::string where(const json& m, const std::string& prefix) {
   if (!x || !y) return "";
   static const char* kChannels[] = {"R", "G", "B"};
   const auto c = number(m, prefix + "max_abs_error_at.channel");
-  std::string s = " at (" + format("%.0f", *x) + ", " + format("%.0f", *y);
+  std::string s = " at (" + core::formatText("%.0f", *x) + ", " + core::formatText("%.0f", *y);
   if (c && *c >= 0 && *c < 3) s += std::string(", ") + kChannels[static_cast<int>(*c)];
   return s + ")";
 }
@@ -236,15 +230,15 @@ std::string metricsTable(const json& m) {
   s += row("coverage mismatch", coverage);
   s += row("non-finite pixels", count(number(m, "non_finite")));
   if (const auto px = number(m, "edge_tolerance_px"); px && *px > 0) {
-    s += row("edge tolerance", format("%.0f px", *px) + ", " + count(number(m, "excluded_pixels")) +
-                                   " pixels excluded");
+    s += row("edge tolerance", core::formatText("%.0f px", *px) + ", " +
+                                   count(number(m, "excluded_pixels")) + " pixels excluded");
     s += row("PSNR (tolerant)", psnr(m, "tolerant."));
     s += row("max error (tolerant)",
              num(number(m, "tolerant.max_abs_error")) + where(m, "tolerant."));
     s += row("coverage mismatch (tolerant)", count(number(m, "tolerant.coverage_mismatch")));
   }
   if (const auto w = number(m, "width"), h = number(m, "height"); w && h)
-    s += row("size", format("%.0f", *w) + " &times; " + format("%.0f", *h));
+    s += row("size", core::formatText("%.0f", *w) + " &times; " + core::formatText("%.0f", *h));
   if (const json* id = at(m, "identical"); id != nullptr && id->is_boolean())
     s += row("identical", id->get<bool>() ? "yes" : "no");
   return s + "</table>\n";
@@ -286,7 +280,7 @@ std::string classesTable(const json& m) {
 std::string figure6(double v) {
   if (std::isnan(v)) return kNone;
   if (std::isinf(v)) return v > 0 ? "&infin;" : "-&infin;";
-  return format("%.6g", v);
+  return core::formatText("%.6g", v);
 }
 
 std::string checksTable(const Verdict& v) {
@@ -307,7 +301,7 @@ std::string checksTable(const Verdict& v) {
 
 std::string jsonText(const json& v) {
   if (v.is_string()) return htmlEscape(v.get<std::string>());
-  if (v.is_number_float()) return format("%.6g", v.get<double>());
+  if (v.is_number_float()) return core::formatText("%.6g", v.get<double>());
   return htmlEscape(v.dump());
 }
 
@@ -387,8 +381,8 @@ std::string sizeAttributes(const json& m) {
   const auto w = number(m, "width"), h = number(m, "height");
   if (!w || !h || *w <= 0 || *h <= 0) return "";
   const int zoom = std::max(1, static_cast<int>(256 / std::max(*w, *h)));
-  return " width=\"" + format("%.0f", *w * zoom) + "\" height=\"" + format("%.0f", *h * zoom) +
-         "\"";
+  return " width=\"" + core::formatText("%.0f", *w * zoom) + "\" height=\"" +
+         core::formatText("%.0f", *h * zoom) + "\"";
 }
 
 std::string figure(const std::optional<std::string>& src, const std::string& rel,
@@ -408,7 +402,8 @@ std::string caseSection(const CaseResult& c, int index, const HtmlOptions& optio
   std::string s = "<section class=\"case " + word + "\" id=\"case-" + std::to_string(index) +
                   "\" data-outcome=\"" + word + "\">\n<h2><span class=\"verdict " + word + "\">" +
                   word + "</span><span class=\"name\">" + htmlEscape(c.name) + "</span>";
-  if (c.seconds > 0) s += "<span class=\"seconds\">" + format("%.2f s", c.seconds) + "</span>";
+  if (c.seconds > 0)
+    s += "<span class=\"seconds\">" + core::formatText("%.2f s", c.seconds) + "</span>";
   s += "</h2>\n";
   if (!c.error.empty())
     s += "<div class=\"error\">could not run: " + htmlEscape(c.error) + "</div>\n";

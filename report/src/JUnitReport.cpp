@@ -1,9 +1,8 @@
 #include "phongdiff/report/JUnitReport.hpp"
 
-#include <cstdio>
-
 #include "HtmlText.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::report {
 
@@ -20,20 +19,16 @@ std::string xmlEscape(const std::string& text) {
 
 std::string figuresText(const nlohmann::json& m) {
   if (!m.is_object()) return "";
-  char buf[256];
   std::string s;
   if (m.value("identical", false)) return "identical images";
   if (m.contains("psnr_db") && m["psnr_db"].is_number()) {
-    std::snprintf(buf, sizeof buf, "PSNR %.2f dB, ", m["psnr_db"].get<double>());
-    s += buf;
+    s += core::formatText("PSNR %.2f dB, ", m["psnr_db"].get<double>());
   }
   if (m.contains("max_abs_error") && m["max_abs_error"].is_number()) {
-    std::snprintf(buf, sizeof buf, "max error %.3g", m["max_abs_error"].get<double>());
-    s += buf;
+    s += core::formatText("max error %.3g", m["max_abs_error"].get<double>());
     const auto& at = m.value("max_abs_error_at", nlohmann::json());
     if (at.is_object() && at.contains("x") && at.contains("y")) {
-      std::snprintf(buf, sizeof buf, " at (%d, %d)", at["x"].get<int>(), at["y"].get<int>());
-      s += buf;
+      s += core::formatText(" at (%d, %d)", at["x"].get<int>(), at["y"].get<int>());
     }
     s += ", ";
   }
@@ -63,11 +58,7 @@ std::string junitXml(const std::string& suiteName, const std::vector<CaseResult>
     failures += r.failed() ? 1 : 0;
     seconds += r.seconds;
   }
-  char time[32];
-  const auto fmt = [&time](double s) {
-    std::snprintf(time, sizeof time, "%.3f", s);
-    return std::string(time);
-  };
+  const auto fmt = [](double s) { return core::formatText("%.3f", s); };
   const std::string suite = xmlEscape(suiteName);
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += "<testsuites name=\"" + suite + "\" tests=\"" + std::to_string(cases.size()) +

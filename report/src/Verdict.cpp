@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "PositionDeviation.hpp"
 #include "phongdiff/compare/EdgeMask.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::report {
 
@@ -16,9 +16,7 @@ namespace {
 using nlohmann::json;
 
 std::string number(double v, int digits = 3) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return core::formatText("%.*g", digits, v);
 }
 
 // Value and limit with as many digits as it takes to print two different numbers
