@@ -3,8 +3,7 @@ phongdiff_test(gl_tests
   GlProbeTest.cpp
   GlRendererTest.cpp
   GlVisibilityTest.cpp
-  GlAffineNearEyeTest.cpp
-  TestScenes.cpp)
+  GlAffineNearEyeTest.cpp)
 target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene GTest::gmock)
 
 phongdiff_test(glsl_deviation_tests

@@ -3,13 +3,15 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "TestScenes.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
+#include "support/TestScenes.hpp"
 
 namespace phongdiff::gl_reference {
 namespace {
+using ::testing::HasSubstr;
 
 bool startsWith(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
@@ -18,7 +20,7 @@ bool startsWith(const std::string& s, const std::string& prefix) {
 TEST(GlContext, ReportsLlvmpipeCoreProfile) {
   const GlRenderer r;
   EXPECT_TRUE(startsWith(r.glRenderer(), "llvmpipe")) << r.glRenderer();
-  EXPECT_NE(r.glVersion().find("Core Profile"), std::string::npos) << r.glVersion();
+  EXPECT_THAT(r.glVersion(), HasSubstr("Core Profile")) << r.glVersion();
   EXPECT_EQ(r.description(), r.glRenderer() + " / " + r.glVersion());
 }
 
@@ -28,7 +30,7 @@ TEST(GlContext, SecondBackendInSameProcessThrows) {
     const GlRenderer second(GlBackend::Softpipe);
     FAIL() << "a second backend in one process must throw GlError";
   } catch (const GlError& e) {
-    EXPECT_NE(std::string(e.what()).find("separate process"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("separate process")) << e.what();
   }
   const GlRenderer same(GlBackend::Llvmpipe);  // the first backend still works
   EXPECT_TRUE(startsWith(same.glRenderer(), "llvmpipe"));
@@ -36,7 +38,7 @@ TEST(GlContext, SecondBackendInSameProcessThrows) {
 
 TEST(GlContext, TwoRenderersInOneProcessKeepTheirOwnScenes) {
   scene::Scene small = test::emptyScene(8, 6);
-  test::addObject(small, {{-2, -2, 0}, {2, -2, 0}, {0, 2, 0}}, glm::dvec3(1, 0, 0));
+  test::addTriangles(small, {{-2, -2, 0}, {2, -2, 0}, {0, 2, 0}}, glm::dvec3(1, 0, 0));
   scene::Scene large = test::emptyScene(16, 16);
   GlRenderer a;
   GlRenderer b;
@@ -57,12 +59,12 @@ TEST(GlContext, TwoRenderersInOneProcessKeepTheirOwnScenes) {
   GlRenderer r(GlBackend::Softpipe);
   if (!startsWith(r.glRenderer(), "softpipe")) std::exit(2);
   scene::Scene s = test::emptyScene(16, 16);
-  test::addObject(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
+  test::addTriangles(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
   scene::RenderOptions options;
   options.terms = {true, false, false};  // ambient only: 0.1 * 0.2 * colour
   r.prepare(s, options);
   const core::Image image = r.render();
-  const float* c = test::rgbaAt(image, test::pixelOf(s, {0, 0, 0}));
+  const float* c = test::at(image, test::pixelOf(s, {0, 0, 0}));
   // The id needs the pass-through geometry stage on softpipe (docs/gl_reference.md).
   const int id = test::triangleAt(image, test::pixelOf(s, {0, 0, 0}));
   const bool ok = id == 0 && std::abs(c[0] - 0.01f) < 1e-6f && std::abs(c[1] - 0.02f) < 1e-6f &&

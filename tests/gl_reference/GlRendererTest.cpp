@@ -7,9 +7,9 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "TestScenes.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
+#include "support/TestScenes.hpp"
 
 namespace phongdiff::gl_reference {
 namespace {
@@ -30,8 +30,8 @@ scene::Scene litTriangleScene() {
   scene::Scene s = test::emptyScene(32, 32);
   s.lights.push_back({dvec3(1, 2, 4), dvec3(0.9, 0.8, 0.7), std::nullopt});
   // Tilted so that the diffuse and specular terms vary over the triangle.
-  test::addObject(s, {{-1.5, -1.2, -0.5}, {1.5, -1.0, 0.0}, {-0.2, 1.4, 0.3}}, dvec3(0.9, 0.7, 0.5),
-                  shinyMaterial());
+  test::addTriangles(s, {{-1.5, -1.2, -0.5}, {1.5, -1.0, 0.0}, {-0.2, 1.4, 0.3}},
+                     dvec3(0.9, 0.7, 0.5), shinyMaterial());
   return s;
 }
 
@@ -78,7 +78,7 @@ TEST(GlRenderer, PhongPixelsHaveTheModelColourOfTheSurfacePoint) {
     const glm::ivec2 px = test::pixelOf(s, q);
     const dvec3 p = test::pointUnderPixel(s, px, m.positions[0], n);
     const dvec3 expected = modelAt(s, p, n, m.colors[0]);
-    const float* c = test::rgbaAt(image, px);
+    const float* c = test::at(image, px);
     ASSERT_EQ(c[3], 1.0f) << px.x << "," << px.y;
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], expected[k], 1e-5) << px.x << "," << px.y;
   }
@@ -90,7 +90,7 @@ TEST(GlRenderer, BackgroundHasSceneColourAlphaZeroAndNoTriangle) {
   r.prepare(s, {});
   const core::Image image = r.render();
   for (const glm::ivec2 px : {glm::ivec2(0, 0), glm::ivec2(31, 0), glm::ivec2(0, 31)}) {
-    const float* c = test::rgbaAt(image, px);
+    const float* c = test::at(image, px);
     EXPECT_EQ(c[0], 0.25f);
     EXPECT_EQ(c[1], 0.5f);
     EXPECT_EQ(c[2], 0.75f);
@@ -102,10 +102,10 @@ TEST(GlRenderer, BackgroundHasSceneColourAlphaZeroAndNoTriangle) {
 TEST(GlRenderer, TriangleIdsCountOverObjectsInSceneOrder) {
   scene::Scene s = test::emptyScene(64, 64);
   // Object 0: two triangles (left, right); object 1: one triangle (top).
-  test::addObject(
+  test::addTriangles(
       s, {{-2, -1.5, 0}, {-0.5, -1.5, 0}, {-1.2, 0, 0}, {0.5, -1.5, 0}, {2, -1.5, 0}, {1.2, 0, 0}},
       dvec3(1));
-  test::addObject(s, {{-0.7, 0.5, 0}, {0.7, 0.5, 0}, {0, 1.8, 0}}, dvec3(1));
+  test::addTriangles(s, {{-0.7, 0.5, 0}, {0.7, 0.5, 0}, {0, 1.8, 0}}, dvec3(1));
   GlRenderer r;
   r.prepare(s, {});
   const core::Image image = r.render();
@@ -117,19 +117,19 @@ TEST(GlRenderer, TriangleIdsCountOverObjectsInSceneOrder) {
 
 TEST(GlRenderer, BothWindingsAreDrawn) {
   scene::Scene s = test::emptyScene(64, 64);
-  test::addObject(s,
-                  {{-2, -1, 0},
-                   {-0.5, -1, 0},
-                   {-1.2, 1, 0},  // counter-clockwise
-                   {0.5, -1, 0},
-                   {1.2, 1, 0},
-                   {2, -1, 0}},  // clockwise
-                  dvec3(1));
+  test::addTriangles(s,
+                     {{-2, -1, 0},
+                      {-0.5, -1, 0},
+                      {-1.2, 1, 0},  // counter-clockwise
+                      {0.5, -1, 0},
+                      {1.2, 1, 0},
+                      {2, -1, 0}},  // clockwise
+                     dvec3(1));
   GlRenderer r;
   r.prepare(s, {});
   const core::Image image = r.render();
-  EXPECT_EQ(test::rgbaAt(image, test::pixelOf(s, {-1.2, -0.5, 0}))[3], 1.0f);
-  EXPECT_EQ(test::rgbaAt(image, test::pixelOf(s, {1.2, -0.5, 0}))[3], 1.0f);
+  EXPECT_EQ(test::at(image, test::pixelOf(s, {-1.2, -0.5, 0}))[3], 1.0f);
+  EXPECT_EQ(test::at(image, test::pixelOf(s, {1.2, -0.5, 0}))[3], 1.0f);
   EXPECT_EQ(test::triangleAt(image, test::pixelOf(s, {1.2, -0.5, 0})), 1);
 }
 
@@ -142,8 +142,8 @@ TEST(GlRenderer, GouraudMissesAHighlightThatPhongFinds) {
   m.kd = dvec3(0.2);
   m.ks = dvec3(1.0);
   m.n = 40.0;
-  test::addObject(s, {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, -2, 0}, {2, 2, 0}, {-2, 2, 0}},
-                  dvec3(1), m);
+  test::addTriangles(s, {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, -2, 0}, {2, 2, 0}, {-2, 2, 0}},
+                     dvec3(1), m);
   const glm::ivec2 centre = test::pixelOf(s, {0.01, 0.01, 0});
   const auto renderWith = [&](scene::Shading shading, scene::Terms terms) {
     GlRenderer r;
@@ -155,8 +155,8 @@ TEST(GlRenderer, GouraudMissesAHighlightThatPhongFinds) {
   };
   const core::Image phong = renderWith(scene::Shading::Phong, {});
   const core::Image gouraud = renderWith(scene::Shading::Gouraud, {});
-  EXPECT_GT(test::rgbaAt(phong, centre)[0], 0.9f);  // specular ~1 right under the light
-  EXPECT_LT(test::rgbaAt(gouraud, centre)[0], 0.5f);
+  EXPECT_GT(test::at(phong, centre)[0], 0.9f);  // specular ~1 right under the light
+  EXPECT_LT(test::at(gouraud, centre)[0], 0.5f);
   const scene::Terms ambientOnly{true, false, false};
   const core::Image pa = renderWith(scene::Shading::Phong, ambientOnly);
   const core::Image ga = renderWith(scene::Shading::Gouraud, ambientOnly);
@@ -191,8 +191,8 @@ TEST(GlRenderer, AffineInterpolationDiffersFromPerspectiveOnATiltedTriangle) {
   const glm::ivec2 bottom = test::pixelOf(s, {0, -1, 2});
   const glm::ivec2 top = test::pixelOf(s, {0, 1.5, -6});
   const glm::ivec2 mid(32, (bottom.y + top.y) / 2);
-  const float* p = test::rgbaAt(perspective, mid);
-  const float* a = test::rgbaAt(affine, mid);
+  const float* p = test::at(perspective, mid);
+  const float* a = test::at(affine, mid);
   ASSERT_EQ(p[3], 1.0f);
   ASSERT_EQ(a[3], 1.0f);
   // Perspective: the far apex covers half the screen but little of the surface, so

@@ -2,9 +2,9 @@
 // painter visibility draws scene::painterOrder with no depth test (last drawn wins).
 #include <gtest/gtest.h>
 
-#include "TestScenes.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/scene/PainterOrder.hpp"
+#include "support/TestScenes.hpp"
 
 namespace phongdiff::gl_reference {
 namespace {
@@ -24,12 +24,12 @@ TEST(GlVisibility, DepthTestKeepsTheNearerTriangleInEitherOrder) {
   const std::vector<dvec3> farTri = {{-1.5, -1.2, -1}, {1.5, -1.2, -1}, {0, 1.2, -1}};
   for (bool nearFirst : {true, false}) {
     scene::Scene s = test::emptyScene(32, 32);
-    test::addObject(s, nearFirst ? nearTri : farTri, dvec3(1, 0, 0));
-    test::addObject(s, nearFirst ? farTri : nearTri, dvec3(0, 1, 0));
+    test::addTriangles(s, nearFirst ? nearTri : farTri, dvec3(1, 0, 0));
+    test::addTriangles(s, nearFirst ? farTri : nearTri, dvec3(0, 1, 0));
     const core::Image image = renderScene(s, scene::Visibility::ZBuffer);
     const glm::ivec2 centre = test::pixelOf(s, {0, 0, 0});
     EXPECT_EQ(test::triangleAt(image, centre), nearFirst ? 0 : 1);
-    EXPECT_EQ(test::rgbaAt(image, centre)[0] > 0.0f, nearFirst);  // red is the near one
+    EXPECT_EQ(test::at(image, centre)[0] > 0.0f, nearFirst);  // red is the near one
   }
 }
 
@@ -37,8 +37,8 @@ TEST(GlVisibility, DepthTestKeepsTheNearerTriangleInEitherOrder) {
 // than triangle 1's, but where they overlap it is behind triangle 1.
 TEST(GlVisibility, PainterDrawsInPainterOrderWithoutDepthTest) {
   scene::Scene s = test::emptyScene(64, 64);
-  test::addObject(s, {{-1, -0.5, -1}, {1, -0.5, -1}, {0, 3, 4}}, dvec3(1, 0, 0));
-  test::addObject(s, {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0, 0.5, 0}}, dvec3(0, 1, 0));
+  test::addTriangles(s, {{-1, -0.5, -1}, {1, -0.5, -1}, {0, 3, 4}}, dvec3(1, 0, 0));
+  test::addTriangles(s, {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0, 0.5, 0}}, dvec3(0, 1, 0));
   const std::vector<scene::TriangleRef> order = scene::painterOrder(s);
   ASSERT_EQ(order.size(), 2u);
   ASSERT_EQ(order.back().object, 0u);  // drawn last
@@ -60,14 +60,14 @@ TEST(GlVisibility, PainterIdsFollowPainterOrderAcrossObjects) {
   for (int i = 0; i < 6; ++i) {
     const double z = (i % 3) * 0.4 - 0.4;  // objects interleave in depth
     const double x = (i - 2.5) * 0.25;
-    test::addObject(s,
-                    {{x - 1, -1, z},
-                     {x + 1, -1, z + 0.05},
-                     {x, 1, z},
-                     {x - 0.8, -0.2, z + 0.1},
-                     {x + 0.9, -0.1, z + 0.1},
-                     {x, 1.2, z + 0.1}},
-                    dvec3(1));
+    test::addTriangles(s,
+                       {{x - 1, -1, z},
+                        {x + 1, -1, z + 0.05},
+                        {x, 1, z},
+                        {x - 0.8, -0.2, z + 0.1},
+                        {x + 0.9, -0.1, z + 0.1},
+                        {x, 1.2, z + 0.1}},
+                       dvec3(1));
   }
   const std::vector<scene::TriangleRef> order = scene::painterOrder(s);
   std::vector<int> firstId(s.objects.size());
