@@ -4,7 +4,8 @@ set(PHONGDIFF_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # One test executable per library, plus the command-line tests; each registered with CTest.
 function(phongdiff_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  # gmock for its matchers: HasSubstr prints the text a substring was not found in.
+  target_link_libraries(${name} PRIVATE GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PHONGDIFF_TESTS_DIR})  # support/
   target_compile_definitions(${name} PRIVATE
     PHONGDIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -1,6 +1,7 @@
 // phongdiff bench --quick (docs/performance.md): the three tables are whole and their
 // figures make sense, the plots are drawn when matplotlib is there, the memory bound
 // holds, and bad arguments exit 2 with nothing written.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -14,6 +15,8 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 using nlohmann::json;
 
@@ -56,7 +59,7 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
       "bench default --quick --scaling --shaders phong --frames 2 --warmup 1 --threads 2 --out '" +
       out + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.err.find("[1/"), std::string::npos) << "a progress line per row: " << r.err;
+  EXPECT_THAT(r.err, HasSubstr("[1/")) << "a progress line per row: " << r.err;
   const json j = json::parse(slurp(dir / "bench" / "bench.json"));
   EXPECT_EQ(j["threads"], 2);
   EXPECT_FALSE(j["machine"]["cpu"].get<std::string>().empty());
@@ -129,19 +132,19 @@ TEST(CliBench, QuickWritesWellFormedTablesAndPlotsWithinTheMemoryBound) {
   for (const json& each : j["cases"]) rows += each["rows"].size();
   EXPECT_EQ(lines, rows);
   const std::string md = slurp(dir / "bench" / "bench.md");
-  EXPECT_NE(md.find("| software 2t |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| oracle 2t | "), std::string::npos) << md;
+  EXPECT_THAT(md, HasSubstr("| software 2t |")) << md;
+  EXPECT_THAT(md, HasSubstr("| oracle 2t | ")) << md;
 
   if (matplotlibPresent()) {
     EXPECT_EQ(j["plots"],
               json({"speed_vs_error.png", "scaling_triangles.png", "scaling_pixels.png"}));
     for (const char* png : {"speed_vs_error.png", "scaling_triangles.png", "scaling_pixels.png"})
       EXPECT_GT(std::filesystem::file_size(dir / "bench" / png), 10000u) << png;
-    EXPECT_NE(md.find("![speed_vs_error.png](speed_vs_error.png)"), std::string::npos);
+    EXPECT_THAT(md, HasSubstr("![speed_vs_error.png](speed_vs_error.png)"));
   } else {  // the tables all the same, no plot and no link to one
     EXPECT_TRUE(j["plots"].empty());
     EXPECT_FALSE(std::filesystem::exists(dir / "bench" / "speed_vs_error.png"));
-    EXPECT_EQ(md.find(".png"), std::string::npos);
+    EXPECT_THAT(md, Not(HasSubstr(".png")));
   }
 }
 

@@ -1,5 +1,6 @@
 // compare on phongdiff's own EXRs sorts differences by cause as check does (the ids travel
 // in the file), and `compare A --scene SCENE` renders B itself (docs/cli.md).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 using nlohmann::json;
 
@@ -39,8 +41,8 @@ TEST(CliCompareScene, CompareOfTwoRenderedExrsReportsTheVisibilityClass) {
   const json m = readJson(dir.file("m.json"));
   EXPECT_TRUE(m["classes"]["ids"].get<bool>());
   EXPECT_GT(m["classes"]["visibility"]["pixels"].get<long>(), 0);
-  EXPECT_NE(r.out.find("by cause: coverage"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("same triangle: PSNR"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("by cause: coverage")) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("same triangle: PSNR")) << r.out;
 }
 
 TEST(CliCompareScene, CompareOfChecksExrsGivesChecksMetrics) {
@@ -64,7 +66,7 @@ TEST(CliCompareScene, PngAgainstSceneGivesTheFiguresOfTheRenderedFile) {
   const CliResult r = runPhongdiff("compare " + q(dir.file("a.png")) + "--scene default --json " +
                                    q(dir.file("scene.json")));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("vs gl render of default (96x72)"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("vs gl render of default (96x72)")) << r.out;
   const json files = readJson(dir.file("files.json"));
   json scene = readJson(dir.file("scene.json"));
   // The JSON says what B is, and is otherwise the files' JSON.
@@ -102,7 +104,7 @@ TEST(CliCompareScene, RenderAgainstItsOwnSceneIsIdentical) {
                                    " --scene default --renderer software --shader flat --json " +
                                    q(dir.file("m.json")));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("identical images"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("identical images")) << r.out;
   const json m = readJson(dir.file("m.json"));
   EXPECT_TRUE(m["identical"].get<bool>());
   EXPECT_EQ(m["classes"]["visibility"]["pixels"].get<long>(), 0);
@@ -127,7 +129,7 @@ TEST_P(CliCompareSceneRefuses, ExitsTwoWithOneLineAndWritesNothing) {
   const CliResult r = runPhongdiff("compare " + q(dir.file("a.png")) + args);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(GetParam().expected)) << r.err;
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.png"});
 }
 
@@ -151,8 +153,8 @@ TEST(CliCompareScene, SizeMismatchNamesBothSizes) {
   const CliResult r =
       runPhongdiff("compare " + q(dir.file("a.png")) + "--scene default --size 64x64");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("--size 64x64: differs from the size of " + dir.file("a.png") + ", 32x24"),
-            std::string::npos)
+  EXPECT_THAT(r.err,
+              HasSubstr("--size 64x64: differs from the size of " + dir.file("a.png") + ", 32x24"))
       << r.err;
 }
 
@@ -163,7 +165,7 @@ TEST(CliCompareScene, OutputOverTheSceneFileIsRefused) {
   const CliResult r = runPhongdiff("compare " + q(dir.file("a.png")) + "--scene " + q(scene) +
                                    " --json " + q(scene));
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("is also an input of this run"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("is also an input of this run")) << r.err;
   EXPECT_EQ(slurp(scene), slurp(kDefaultScene));
 }
 

@@ -1,5 +1,6 @@
 // Every exit code of the command line (docs/cli.md) and every bad-input case of
 // docs/scene.md: exit 2, one line on stderr naming the file and the fault, no output left behind.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 using nlohmann::json;
 
@@ -80,9 +82,8 @@ TEST_P(CliBadScene, ExitsTwoWithOneLineNamingFileAndPlaceAndWritesNothing) {
   // A fault in the scene names the scene file; a fault in a mesh names the mesh file.
   const char* file =
       c.obj.empty() && std::string(c.name) != "MissingMeshFile" ? "scene.json" : ".obj";
-  EXPECT_NE(r.err.find(file), std::string::npos) << "names no file: " << r.err;
-  EXPECT_NE(r.err.find(c.expected), std::string::npos)
-      << "expected '" << c.expected << "' in: " << r.err;
+  EXPECT_THAT(r.err, HasSubstr(file)) << "names no file: " << r.err;
+  EXPECT_THAT(r.err, HasSubstr(c.expected)) << "expected '" << c.expected << "' in: " << r.err;
   EXPECT_EQ(s.dir.entries(), before) << "output or a temporary file was left behind";
 }
 
@@ -136,8 +137,8 @@ TEST(Cli, MalformedJsonNamesTheLine) {
                                    (d / "o.png").string() + "'");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find("scene.json"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("line 4"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("scene.json")) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("line 4")) << r.err;
 }
 
 TEST(Cli, MissingSceneFileExitsTwo) {
@@ -146,7 +147,7 @@ TEST(Cli, MissingSceneFileExitsTwo) {
                                    (d / "o.png").string() + "'");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find("nope.json"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("nope.json")) << r.err;
   EXPECT_TRUE(d.entries().empty());
 }
 
@@ -154,7 +155,7 @@ TEST(Cli, UnknownOptionExitsTwo) {
   const CliResult r = runPhongdiff("render --bogus -o x.png");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--bogus")) << r.err;
 }
 
 TEST(Cli, UnknownSubcommandAndNoSubcommandExitTwo) {
@@ -165,7 +166,7 @@ TEST(Cli, UnknownSubcommandAndNoSubcommandExitTwo) {
 TEST(Cli, HelpExitsZero) {
   const CliResult r = runPhongdiff("--help");
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_NE(r.out.find("check"), std::string::npos);
+  EXPECT_THAT(r.out, HasSubstr("check"));
 }
 
 TEST(Cli, BadOptionValuesExitTwo) {
@@ -203,8 +204,8 @@ TEST(Cli, RenderWritesTheImageAndRepeatReportsFrameTimes) {
       runPhongdiff("render '" + s.scene + "' --repeat 3 -o '" + s.out("o.exr") + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(s.out("o.exr")));
-  EXPECT_NE(r.err.find("frame_ms median="), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("n=3"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("frame_ms median=")) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("n=3")) << r.err;
 }
 
 TEST(Cli, CompareExitCodesFollowThresholds) {
@@ -237,7 +238,7 @@ TEST(Cli, CompareExitCodesFollowThresholds) {
   EXPECT_EQ(sizes.errLines(), 1) << sizes.err;
   const CliResult missing = runPhongdiff("compare " + p + "'" + s.out("none.exr") + "'");
   EXPECT_EQ(missing.exitCode, 2);
-  EXPECT_NE(missing.err.find("none.exr"), std::string::npos) << missing.err;
+  EXPECT_THAT(missing.err, HasSubstr("none.exr")) << missing.err;
 }
 
 TEST(Cli, CheckWritesAllOutputsAndHonoursThresholds) {
@@ -248,14 +249,14 @@ TEST(Cli, CheckWritesAllOutputsAndHonoursThresholds) {
   for (const char* f : {"software.png", "software.exr", "gl.png", "gl.exr", "heatmap.png",
                         "signed.png", "summary.png", "oracle.exr", "metrics.json"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
-  EXPECT_NE(ok.out.find("PSNR"), std::string::npos) << ok.out;
+  EXPECT_THAT(ok.out, HasSubstr("PSNR")) << ok.out;
   const auto m = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   EXPECT_TRUE(m.at("pass").get<bool>());
   // The oracle shares coverage with the software renderer: no coverage mismatch against it.
   EXPECT_EQ(m.at("vs_oracle").at("software").at("coverage_mismatch").get<long>(), 0);
-  EXPECT_NE(ok.out.find("vs the exact model"), std::string::npos) << ok.out;
-  EXPECT_TRUE(m.at("renderers").at("gl").at("description").get<std::string>().find("llvmpipe") !=
-              std::string::npos);
+  EXPECT_THAT(ok.out, HasSubstr("vs the exact model")) << ok.out;
+  EXPECT_THAT(m.at("renderers").at("gl").at("description").get<std::string>(),
+              HasSubstr("llvmpipe"));
 
   // --max-error 0 fails exactly when the two renders differ at all.
   const bool identical = m.at("metrics").at("identical").get<bool>();

@@ -2,6 +2,7 @@
 // pixel of the image `render` writes with the same options, bit for bit; a user's render
 // without specular is recognised; bad pixels are refused; and the explain line that
 // check and compare --scene print explains that very pixel.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 using nlohmann::json;
 
@@ -127,7 +129,7 @@ TEST(CliExplain, CheckPrintsTheExplainLineOfItsWorstPixel) {
   const CliResult check =
       runPhongdiff("check --size 64x48 --shader gouraud --out " + q(dir.file("check")));
   ASSERT_EQ(check.exitCode, 0) << check.err;
-  EXPECT_NE(check.out.find("--shader gouraud"), std::string::npos) << check.out;
+  EXPECT_THAT(check.out, HasSubstr("--shader gouraud")) << check.out;
   checkExplainLine(check.out, dir);
 }
 

@@ -1,4 +1,5 @@
 // compare --out and the picture options (docs/pictures.md, docs/cli.md) as a user runs them.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +15,8 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -101,8 +104,8 @@ TEST(CliPictures, CropOutsideTheImageExitsTwoNamingItsSizeAndWritesNothing) {
                                           json + "' --crop 15,10,8,8 --zoom 4"));
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find("20x16"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("15,10,8,8"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("20x16")) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("15,10,8,8")) << r.err;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(heat));
   EXPECT_FALSE(fs::exists(json));
@@ -139,8 +142,8 @@ TEST(CliPictures, MarkedWorstPixelIsTheShadingErrorNotTheCoverageMismatch) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // The headline leads with the largest error covered in both, (15, 12); the coverage
   // pixel's larger error is only in the all-pixel line ...
-  EXPECT_NE(r.out.find("covered in both): max 0.25 at (15, 12)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("all pixels (320 px): max 0.5 at (3, 4)"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("covered in both): max 0.25 at (15, 12)")) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("all pixels (320 px): max 0.5 at (3, 4)")) << r.out;
   // ... and the ring marks the headline's pixel.
   const core::Image im = compare::readImage(heat);
   const compare::HeatmapLayout l = compare::heatmapLayout(20, 16);
@@ -185,8 +188,8 @@ TEST(CliPictures, CheckRefusesACropOutsideTheSceneImageBeforeRendering) {
   const std::string out = dir.file("check");
   const CliResult r = runPhongdiff("check --size 64x48 --crop 60,0,10,10 --out '" + out + "'");
   EXPECT_EQ(r.exitCode, 2) << r.out;
-  EXPECT_NE(r.err.find("64x48"), std::string::npos) << r.err;
-  EXPECT_EQ(r.out.find("PSNR"), std::string::npos) << r.out;
+  EXPECT_THAT(r.err, HasSubstr("64x48")) << r.err;
+  EXPECT_THAT(r.out, Not(HasSubstr("PSNR"))) << r.out;
   EXPECT_FALSE(fs::exists(out));
 }
 

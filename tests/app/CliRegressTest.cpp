@@ -1,5 +1,6 @@
 // phongdiff regress as a user runs it: suites that pass, goldens that changed, the two
 // update flows, shards, outside commands, and bad suites (exit 2, file and JSON pointer).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -78,19 +80,19 @@ TEST_F(CliRegressTest, SuitePassesAgainstItsOwnGoldens) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   // The HTML report shows each case with its images.
   const std::string html = slurp(out + "/report.html");
-  EXPECT_NE(html.find("gl_phong.heatmap.png"), std::string::npos);
-  EXPECT_NE(html.find("phong.golden.png"), std::string::npos);
+  EXPECT_THAT(html, HasSubstr("gl_phong.heatmap.png"));
+  EXPECT_THAT(html, HasSubstr("phong.golden.png"));
   // The golden's metadata says what made it.
   const auto meta = nlohmann::json::parse(slurp(dir.file("goldens/gl_phong.gl.json")));
   EXPECT_EQ(meta["renderer"], "gl");
-  EXPECT_NE(meta["description"].get<std::string>().find("Mesa"), std::string::npos) << meta;
+  EXPECT_THAT(meta["description"].get<std::string>(), HasSubstr("Mesa")) << meta;
 }
 
 TEST_F(CliRegressTest, MissingGoldenFailsTheCaseAndSaysHowToMakeIt) {
   const CliResult r = regress();
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(count(junit(), "<failure"), 3);
-  EXPECT_NE(junit().find("no golden: run with --update-missing"), std::string::npos) << junit();
+  EXPECT_THAT(junit(), HasSubstr("no golden: run with --update-missing")) << junit();
   EXPECT_FALSE(fs::exists(golden("phong.software")));  // a plain run writes no golden
 }
 
@@ -112,15 +114,14 @@ TEST_F(CliRegressTest, ChangedGoldenFailsThatCaseOnlyAndUpdateRewritesOnlyIt) {
   const auto at = x.find("name=\"gouraud\"");
   ASSERT_NE(at, std::string::npos);
   const std::string failure = x.substr(at, x.find("</testcase>", at) - at);
-  EXPECT_NE(failure.find("<failure message=\"PSNR "), std::string::npos) << failure;
-  EXPECT_NE(failure.find("max error "), std::string::npos) << failure;
-  EXPECT_NE(failure.find("--case &#39;gouraud&#39; --update"), std::string::npos) << failure;
+  EXPECT_THAT(failure, HasSubstr("<failure message=\"PSNR ")) << failure;
+  EXPECT_THAT(failure, HasSubstr("max error ")) << failure;
+  EXPECT_THAT(failure, HasSubstr("--case &#39;gouraud&#39; --update")) << failure;
   EXPECT_EQ(results()["cases"][1]["verdict"]["outcome"], "FAIL");
 
   const CliResult u = regress("--update");
   EXPECT_EQ(u.exitCode, 0) << u.out << u.err;
-  EXPECT_NE(u.out.find("golden rewritten: " + golden("gouraud.software")), std::string::npos)
-      << u.out;
+  EXPECT_THAT(u.out, HasSubstr("golden rewritten: " + golden("gouraud.software"))) << u.out;
   EXPECT_EQ(count(u.out, "golden "), 1) << u.out;
   EXPECT_EQ(slurp(golden("phong.software")), phongBytes);
   EXPECT_EQ(fs::last_write_time(golden("phong.software")), phongTime);
@@ -142,7 +143,7 @@ TEST_F(CliRegressTest, UpdateMissingWritesOnlyAbsentGoldens) {
   EXPECT_TRUE(fs::exists(golden("phong.software")));
   EXPECT_EQ(slurp(golden("gouraud.software")), changed);
   EXPECT_EQ(count(junit(), "<failure"), 1);
-  EXPECT_NE(r.out.find("golden written: " + golden("phong.software")), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("golden written: " + golden("phong.software"))) << r.out;
 }
 
 TEST_F(CliRegressTest, TwoShardsRunEveryCaseOnce) {
@@ -164,7 +165,7 @@ TEST_F(CliRegressTest, CaseOptionRunsOneCase) {
   EXPECT_EQ(count(junit(), "<testcase "), 1);
   const CliResult r = regress("--case nope");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("--case: no case 'nope'"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--case: no case 'nope'")) << r.err;
 }
 
 TEST_F(CliRegressTest, OutsideCommandIsComparedWithTheGoldenRenderersImage) {
@@ -184,7 +185,7 @@ TEST_F(CliRegressTest, OutsideCommandIsComparedWithTheGoldenRenderersImage) {
   EXPECT_EQ(j["cases"][0]["golden"]["key"], "outside.software");
   EXPECT_EQ(j["cases"][1]["pass"], false);
   EXPECT_EQ(j["cases"][1]["error"], "the command exited with status 3: renderer crashed");
-  EXPECT_NE(junit().find("exited with status 3: renderer crashed"), std::string::npos);
+  EXPECT_THAT(junit(), HasSubstr("exited with status 3: renderer crashed"));
   // broken's golden is GL's (the default golden_renderer): written though the command failed.
   EXPECT_TRUE(fs::exists(golden("broken.gl")));
 }
@@ -208,9 +209,8 @@ TEST_F(CliRegressTest, CommandCasesCallTheRunningPhongdiff) {
     EXPECT_TRUE(c["metrics"]["identical"].get<bool>()) << c;
   }
   // The command as run names the executable, shell-quoted.
-  EXPECT_NE(j["cases"][0]["command"].get<std::string>().find("'" + std::string(PHONGDIFF_EXE) +
-                                                             "' render "),
-            std::string::npos)
+  EXPECT_THAT(j["cases"][0]["command"].get<std::string>(),
+              HasSubstr("'" + std::string(PHONGDIFF_EXE) + "' render "))
       << j["cases"][0];
 }
 
@@ -222,7 +222,7 @@ TEST(CliRegressSuite, TheProjectSuitePassesWithoutPhongdiffOnPath) {
                                        "/data/regress/suite.json' --out " + q(dir.file("out")),
                                    "-u PHONGDIFF PATH=/usr/bin:/bin");
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("PASS outside_sphere"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("PASS outside_sphere")) << r.out;
 }
 
 TEST_F(CliRegressTest, CommandWithoutItsImageFailsTheCase) {
@@ -230,8 +230,7 @@ TEST_F(CliRegressTest, CommandWithoutItsImageFailsTheCase) {
       "golden_renderer": "software", "command": "true {out}"}])");
   const CliResult r = regress("--update-missing");
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(results()["cases"][0]["error"].get<std::string>().find("wrote no {out} image"),
-            std::string::npos);
+  EXPECT_THAT(results()["cases"][0]["error"].get<std::string>(), HasSubstr("wrote no {out} image"));
 }
 
 TEST_F(CliRegressTest, GoldenOfAnEarlierSceneFileIsMarkedStale) {
@@ -244,8 +243,7 @@ TEST_F(CliRegressTest, GoldenOfAnEarlierSceneFileIsMarkedStale) {
   const CliResult r = regress();
   EXPECT_EQ(r.exitCode, 0);  // judged by its image, which has not changed
   EXPECT_EQ(results()["cases"][0]["golden"]["stale"], true);
-  EXPECT_NE(r.out.find("the golden was made from another version of the scene file"),
-            std::string::npos)
+  EXPECT_THAT(r.out, HasSubstr("the golden was made from another version of the scene file"))
       << r.out;
 }
 
@@ -289,7 +287,7 @@ TEST_F(CliRegressTest, BadSuitesExit2NamingFileAndPointer) {
     const CliResult r = regress(b.extra);
     EXPECT_EQ(r.exitCode, 2) << b.what << ": " << r.out << r.err;
     EXPECT_EQ(r.errLines(), 1) << b.what << ": " << r.err;
-    EXPECT_NE(r.err.find(b.expected), std::string::npos) << b.what << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(b.expected)) << b.what << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << b.what;
     EXPECT_FALSE(fs::exists(dir.file("goldens"))) << b.what;
   }
@@ -300,8 +298,8 @@ TEST_F(CliRegressTest, CaseAboveTheMemoryLimitIsRefusedBeforeAnythingRuns) {
                  {"name": "big", "scene": "SCENE", "size": "4096x4096", "tolerance": "exact"}])");
   const CliResult r = regress("--update-missing --max-memory 64M");
   EXPECT_EQ(r.exitCode, 2) << r.out;
-  EXPECT_NE(r.err.find("4096x4096 regress case"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("4096x4096 regress case")) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--max-memory")) << r.err;
   EXPECT_FALSE(fs::exists(golden("a.software")));
   EXPECT_FALSE(fs::exists(out));
 }
@@ -313,7 +311,7 @@ TEST_F(CliRegressTest, BadSceneOfOneCaseWritesNothing) {
              broken + R"(", "tolerance": "exact"}])");
   const CliResult r = regress("--update-missing");
   EXPECT_EQ(r.exitCode, 2) << r.out;
-  EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("broken.json")) << r.err;
   EXPECT_FALSE(fs::exists(golden("a.software")));  // the good case's golden is not written either
   EXPECT_FALSE(fs::exists(out));
 }

@@ -2,6 +2,7 @@
 // cannot switch a check off, up-front memory refusal, one-line messages, and outputs
 // that are whole or absent — also when a run is interrupted at each write, killed, out
 // of disk space or given a read-only directory.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
@@ -16,6 +17,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -44,8 +46,8 @@ TEST(CliThresholds, NonFiniteOrOutOfRangeThresholdIsRefused) {
     const CliResult r = runPhongdiff("check --size 16x16 " + opt + " --out " + q(d.file("o")));
     EXPECT_EQ(r.exitCode, 2) << opt << ": " << r.err;
     EXPECT_EQ(r.errLines(), 1) << opt << ": " << r.err;
-    EXPECT_NE(r.err.find(opt.substr(0, opt.find(' '))), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("expected a finite number"), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(opt.substr(0, opt.find(' ')))) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("expected a finite number")) << r.err;
   }
   EXPECT_TRUE(d.entries().empty());
 }
@@ -55,7 +57,7 @@ TEST(CliThresholds, LongNumberIsQuotedShortly) {
   const CliResult r = runPhongdiff("compare a.exr b.exr --max-error " + digits);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.errLines(), 1);
-  EXPECT_NE(r.err.find("(400 characters)"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("(400 characters)")) << r.err;
   EXPECT_LT(r.err.size(), 200u) << r.err;
 }
 
@@ -63,14 +65,14 @@ TEST(CliUsage, UnknownCommandIsNamed) {
   const CliResult r = runPhongdiff("rendr -o x.png");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.errLines(), 1);
-  EXPECT_NE(r.err.find("unknown command 'rendr'"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("unknown command 'rendr'")) << r.err;
 }
 
 TEST(CliUsage, EmptySizeIsRefused) {
   TempDir d;
   const CliResult r = runPhongdiff("render --size '' -o " + q(d.file("o.png")));
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--size")) << r.err;
   EXPECT_TRUE(d.entries().empty());
 }
 
@@ -84,7 +86,7 @@ TEST(CliUsage, OutputThatIsAnInputIsRefused) {
     const CliResult r = runPhongdiff("compare " + q(d.file("a.png")) + q(d.file("b.png")) +
                                      "--heatmap " + q(heatmap));
     EXPECT_EQ(r.exitCode, 2) << r.err;
-    EXPECT_NE(r.err.find("is also an input"), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("is also an input")) << r.err;
   }
   EXPECT_EQ(slurp(d.file("a.png")), before);
   const CliResult acc =
@@ -92,7 +94,7 @@ TEST(CliUsage, OutputThatIsAnInputIsRefused) {
                    "/data/scenes/single_triangle.json --json " + std::string(PHONGDIFF_SOURCE_DIR) +
                    "/data/scenes/single_triangle.json");
   EXPECT_EQ(acc.exitCode, 2) << acc.err;
-  EXPECT_NE(acc.err.find("is also an input"), std::string::npos) << acc.err;
+  EXPECT_THAT(acc.err, HasSubstr("is also an input")) << acc.err;
 }
 
 TEST(CliUsage, OverlongOutputNameGivesTheReason) {
@@ -103,7 +105,7 @@ TEST(CliUsage, OverlongOutputNameGivesTheReason) {
     const CliResult r = runPhongdiff(cmd);
     EXPECT_EQ(r.exitCode, 2) << cmd << ": " << r.err;
     EXPECT_EQ(r.errLines(), 1) << r.err;
-    EXPECT_NE(r.err.find("File name too long"), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("File name too long")) << r.err;
   }
   EXPECT_TRUE(d.entries().empty());
 }
@@ -115,16 +117,16 @@ TEST(CliMemory, OversizedRunIsRefusedUpFrontWithNeedAndLimit) {
       runPhongdiff("render --size 16384x16384 --max-memory 2G -o " + q(d.file("o.exr")));
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find("16384x16384"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("memory limit of 2.0 GiB (--max-memory)"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("16384x16384")) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("memory limit of 2.0 GiB (--max-memory)")) << r.err;
   const CliResult check =
       runPhongdiff("check --size 8192x8192 --max-memory 1G --out " + q(d.file("c")));
   EXPECT_EQ(check.exitCode, 2) << check.err;
-  EXPECT_NE(check.err.find("8192x8192 check"), std::string::npos) << check.err;
+  EXPECT_THAT(check.err, HasSubstr("8192x8192 check")) << check.err;
   EXPECT_TRUE(d.entries().empty());
   const CliResult bad = runPhongdiff("render --max-memory lots -o " + q(d.file("o.png")));
   EXPECT_EQ(bad.exitCode, 2);
-  EXPECT_NE(bad.err.find("--max-memory: expected a size"), std::string::npos) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr("--max-memory: expected a size")) << bad.err;
 }
 
 TEST(CliOutputs, CheckRefusesToReplaceAUsersDirectory) {
@@ -132,7 +134,7 @@ TEST(CliOutputs, CheckRefusesToReplaceAUsersDirectory) {
   d.write("notes.txt", "mine");
   const CliResult r = runPhongdiff("check --size 16x16 --out " + q(d.path().string()));
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_NE(r.err.find("is not a phongdiff output directory"), std::string::npos) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("is not a phongdiff output directory")) << r.err;
   EXPECT_EQ(d.entries(), std::vector<std::string>{"notes.txt"});
 }
 
@@ -228,8 +230,7 @@ TEST(CliOutputs, FailedWriteLeavesThePreviousSetAndSaysWhy) {
                                    "PHONGDIFF_FAULT=fail@rename:heatmap.png");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_NE(r.err.find("heatmap.png: cannot write: No space left on device"), std::string::npos)
-      << r.err;
+  EXPECT_THAT(r.err, HasSubstr("heatmap.png: cannot write: No space left on device")) << r.err;
   before.expectUnchanged();
 }
 
@@ -286,7 +287,7 @@ TEST(CliOutputs, FullDiskGivesEnospcAndLeavesNothing) {
     const CliResult r = runPhongdiff(cmd);
     EXPECT_EQ(r.exitCode, 2) << cmd << ": " << r.err;
     EXPECT_EQ(r.errLines(), 1) << r.err;
-    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("No space left on device")) << r.err;
     EXPECT_TRUE(namesIn(d.file("disk")).empty());
   }
 }
@@ -301,7 +302,7 @@ TEST(CliOutputs, ReadOnlyDirectoryGivesTheReasonAndLeavesNothing) {
     const CliResult r = runPhongdiff(cmd);
     EXPECT_EQ(r.exitCode, 2) << cmd << ": " << r.err;
     EXPECT_EQ(r.errLines(), 1) << r.err;
-    EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("Read-only file system")) << r.err;
   }
   EXPECT_TRUE(namesIn(d.file("ro")).empty());
 }

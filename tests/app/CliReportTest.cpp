@@ -1,5 +1,6 @@
 // check --out DIR writes DIR/report.html: one case, software vs GL, whose verdict is the
 // one check exits with, and whose pictures are the files beside it.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 std::string q(const std::string& path) {
   return "'" + path + "'";
@@ -37,14 +39,14 @@ TEST(CliReport, CheckReportShowsTheVerdictItExitsWith) {
   ASSERT_EQ(ok.exitCode, 0) << ok.err;
   const std::string page = slurp(out + "/report.html");
   ASSERT_FALSE(page.empty());
-  EXPECT_NE(page.find("<h1>phongdiff check: default</h1>"), std::string::npos);
-  EXPECT_NE(page.find("<section class=\"case PASS\""), std::string::npos);
-  EXPECT_NE(page.find("<th>min_psnr_db</th>"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("<h1>phongdiff check: default</h1>"));
+  EXPECT_THAT(page, HasSubstr("<section class=\"case PASS\""));
+  EXPECT_THAT(page, HasSubstr("<th>min_psnr_db</th>"));
   const auto m = nlohmann::json::parse(slurp(out + "/metrics.json"));
   if (const auto& psnr = m.at("metrics").at("psnr_db"); psnr.is_number()) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f dB", psnr.get<double>());
-    EXPECT_NE(page.find(text), std::string::npos) << text;
+    EXPECT_THAT(page, HasSubstr(text)) << text;
   }
   const std::vector<std::string> sources = imageSources(page);
   EXPECT_FALSE(sources.empty());
@@ -57,11 +59,10 @@ TEST(CliReport, CheckReportShowsTheVerdictItExitsWith) {
   const std::string failed = slurp(out + "/report.html");
   const bool identical = m.at("metrics").at("identical").get<bool>();
   EXPECT_EQ(bad.exitCode, identical ? 0 : 1) << bad.out;
-  EXPECT_NE(
-      failed.find(identical ? "<section class=\"case PASS\"" : "<section class=\"case FAIL\""),
-      std::string::npos);
+  EXPECT_THAT(failed, HasSubstr(identical ? "<section class=\"case PASS\""
+                                          : "<section class=\"case FAIL\""));
   if (!identical) {
-    EXPECT_NE(failed.find("<td class=\"bad\">fail</td>"), std::string::npos);
+    EXPECT_THAT(failed, HasSubstr("<td class=\"bad\">fail</td>"));
   }
 }
 

@@ -2,6 +2,7 @@
 // follows the tolerance options and presets; bad tolerance options exit 2; the JSON
 // carries the verdict and the tolerance. The images are PNGs the tests write, with
 // values k / 255 so that PNG holds them exactly.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -13,6 +14,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 std::string q(const std::string& path) {
   return "'" + path + "' ";
@@ -50,13 +52,11 @@ TEST(CliVerdict, FailAndFailpercentDriveTheExitCode) {
   const TwoPngs p;  // 3% of the pixels off by 127/255
   const CliResult pass = p.compare("--fail 0.1 --failpercent 5");
   EXPECT_EQ(pass.exitCode, 0) << pass.out << pass.err;
-  EXPECT_NE(pass.out.find("PASS (custom): 3% of pixels above 0.1 <= 5%"), std::string::npos)
-      << pass.out;
-  EXPECT_NE(pass.out.find("could be tightened to: failpercent 3%"), std::string::npos) << pass.out;
+  EXPECT_THAT(pass.out, HasSubstr("PASS (custom): 3% of pixels above 0.1 <= 5%")) << pass.out;
+  EXPECT_THAT(pass.out, HasSubstr("could be tightened to: failpercent 3%")) << pass.out;
   const CliResult fail = p.compare("--fail 0.1 --failpercent 2");
   EXPECT_EQ(fail.exitCode, 1) << fail.out << fail.err;
-  EXPECT_NE(fail.out.find("FAIL (custom): 3% of pixels above 0.1 > 2%"), std::string::npos)
-      << fail.out;
+  EXPECT_THAT(fail.out, HasSubstr("FAIL (custom): 3% of pixels above 0.1 > 2%")) << fail.out;
   // 127/255 is not above 0.5: no pixel fails.
   EXPECT_EQ(p.compare("--fail 0.5").exitCode, 0);
   EXPECT_EQ(p.compare("--hardfail 0.49").exitCode, 1);
@@ -66,12 +66,12 @@ TEST(CliVerdict, FailAndFailpercentDriveTheExitCode) {
 TEST(CliVerdict, PiglitPresetPassesTwoEightBitStepsAndFailsThree) {
   const CliResult two = TwoPngs(1, 2).compare("--tolerance piglit");
   EXPECT_EQ(two.exitCode, 0) << two.out << two.err;
-  EXPECT_NE(two.out.find("PASS (piglit)"), std::string::npos) << two.out;
+  EXPECT_THAT(two.out, HasSubstr("PASS (piglit)")) << two.out;
   const CliResult three = TwoPngs(1, 3).compare("--tolerance piglit");
   EXPECT_EQ(three.exitCode, 1) << three.out << three.err;
-  EXPECT_NE(three.out.find("FAIL (piglit): 1% of pixels above 0.0117 > 0%; max error 0.0118 > "
-                           "0.0117 (hardfail)"),
-            std::string::npos)
+  EXPECT_THAT(three.out,
+              HasSubstr("FAIL (piglit): 1% of pixels above 0.0117 > 0%; max error 0.0118 > "
+                        "0.0117 (hardfail)"))
       << three.out;
 }
 
@@ -86,8 +86,7 @@ TEST(CliVerdict, OptionsOverrideThePresetsFields) {
 TEST(CliVerdict, WarnExitsZeroAndSaysWarn) {
   const CliResult r = TwoPngs().compare("--warn 0.1 --warnpercent 1");
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("WARN (custom): 3% of pixels above 0.1 > 1% (warn)"), std::string::npos)
-      << r.out;
+  EXPECT_THAT(r.out, HasSubstr("WARN (custom): 3% of pixels above 0.1 > 1% (warn)")) << r.out;
 }
 
 TEST(CliVerdict, MaxBadPixelsCountsPixelsAboveTheBadThreshold) {
@@ -111,7 +110,7 @@ TEST(CliVerdict, PositionRadiusAcceptsAOnePixelShift) {
   EXPECT_EQ(runPhongdiff(ab + "--position-radius 1 --position-threshold 0.05").exitCode, 0);
   const CliResult r0 = runPhongdiff(ab + "--position-radius 0 --position-threshold 0.05");
   EXPECT_EQ(r0.exitCode, 1);
-  EXPECT_NE(r0.out.find("10 pixels without a match within 0 px"), std::string::npos) << r0.out;
+  EXPECT_THAT(r0.out, HasSubstr("10 pixels without a match within 0 px")) << r0.out;
   EXPECT_EQ(runPhongdiff(ab + "--tolerance deqp").exitCode, 0);
 }
 
@@ -143,11 +142,10 @@ TEST(CliVerdict, BadToleranceOptionsExitTwoNamingTheOption) {
     const CliResult r = p.compare(opt);
     EXPECT_EQ(r.exitCode, 2) << opt << ": " << r.out << r.err;
     EXPECT_EQ(r.errLines(), 1) << opt << ": " << r.err;
-    EXPECT_NE(r.err.find(opt.substr(0, opt.find(' '))), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(opt.substr(0, opt.find(' ')))) << r.err;
   }
-  EXPECT_NE(p.compare("--tolerance nope")
-                .err.find("--tolerance: expected exact, piglit, blender or deqp, got 'nope'"),
-            std::string::npos);
+  EXPECT_THAT(p.compare("--tolerance nope").err,
+              HasSubstr("--tolerance: expected exact, piglit, blender or deqp, got 'nope'"));
 }
 
 TEST(CliVerdict, CheckDefaultsApplyWithoutAPresetAndAPresetReplacesThem) {
@@ -159,7 +157,7 @@ TEST(CliVerdict, CheckDefaultsApplyWithoutAPresetAndAPresetReplacesThem) {
   EXPECT_EQ(j.at("tolerance").at("max_coverage_mismatch"), 0.001);
   EXPECT_EQ(j.at("verdict").at("outcome"), "PASS");
   EXPECT_TRUE(j.at("pass").get<bool>());
-  EXPECT_NE(plain.out.find("  PASS -> "), std::string::npos) << plain.out;
+  EXPECT_THAT(plain.out, HasSubstr("  PASS -> ")) << plain.out;
 
   const CliResult blender =
       runPhongdiff("check --size 16x16 --tolerance blender --out " + q(d.file("o")));
@@ -182,7 +180,7 @@ TEST(CliEnumOptions, AWrongWordNamesTheWordsExpected) {
     const CliResult r = runPhongdiff("render --size 8x8 " + opt + " -o " + q(d.file("o.png")));
     EXPECT_EQ(r.exitCode, 2) << opt;
     EXPECT_EQ(r.errLines(), 1) << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(expected)) << r.err;
   }
   EXPECT_TRUE(d.entries().empty());
 }

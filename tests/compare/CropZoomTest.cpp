@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -13,6 +14,7 @@
 
 namespace phongdiff::compare {
 namespace {
+using ::testing::HasSubstr;
 
 // A 40x30 map, covered, error 0.001 (x + 1) (y + 1) / 1200 ... distinct per pixel.
 ErrorMap gradient() {
@@ -60,7 +62,7 @@ TEST(CropZoom, CropOutsideTheImageIsRefusedWithTheImageSize) {
       (void)pictureRegion(40, 30, c, 2);
       ADD_FAILURE() << c.x << "," << c.y << "," << c.width << "," << c.height;
     } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("40x30 image"), std::string::npos) << e.what();
+      EXPECT_THAT(std::string(e.what()), HasSubstr("40x30 image")) << e.what();
     }
   }
   EXPECT_NO_THROW((void)pictureRegion(40, 30, Crop{0, 0, 40, 30}, 1));

@@ -1,6 +1,7 @@
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/DifferenceClasses.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 namespace phongdiff::compare {
 namespace {
+using ::testing::HasSubstr;
 
 std::int32_t& id(core::Image& image, int x, int y) {
   return image.primitive[static_cast<std::size_t>(y) * image.width + x];
@@ -140,7 +142,7 @@ TEST(DifferenceClasses, WithoutIdsVisibilityFallsIntoColourClasses) {
   EXPECT_FALSE(j["ids"].get<bool>());
   EXPECT_TRUE(j["visibility"].is_null());
   EXPECT_TRUE(j["same_triangle"].is_null());
-  EXPECT_NE(j["note"].get<std::string>().find("visibility"), std::string::npos);
+  EXPECT_THAT(j["note"].get<std::string>(), HasSubstr("visibility"));
   EXPECT_EQ(j["shading"]["pixels"], 2);
 }
 

@@ -8,6 +8,7 @@
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
 #include <ImfTiledOutputFile.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -25,6 +26,8 @@
 
 namespace phongdiff::compare {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 int iterations() {
   const char* text = std::getenv("PHONGDIFF_FUZZ_ITERATIONS");
@@ -137,9 +140,9 @@ TEST(ImageMutation, EveryMutatedFileGivesAnImageOrOneQuietInputError) {
       } catch (const core::InputError& e) {
         const std::string what = e.what();
         ASSERT_EQ(what.rfind(path + ": ", 0), 0u) << what;
-        ASSERT_EQ(what.find('\n'), std::string::npos) << what;
+        ASSERT_THAT(what, Not(HasSubstr("\n"))) << what;
         // A library's bad_alloc becomes an error too: a runaway allocation all the same.
-        ASSERT_EQ(what.find("bad_alloc"), std::string::npos) << what;
+        ASSERT_THAT(what, Not(HasSubstr("bad_alloc"))) << what;
         ++refused;
       }
       const std::string printed = ::testing::internal::GetCapturedStderr();

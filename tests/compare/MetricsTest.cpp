@@ -1,6 +1,7 @@
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Metrics.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,8 @@
 
 namespace phongdiff::compare {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 using test::filled;
 
@@ -129,8 +132,8 @@ TEST(Metrics, NonFiniteValuesCountAsMaximalErrorAndNeverNaN) {
   ASSERT_TRUE(m.all.psnrDb.has_value());
   EXPECT_TRUE(std::isfinite(*m.all.psnrDb));
   const std::string text = m.toJson().dump();
-  EXPECT_EQ(text.find("nan"), std::string::npos);
-  EXPECT_EQ(text.find("NaN"), std::string::npos);
+  EXPECT_THAT(text, Not(HasSubstr("nan")));
+  EXPECT_THAT(text, Not(HasSubstr("NaN")));
   EXPECT_EQ(m.toJson()["non_finite"], 2);
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,7 @@
 
 namespace phongdiff::test {
 namespace {
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -23,8 +25,7 @@ TEST(CliDiagnose, OwnRenderOfTheDefaultSceneIsCorrect) {
   const CliResult r =
       runPhongdiff("diagnose default '" + png + "' --json '" + json + "' --out '" + out + "'");
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("best: your image matches the scene as it should be (correct)"),
-            std::string::npos)
+  EXPECT_THAT(r.out, HasSubstr("best: your image matches the scene as it should be (correct)"))
       << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_EQ(j["best"], "correct");
@@ -48,9 +49,7 @@ TEST(CliDiagnose, CourseRenderUpsideDownExitsOne) {
   const std::string json = (dir.path() / "d.json").string();
   const CliResult r = runPhongdiff("diagnose '" + scene + "' '" + png + "' --json '" + json + "'");
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_NE(r.out.find("best: your image matches the scene upside down (flip_y)"),
-            std::string::npos)
-      << r.out;
+  EXPECT_THAT(r.out, HasSubstr("best: your image matches the scene upside down (flip_y)")) << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_EQ(j["best"], "flip_y");
   EXPECT_EQ(j["ranking"][0]["name"], "flip_y");
@@ -72,7 +71,7 @@ TEST(CliDiagnose, BadInputIsOneLineAndExitTwo) {
   ASSERT_EQ(runPhongdiff("render --size 32x24 -o '" + png + "'").exitCode, 0);
   const CliResult size = runPhongdiff("diagnose default '" + png + "' --size 64x48");
   EXPECT_EQ(size.exitCode, 2);
-  EXPECT_NE(size.err.find("--size 64x48"), std::string::npos) << size.err;
+  EXPECT_THAT(size.err, HasSubstr("--size 64x48")) << size.err;
 }
 
 }  // namespace

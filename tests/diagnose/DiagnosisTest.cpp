@@ -2,6 +2,7 @@
 // own render (correct, and the tie with unclamped), noise (no variant explains it).
 #include <random>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "phongdiff/core/InputError.hpp"
@@ -12,6 +13,7 @@
 
 namespace phongdiff::diagnose {
 namespace {
+using ::testing::HasSubstr;
 
 scene::Scene courseScene() {
   scene::Scene s = scene::loadScene(PHONGDIFF_SOURCE_DIR "/tests/diagnose/scenes/course.json");
@@ -47,8 +49,7 @@ TEST(Diagnosis, OwnMistakeIsNamedWithAClearMargin) {
   EXPECT_EQ(d.finding, Finding::Mistake);
   EXPECT_EQ(d.best().variant.name(), "flip_y+no_ambient");
   EXPECT_TRUE(clearlyBetter(d.best().score, d.correct().score, RankingRule{}));
-  EXPECT_NE(d.headline().find("upside down and without the ambient term"), std::string::npos)
-      << d.headline();
+  EXPECT_THAT(d.headline(), HasSubstr("upside down and without the ambient term")) << d.headline();
 }
 
 TEST(Diagnosis, NoiseIsExplainedByNoVariant) {

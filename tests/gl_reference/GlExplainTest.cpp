@@ -2,6 +2,7 @@
 // triangle GL's id buffer (and the software's: coverage is llvmpipe's), its history holds
 // the winner, its barycentrics sum to 1 and interpolate the vertices to its position, and
 // its terms (read back from GL) add up to its sum before the clamp.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +19,8 @@
 
 namespace phongdiff::gl_reference {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kH3 = PHONGDIFF_SHARED_DATA "/h3/scene.json";
 
@@ -68,7 +71,9 @@ void checkScene(const scene::Scene& s, const scene::RenderOptions& o, int pixels
     const scene::RendererExplanation e = gl().explain(s, x, y);
     EXPECT_EQ(e.renderer, "gl");
     EXPECT_EQ(std::memcmp(e.value.data(), image.pixel(x, y), sizeof e.value), 0);
-    EXPECT_TRUE(e.notes.empty() || e.notes.back().find("explain variant") == std::string::npos);
+    if (!e.notes.empty()) {
+      EXPECT_THAT(e.notes.back(), Not(HasSubstr("explain variant")));
+    }
     const std::size_t at = static_cast<std::size_t>(y) * image.width + x;
     EXPECT_EQ(e.covered, image.primitive[at] >= 0);
     EXPECT_EQ(sw.explain(x, y).history.size(), e.history.size());

@@ -1,4 +1,5 @@
 // compare --out's report.html over its picture set, and comparisonCase's judging.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -15,6 +16,7 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
 
 core::Image grey(int w, int h, float v) {
   core::Image image(w, h);
@@ -45,13 +47,13 @@ TEST(CompareReport, WritesTheReportOverThePictureSetBeforeCommit) {
     out.commit();
   }
   const std::string page = slurp(dir.file("o/report.html"));
-  EXPECT_NE(page.find("<section class=\"case FAIL\""), std::string::npos);
-  EXPECT_NE(page.find("<span class=\"name\">x.exr vs y.exr</span>"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("<section class=\"case FAIL\""));
+  EXPECT_THAT(page, HasSubstr("<span class=\"name\">x.exr vs y.exr</span>"));
   for (const char* src : {"a.png", "b.png", "heatmap.png"})
-    EXPECT_NE(page.find(std::string("<img src=\"") + src + "\""), std::string::npos) << src;
-  EXPECT_NE(page.find("missing: signed.png"), std::string::npos);  // not written here
-  EXPECT_NE(page.find("<figcaption>x.exr</figcaption>"), std::string::npos);
-  EXPECT_NE(page.find("<th>min_psnr_db</th>"), std::string::npos);
+    EXPECT_THAT(page, HasSubstr(std::string("<img src=\"") + src + "\"")) << src;
+  EXPECT_THAT(page, HasSubstr("missing: signed.png"));  // not written here
+  EXPECT_THAT(page, HasSubstr("<figcaption>x.exr</figcaption>"));
+  EXPECT_THAT(page, HasSubstr("<th>min_psnr_db</th>"));
 }
 
 TEST(CompareReport, ComparisonCaseJudgesTheComparison) {

@@ -1,6 +1,7 @@
 // The HTML report as a browser sees it: headless Chromium loads a report of real
 // comparisons (small PNGs beside it, or embedded), runs its scripts, and the test reads
 // the resulting DOM (--dump-dom). Skipped when no Chromium is installed.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -18,6 +19,8 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -138,7 +141,7 @@ TEST_F(HtmlReportBrowser, FailingCaseFirstFiguresShownImagesResolve) {
   test::TempDir dir;
   const Report r = writeReport(dir, false);
   const std::string dom = dumpDom(chromium_, dir, "file://" + r.path);
-  ASSERT_NE(dom.find("data-scripts=\"ran\""), std::string::npos) << dom.substr(0, 2000);
+  ASSERT_THAT(dom, HasSubstr("data-scripts=\"ran\"")) << dom.substr(0, 2000);
 
   // Failing case first, in the list of cases and in the page body.
   std::vector<std::pair<std::string, std::string>> cases;  // (verdict, name) in page order
@@ -154,25 +157,25 @@ TEST_F(HtmlReportBrowser, FailingCaseFirstFiguresShownImagesResolve) {
   EXPECT_EQ(cases[0], (std::pair<std::string, std::string>{"FAIL", "bright square"}));
   EXPECT_EQ(cases[1], (std::pair<std::string, std::string>{"PASS", "same grey"}));
 
-  EXPECT_NE(dom.find(r.failingPsnr), std::string::npos) << r.failingPsnr;
-  EXPECT_NE(dom.find("<span class=\"verdict FAIL\">FAIL</span>"), std::string::npos);
-  EXPECT_NE(dom.find("1 FAIL"), std::string::npos);
-  EXPECT_NE(dom.find("1 PASS"), std::string::npos);
-  EXPECT_NE(dom.find("phongdiff regress suite.json --update 'bright square'"), std::string::npos);
+  EXPECT_THAT(dom, HasSubstr(r.failingPsnr)) << r.failingPsnr;
+  EXPECT_THAT(dom, HasSubstr("<span class=\"verdict FAIL\">FAIL</span>"));
+  EXPECT_THAT(dom, HasSubstr("1 FAIL"));
+  EXPECT_THAT(dom, HasSubstr("1 PASS"));
+  EXPECT_THAT(dom, HasSubstr("phongdiff regress suite.json --update 'bright square'"));
 
   // Every picture names a file beside the report, and the browser decoded all of them.
   const std::vector<std::string> sources = imageSources(dom);
   EXPECT_EQ(sources.size(), 2u * (3 + 2 + 2));  // A, B, heatmap; slider 2; flip 2
   for (const std::string& src : sources) {
-    EXPECT_EQ(src.find(':'), std::string::npos) << src;
+    EXPECT_THAT(src, Not(HasSubstr(":"))) << src;
     EXPECT_TRUE(fs::is_regular_file(fs::path(r.path).parent_path() / src)) << src;
   }
-  EXPECT_NE(dom.find("data-broken-images=\"0\""), std::string::npos);
+  EXPECT_THAT(dom, HasSubstr("data-broken-images=\"0\""));
 
   // The slider and the flip exist, with the script's initial state.
-  EXPECT_NE(dom.find("<figure class=\"slider\" data-split=\"50\">"), std::string::npos);
-  EXPECT_NE(dom.find("clip-path: inset(0px 50% 0px 0px)"), std::string::npos);
-  EXPECT_NE(dom.find("<figure class=\"flip\" data-showing=\"a\""), std::string::npos);
+  EXPECT_THAT(dom, HasSubstr("<figure class=\"slider\" data-split=\"50\">"));
+  EXPECT_THAT(dom, HasSubstr("clip-path: inset(0px 50% 0px 0px)"));
+  EXPECT_THAT(dom, HasSubstr("<figure class=\"flip\" data-showing=\"a\""));
 }
 
 TEST_F(HtmlReportBrowser, FlipAndSliderScriptsAct) {
@@ -180,16 +183,16 @@ TEST_F(HtmlReportBrowser, FlipAndSliderScriptsAct) {
   const Report r = writeReport(dir, false);
   // ?flip clicks every flip once as the page loads; ?split=30 moves every slider.
   const std::string dom = dumpDom(chromium_, dir, "file://" + r.path + "?flip&split=30");
-  ASSERT_NE(dom.find("data-scripts=\"ran\""), std::string::npos) << dom.substr(0, 2000);
-  EXPECT_EQ(dom.find("data-showing=\"a\""), std::string::npos);
-  EXPECT_NE(dom.find("<figure class=\"flip\" data-showing=\"b\""), std::string::npos);
-  EXPECT_NE(dom.find("showing <span class=\"showing\">GL</span>"), std::string::npos);
+  ASSERT_THAT(dom, HasSubstr("data-scripts=\"ran\"")) << dom.substr(0, 2000);
+  EXPECT_THAT(dom, Not(HasSubstr("data-showing=\"a\"")));
+  EXPECT_THAT(dom, HasSubstr("<figure class=\"flip\" data-showing=\"b\""));
+  EXPECT_THAT(dom, HasSubstr("showing <span class=\"showing\">GL</span>"));
   // Every A picture of a flip is hidden (the attribute inside its tag).
   const std::size_t flippedA = dom.find("<img class=\"a\"");
   ASSERT_NE(flippedA, std::string::npos);
   EXPECT_LT(dom.find("hidden", flippedA), dom.find('>', flippedA));
-  EXPECT_NE(dom.find("<figure class=\"slider\" data-split=\"30\">"), std::string::npos);
-  EXPECT_NE(dom.find("clip-path: inset(0px 70% 0px 0px)"), std::string::npos);
+  EXPECT_THAT(dom, HasSubstr("<figure class=\"slider\" data-split=\"30\">"));
+  EXPECT_THAT(dom, HasSubstr("clip-path: inset(0px 70% 0px 0px)"));
 }
 
 TEST_F(HtmlReportBrowser, EmbeddedReportNeedsNoOtherFile) {
@@ -200,13 +203,13 @@ TEST_F(HtmlReportBrowser, EmbeddedReportNeedsNoOtherFile) {
   const std::string moved = elsewhere.file("alone.html");
   fs::copy_file(r.path, moved);
   const std::string dom = dumpDom(chromium_, elsewhere, "file://" + moved);
-  ASSERT_NE(dom.find("data-scripts=\"ran\""), std::string::npos) << dom.substr(0, 2000);
+  ASSERT_THAT(dom, HasSubstr("data-scripts=\"ran\"")) << dom.substr(0, 2000);
   const std::vector<std::string> sources = imageSources(dom);
   EXPECT_EQ(sources.size(), 14u);
   for (const std::string& src : sources)
     EXPECT_EQ(src.rfind("data:image/png;base64,", 0), 0u) << src.substr(0, 80);
-  EXPECT_NE(dom.find("data-broken-images=\"0\""), std::string::npos);
-  EXPECT_NE(dom.find(r.failingPsnr), std::string::npos);
+  EXPECT_THAT(dom, HasSubstr("data-broken-images=\"0\""));
+  EXPECT_THAT(dom, HasSubstr(r.failingPsnr));
 }
 
 }  // namespace

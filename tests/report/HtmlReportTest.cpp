@@ -1,4 +1,5 @@
 // The HTML report's text: escaping, order, images (relative or embedded), tables.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,8 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 CaseResult named(const std::string& name, Outcome outcome) {
   CaseResult c;
@@ -31,13 +34,12 @@ TEST(HtmlReport, CaseNameWithScriptTagIsEscaped) {
   c.updateCommand = "phongdiff regress --update \"a&b\" <in>";
   c.error = "cannot read <file>";
   const std::string page = htmlReport("suite <b>", {c});
-  EXPECT_EQ(page.find("<script>alert"), std::string::npos);
-  EXPECT_NE(page.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"), std::string::npos);
-  EXPECT_NE(page.find("phongdiff regress --update &quot;a&amp;b&quot; &lt;in&gt;"),
-            std::string::npos);
-  EXPECT_NE(page.find("cannot read &lt;file&gt;"), std::string::npos);
-  EXPECT_NE(page.find("<h1>suite &lt;b&gt;</h1>"), std::string::npos);
-  EXPECT_EQ(page.find("<b>"), std::string::npos);
+  EXPECT_THAT(page, Not(HasSubstr("<script>alert")));
+  EXPECT_THAT(page, HasSubstr("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"));
+  EXPECT_THAT(page, HasSubstr("phongdiff regress --update &quot;a&amp;b&quot; &lt;in&gt;"));
+  EXPECT_THAT(page, HasSubstr("cannot read &lt;file&gt;"));
+  EXPECT_THAT(page, HasSubstr("<h1>suite &lt;b&gt;</h1>"));
+  EXPECT_THAT(page, Not(HasSubstr("<b>")));
 }
 
 TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
@@ -56,23 +58,23 @@ TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
   EXPECT_LT(at("case-warn"), at("case-pass-1"));
   EXPECT_LT(at("case-pass-1"), at("case-pass-2"));  // stable within a group
   EXPECT_NE(at("case-pass-2"), std::string::npos);
-  EXPECT_NE(page.find("5 cases"), std::string::npos);
-  EXPECT_NE(htmlReport("one", {crashed}).find("1 case<"), std::string::npos);
-  EXPECT_NE(page.find("2 FAIL"), std::string::npos);
-  EXPECT_NE(page.find("1 WARN"), std::string::npos);
-  EXPECT_NE(page.find("2 PASS"), std::string::npos);
-  EXPECT_NE(page.find("could not run: renderer could not run"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("5 cases"));
+  EXPECT_THAT(htmlReport("one", {crashed}), HasSubstr("1 case<"));
+  EXPECT_THAT(page, HasSubstr("2 FAIL"));
+  EXPECT_THAT(page, HasSubstr("1 WARN"));
+  EXPECT_THAT(page, HasSubstr("2 PASS"));
+  EXPECT_THAT(page, HasSubstr("could not run: renderer could not run"));
 }
 
 TEST(HtmlReport, HasNoNetworkReference) {
   CaseResult c = named("x", Outcome::Pass);
   c.metrics = {{"psnr_db", 40.0}};
   const std::string page = htmlReport("suite", {c});
-  EXPECT_EQ(page.find("http:"), std::string::npos);
-  EXPECT_EQ(page.find("https:"), std::string::npos);
-  EXPECT_EQ(page.find("src=\"//"), std::string::npos);
-  EXPECT_EQ(page.find("@import"), std::string::npos);
-  EXPECT_EQ(page.find("<link"), std::string::npos);
+  EXPECT_THAT(page, Not(HasSubstr("http:")));
+  EXPECT_THAT(page, Not(HasSubstr("https:")));
+  EXPECT_THAT(page, Not(HasSubstr("src=\"//")));
+  EXPECT_THAT(page, Not(HasSubstr("@import")));
+  EXPECT_THAT(page, Not(HasSubstr("<link")));
 }
 
 TEST(HtmlReport, MetricsTableReadsFiguresAndSurvivesMissingKeys) {
@@ -92,17 +94,17 @@ TEST(HtmlReport, MetricsTableReadsFiguresAndSurvivesMissingKeys) {
   CaseResult identical = named("identical", Outcome::Pass);
   identical.metrics = {{"psnr_db", nullptr}, {"identical", true}};
   const std::string page = htmlReport("suite", {full, sparse, identical});
-  EXPECT_NE(page.find("37.25 dB"), std::string::npos);
-  EXPECT_NE(page.find("0.25 at (3, 4, G)"), std::string::npos);
-  EXPECT_NE(page.find("12 (covered 100 / 90)"), std::string::npos);
-  EXPECT_NE(page.find("<th>visibility</th><td colspan=\"3\">n/a (no ids)</td>"), std::string::npos);
-  EXPECT_NE(page.find("&infin; (mse 0)"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("37.25 dB"));
+  EXPECT_THAT(page, HasSubstr("0.25 at (3, 4, G)"));
+  EXPECT_THAT(page, HasSubstr("12 (covered 100 / 90)"));
+  EXPECT_THAT(page, HasSubstr("<th>visibility</th><td colspan=\"3\">n/a (no ids)</td>"));
+  EXPECT_THAT(page, HasSubstr("&infin; (mse 0)"));
   // A class without pixels has no figures (not an infinite PSNR).
-  EXPECT_NE(page.find("<th>background</th><td class=\"num\">0</td><td class=\"num\">&mdash;</td>"),
-            std::string::npos);
+  EXPECT_THAT(
+      page, HasSubstr("<th>background</th><td class=\"num\">0</td><td class=\"num\">&mdash;</td>"));
   // Unknown figures are a dash, not a zero.
   const std::size_t sparseAt = position(page, "<span class=\"name\">sparse</span>");
-  EXPECT_NE(page.find("<th>PSNR</th><td class=\"num\">&mdash;</td>", sparseAt), std::string::npos);
+  EXPECT_THAT(page.substr(sparseAt), HasSubstr("<th>PSNR</th><td class=\"num\">&mdash;</td>"));
 }
 
 TEST(HtmlReport, ChecksShowValueLimitAndResult) {
@@ -112,16 +114,14 @@ TEST(HtmlReport, ChecksShowValueLimitAndResult) {
                       {"max_error", 0.001, 0.01, true, false, ""},
                       {"min_psnr_db", HUGE_VAL, 60.0, true, false, "equal colours", true}};
   const std::string page = htmlReport("suite", {c});
-  EXPECT_NE(
-      page.find("<th>min_psnr_db</th><td class=\"num\">41.5</td><td class=\"num\">&ge; 50</td>"
-                "<td class=\"bad\">fail</td><td>PSNR 41.5 dB &lt; 50 dB</td>"),
-      std::string::npos);
-  EXPECT_NE(page.find("<td class=\"warnonly\">warn</td>"), std::string::npos);
-  EXPECT_NE(page.find("<td class=\"num\">0.001</td><td class=\"num\">&le; 0.01</td>"
-                      "<td class=\"ok\">pass</td>"),
-            std::string::npos);
-  EXPECT_NE(page.find("<td class=\"num\">&infin;</td><td class=\"num\">&ge; 60</td>"),
-            std::string::npos);
+  EXPECT_THAT(
+      page,
+      HasSubstr("<th>min_psnr_db</th><td class=\"num\">41.5</td><td class=\"num\">&ge; 50</td>"
+                "<td class=\"bad\">fail</td><td>PSNR 41.5 dB &lt; 50 dB</td>"));
+  EXPECT_THAT(page, HasSubstr("<td class=\"warnonly\">warn</td>"));
+  EXPECT_THAT(page, HasSubstr("<td class=\"num\">0.001</td><td class=\"num\">&le; 0.01</td>"
+                              "<td class=\"ok\">pass</td>"));
+  EXPECT_THAT(page, HasSubstr("<td class=\"num\">&infin;</td><td class=\"num\">&ge; 60</td>"));
 }
 
 TEST(HtmlReport, ToleranceShowsTheLimitsInUseAndTheTightestPassing) {
@@ -150,8 +150,8 @@ TEST(HtmlReport, MissingImageIsShownAsMissingNotAsABrokenLink) {
   CaseResult c = named("c", Outcome::Fail);
   c.imageA = "nowhere.png";
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
-  EXPECT_EQ(page.find("<img"), std::string::npos);
-  EXPECT_NE(page.find("missing: nowhere.png"), std::string::npos);
+  EXPECT_THAT(page, Not(HasSubstr("<img")));
+  EXPECT_THAT(page, HasSubstr("missing: nowhere.png"));
 }
 
 TEST(HtmlReport, RelativeImagesArePercentEncodedAndGetSliderAndFlip) {
@@ -163,13 +163,13 @@ TEST(HtmlReport, RelativeImagesArePercentEncodedAndGetSliderAndFlip) {
   c.imageB = "b.png";
   c.metrics = {{"width", 8}, {"height", 4}};
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
-  EXPECT_NE(page.find("src=\"my%20pic%231.png\""), std::string::npos);
-  EXPECT_NE(page.find("<figure class=\"slider\">"), std::string::npos);
-  EXPECT_NE(page.find("<figure class=\"flip\" data-showing=\"a\""), std::string::npos);
-  EXPECT_NE(page.find("type=\"range\""), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("src=\"my%20pic%231.png\""));
+  EXPECT_THAT(page, HasSubstr("<figure class=\"slider\">"));
+  EXPECT_THAT(page, HasSubstr("<figure class=\"flip\" data-showing=\"a\""));
+  EXPECT_THAT(page, HasSubstr("type=\"range\""));
   // An 8x4 render is shown at zoom 32 (pixelated), like the heatmap's enlargement.
-  EXPECT_NE(page.find("width=\"256\" height=\"128\""), std::string::npos);
-  EXPECT_NE(page.find("image-rendering: pixelated"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("width=\"256\" height=\"128\""));
+  EXPECT_THAT(page, HasSubstr("image-rendering: pixelated"));
 }
 
 TEST(HtmlReport, EmbeddedImagesAreBase64DataUrisOfTheFiles) {
@@ -182,10 +182,10 @@ TEST(HtmlReport, EmbeddedImagesAreBase64DataUrisOfTheFiles) {
   c.imageB = "b.png";
   c.heatmap = "h.png";
   const std::string page = htmlReport("suite", {c}, {true, dir.path().string()});
-  EXPECT_NE(page.find("src=\"data:image/png;base64,TWFu\""), std::string::npos);
-  EXPECT_NE(page.find("src=\"data:image/png;base64,TWE=\""), std::string::npos);
-  EXPECT_NE(page.find("src=\"data:image/png;base64,//4A\""), std::string::npos);
-  EXPECT_EQ(page.find("a.png\""), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,TWFu\""));
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,TWE=\""));
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,//4A\""));
+  EXPECT_THAT(page, Not(HasSubstr("a.png\"")));
 }
 
 TEST(HtmlReport, WriterLooksImagesUpBesideTheReportAndReplacesItWhole) {
@@ -197,8 +197,8 @@ TEST(HtmlReport, WriterLooksImagesUpBesideTheReportAndReplacesItWhole) {
   writeHtmlReport(dir.file("report.html"), "suite", {c});
   std::ifstream in(dir.file("report.html"));
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(page.find("<img src=\"a.png\""), std::string::npos);
-  EXPECT_EQ(page.find("missing:"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("<img src=\"a.png\""));
+  EXPECT_THAT(page, Not(HasSubstr("missing:")));
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.png", "report.html"}));
 }
 
@@ -206,8 +206,8 @@ TEST(HtmlReport, UpdateCommandIsShownOnlyWhenSet) {
   CaseResult with = named("with", Outcome::Fail);
   with.updateCommand = "phongdiff regress suite.json --update with";
   const std::string page = htmlReport("suite", {with, named("without", Outcome::Pass)});
-  EXPECT_NE(page.find("<pre><code>phongdiff regress suite.json --update with</code></pre>"),
-            std::string::npos);
+  EXPECT_THAT(page,
+              HasSubstr("<pre><code>phongdiff regress suite.json --update with</code></pre>"));
   EXPECT_EQ(page.find("<pre>", page.find("<span class=\"name\">without</span>")),
             std::string::npos);
 }

@@ -1,5 +1,6 @@
 // JUnit XML: one testcase per case, failures carry the figures and the verdict, and the
 // file stays well-formed XML whatever the names and messages hold.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
 
 int count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -50,14 +52,14 @@ TEST(JUnitTest, OneTestcasePerCaseAndAFailureOnlyForTheFailingOne) {
   const std::string x = junitXml("suite", {passingCase("a"), differingCase("b"), passingCase("c")});
   EXPECT_EQ(count(x, "<testcase "), 3);
   EXPECT_EQ(count(x, "<failure "), 1);
-  EXPECT_NE(x.find("classname=\"suite\" name=\"b\" time=\"0.250\">"), std::string::npos) << x;
-  EXPECT_NE(x.find("failures=\"1\""), std::string::npos);
+  EXPECT_THAT(x, HasSubstr("classname=\"suite\" name=\"b\" time=\"0.250\">")) << x;
+  EXPECT_THAT(x, HasSubstr("failures=\"1\""));
   const auto failure = x.find("<failure message=\"");
   const std::string msg = x.substr(failure, x.find("\"", failure + 18) - failure);
-  EXPECT_NE(msg.find("max error 0.5 at (5, 7)"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("PSNR"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("FAIL"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("--case b --update"), std::string::npos) << msg;
+  EXPECT_THAT(msg, HasSubstr("max error 0.5 at (5, 7)")) << msg;
+  EXPECT_THAT(msg, HasSubstr("PSNR")) << msg;
+  EXPECT_THAT(msg, HasSubstr("FAIL")) << msg;
+  EXPECT_THAT(msg, HasSubstr("--case b --update")) << msg;
 }
 
 TEST(JUnitTest, CaseThatCouldNotRunFailsWithItsError) {
@@ -65,7 +67,7 @@ TEST(JUnitTest, CaseThatCouldNotRunFailsWithItsError) {
   r.name = "cmd";
   r.error = "the command exited with status 3: boom";
   const std::string x = junitXml("s", {r});
-  EXPECT_NE(x.find("message=\"the command exited with status 3: boom\""), std::string::npos) << x;
+  EXPECT_THAT(x, HasSubstr("message=\"the command exited with status 3: boom\"")) << x;
 }
 
 TEST(JUnitTest, EscapesMarkupAndDropsWhatXmlCannotHold) {

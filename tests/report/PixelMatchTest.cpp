@@ -1,5 +1,6 @@
 // matchUserPixel and the explain writers on an explanation made by hand: which renderer
 // a pixel equals, which single term's removal explains it, and the JSON's field names.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "phongdiff/report/ExplainReport.hpp"
@@ -7,6 +8,7 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
 
 // ambient 0.1, light 0: diffuse 0.3, specular 0.2; light 2: diffuse 0.05, no specular;
 // the sum 0.65 in every channel.
@@ -79,8 +81,8 @@ TEST(ExplainReport, JsonAndTextNameEveryTerm) {
   }
   EXPECT_EQ(j["image"]["closest"]["without"], "specular");
   const std::string text = explainText(report);
-  EXPECT_NE(text.find("light 2"), std::string::npos) << text;
-  EXPECT_NE(text.find("without specular"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("light 2")) << text;
+  EXPECT_THAT(text, HasSubstr("without specular")) << text;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Outside commands: substitutions are quoted so that any path reaches the command as one
 // word, and a command's status, stderr and time-out are reported.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
 
 TEST(ShellCommandTest, SubstitutedValuesReachTheCommandAsOneWordEach) {
   test::TempDir dir;
@@ -55,7 +57,7 @@ TEST(ShellCommandTest, TimeOutKillsTheCommandAndItsChildren) {
   EXPECT_TRUE(r.timedOut);
   EXPECT_FALSE(r.ok());
   EXPECT_LT(s, 10.0);
-  EXPECT_NE(r.describe().find("timed out"), std::string::npos);
+  EXPECT_THAT(r.describe(), HasSubstr("timed out"));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // Suite files: what a valid suite resolves to, and every fault named by file and JSON pointer.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 using test::TempDir;
@@ -62,84 +64,80 @@ TEST_F(SuiteTest, ResolvesScenesGoldensAndOptionsAgainstTheSuiteFile) {
 TEST_F(SuiteTest, UnknownKeyIsNamedByItsPointer) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact", "shadr": "phong"}]})");
-  EXPECT_NE(e.find("suite.json: /cases/0/shadr: unknown key"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("suite.json: /cases/0/shadr: unknown key")) << e;
 }
 
 TEST_F(SuiteTest, MissingSceneFileIsNamed) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact"},
       {"name": "b", "scene": "nope.json", "tolerance": "exact"}]})");
-  EXPECT_NE(e.find("suite.json: /cases/1/scene: no such scene file"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("suite.json: /cases/1/scene: no such scene file")) << e;
 }
 
 TEST_F(SuiteTest, MissingRequiredKeyIsNamed) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "tolerance": "exact"}]})");
-  EXPECT_NE(e.find("suite.json: /cases/0: missing key \"scene\""), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("suite.json: /cases/0: missing key \"scene\"")) << e;
 }
 
 TEST_F(SuiteTest, UnknownPresetIsNamedByItsPointer) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "pigglit"}]})");
-  EXPECT_NE(e.find("suite.json: /cases/0/tolerance"), std::string::npos) << e;
-  EXPECT_NE(e.find("pigglit"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("suite.json: /cases/0/tolerance")) << e;
+  EXPECT_THAT(e, HasSubstr("pigglit")) << e;
 }
 
 TEST_F(SuiteTest, UnknownShaderWordIsRefused) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact", "shader": "toon"}]})");
-  EXPECT_NE(e.find("/cases/0/shader: expected gouraud | phong | flat"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("/cases/0/shader: expected gouraud | phong | flat")) << e;
 }
 
 TEST_F(SuiteTest, DuplicateCaseNamesAreRefused) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact"},
       {"name": "a", "scene": "scene.json", "tolerance": "exact", "renderer": "gl"}]})");
-  EXPECT_NE(e.find("/cases/1/name: case \"a\" is already at /cases/0"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("/cases/1/name: case \"a\" is already at /cases/0")) << e;
 }
 
 TEST_F(SuiteTest, CaseNameThatCannotNameAFileIsRefused) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "../up", "scene": "scene.json", "tolerance": "exact"}]})");
-  EXPECT_NE(e.find("/cases/0/name: expected a name of letters"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("/cases/0/name: expected a name of letters")) << e;
 }
 
 TEST_F(SuiteTest, CommandMustWriteOut) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact", "command": "true {scene}"}]})");
-  EXPECT_NE(e.find("/cases/0/command: expected the command to write {out}"), std::string::npos)
-      << e;
+  EXPECT_THAT(e, HasSubstr("/cases/0/command: expected the command to write {out}")) << e;
 }
 
 TEST_F(SuiteTest, RendererOnlyKeysAndCommandOnlyKeysDoNotMix) {
-  EXPECT_NE(loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
-      {"name": "a", "scene": "scene.json", "tolerance": "exact", "golden_renderer": "gl"}]})")
-                .find("/cases/0/golden_renderer: only a case with a command"),
-            std::string::npos);
-  EXPECT_NE(loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
+  EXPECT_THAT(loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
+      {"name": "a", "scene": "scene.json", "tolerance": "exact", "golden_renderer": "gl"}]})"),
+              HasSubstr("/cases/0/golden_renderer: only a case with a command"));
+  EXPECT_THAT(loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact", "command": "x {out}",
-       "renderer": "gl"}]})")
-                .find("/cases/0/renderer: a case with a command has no renderer"),
-            std::string::npos);
+       "renderer": "gl"}]})"),
+              HasSubstr("/cases/0/renderer: a case with a command has no renderer"));
 }
 
 TEST_F(SuiteTest, DuplicateKeyIsRefused) {
   const std::string e = loadError(dir, R"({"name": "s", "name": "t", "goldens": "g",
       "cases": [{"name": "a", "scene": "scene.json", "tolerance": "exact"}]})");
-  EXPECT_NE(e.find("suite.json: key \"name\": duplicate key"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("suite.json: key \"name\": duplicate key")) << e;
 }
 
 TEST_F(SuiteTest, MalformedJsonAndEmptyCasesAreRefused) {
-  EXPECT_NE(loadError(dir, R"({"name": "s", )").find("suite.json: byte"), std::string::npos);
-  EXPECT_NE(loadError(dir, R"({"name": "s", "goldens": "g", "cases": []})")
-                .find("suite.json: /cases: expected a non-empty array"),
-            std::string::npos);
+  EXPECT_THAT(loadError(dir, R"({"name": "s", )"), HasSubstr("suite.json: byte"));
+  EXPECT_THAT(loadError(dir, R"({"name": "s", "goldens": "g", "cases": []})"),
+              HasSubstr("suite.json: /cases: expected a non-empty array"));
 }
 
 TEST_F(SuiteTest, BadSizeIsRefused) {
   const std::string e = loadError(dir, R"({"name": "s", "goldens": "g", "cases": [
       {"name": "a", "scene": "scene.json", "tolerance": "exact", "size": "96x0"}]})");
-  EXPECT_NE(e.find("/cases/0/size: expected WxH"), std::string::npos) << e;
+  EXPECT_THAT(e, HasSubstr("/cases/0/size: expected WxH")) << e;
 }
 
 }  // namespace

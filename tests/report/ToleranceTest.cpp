@@ -1,4 +1,5 @@
 // Tolerance: its JSON form (every field, refusals naming the key) and the presets.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 
 namespace phongdiff::report {
 namespace {
+using ::testing::HasSubstr;
 
 using nlohmann::json;
 
@@ -82,17 +84,17 @@ TEST(Tolerance, RefusesAnUnknownKeyNamingIt) {
 TEST(Tolerance, RefusesANegativeNumberNamingTheKey) {
   EXPECT_EQ(refusal(json{{"fail", -0.5}}),
             "suite.json: /cases/0/tolerance: fail: expected a finite number >= 0, got -0.5");
-  EXPECT_NE(refusal(json{{"bad_threshold", -1}}).find(": bad_threshold: "), std::string::npos);
-  EXPECT_NE(refusal(json{{"max_bad_pixels", -1}}).find(": max_bad_pixels: "), std::string::npos);
-  EXPECT_NE(refusal(json{{"min_psnr_db", -3}}).find(": min_psnr_db: "), std::string::npos);
+  EXPECT_THAT(refusal(json{{"bad_threshold", -1}}), HasSubstr(": bad_threshold: "));
+  EXPECT_THAT(refusal(json{{"max_bad_pixels", -1}}), HasSubstr(": max_bad_pixels: "));
+  EXPECT_THAT(refusal(json{{"min_psnr_db", -3}}), HasSubstr(": min_psnr_db: "));
 }
 
 TEST(Tolerance, RefusesNonFiniteNumbers) {
   for (const double bad :
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-    EXPECT_NE(refusal(json{{"hardfail", bad}}).find(": hardfail: expected a finite number"),
-              std::string::npos);
-    EXPECT_NE(refusal(json{{"min_psnr_db", bad}}).find(": min_psnr_db: "), std::string::npos);
+    EXPECT_THAT(refusal(json{{"hardfail", bad}}),
+                HasSubstr(": hardfail: expected a finite number"));
+    EXPECT_THAT(refusal(json{{"min_psnr_db", bad}}), HasSubstr(": min_psnr_db: "));
   }
 }
 
@@ -100,21 +102,21 @@ TEST(Tolerance, RefusesFailpercentOutsideZeroToHundred) {
   EXPECT_EQ(refusal(json{{"failpercent", 100.5}}),
             "suite.json: /cases/0/tolerance: failpercent: expected a finite number in [0, 100], "
             "got 100.5");
-  EXPECT_NE(refusal(json{{"warnpercent", -1}}).find(": warnpercent: "), std::string::npos);
+  EXPECT_THAT(refusal(json{{"warnpercent", -1}}), HasSubstr(": warnpercent: "));
   EXPECT_EQ(refusal(json{{"failpercent", 100}}), "");
   EXPECT_EQ(refusal(json{{"failpercent", 0}}), "");
 }
 
 TEST(Tolerance, RefusesCoverageFractionAboveOne) {
-  EXPECT_NE(refusal(json{{"max_coverage_mismatch", 1.5}}).find("in [0, 1]"), std::string::npos);
+  EXPECT_THAT(refusal(json{{"max_coverage_mismatch", 1.5}}), HasSubstr("in [0, 1]"));
 }
 
 TEST(Tolerance, RefusesNonIntegerCountsAndRadii) {
-  EXPECT_NE(refusal(json{{"position_radius", 1.5}}).find(": position_radius: expected an integer"),
-            std::string::npos);
-  EXPECT_NE(refusal(json{{"max_bad_pixels", "3"}}).find(": max_bad_pixels: expected an integer"),
-            std::string::npos);
-  EXPECT_NE(refusal(json{{"edge_tolerance_px", 65}}).find("[0, 64]"), std::string::npos);
+  EXPECT_THAT(refusal(json{{"position_radius", 1.5}}),
+              HasSubstr(": position_radius: expected an integer"));
+  EXPECT_THAT(refusal(json{{"max_bad_pixels", "3"}}),
+              HasSubstr(": max_bad_pixels: expected an integer"));
+  EXPECT_THAT(refusal(json{{"edge_tolerance_px", 65}}), HasSubstr("[0, 64]"));
 }
 
 // The command line checks its options against toleranceRange too: every field has one,
@@ -130,12 +132,12 @@ TEST(Tolerance, EveryFieldHasOneRangeThatFromJsonEnforces) {
       return field.value().is_number_integer() ? json(static_cast<long long>(x)) : json(x);
     };
     EXPECT_EQ(refusal(json{{key, number(r.lo)}}), "") << key;
-    EXPECT_NE(refusal(json{{key, number(r.lo - 1)}}).find(std::string(": ") + key + ": expected "),
-              std::string::npos)
+    EXPECT_THAT(refusal(json{{key, number(r.lo - 1)}}),
+                HasSubstr(std::string(": ") + key + ": expected "))
         << key;
     if (r.hi < 1e300) {
       EXPECT_EQ(refusal(json{{key, number(r.hi)}}), "") << key;
-      EXPECT_NE(refusal(json{{key, number(r.hi + 1)}}).find(r.text), std::string::npos) << key;
+      EXPECT_THAT(refusal(json{{key, number(r.hi + 1)}}), HasSubstr(r.text)) << key;
     }
   }
   EXPECT_THROW(toleranceRange("nope"), std::out_of_range);
@@ -147,8 +149,7 @@ TEST(Tolerance, RefusesAWrongTypeAndAnUnknownPreset) {
   EXPECT_EQ(refusal(json("nope")),
             "suite.json: /cases/0/tolerance: unknown preset 'nope' (expected exact, piglit, "
             "blender or deqp)");
-  EXPECT_NE(refusal(json{{"preset", "nope"}}).find(": preset: unknown preset 'nope'"),
-            std::string::npos);
+  EXPECT_THAT(refusal(json{{"preset", "nope"}}), HasSubstr(": preset: unknown preset 'nope'"));
   EXPECT_THROW(presetTolerance("nope"), core::InputError);
 }
 

@@ -2,6 +2,7 @@
 // cut, duplicated and counts set to extremes. Each outcome must be a mesh or one
 // InputError: never a crash, another exception or a hang. PHONGDIFF_FUZZ_ITERATIONS
 // runs more (the sanitizer build is where a long run pays off).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -16,6 +17,8 @@
 
 namespace phongdiff::scene {
 namespace {
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 int iterations() {
   const char* text = std::getenv("PHONGDIFF_FUZZ_ITERATIONS");
@@ -138,9 +141,9 @@ TEST(MeshMutation, EveryMutatedFileGivesAMeshOrOneInputError) {
       } catch (const core::InputError& e) {
         const std::string what = e.what();
         ASSERT_EQ(what.rfind(path + ": ", 0), 0u) << what;
-        ASSERT_EQ(what.find('\n'), std::string::npos) << what;
+        ASSERT_THAT(what, Not(HasSubstr("\n"))) << what;
         // Assimp reports its own bad_alloc as an error: a runaway allocation all the same.
-        ASSERT_EQ(what.find("bad_alloc"), std::string::npos) << what;
+        ASSERT_THAT(what, Not(HasSubstr("bad_alloc"))) << what;
         ++refused;
       }
     }

@@ -13,6 +13,7 @@
 
 namespace phongdiff::scene {
 namespace {
+using ::testing::Not;
 
 using nlohmann::json;
 using ::testing::HasSubstr;
@@ -252,7 +253,7 @@ TEST_P(SceneLoaderErrors, MessageNamesFilePlaceAndExpectation) {
     const std::string msg = e.what();
     EXPECT_THAT(msg, StartsWith(path + ": " + c.place + ": ")) << c.label;
     EXPECT_THAT(msg, HasSubstr(c.expected)) << c.label;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line";
+    EXPECT_THAT(msg, Not(HasSubstr("\n"))) << "one line";
   }
 }
 
