@@ -104,10 +104,8 @@ void writePictures(core::OutputDirectory& out, const CheckRun& run, const CheckA
 
 // "48.21 dB (max 0.0123)", or "equal".
 std::string vsOracleText(const compare::Metrics& m) {
-  char buf[64];
   if (!m.all.psnrDb) return "equal";
-  std::snprintf(buf, sizeof buf, "%.2f dB (max %.3g)", *m.all.psnrDb, m.all.maxAbsError);
-  return buf;
+  return core::formatText("%.2f dB (max %.3g)", *m.all.psnrDb, m.all.maxAbsError);
 }
 
 void printRun(const scene::Scene& s, const CheckRun& run, const CheckArgs& args) {

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
+
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::app {
 
@@ -19,9 +20,7 @@ double FrameTimes::min() const {
 }
 
 std::string FrameTimes::summary() const {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "frame_ms median=%.3f min=%.3f n=%zu", median(), min(), ms.size());
-  return buf;
+  return core::formatText("frame_ms median=%.3f min=%.3f n=%zu", median(), min(), ms.size());
 }
 
 FrameTimes timeFrames(int n, const std::function<void()>& frame) {
