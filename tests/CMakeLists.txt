@@ -4,7 +4,8 @@ set(PHONGDIFF_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # One test executable per library, plus the command-line tests; each registered with CTest.
 function(phongdiff_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  # gmock for its matchers: HasSubstr prints the text a substring was not found in.
+  target_link_libraries(${name} PRIVATE GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PHONGDIFF_TESTS_DIR})  # support/
   target_compile_definitions(${name} PRIVATE
     PHONGDIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -66,4 +67,19 @@ if(TARGET phongdiff)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake-package-install
             -P ${CMAKE_SOURCE_DIR}/cmake/phongdiffInstallTest.cmake)
   set_tests_properties(cmake_package_install PROPERTIES TIMEOUT 300)
+  # The installed C++ API: examples/compare-psnr links phongdiff::compare from the same
+  # kind of install. A sanitizer build's archives need its compiler and runtime.
+  set(example_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+  if(PHONGDIFF_SANITIZE OR PHONGDIFF_FUZZ)
+    list(APPEND example_args "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+         "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  endif()
+  string(REPLACE ";" "\\;" example_args "${example_args}")
+  add_test(NAME cmake_package_cpp_api
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DEXAMPLE_DIR=${CMAKE_SOURCE_DIR}/examples/compare-psnr
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake-package-cpp-api
+            "-DEXAMPLE_ARGS=${example_args}"
+            -P ${CMAKE_SOURCE_DIR}/cmake/phongdiffInstallTest.cmake)
+  set_tests_properties(cmake_package_cpp_api PROPERTIES TIMEOUT 300)
 endif()

@@ -8,6 +8,7 @@
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Triptych.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/scene/RenderOptionWords.hpp"
 
@@ -27,14 +28,12 @@ constexpr Row kRows[] = {{"ambient", {true, false, false}},
 
 std::string psnrText(const std::optional<double>& db) {
   if (!db) return "equal";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f dB", *db);
-  return buf;
+  return core::formatText("%.1f dB", *db);
 }
 
 core::Image renderOne(scene::RendererKind kind, const scene::Scene& s, const CheckArgs& args,
                       const scene::RenderOptions& options) {
-  auto renderer = renderers::makeRenderer(kind, args.render.backend);
+  auto renderer = renderers::makeRenderer(kind, args.render.backend, args.render.gl);
   renderer->prepare(s, options);
   return renderer->render();
 }

@@ -34,10 +34,6 @@ int rank(const CaseResult& c) {
   return 2;
 }
 
-std::string format(const char* fmt, double v) {
-  return core::formatText(fmt, v);
-}
-
 // The src of a case's image, or nullopt when it is not there.
 std::optional<std::string> imageSrc(const std::string& rel, const HtmlOptions& options) {
   if (rel.empty()) return std::nullopt;
@@ -57,7 +53,8 @@ std::string sizeAttributes(const std::optional<compare::Metrics>& m) {
   if (!m || m->width <= 0 || m->height <= 0) return "";
   const double w = m->width, h = m->height;
   const int zoom = std::max(1, static_cast<int>(256 / std::max(w, h)));
-  return " width=\"" + format("%.0f", w * zoom) + "\" height=\"" + format("%.0f", h * zoom) + "\"";
+  return " width=\"" + core::formatText("%.0f", w * zoom) + "\" height=\"" +
+         core::formatText("%.0f", h * zoom) + "\"";
 }
 
 std::string figure(const std::optional<std::string>& src, const std::string& rel,
@@ -77,7 +74,8 @@ std::string caseSection(const CaseResult& c, int index, const HtmlOptions& optio
   std::string s = "<section class=\"case " + word + "\" id=\"case-" + std::to_string(index) +
                   "\" data-outcome=\"" + word + "\">\n<h2><span class=\"verdict " + word + "\">" +
                   word + "</span><span class=\"name\">" + htmlEscape(c.name) + "</span>";
-  if (c.seconds > 0) s += "<span class=\"seconds\">" + format("%.2f s", c.seconds) + "</span>";
+  if (c.seconds > 0)
+    s += "<span class=\"seconds\">" + core::formatText("%.2f s", c.seconds) + "</span>";
   s += "</h2>\n";
   if (!c.error.empty())
     s += "<div class=\"error\">could not run: " + htmlEscape(c.error) + "</div>\n";

@@ -4,6 +4,7 @@
 
 #include "HtmlText.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 
 namespace phongdiff::report {
 
@@ -21,18 +22,11 @@ std::string xmlEscape(const std::string& text) {
 std::string figuresText(const compare::Metrics& m) {
   if (m.identical) return "identical images";
   const compare::Figures& f = m.all;
-  char buf[256];
   std::string s;
-  if (f.psnrDb) {
-    std::snprintf(buf, sizeof buf, "PSNR %.2f dB, ", *f.psnrDb);
-    s += buf;
-  }
-  std::snprintf(buf, sizeof buf, "max error %.3g", f.maxAbsError);
-  s += buf;
-  if (f.maxAbsErrorChannel >= 0) {
-    std::snprintf(buf, sizeof buf, " at (%d, %d)", f.maxAbsErrorX, f.maxAbsErrorY);
-    s += buf;
-  }
+  if (f.psnrDb) s += core::formatText("PSNR %.2f dB, ", *f.psnrDb);
+  s += core::formatText("max error %.3g", f.maxAbsError);
+  if (f.maxAbsErrorChannel >= 0)
+    s += core::formatText(" at (%d, %d)", f.maxAbsErrorX, f.maxAbsErrorY);
   return s + ", coverage mismatch " + std::to_string(f.coverageMismatch) + " px";
 }
 

@@ -5,8 +5,7 @@ phongdiff_test(gl_tests
   GlVisibilityTest.cpp
   GlAffineNearEyeTest.cpp
   GlOptionsTest.cpp
-  GlEglTest.cpp
-  TestScenes.cpp)
+  GlEglTest.cpp)
 target_link_libraries(gl_tests PRIVATE phongdiff::gl_reference phongdiff::scene GTest::gmock)
 
 phongdiff_test(glsl_deviation_tests

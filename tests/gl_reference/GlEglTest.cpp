@@ -8,9 +8,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "TestScenes.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/gl_reference/GlSurvey.hpp"
+#include "support/TestScenes.hpp"
 
 namespace phongdiff::gl_reference {
 namespace {
@@ -32,7 +32,7 @@ const GlDevice kSurfaceless{GlDevice::Kind::Surfaceless, 0};
 // A red triangle over the centre of a 16 x 16 image, phong-lit.
 scene::Scene smallScene() {
   scene::Scene s = test::emptyScene(16, 16);
-  test::addObject(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(1, 0.2, 0.1));
+  test::addTriangles(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(1, 0.2, 0.1));
   s.lights.push_back({glm::dvec3(1, 2, 4), glm::dvec3(1), std::nullopt});
   return s;
 }
@@ -120,7 +120,7 @@ TEST(GlEgl, OsmesaAndEglTakeTurnsInOneProcess) {
   o.platform = GlPlatformChoice::Osmesa;
   const scene::Scene red = smallScene();
   scene::Scene green = test::emptyScene(16, 16);
-  test::addObject(green, {{-2, 0, 0}, {0, -2, 0}, {0, 2, 0}}, glm::dvec3(0.1, 1, 0.2));
+  test::addTriangles(green, {{-2, 0, 0}, {0, -2, 0}, {0, 2, 0}}, glm::dvec3(0.1, 1, 0.2));
   green.lights = red.lights;
   GlRenderer onEgl(egl(kSoftware));
   const core::Image eglGreen = renderOn(onEgl, green);  // objects made in EGL's context
@@ -162,13 +162,13 @@ TEST(GlEglDeathTest, BackendIsChosenOncePerDisplay) {
 [[noreturn]] void childSoftpipeDrawsTheAmbientColourWithIds() {
   GlRenderer r(egl(kSoftware, GlBackend::Softpipe));
   scene::Scene s = test::emptyScene(16, 16);
-  test::addObject(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
+  test::addTriangles(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
   scene::RenderOptions options;
   options.terms = {true, false, false};  // ambient only: 0.1 * 0.2 * colour
   r.prepare(s, options);
   const core::Image image = r.render();
   const glm::ivec2 px = test::pixelOf(s, {0, 0, 0});
-  const float* c = test::rgbaAt(image, px);
+  const float* c = test::at(image, px);
   exitWith(test::triangleAt(image, px) == 0 && std::abs(c[0] - 0.01f) < 1e-6f &&
                std::abs(c[1] - 0.02f) < 1e-6f && c[3] == 1.0f,
            "softpipe on EGL drew something else");

@@ -31,13 +31,12 @@ TEST(HtmlReport, CaseNameWithScriptTagIsEscaped) {
   c.updateCommand = "phongdiff regress --update \"a&b\" <in>";
   c.error = "cannot read <file>";
   const std::string page = htmlReport("suite <b>", {c});
-  EXPECT_EQ(page.find("<script>alert"), std::string::npos);
-  EXPECT_NE(page.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"), std::string::npos);
-  EXPECT_NE(page.find("phongdiff regress --update &quot;a&amp;b&quot; &lt;in&gt;"),
-            std::string::npos);
-  EXPECT_NE(page.find("cannot read &lt;file&gt;"), std::string::npos);
-  EXPECT_NE(page.find("<h1>suite &lt;b&gt;</h1>"), std::string::npos);
-  EXPECT_EQ(page.find("<b>"), std::string::npos);
+  EXPECT_THAT(page, Not(HasSubstr("<script>alert")));
+  EXPECT_THAT(page, HasSubstr("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"));
+  EXPECT_THAT(page, HasSubstr("phongdiff regress --update &quot;a&amp;b&quot; &lt;in&gt;"));
+  EXPECT_THAT(page, HasSubstr("cannot read &lt;file&gt;"));
+  EXPECT_THAT(page, HasSubstr("<h1>suite &lt;b&gt;</h1>"));
+  EXPECT_THAT(page, Not(HasSubstr("<b>")));
 }
 
 TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
@@ -56,12 +55,12 @@ TEST(HtmlReport, FailuresComeFirstThenWarningsThenPasses) {
   EXPECT_LT(at("case-warn"), at("case-pass-1"));
   EXPECT_LT(at("case-pass-1"), at("case-pass-2"));  // stable within a group
   EXPECT_NE(at("case-pass-2"), std::string::npos);
-  EXPECT_NE(page.find("5 cases"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("5 cases"));
   EXPECT_NE(htmlReport("one", {crashed}).find("1 case<"), std::string::npos);
-  EXPECT_NE(page.find("2 FAIL"), std::string::npos);
-  EXPECT_NE(page.find("1 WARN"), std::string::npos);
-  EXPECT_NE(page.find("2 PASS"), std::string::npos);
-  EXPECT_NE(page.find("could not run: renderer could not run"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("2 FAIL"));
+  EXPECT_THAT(page, HasSubstr("1 WARN"));
+  EXPECT_THAT(page, HasSubstr("2 PASS"));
+  EXPECT_THAT(page, HasSubstr("could not run: renderer could not run"));
 }
 
 TEST(HtmlReport, HasNoNetworkReference) {
@@ -69,11 +68,11 @@ TEST(HtmlReport, HasNoNetworkReference) {
   c.metrics = compare::Metrics{};
   c.metrics->all.psnrDb = 40.0;
   const std::string page = htmlReport("suite", {c});
-  EXPECT_EQ(page.find("http:"), std::string::npos);
-  EXPECT_EQ(page.find("https:"), std::string::npos);
-  EXPECT_EQ(page.find("src=\"//"), std::string::npos);
-  EXPECT_EQ(page.find("@import"), std::string::npos);
-  EXPECT_EQ(page.find("<link"), std::string::npos);
+  EXPECT_THAT(page, Not(HasSubstr("http:")));
+  EXPECT_THAT(page, Not(HasSubstr("https:")));
+  EXPECT_THAT(page, Not(HasSubstr("src=\"//")));
+  EXPECT_THAT(page, Not(HasSubstr("@import")));
+  EXPECT_THAT(page, Not(HasSubstr("<link")));
 }
 
 TEST(HtmlReport, MetricsTableShowsTheFigures) {
@@ -96,20 +95,20 @@ TEST(HtmlReport, MetricsTableShowsTheFigures) {
   CaseResult notRun = named("not-run", Outcome::Fail);
   notRun.error = "the golden is unreadable";
   const std::string page = htmlReport("suite", {full, identical, notRun});
-  EXPECT_NE(page.find("37.25 dB"), std::string::npos);
-  EXPECT_NE(page.find("0.25 at (3, 4, G)"), std::string::npos);
-  EXPECT_NE(page.find("12 (covered 100 / 90)"), std::string::npos);
-  EXPECT_NE(page.find("<th>visibility</th><td colspan=\"3\">n/a (no ids)</td>"), std::string::npos);
-  EXPECT_NE(page.find(compare::DifferenceClasses::kNoIdsNote), std::string::npos);
-  EXPECT_NE(page.find("&infin; (mse 0)"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("37.25 dB"));
+  EXPECT_THAT(page, HasSubstr("0.25 at (3, 4, G)"));
+  EXPECT_THAT(page, HasSubstr("12 (covered 100 / 90)"));
+  EXPECT_THAT(page, HasSubstr("<th>visibility</th><td colspan=\"3\">n/a (no ids)</td>"));
+  EXPECT_THAT(page, HasSubstr(compare::DifferenceClasses::kNoIdsNote));
+  EXPECT_THAT(page, HasSubstr("&infin; (mse 0)"));
   // A class without pixels has no figures (not an infinite PSNR).
-  EXPECT_NE(page.find("<th>background</th><td class=\"num\">0</td><td class=\"num\">&mdash;</td>"),
-            std::string::npos);
-  EXPECT_NE(page.find("<th>SSIM</th><td class=\"num\">&mdash;</td>"), std::string::npos);
+  EXPECT_THAT(
+      page, HasSubstr("<th>background</th><td class=\"num\">0</td><td class=\"num\">&mdash;</td>"));
+  EXPECT_THAT(page, HasSubstr("<th>SSIM</th><td class=\"num\">&mdash;</td>"));
   // A case that did not run has no figures at all.
   const std::size_t notRunAt = position(page, "<span class=\"name\">not-run</span>");
   EXPECT_GT(page.find("<caption>Metrics</caption>", notRunAt), page.find("</section>", notRunAt));
-  EXPECT_EQ(page.find("<caption>&#xA7FB;LIP</caption>"), std::string::npos);  // no FLIP here
+  EXPECT_THAT(page, Not(HasSubstr("<caption>&#xA7FB;LIP</caption>")));  // no FLIP here
 }
 
 // With ꟻLIP, its figures get a table and its map a place beside the heatmap.
@@ -126,12 +125,12 @@ TEST(HtmlReport, FlipFiguresAndMapAreShownWhenComputed) {
   f.exposures = compare::FlipExposures{-2.5f, 1.25f, 4};
   c.flip = "flip.png";
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
-  EXPECT_NE(page.find("<caption>&#xA7FB;LIP</caption>"), std::string::npos);
-  EXPECT_NE(
-      page.find("<th>mode</th><td class=\"num\">HDR-FLIP, aces, 4 exposures -2.5 to 1.25</td>"),
-      std::string::npos);
-  EXPECT_NE(page.find("<th>mean</th><td class=\"num\">0.123457</td>"), std::string::npos);
-  EXPECT_NE(page.find("<figure class=\"flip-map\"><img src=\"flip.png\""), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("<caption>&#xA7FB;LIP</caption>"));
+  EXPECT_THAT(
+      page,
+      HasSubstr("<th>mode</th><td class=\"num\">HDR-FLIP, aces, 4 exposures -2.5 to 1.25</td>"));
+  EXPECT_THAT(page, HasSubstr("<th>mean</th><td class=\"num\">0.123457</td>"));
+  EXPECT_THAT(page, HasSubstr("<figure class=\"flip-map\"><img src=\"flip.png\""));
 }
 
 TEST(HtmlReport, ChecksShowValueLimitAndResult) {
@@ -141,16 +140,14 @@ TEST(HtmlReport, ChecksShowValueLimitAndResult) {
                       {"max_error", 0.001, 0.01, true, false, ""},
                       {"min_psnr_db", HUGE_VAL, 60.0, true, false, "equal colours", true}};
   const std::string page = htmlReport("suite", {c});
-  EXPECT_NE(
-      page.find("<th>min_psnr_db</th><td class=\"num\">41.5</td><td class=\"num\">&ge; 50</td>"
-                "<td class=\"bad\">fail</td><td>PSNR 41.5 dB &lt; 50 dB</td>"),
-      std::string::npos);
-  EXPECT_NE(page.find("<td class=\"warnonly\">warn</td>"), std::string::npos);
-  EXPECT_NE(page.find("<td class=\"num\">0.001</td><td class=\"num\">&le; 0.01</td>"
-                      "<td class=\"ok\">pass</td>"),
-            std::string::npos);
-  EXPECT_NE(page.find("<td class=\"num\">&infin;</td><td class=\"num\">&ge; 60</td>"),
-            std::string::npos);
+  EXPECT_THAT(
+      page,
+      HasSubstr("<th>min_psnr_db</th><td class=\"num\">41.5</td><td class=\"num\">&ge; 50</td>"
+                "<td class=\"bad\">fail</td><td>PSNR 41.5 dB &lt; 50 dB</td>"));
+  EXPECT_THAT(page, HasSubstr("<td class=\"warnonly\">warn</td>"));
+  EXPECT_THAT(page, HasSubstr("<td class=\"num\">0.001</td><td class=\"num\">&le; 0.01</td>"
+                              "<td class=\"ok\">pass</td>"));
+  EXPECT_THAT(page, HasSubstr("<td class=\"num\">&infin;</td><td class=\"num\">&ge; 60</td>"));
 }
 
 TEST(HtmlReport, ToleranceShowsTheLimitsInUseAndTheTightestPassing) {
@@ -179,8 +176,8 @@ TEST(HtmlReport, MissingImageIsShownAsMissingNotAsABrokenLink) {
   CaseResult c = named("c", Outcome::Fail);
   c.imageA = "nowhere.png";
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
-  EXPECT_EQ(page.find("<img"), std::string::npos);
-  EXPECT_NE(page.find("missing: nowhere.png"), std::string::npos);
+  EXPECT_THAT(page, Not(HasSubstr("<img")));
+  EXPECT_THAT(page, HasSubstr("missing: nowhere.png"));
 }
 
 TEST(HtmlReport, RelativeImagesArePercentEncodedAndGetSliderAndFlip) {
@@ -194,13 +191,13 @@ TEST(HtmlReport, RelativeImagesArePercentEncodedAndGetSliderAndFlip) {
   c.metrics->width = 8;
   c.metrics->height = 4;
   const std::string page = htmlReport("suite", {c}, {false, dir.path().string()});
-  EXPECT_NE(page.find("src=\"my%20pic%231.png\""), std::string::npos);
-  EXPECT_NE(page.find("<figure class=\"slider\">"), std::string::npos);
-  EXPECT_NE(page.find("<figure class=\"flip\" data-showing=\"a\""), std::string::npos);
-  EXPECT_NE(page.find("type=\"range\""), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("src=\"my%20pic%231.png\""));
+  EXPECT_THAT(page, HasSubstr("<figure class=\"slider\">"));
+  EXPECT_THAT(page, HasSubstr("<figure class=\"flip\" data-showing=\"a\""));
+  EXPECT_THAT(page, HasSubstr("type=\"range\""));
   // An 8x4 render is shown at zoom 32 (pixelated), like the heatmap's enlargement.
-  EXPECT_NE(page.find("width=\"256\" height=\"128\""), std::string::npos);
-  EXPECT_NE(page.find("image-rendering: pixelated"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("width=\"256\" height=\"128\""));
+  EXPECT_THAT(page, HasSubstr("image-rendering: pixelated"));
 }
 
 TEST(HtmlReport, EmbeddedImagesAreBase64DataUrisOfTheFiles) {
@@ -213,10 +210,10 @@ TEST(HtmlReport, EmbeddedImagesAreBase64DataUrisOfTheFiles) {
   c.imageB = "b.png";
   c.heatmap = "h.png";
   const std::string page = htmlReport("suite", {c}, {true, dir.path().string()});
-  EXPECT_NE(page.find("src=\"data:image/png;base64,TWFu\""), std::string::npos);
-  EXPECT_NE(page.find("src=\"data:image/png;base64,TWE=\""), std::string::npos);
-  EXPECT_NE(page.find("src=\"data:image/png;base64,//4A\""), std::string::npos);
-  EXPECT_EQ(page.find("a.png\""), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,TWFu\""));
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,TWE=\""));
+  EXPECT_THAT(page, HasSubstr("src=\"data:image/png;base64,//4A\""));
+  EXPECT_THAT(page, Not(HasSubstr("a.png\"")));
 }
 
 TEST(HtmlReport, WriterLooksImagesUpBesideTheReportAndReplacesItWhole) {
@@ -228,8 +225,8 @@ TEST(HtmlReport, WriterLooksImagesUpBesideTheReportAndReplacesItWhole) {
   writeHtmlReport(dir.file("report.html"), "suite", {c});
   std::ifstream in(dir.file("report.html"));
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(page.find("<img src=\"a.png\""), std::string::npos);
-  EXPECT_EQ(page.find("missing:"), std::string::npos);
+  EXPECT_THAT(page, HasSubstr("<img src=\"a.png\""));
+  EXPECT_THAT(page, Not(HasSubstr("missing:")));
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.png", "report.html"}));
 }
 
@@ -237,10 +234,9 @@ TEST(HtmlReport, UpdateCommandIsShownOnlyWhenSet) {
   CaseResult with = named("with", Outcome::Fail);
   with.updateCommand = "phongdiff regress suite.json --update with";
   const std::string page = htmlReport("suite", {with, named("without", Outcome::Pass)});
-  EXPECT_NE(page.find("<pre><code>phongdiff regress suite.json --update with</code></pre>"),
-            std::string::npos);
-  EXPECT_EQ(page.find("<pre>", page.find("<span class=\"name\">without</span>")),
-            std::string::npos);
+  EXPECT_THAT(page,
+              HasSubstr("<pre><code>phongdiff regress suite.json --update with</code></pre>"));
+  EXPECT_THAT(page, Not(HasSubstr("<pre>", page.find("<span class=\"name\">without</span>"))));
 }
 
 TEST(HtmlReport, CaseResultFromCarriesEveryPart) {
