@@ -45,7 +45,7 @@ def style_of(labels):
     colours = plt.get_cmap("tab10").colors
     styles = {}
     for i, label in enumerate(labels):
-        marker = "s" if label.startswith("gl") else ("X" if "seed" in label else "o")
+        marker = "s" if label.startswith("gl") else ("X" if "(course)" in label else "o")
         styles[label] = (colours[i % len(colours)], marker)
     return styles
 

@@ -54,7 +54,7 @@ std::vector<RowSpec> matrixRows(const BenchOptions& o, scene::Shading shading) {
     RowSpec precise1 = precise;
     precise1.options.threads = 1;
     rows.push_back(precise1);
-    // The seed's own choices: their cost in error shows against the rows above.
+    // The course renderer's own choices: their cost in error shows against the rows above.
     RowSpec painter = row("software", "llvmpipe", n, o, shading);
     painter.options.visibility = Visibility::Painter;
     rows.push_back(painter);
@@ -78,8 +78,8 @@ std::string RowSpec::label() const {
   else
     s = renderer + " " + t;
   if (options.planes == Planes::Precise) s += " precise";
-  if (options.visibility == Visibility::Painter) s += " painter (seed)";
-  if (options.interpolation == Interpolation::Affine) s += " affine (seed)";
+  if (options.visibility == Visibility::Painter) s += " painter (course)";
+  if (options.interpolation == Interpolation::Affine) s += " affine (course)";
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include <memory>
+#include <utility>
 
 #include "Bindings.hpp"
 #include "ImageArrays.hpp"
@@ -54,7 +55,12 @@ nlohmann::json explainImagePixel(const scene::Scene& s, const PythonRenderOption
   r.height = s.image.height;
   r.scene = s.name.empty() ? "scene" : s.name;
   r.options = report::explainOptionsText(o.options);
-  r.renderers = renderers::explainPixel(s, o.options, o.backend, x, y);
+  // GL on the default platform and device, as the CLI without --gl-platform/--gl-device.
+  renderers::PixelExplanations all =
+      renderers::explainPixel(s, o.options, o.backend, gl_reference::GlOptions{}, x, y);
+  r.renderers = std::move(all.renderers);
+  r.glDescription = std::move(all.glDescription);
+  r.glProvenance = std::move(all.glProvenance);
   if (user) r.match = report::matchUserPixel(*user, r.renderers);
   return report::explainJson(r);
 }

@@ -22,10 +22,10 @@ TEST(BenchMatrix, ReferencesComeFirstAndSeedChoicesAreExtraRows) {
   for (const RowSpec& r : rows) labels.push_back(r.label());
   for (const char* expected :
        {"oracle 3t", "gl llvmpipe 3t", "software 3t", "software 1t", "software 3t precise",
-        "software 1t precise", "software 3t painter (seed)", "software 3t affine (seed)",
+        "software 1t precise", "software 3t painter (course)", "software 3t affine (course)",
         "gl softpipe"})
     EXPECT_NE(std::find(labels.begin(), labels.end(), expected), labels.end()) << expected;
-  // Only the plain rows are references: the seed's painter row is not the oracle.
+  // Only the plain rows are references: the course renderer's painter row is not the oracle.
   int references = 0;
   for (const RowSpec& r : rows) references += r.isOracle() + r.isLlvmpipe();
   EXPECT_EQ(references, 2);

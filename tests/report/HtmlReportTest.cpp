@@ -1,4 +1,5 @@
 // The HTML report's text: escaping, order, images (relative or embedded), tables.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,9 @@
 
 namespace phongdiff::report {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 CaseResult named(const std::string& name, Outcome outcome) {
   CaseResult c;
@@ -236,7 +240,8 @@ TEST(HtmlReport, UpdateCommandIsShownOnlyWhenSet) {
   const std::string page = htmlReport("suite", {with, named("without", Outcome::Pass)});
   EXPECT_THAT(page,
               HasSubstr("<pre><code>phongdiff regress suite.json --update with</code></pre>"));
-  EXPECT_THAT(page, Not(HasSubstr("<pre>", page.find("<span class=\"name\">without</span>"))));
+  EXPECT_THAT(page.substr(page.find("<span class=\"name\">without</span>")),
+              Not(HasSubstr("<pre>")));
 }
 
 TEST(HtmlReport, CaseResultFromCarriesEveryPart) {
