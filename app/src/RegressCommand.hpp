@@ -5,8 +5,8 @@
 #include <string>
 
 #include "Command.hpp"
-#include "GlOptionGroup.hpp"
 #include "FlipOptionGroup.hpp"
+#include "GlOptionGroup.hpp"
 #include "MemoryOption.hpp"
 #include "phongdiff/compare/FlipOptions.hpp"
 
@@ -19,7 +19,7 @@ struct RegressArgs {
   bool updateMissing = false;
   std::string shard;  // "I/N" or ""
   std::string caseName;
-  gl_reference::GlOptions gl;  // where the GL cases run (--gl-platform, --gl-device)
+  gl_reference::GlOptions gl;                // where the GL cases run (--gl-platform, --gl-device)
   std::optional<compare::FlipOptions> flip;  // --flip and its options: ꟻLIP for every case
 };
 
