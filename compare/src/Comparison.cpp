@@ -72,7 +72,7 @@ bool antiAliasedAt(const Walk& w, const float* value, int x, int y) {
 
 template <bool kBytes>
 void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram) {
-  static const ByteFloats table;
+  static const ByteFloats kTable;
   const int width = w.width;
   const int y0 = band * kBandRows;
   const int y1 = std::min(w.height, y0 + kBandRows);
@@ -88,7 +88,7 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
         // Equal bytes: what the steps below give an equal pixel, without them (most pixels
         // of two screenshots). Bytes are never masked here: the mask is a float image.
         if (!mask && std::memcmp(w.bytesA + 4 * i, w.bytesB + 4 * i, 4) == 0) {
-          const bool both = table.v[w.bytesA[4 * i + 3]] > 0.5f;
+          const bool both = kTable.v[w.bytesA[4 * i + 3]] > 0.5f;
           w.map.error[i] = 0.0f;
           w.map.flags[i] = both ? ErrorMap::kCoveredA | ErrorMap::kCoveredB : 0;
           sums.coveredA += both;
@@ -98,8 +98,8 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
           continue;
         }
         for (int c = 0; c < 4; ++c) {
-          la[c] = table.v[w.bytesA[4 * i + c]];
-          lb[c] = table.v[w.bytesB[4 * i + c]];
+          la[c] = kTable.v[w.bytesA[4 * i + c]];
+          lb[c] = kTable.v[w.bytesB[4 * i + c]];
         }
       } else {
         pa = w.floatsA + 4 * i;
@@ -129,7 +129,7 @@ void walkBand(const Walk& w, int band, BandSums& sums, ErrorHistogram& histogram
       const PixelClass k = classify(ca, cb, otherTriangle, s.max);
       const bool masked = mask && mask[4 * i] > 0.5f;
       const bool aa = w.options.ignoreAa && s.overThreshold && !s.nonFinite &&
-                      antiAliasedAt<kBytes>(w, table.v, x, y);
+                      antiAliasedAt<kBytes>(w, kTable.v, x, y);
       if (aa) s.overThreshold = false;  // counted apart, drawn in its own colour
 
       const float e = static_cast<float>(s.max);

@@ -146,8 +146,8 @@ void vertical(const FlipVerticalArgs& a) {
 
 template <class L>
 const FlipKernels& kernelsFor(const char* name) {
-  static const FlipKernels kernels{name, &convert<L>, &horizontal<L>, &vertical<L>};
-  return kernels;
+  static const FlipKernels kKernels{name, &convert<L>, &horizontal<L>, &vertical<L>};
+  return kKernels;
 }
 
 }  // namespace

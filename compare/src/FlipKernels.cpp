@@ -6,9 +6,9 @@
 namespace phongdiff::compare {
 
 bool flipAvx2Supported() {
-  static const bool supported =
+  static const bool kSupported =
       __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
-  return supported;
+  return kSupported;
 }
 
 const FlipKernels& flipKernels() {

@@ -220,8 +220,8 @@ std::optional<core::Image> decodePngFast(std::string_view bytes, const std::stri
   image.width = static_cast<int>(layout.header.width);
   image.height = static_cast<int>(layout.header.height);
   resizeWithHugePages(image.rgba, std::size_t{layout.header.width} * layout.header.height * 4);
-  static const FloatSamples floats;
-  if (!decodeInto(layout, image.rgba.data(), floats)) return std::nullopt;
+  static const FloatSamples kFloats;
+  if (!decodeInto(layout, image.rgba.data(), kFloats)) return std::nullopt;
   return image;
 }
 

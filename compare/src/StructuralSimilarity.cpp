@@ -123,7 +123,7 @@ PHONGDIFF_SSIM_CLONES void loadFields(const float* __restrict ra, const float* _
 PHONGDIFF_SSIM_CLONES void loadByteFields(const std::uint8_t* __restrict ra,
                                           const std::uint8_t* __restrict rb, int n,
                                           double* __restrict fields) {
-  static const float* const value = [] {
+  static const float* const kValue = [] {
     static float v[256];
     for (int k = 0; k < 256; ++k) v[k] = static_cast<float>(k / 255.0);
     return v;
@@ -134,8 +134,8 @@ PHONGDIFF_SSIM_CLONES void loadByteFields(const std::uint8_t* __restrict ra,
   double* pbb = paa + n;
   double* pab = pbb + n;
   for (int i = 0; i < n; ++i) {
-    const double va = value[ra[4 * i]];
-    const double vb = value[rb[4 * i]];
+    const double va = kValue[ra[4 * i]];
+    const double vb = kValue[rb[4 * i]];
     pa[i] = va;
     pb[i] = vb;
     paa[i] = va * va;

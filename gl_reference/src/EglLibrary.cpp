@@ -81,8 +81,8 @@ bool EglLibrary::hasClientExtension(const std::string& extensionName) const {
 }
 
 const EglLibrary& egl() {
-  static const EglLibrary library = open();  // thread-safe; retried after a throw
-  return library;
+  static const EglLibrary kLibrary = open();  // thread-safe; retried after a throw
+  return kLibrary;
 }
 
 std::string eglErrorName(EGLint error) {

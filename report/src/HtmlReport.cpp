@@ -149,7 +149,7 @@ std::string htmlReport(const std::string& title, const std::vector<CaseResult>& 
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-      htmlEscape(title) + " &mdash; phongdiff</title>\n<style>\n" + assets::report_css +
+      htmlEscape(title) + " &mdash; phongdiff</title>\n<style>\n" + assets::kReportCss +
       "</style>\n</head>\n" + "<body>\n<header>\n<h1>" + htmlEscape(title) +
       "</h1>\n<div class=\"summary\">" + "<span class=\"count total\">" +
       std::to_string(cases.size()) + (cases.size() == 1 ? " case" : " cases") + "</span>" +
@@ -168,7 +168,7 @@ std::string htmlReport(const std::string& title, const std::vector<CaseResult>& 
   s += "</header>\n<main>\n";
   for (std::size_t i = 0; i < order.size(); ++i)
     s += caseSection(*order[i], static_cast<int>(i), options);
-  s += "</main>\n<script>\n" + std::string(assets::report_js) + "</script>\n</body>\n</html>\n";
+  s += "</main>\n<script>\n" + std::string(assets::kReportJs) + "</script>\n</body>\n</html>\n";
   return s;
 }
 

@@ -3,7 +3,7 @@
 // report/cmake/EmbedAssets.cmake: the report stays one self-contained file.
 namespace phongdiff::report::assets {
 
-extern const char* const report_css;
-extern const char* const report_js;
+extern const char* const kReportCss;
+extern const char* const kReportJs;
 
 }  // namespace phongdiff::report::assets
