@@ -6,7 +6,7 @@
 namespace phongdiff::compare {
 
 const float* srgbTable() {
-  static const std::array<float, 256> t = [] {
+  static const std::array<float, 256> kTable = [] {
     std::array<float, 256> v{};
     for (int k = 0; k < 256; ++k) {
       const float c = static_cast<float>(k) / 255.0f;
@@ -15,7 +15,7 @@ const float* srgbTable() {
     }
     return v;
   }();
-  return t.data();
+  return kTable.data();
 }
 
 }  // namespace phongdiff::compare
