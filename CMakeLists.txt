@@ -43,6 +43,17 @@ function(phongdiff_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endfunction()
 
+# Compiles a target's files as unity units of up to BATCH files: those that share CLI11 and
+# nlohmann::json then parse and compile them once per unit rather than once per file (the
+# first build of scripts/demo.sh). Only where it holds no per-pixel code with flags of its
+# own, and not in the sanitizer tree, whose compile_commands.json the naming check reads file
+# by file.
+function(phongdiff_unity target batch)
+  if(NOT PHONGDIFF_SANITIZE AND NOT PHONGDIFF_FUZZ)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()
+
 # The course scene lives beside the repository, never in it; tests skip when it is absent.
 set(PHONGDIFF_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Course data directory")
 

@@ -45,11 +45,7 @@ phongdiff_warnings(phongdiff)
 # 4.1 s at -O1). The app's files took 148 s CPU at -O3 and take 103 s at -O1, the largest
 # part of what scripts/demo.sh builds; the outputs are the same bytes.
 target_compile_options(phongdiff PRIVATE -O1)
-# And as unity units of up to 16 files: CLI11 and nlohmann::json are then parsed and compiled
-# twice rather than once per file (the app's CPU in a fresh build, 122 s, becomes 25 s). Not
-# in the sanitizer tree, whose compile_commands.json the naming check reads file by file.
-if(NOT PHONGDIFF_SANITIZE)
-  set_target_properties(phongdiff PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
-endif()
+# And as unity units (phongdiff_unity): the app's CPU in a fresh build, 122 s, becomes 25 s.
+phongdiff_unity(phongdiff 16)
 # The name find_package(phongdiff) gives it, so that phongdiff_add_image_test works in-tree too.
 add_executable(phongdiff::phongdiff ALIAS phongdiff)

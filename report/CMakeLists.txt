@@ -41,3 +41,7 @@ target_include_directories(phongdiff_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(phongdiff_report PUBLIC phongdiff::compare phongdiff::scene
   nlohmann_json::nlohmann_json)
 phongdiff_warnings(phongdiff_report)
+
+# Unity units (phongdiff_unity): nlohmann::json in most files; 68 s of CPU in a fresh build
+# become about 28 s.
+phongdiff_unity(phongdiff_report 12)

@@ -18,7 +18,7 @@ std::string rgb(const glm::dvec3& v) {
   return formatText("%11.7f %11.7f %11.7f", v.r, v.g, v.b);
 }
 
-std::string vec(const glm::dvec3& v) {
+std::string vecText(const glm::dvec3& v) {
   return formatText("(%.7g, %.7g, %.7g)", v.x, v.y, v.z);
 }
 
@@ -61,7 +61,7 @@ void termsText(const scene::ShadingTerms& t, const std::string& indent, std::str
   out += indent + formatText("%-26s%s\n", "ambient", rgb(t.ambient).c_str());
   for (const scene::LightTerms& l : t.lights) {
     out += indent + formatText("light %d  L %s  N.L %.7g  R.V %.7g  attenuation %.7g\n", l.light,
-                               vec(l.L).c_str(), l.nDotL, l.rDotV, l.attenuation);
+                               vecText(l.L).c_str(), l.nDotL, l.rDotV, l.attenuation);
     out += indent + formatText("  %-24s%s\n", "diffuse", rgb(l.diffuse).c_str());
     out += indent + formatText("  %-24s%s\n", "specular", rgb(l.specular).c_str());
   }
@@ -91,11 +91,11 @@ void rendererText(const scene::RendererExplanation& e, std::string& out) {
     out += formatText("  barycentric a %.9g  b %.9g  c %.9g  (sum %.9g)\n", b.x, b.y, b.z,
                       b.x + b.y + b.z);
     out += formatText("  depth       %.9g\n", e.depth);
-    out += "  position    " + vec(e.position) + "\n";
-    out += formatText("  normal      %s, length %.7g\n", vec(e.normalRaw).c_str(),
+    out += "  position    " + vecText(e.position) + "\n";
+    out += formatText("  normal      %s, length %.7g\n", vecText(e.normalRaw).c_str(),
                       glm::length(e.normalRaw));
-    out += "              " + vec(e.normal) + " normalised\n";
-    out += "  colour      " + vec(e.color) + "\n";
+    out += "              " + vecText(e.normal) + " normalised\n";
+    out += "  colour      " + vecText(e.color) + "\n";
     for (const std::string& note : e.notes) out += wrapped("  note        ", note);
     if (e.terms || !e.vertexTerms.empty())
       out += formatText("  %-28s%11s %11s %11s\n", "", "R", "G", "B");
@@ -144,7 +144,7 @@ std::string agreementText(const ExplainReport& r) {
   if (m.closest) {
     const TermRemoval& c = *m.closest;
     out += formatText("  closest with one term left out: %s without %s, %s, off by %.3g%s\n",
-                      c.renderer.c_str(), c.without.c_str(), vec(c.value).c_str(), c.distance,
+                      c.renderer.c_str(), c.without.c_str(), vecText(c.value).c_str(), c.distance,
                       c.distance <= m.tolerance ? " (a match: your render lacks it)" : "");
   }
   return out;
