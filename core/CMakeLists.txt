@@ -15,3 +15,6 @@ target_include_directories(phongdiff_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(phongdiff_core PRIVATE Threads::Threads)
 phongdiff_warnings(phongdiff_core)
+
+# Unity units (phongdiff_unity): no per-pixel code with flags of its own here.
+phongdiff_unity(phongdiff_core 8)

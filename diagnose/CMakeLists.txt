@@ -12,3 +12,6 @@ target_include_directories(phongdiff_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(phongdiff_diagnose PUBLIC phongdiff::scene phongdiff::compare
   PRIVATE phongdiff::software)
 phongdiff_warnings(phongdiff_diagnose)
+
+# Unity units (phongdiff_unity): no per-pixel code with flags of its own here.
+phongdiff_unity(phongdiff_diagnose 8)

@@ -114,3 +114,6 @@ target_link_libraries(phongdiff_gl_reference
   PUBLIC phongdiff::scene
   PRIVATE phongdiff_glad ${CMAKE_DL_LIBS})
 phongdiff_warnings(phongdiff_gl_reference)
+
+# Unity units (phongdiff_unity): no per-pixel code with flags of its own here.
+phongdiff_unity(phongdiff_gl_reference 13)

@@ -49,3 +49,6 @@ target_link_libraries(phongdiff_scene PUBLIC phongdiff::core glm::glm nlohmann_j
 # FMA contraction) wherever it is compiled, so the result does not depend on -march.
 target_compile_options(phongdiff_scene PUBLIC -ffp-contract=off)
 phongdiff_warnings(phongdiff_scene)
+
+# Unity units (phongdiff_unity): no per-pixel code with flags of its own here.
+phongdiff_unity(phongdiff_scene 8)
