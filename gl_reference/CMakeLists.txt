@@ -40,8 +40,9 @@ set(PHONGDIFF_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
 add_custom_command(
   OUTPUT ${PHONGDIFF_EMBEDDED_SHADERS}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PHONGDIFF_EMBEDDED_SHADERS} "-DSOURCES=${PHONGDIFF_SHADERS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedShaders.cmake
-  DEPENDS ${PHONGDIFF_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+          -DHEADER=ShaderSources.hpp -DNAMESPACE=phongdiff::gl_reference::shaders
+          -DNAME_PART=NAME_WE -DDELIMITER=glsl -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${PHONGDIFF_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding GLSL shaders"
   VERBATIM)
 

@@ -6,8 +6,9 @@ set(PHONGDIFF_EMBEDDED_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedAssets.cpp)
 add_custom_command(
   OUTPUT ${PHONGDIFF_EMBEDDED_ASSETS}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PHONGDIFF_EMBEDDED_ASSETS} "-DSOURCES=${PHONGDIFF_REPORT_ASSETS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedAssets.cmake
-  DEPENDS ${PHONGDIFF_REPORT_ASSETS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+          -DHEADER=ReportAssets.hpp -DNAMESPACE=phongdiff::report::assets -DNAME_PART=NAME
+          -DDELIMITER=asset -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${PHONGDIFF_REPORT_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the HTML report's assets"
   VERBATIM)
 

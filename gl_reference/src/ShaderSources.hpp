@@ -1,6 +1,6 @@
 #pragma once
 // The GLSL files of gl_reference/shaders/, embedded at build time by
-// gl_reference/cmake/EmbedShaders.cmake (one string per file, named after it). They carry no
+// cmake/EmbedText.cmake (one string per file, named after it). They carry no
 // #version line: GlProgram prepends it with the variant's #defines.
 namespace phongdiff::gl_reference::shaders {
 

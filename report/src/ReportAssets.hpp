@@ -1,6 +1,6 @@
 #pragma once
 // The HTML report's style sheet and script (report/assets/), embedded at build time by
-// report/cmake/EmbedAssets.cmake: the report stays one self-contained file.
+// cmake/EmbedText.cmake: the report stays one self-contained file.
 namespace phongdiff::report::assets {
 
 extern const char* const kReportCss;
