@@ -10,7 +10,6 @@
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
-#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/renderers/PixelExplain.hpp"
 #include "phongdiff/report/ExplainReport.hpp"
@@ -75,14 +74,6 @@ scene::Scene sceneFor(const ExplainArgs& args, const std::optional<core::Image>&
   return s;
 }
 
-void checkPixelInside(const ExplainArgs& args, const scene::Scene& s, int x, int y) {
-  if (x < 0 || y < 0 || x >= s.image.width || y >= s.image.height)
-    throw core::InputError("--pixel " + args.pixel + ": outside the " +
-                           core::sizeText(s.image.width, s.image.height) + " image (x in 0.." +
-                           std::to_string(s.image.width - 1) + ", y in 0.." +
-                           std::to_string(s.image.height - 1) + ", row 0 at the top)");
-}
-
 report::UserPixel userPixel(const std::string& file, const core::Image& user, int x, int y) {
   report::UserPixel u;
   u.file = file;
@@ -103,11 +94,6 @@ int runExplain(const ExplainArgs& args) {
   std::optional<core::Image> user;
   if (!args.image.empty()) user = compare::readImage(args.image);
   const scene::Scene s = sceneFor(args, user);
-  checkPixelInside(args, s, x, y);
-  core::MemoryBudget::require(renderers::explainMemoryNeed(s),
-                              "explaining a pixel of a " +
-                                  core::sizeText(s.image.width, s.image.height) + " render of " +
-                                  std::to_string(s.triangleCount()) + " triangles");
 
   report::ExplainReport r;
   r.x = x;

@@ -39,15 +39,6 @@ nlohmann::json diagnoseImage(scene::Scene s, const core::Image& user,
 
 nlohmann::json explainImagePixel(const scene::Scene& s, const PythonRenderOptions& o, int x, int y,
                                  const std::optional<report::UserPixel>& user) {
-  if (x < 0 || y < 0 || x >= s.image.width || y >= s.image.height)
-    throw core::InputError("pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                           "): outside the " + core::sizeText(s.image.width, s.image.height) +
-                           " image (x in 0.." + std::to_string(s.image.width - 1) + ", y in 0.." +
-                           std::to_string(s.image.height - 1) + ", row 0 at the top)");
-  core::MemoryBudget::require(renderers::explainMemoryNeed(s),
-                              "explaining a pixel of a " +
-                                  core::sizeText(s.image.width, s.image.height) + " render of " +
-                                  std::to_string(s.triangleCount()) + " triangles");
   report::ExplainReport r;
   r.x = x;
   r.y = y;

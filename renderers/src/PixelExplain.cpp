@@ -3,6 +3,9 @@
 #include <algorithm>
 
 #include "GlBackendWord.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/OptionError.hpp"
+#include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/software/SoftwareRenderer.hpp"
@@ -12,6 +15,16 @@ namespace phongdiff::renderers {
 PixelExplanations explainPixel(const scene::Scene& scene, const scene::RenderOptions& options,
                                const std::string& backend, const gl_reference::GlOptions& gl, int x,
                                int y) {
+  const int w = scene.image.width;
+  const int h = scene.image.height;
+  if (x < 0 || y < 0 || x >= w || y >= h)
+    throw core::OptionError("pixel",
+                            core::formatText("(%d, %d): outside the %s image (x in 0..%d, "
+                                             "y in 0..%d, row 0 at the top)",
+                                             x, y, core::sizeText(w, h).c_str(), w - 1, h - 1));
+  core::MemoryBudget::require(explainMemoryNeed(scene),
+                              "explaining a pixel of a " + core::sizeText(w, h) + " render of " +
+                                  std::to_string(scene.triangleCount()) + " triangles");
   PixelExplanations all;
   std::vector<scene::RendererExplanation>& out = all.renderers;
   // Software first, then the oracle; GL's goes between them. Each renderer lives only for

@@ -1,8 +1,11 @@
 // renderers::explainPixel: software, GL and the oracle explain one pixel, in that order,
 // each with the value its own render wrote there.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
+#include "phongdiff/core/OptionError.hpp"
 #include "phongdiff/renderers/PixelExplain.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
@@ -12,6 +15,7 @@ namespace phongdiff::renderers {
 namespace {
 
 using scene::RendererKind;
+using ::testing::HasSubstr;
 
 scene::Scene smallScene() {
   scene::Scene s = scene::defaultScene();
@@ -43,6 +47,21 @@ TEST(PixelExplain, GivesSoftwareGlOracleEachWithItsRendersValue) {
 
 TEST(PixelExplain, APixelOutsideTheImageIsBadInput) {
   EXPECT_THROW((void)explainPixel(smallScene(), {}, "llvmpipe", {}, 64, 0), core::InputError);
+  try {
+    (void)explainPixel(smallScene(), {}, "llvmpipe", {}, 3, -1);
+    FAIL() << "a pixel above the image was explained";
+  } catch (const core::OptionError& e) {
+    EXPECT_EQ(e.option(), "pixel");  // the front end names its own flag or keyword
+    EXPECT_THAT(e.what(), HasSubstr("(3, -1): outside the 64x48 image (x in 0..63, y in 0..47"));
+  }
+}
+
+TEST(PixelExplain, RefusesABudgetBelowItsNeedBeforeRendering) {
+  const scene::Scene s = smallScene();
+  const std::uint64_t before = core::MemoryBudget::limit();
+  core::MemoryBudget::setLimit(explainMemoryNeed(s) - 1);
+  EXPECT_THROW((void)explainPixel(s, {}, "llvmpipe", {}, 32, 24), core::InputError);
+  core::MemoryBudget::setLimit(before);
 }
 
 TEST(PixelExplainMemory, HoldsAtLeastTheLargestRendererAndGlsAttachments) {

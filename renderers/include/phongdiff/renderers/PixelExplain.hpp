@@ -22,8 +22,9 @@ struct PixelExplanations {
 
 // The explanations of pixel (x, y) (row 0 at the top) of `scene` rendered with `options`,
 // in the order software, gl, oracle; GL on `backend`, on the platform and device of `gl`.
-// One renderer at a time. Throws core::InputError for a pixel outside the image,
-// gl_reference::GlError when GL cannot run here.
+// One renderer at a time, within the memory budget (explainMemoryNeed). Throws
+// core::OptionError("pixel") for a pixel outside the image, core::MemoryBudget's error when
+// the budget is too small, gl_reference::GlError when GL cannot run here.
 PixelExplanations explainPixel(const scene::Scene& scene, const scene::RenderOptions& options,
                                const std::string& backend, const gl_reference::GlOptions& gl, int x,
                                int y);
