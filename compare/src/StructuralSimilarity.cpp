@@ -169,8 +169,8 @@ struct Source {
     return floats ? floats[i] : byteValue(bytes[i]);
   }
   static float byteValue(std::uint8_t v) {
-    static const ByteFloats table;
-    return table.v[v];
+    static const ByteFloats kTable;
+    return kTable.v[v];
   }
   struct ByteFloats {
     float v[256];
