@@ -30,18 +30,14 @@ target_link_libraries(phongdiff_software PUBLIC phongdiff::scene PRIVATE Threads
 # rules assume, so the result does not depend on -march. -fno-math-errno only lets
 # sqrt compile to one instruction; it changes no value.
 target_compile_options(phongdiff_software PRIVATE -ffp-contract=off -fno-math-errno)
-# The eight-lane shading pass and vertex lighting; they run only after a runtime check of the CPU. No -mfma:
-# the lanes must round as the scalar code does.
-set_source_files_properties(src/BandShaderAvx2.cpp src/VertexLightingAvx2.cpp PROPERTIES
-                            COMPILE_OPTIONS -mavx2)
-# The eight-lane visibility pass, likewise behind the runtime check.
-set_source_files_properties(src/TileRasterizerAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
-# Binning's band spans, the band's winner list and the eight-lane triangle setup, likewise
-# behind the runtime check.
-set_source_files_properties(src/BandSpansAvx2.cpp src/BandWinnersAvx2.cpp src/TriangleSetupAvx2.cpp PROPERTIES
-                            COMPILE_OPTIONS -mavx2)
-# The eight-lane vertex transform, likewise behind the runtime check.
-set_source_files_properties(src/VertexTransformAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
-# The eight-lane interpolation planes, likewise behind the runtime check.
-set_source_files_properties(src/PlaneSetupAvx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+# The eight-lane kernels: the shading pass and vertex lighting, the visibility pass,
+# binning's band spans, the band's winner list and triangle setup, the vertex transform and
+# the interpolation planes. They run only after a runtime check of the CPU (AVX2 and FMA3).
+# -mfma only makes the explicit fused multiply-adds (planes evaluated as llvmpipe does)
+# available: with -ffp-contract=off no other operation is fused, so the lanes round as the
+# scalar code does.
+set_source_files_properties(
+  src/BandShaderAvx2.cpp src/VertexLightingAvx2.cpp src/TileRasterizerAvx2.cpp src/BandSpansAvx2.cpp
+  src/BandWinnersAvx2.cpp src/TriangleSetupAvx2.cpp src/VertexTransformAvx2.cpp src/PlaneSetupAvx2.cpp
+  PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 phongdiff_warnings(phongdiff_software)

@@ -94,7 +94,8 @@ const float* rowOf(const ShadeInputs<float>& in, std::int32_t triangle) {
 // Plane::at and varyingAt of ShadeTriangle.hpp, in eight lanes with the same operations.
 template <class Rows>
 Float8 planeAt(const Rows& rows, int first, Float8 u, Float8 v) {
-  return (rows.at(first) + rows.at(first + 1) * u) + rows.at(first + 2) * v;
+  const __m256 a = _mm256_fmadd_ps(rows.at(first + 1).v, u.v, rows.at(first).v);
+  return Float8(_mm256_fmadd_ps(rows.at(first + 2).v, v.v, a));
 }
 
 template <bool Perspective, class Rows>

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "TriangleSetup.hpp"
 #include "phongdiff/scene/PhongModel.hpp"
 
 namespace phongdiff::software {
@@ -17,6 +18,9 @@ struct ClipVertex {
   glm::vec4 clip;                       // float clip position: coverage and depth
   glm::vec<4, T, glm::defaultp> clipT;  // the same in T: 1/w and t for the varyings
   std::array<scene::Vec3<T>, 3> attr;   // the varyings (meaning set by the shading mode)
+  // A vertex of the triangle keeps the vertex stage's window position; one the clipper
+  // makes gets the clipper's (draw_pipe_clip.c's rounding).
+  ViewportRounding rounding = ViewportRounding::Clipper;
 };
 
 // Each plane can add one vertex: 3 + 6.

@@ -116,7 +116,7 @@ void Pipeline<T>::vertexRange(ObjectData& o, const scene::PhongTerms<T>& terms, 
   } else {
     for (std::size_t v = begin; v < end; ++v) {
       const ClipPositions p = clipPositions(o, v);
-      o.screen[v] = screenVertexOf(p.clip, p.clipT, width_, height_);
+      o.screen[v] = screenVertexOf(p.clip, p.clipT, width_, height_, ViewportRounding::VertexStage);
       code[v - begin] = finiteClip(p.clip) && finiteClip(p.clipT) ? outcode(p.clip) : kNotFinite;
       o.fixedY[v] = snapToFixed(o.screen[v].window.y);
     }
@@ -153,7 +153,8 @@ std::uint32_t Pipeline<T>::outcodeOf(const ObjectData& o, std::size_t v) const {
 
 template <typename T>
 typename Pipeline<T>::SetupVertex Pipeline<T>::setupVertex(const ClipVertex<T>& v) const {
-  return {screenVertexOf(v.clip, v.clipT, width_, height_), {&v.attr[0], &v.attr[1], &v.attr[2]}};
+  return {screenVertexOf(v.clip, v.clipT, width_, height_, v.rounding),
+          {&v.attr[0], &v.attr[1], &v.attr[2]}};
 }
 
 template <typename T>

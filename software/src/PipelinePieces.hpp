@@ -37,6 +37,7 @@ void Pipeline<T>::forEachPiece(std::uint32_t draw, F&& f) const {
     const ClipPositions p = clipPositions(o, v);
     cv.clip = p.clip;
     cv.clipT = p.clipT;
+    cv.rounding = ViewportRounding::VertexStage;
     // The clipper carries every slot: an unused one as 0.
     const std::array<const V3*, 3> attr = o.varyings(v, gouraud);
     for (std::size_t a = 0; a < attr.size(); ++a) cv.attr[a] = attr[a] ? *attr[a] : V3(T(0));

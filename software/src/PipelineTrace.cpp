@@ -16,9 +16,7 @@ namespace {
 
 // The depth TileRasterizer computes at pixel (px, py), in its order of operations.
 float depthAt(const RasterTriangle& t, int px, int py) {
-  const float zRow = static_cast<float>(py) * t.dzdy;
-  const float z = (t.z0 + t.dzdx * static_cast<float>(px)) + zRow;
-  return std::clamp(z, 0.0f, 1.0f);
+  return std::clamp(planeDepth(t, px, py), 0.0f, 1.0f);
 }
 
 bool coversPixel(const RasterTriangle& t, int px, int py) {
@@ -173,6 +171,7 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
     const ClipPositions p = clipPositions(o, idx[k]);
     poly[k].clip = p.clip;
     poly[k].clipT = p.clipT;
+    poly[k].rounding = ViewportRounding::VertexStage;
     for (int j = 0; j < 3; ++j) poly[k].attr[j] = scene::Vec3<T>(T(0));
     poly[k].attr[0][k] = T(1);
   }
@@ -189,7 +188,7 @@ glm::dvec3 Pipeline<T>::barycentrics(std::int32_t winner, int px, int py) const 
   std::array<T, 3> x, y, oow;
   for (int k = 0; k < 3; ++k) {
     const ClipVertex<T>& c = *v[order[k]];
-    const ScreenVertex p = screenVertexOf(c.clip, c.clipT, width_, height_);
+    const ScreenVertex p = screenVertexOf(c.clip, c.clipT, width_, height_, c.rounding);
     x[k] = p.x();
     y[k] = p.y();
     oow[k] = persp ? p.iw : T(1);

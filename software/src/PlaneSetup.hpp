@@ -3,16 +3,24 @@
 // the three set-up vertices, made linear in screen space over their window positions.
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 namespace phongdiff::software {
 
 // A quantity linear in screen space: its value at pixel (px, py), i.e. at the sample
-// (px + 0.5, py + 0.5), is (a0 + dadx * u) + dady * v with (u, v) the pixel relative
-// to the plane's origin (PlaneSetup::origin): (px, py) itself for llvmpipe's planes.
+// (px + 0.5, py + 0.5), is a0 + dadx * u, then + dady * v, with (u, v) the pixel relative
+// to the plane's origin (PlaneSetup::origin): (px, py) itself for llvmpipe's planes. In
+// float each step is a fused multiply-add, as in llvmpipe's fragment shader
+// (lp_bld_interp.c: llvm.fmuladd, one FMA on a CPU with FMA3). The oracle's double planes
+// round each operation instead: 2^29 times finer either way, and a library fma call per
+// plane would cost it a third of its frame.
 template <typename T>
 struct Plane {
   T a0, dadx, dady;
-  T at(T u, T v) const { return (a0 + dadx * u) + dady * v; }
+  T at(T u, T v) const {
+    if constexpr (std::is_same_v<T, float>) return std::fma(dady, v, std::fma(dadx, u, a0));
+    return (a0 + dadx * u) + dady * v;
+  }
 };
 
 // The plane through three vertex values, built as lp_state_setup.c builds it from the

@@ -6,7 +6,8 @@
 namespace phongdiff::software {
 
 bool avx2Supported() {
-  static const bool kSupported = __builtin_cpu_supports("avx2") != 0;
+  static const bool kSupported =
+      __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
   return kSupported;
 }
 

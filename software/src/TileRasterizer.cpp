@@ -15,8 +15,6 @@ template <bool DepthTest, typename Edge>
 void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b) {
   const int ys = std::max(t.minY, b.y0), ye = std::min(t.maxY, b.y1 - 1);
   const int x0 = t.minX, x1 = t.maxX;
-  // Locals, so that the compiler need not reload them after every depth store.
-  const float z0 = t.z0, dzdx = t.dzdx, dzdy = t.dzdy;
   auto step = [](std::int64_t v) { return static_cast<Edge>(v << kFixedOrder); };
   const Edge sx0 = step(-static_cast<std::int64_t>(t.edge[0].dcdx));
   const Edge sx1 = step(-static_cast<std::int64_t>(t.edge[1].dcdx));
@@ -30,7 +28,6 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
     const std::size_t row = static_cast<std::size_t>(py - b.y0) * b.width;
     float* depth = b.depth + row;
     std::int32_t* winner = b.winner + row;
-    const float zRow = static_cast<float>(py) * dzdy;
     Edge e0 = r0, e1 = r1, e2 = r2;
     bool entered = false;
     for (int px = x0; px <= x1; ++px, e0 += sx0, e1 += sx1, e2 += sx2) {
@@ -40,8 +37,7 @@ void drawTriangle(const RasterTriangle& t, std::int32_t id, const BandTarget& b)
       }
       entered = true;
       // Evaluated directly, not stepped, so the value never depends on where a band starts.
-      float z = (z0 + dzdx * static_cast<float>(px)) + zRow;
-      z = std::clamp(z, 0.0f, 1.0f);
+      const float z = std::clamp(planeDepth(t, px, py), 0.0f, 1.0f);
       if (DepthTest && !(z < depth[px])) continue;
       depth[px] = z;
       winner[px] = id;

@@ -44,22 +44,30 @@ struct Lanes {
   float dzdy;
 };
 
-// z0 + dzdx * px for the eight columns x .. x + 7: the part of the depth that a column
-// keeps from row to row.
+// fma(dzdx, px, z0) for the eight columns x .. x + 7: the part of planeDepth that a
+// column keeps from row to row.
 inline __m256 columnDepth(const Lanes& l, int x) {
   const __m256 px = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), l.lane));
-  return _mm256_add_ps(l.z0, _mm256_mul_ps(l.dzdx, px));
+  return _mm256_fmadd_ps(l.dzdx, px, l.z0);
+}
+
+// planeDepth for one pixel, in this file's instructions.
+inline float pixelDepth(const RasterTriangle& t, int px, int py) {
+  const __m128 z =
+      _mm_fmadd_ss(_mm_set_ss(t.dzdx), _mm_set_ss(static_cast<float>(px)), _mm_set_ss(t.z0));
+  return _mm_cvtss_f32(_mm_fmadd_ss(_mm_set_ss(t.dzdy), _mm_set_ss(static_cast<float>(py)), z));
 }
 
 // Eight pixels (x .. x + 7, py): `draw` is -1 on the lanes that are covered and in the
-// box. Depth in the scalar order of operations, (z0 + dzdx * px) + py * dzdy, clamped
+// box. Depth as planeDepth computes it, fma(dzdy, py, fma(dzdx, px, z0)), clamped
 // as std::clamp does (NaN stays NaN, -0 stays -0), then the LESS test. Masked loads and
 // stores: only lanes in `draw` are read and only those that pass are written, so lanes
 // past the box touch no memory, and a vector with no lane to draw touches none.
 template <bool DepthTest>
 inline void drawLanes(const Lanes& l, __m256i draw, __m256 zColumn, int x, int py, float* depthRow,
                       std::int32_t* winnerRow) {
-  __m256 z = _mm256_add_ps(zColumn, _mm256_set1_ps(static_cast<float>(py) * l.dzdy));
+  __m256 z =
+      _mm256_fmadd_ps(_mm256_set1_ps(l.dzdy), _mm256_set1_ps(static_cast<float>(py)), zColumn);
   // maxps(a, b) is a > b ? a : b and minps(a, b) is a < b ? a : b, so this is
   // clampDepth's min(max(z, 0), 1) lane by lane, NaN and -0 included.
   z = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_max_ps(_mm256_setzero_ps(), z));
@@ -144,12 +152,11 @@ void drawPixels(const RasterTriangle& t, std::int32_t id, int bx, int by, int w,
                 const BandTarget& b) {
   for (int py = by; py < by + h; ++py) {
     const std::size_t row = static_cast<std::size_t>(py - b.y0) * b.width;
-    const float zRow = static_cast<float>(py) * t.dzdy;
     for (int px = bx; px < bx + w; ++px) {
       if ((biasedValue(t.edge[0], px, py) | biasedValue(t.edge[1], px, py) |
            biasedValue(t.edge[2], px, py)) < 0)
         continue;
-      const float z = clampDepth((t.z0 + t.dzdx * static_cast<float>(px)) + zRow);
+      const float z = clampDepth(pixelDepth(t, px, py));
       if (DepthTest && !(z < b.depth[row + px])) continue;
       b.depth[row + px] = z;
       b.winner[row + px] = id;

@@ -3,6 +3,7 @@
 // framebuffer coordinates: vertices snapped to 1/256 pixel, int64 edge functions with
 // the fill-rule bias, the pixel bounding box and the float depth plane.
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include <glm/vec4.hpp>
@@ -39,13 +40,24 @@ struct ScreenVertex<float> {
   float y() const { return window.y; }
 };
 
+// How llvmpipe's draw module rounds its viewport transform, which depends on who made the
+// vertex. The vertex stage's generated code (draw_llvm.c) scales and translates with one
+// llvm.fmuladd, fused on a CPU with FMA3; the clipper's C code (draw_pipe_clip.c) maps
+// the vertices it creates with a rounded product, then a rounded sum. (z's scale is 0.5,
+// an exact product: both give the same z.)
+enum class ViewportRounding { VertexStage, Clipper };
+
 // The viewport transform of llvmpipe's draw module: multiply by 1/w, then scale and
 // translate (glViewport(0, 0, width, height), glDepthRange(0, 1)).
-inline WindowVertex windowVertex(const glm::vec4& clip, int width, int height) {
+inline WindowVertex windowVertex(const glm::vec4& clip, int width, int height,
+                                 ViewportRounding rounding) {
   const float hw = 0.5f * static_cast<float>(width), hh = 0.5f * static_cast<float>(height);
   const float sy = kFramebufferYZeroTop ? -hh : hh;
   const float iw = 1.0f / clip.w;
-  return {clip.x * iw * hw + hw, clip.y * iw * sy + hh, clip.z * iw * 0.5f + 0.5f};
+  const float x = clip.x * iw, y = clip.y * iw, z = clip.z * iw;
+  if (rounding == ViewportRounding::VertexStage)
+    return {std::fma(x, hw, hw), std::fma(y, sy, hh), std::fma(z, 0.5f, 0.5f)};
+  return {x * hw + hw, y * sy + hh, z * 0.5f + 0.5f};
 }
 
 // Edge i runs from setup vertex i to i+1. At the sample of pixel (px, py), i.e. fixed
@@ -61,10 +73,18 @@ struct RasterTriangle {
   std::array<EdgePlane, 3> edge;
   std::int64_t area;           // sum of the three unbiased edge values, > 0
   int minX, maxX, minY, maxY;  // inclusive pixel box, clipped to the framebuffer
-  float z0, dzdx, dzdy;        // depth at pixel (px, py): z0 + dzdx * px + dzdy * py
+  float z0, dzdx, dzdy;        // the depth plane: planeDepth
   // edgeValuesFitInt32(*this), once per triangle; false (the int64 path) unless set.
   bool int32Edges = false;
 };
+
+// Depth at pixel (px, py), before the clamp to [0, 1]: the plane evaluated as llvmpipe's
+// fragment shader evaluates its planes (lp_bld_interp.c), z0 + dzdx px, then + dzdy py,
+// each an llvm.fmuladd, which is one fused multiply-add on a CPU with FMA3. Depth ties
+// (a face drawn twice, coplanar faces) then resolve as in GL, bit for bit.
+inline float planeDepth(const RasterTriangle& t, int px, int py) {
+  return std::fma(t.dzdy, static_cast<float>(py), std::fma(t.dzdx, static_cast<float>(px), t.z0));
+}
 
 // Unbiased edge value of edge k at pixel (px, py); proportional to the barycentric
 // weight of the vertex opposite the edge: edge 0 -> vertex 2, 1 -> 0, 2 -> 1.

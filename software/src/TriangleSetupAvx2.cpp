@@ -328,19 +328,18 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
         _mm256_cmpgt_epi32(int32Edges, zero));
     small->lanes = laneBits(fits) & vectorAccepted;
     if (small->lanes != 0) {
-      // Coverage of the 16 samples as bits, and their depths: (z0 + dzdx px) + py dzdy
+      // Coverage of the 16 samples as bits, and their depths as planeDepth computes them
       // clamped as clampDepth does (see the visibility pass).
       __m256i mask = zero;
       __m256 zColumn[4];
       const __m256 pxf = _mm256_cvtepi32_ps(minX);
       for (int dx = 0; dx < 4; ++dx)
-        zColumn[dx] = _mm256_add_ps(
-            planeZ0, _mm256_mul_ps(planeDzdx, _mm256_add_ps(pxf, _mm256_set1_ps(float(dx)))));
+        zColumn[dx] =
+            _mm256_fmadd_ps(planeDzdx, _mm256_add_ps(pxf, _mm256_set1_ps(float(dx))), planeZ0);
       const __m256 one = _mm256_set1_ps(1.0f), zeroF = _mm256_setzero_ps();
       __m256i row[3] = {edgeStart[0], edgeStart[1], edgeStart[2]};
       for (int dy = 0; dy < 4; ++dy) {
-        const __m256 zRow = _mm256_mul_ps(
-            _mm256_cvtepi32_ps(_mm256_add_epi32(ys, _mm256_set1_epi32(dy))), planeDzdy);
+        const __m256 pyf = _mm256_cvtepi32_ps(_mm256_add_epi32(ys, _mm256_set1_epi32(dy)));
         __m256i e[3] = {row[0], row[1], row[2]};
         for (int dx = 0; dx < 4; ++dx) {
           const int j = dx + 4 * dy;
@@ -348,7 +347,7 @@ unsigned setUp8(const WindowTriangles8& in, int count, int width, int height, Ra
           const __m256i any = _mm256_or_si256(e[0], _mm256_or_si256(e[1], e[2]));
           mask = _mm256_or_si256(
               mask, _mm256_andnot_si256(_mm256_srai_epi32(any, 31), _mm256_set1_epi32(1 << j)));
-          const __m256 z = _mm256_add_ps(zColumn[dx], zRow);
+          const __m256 z = _mm256_fmadd_ps(planeDzdy, pyf, zColumn[dx]);
           _mm256_store_ps(small->z[j], _mm256_min_ps(one, _mm256_max_ps(zeroF, z)));
           for (int k = 0; k < 3; ++k) e[k] = _mm256_add_epi32(e[k], edgeDx[k]);
         }

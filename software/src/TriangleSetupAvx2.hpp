@@ -27,7 +27,7 @@ unsigned setupTriangles8Avx2(const WindowTriangles8& in, int count, int width, i
 // [y0, y1), is at most 4 x 4 pixels. Sample j = dx + 4 dy is pixel (minX + dx, ys + dy),
 // ys = max(minY, y0), at index pixel + dy * width + dx of the band's buffers: bit j of mask
 // says the triangle covers it (covers()), z[j] is its depth as the visibility pass computes
-// it, clamp((z0 + dzdx px) + py dzdy).
+// it, clamp(planeDepth).
 struct SmallTriangles8 {
   alignas(32) float z[16][8];
   alignas(32) std::int32_t pixel[8];  // (ys - y0) * width + minX

@@ -9,7 +9,7 @@ void transformVertices(const glm::mat4& mvp, const glm::vec3* positions, std::si
                        ScreenVertex<float>* screen, std::uint32_t* code, std::int32_t* fixedY) {
   for (std::size_t v = 0; v < count; ++v) {
     const glm::vec4 clip = clipPosition(mvp, positions[v]);
-    screen[v] = screenVertexOf(clip, clip, width, height);
+    screen[v] = screenVertexOf(clip, clip, width, height, ViewportRounding::VertexStage);
     code[v] = finiteClip(clip) ? outcode(clip) : notFiniteCode;
     fixedY[v] = snapToFixed(screen[v].window.y);
   }

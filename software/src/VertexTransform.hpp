@@ -36,19 +36,19 @@ bool finiteClip(const V& v) {
 // with the same operations, so that for float they equal the window's x and y.
 template <typename T>
 ScreenVertex<T> screenVertexOf(const glm::vec4& clip, const glm::vec<4, T, glm::defaultp>& clipT,
-                               int width, int height) {
+                               int width, int height, ViewportRounding rounding) {
   const float hw = 0.5f * static_cast<float>(width), hh = 0.5f * static_cast<float>(height);
   const float sy = kFramebufferYZeroTop ? -hh : hh;
   const T iw = T(1) / clipT.w;
+  const WindowVertex window = windowVertex(clip, width, height, rounding);
   if constexpr (std::is_same_v<T, float>)
-    return {windowVertex(clip, width, height), iw};  // its x and y: the window's
+    return {window, iw};  // its x and y: the window's
   else
-    return {windowVertex(clip, width, height), iw, clipT.x * iw * T(hw) + T(hw),
-            clipT.y * iw * T(sy) + T(hh)};
+    return {window, iw, clipT.x * iw * T(hw) + T(hw), clipT.y * iw * T(sy) + T(hh)};
 }
 
 // For v < count: clip = mvp * (positions[v], 1) as GLSL's mat4 * vec4, column by column left
-// to right; screen[v] = {windowVertex(clip), 1 / clip.w};
+// to right; screen[v] = {windowVertex(clip, VertexStage), 1 / clip.w};
 // code[v] = outcode(clip), or notFiniteCode where a clip coordinate is NaN or infinite;
 // fixedY[v] = snapToFixed(screen[v].window.y).
 void transformVertices(const glm::mat4& mvp, const glm::vec3* positions, std::size_t count,

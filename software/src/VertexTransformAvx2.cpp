@@ -83,11 +83,11 @@ inline void transform8(const Constants& k, const float* f, float* screen, std::u
   loadVec3x8(f, px, py, pz);
   const __m256 x = clipRow(k, 0, px, py, pz), y = clipRow(k, 1, px, py, pz),
                z = clipRow(k, 2, px, py, pz), w = clipRow(k, 3, px, py, pz);
-  // windowVertex and Pipeline<float>::screenVertex: a division, then (c iw) s + t.
+  // windowVertex(VertexStage): a division, then fma(c iw, s, t).
   const __m256 iw = _mm256_div_ps(_mm256_set1_ps(1.0f), w);
-  const __m256 wx = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(x, iw), k.hw), k.hw);
-  const __m256 wy = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(y, iw), k.sy), k.hh);
-  const __m256 wz = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(z, iw), k.half), k.half);
+  const __m256 wx = _mm256_fmadd_ps(_mm256_mul_ps(x, iw), k.hw, k.hw);
+  const __m256 wy = _mm256_fmadd_ps(_mm256_mul_ps(y, iw), k.sy, k.hh);
+  const __m256 wz = _mm256_fmadd_ps(_mm256_mul_ps(z, iw), k.half, k.half);
 
   const __m256 finite = _mm256_and_ps(_mm256_and_ps(finite8(k, x), finite8(k, y)),
                                       _mm256_and_ps(finite8(k, z), finite8(k, w)));

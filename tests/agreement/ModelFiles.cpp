@@ -83,5 +83,60 @@ TEST(ModelFiles, ConcavePolygonsRenderWithoutVisibilityOrCoverageMismatch) {
   }
 }
 
+// A bumpy height field whose every triangle is in the file three times: as written, with
+// its corners rotated (the same winding, another first vertex) and reversed (the other
+// winding, drawn from behind too). The copies' depth planes differ only in their last
+// bits; the LESS test must pick the same copy at every pixel in both renderers, as it
+// does when the software renderer evaluates the planes as llvmpipe does (fused
+// multiply-adds; mul-then-add left 1 to 6,144 such pixels on third-party models).
+std::string triplicatedFaces() {
+  std::ostringstream obj;
+  constexpr int kN = 24;
+  for (int j = 0; j <= kN; ++j)
+    for (int i = 0; i <= kN; ++i) {
+      const double x = -1.0 + 2.0 * i / kN, z = -1.0 + 2.0 * j / kN;
+      obj << "v " << x << " " << 0.15 * std::sin(3.1 * x) * std::cos(2.3 * z) << " " << z << "\n";
+    }
+  auto at = [&](int i, int j) { return j * (kN + 1) + i + 1; };
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      const int q[2][3] = {{at(i, j), at(i, j + 1), at(i + 1, j)},
+                           {at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)}};
+      for (const auto& t : q) {
+        obj << "f " << t[0] << " " << t[1] << " " << t[2] << "\n";
+        obj << "f " << t[1] << " " << t[2] << " " << t[0] << "\n";
+        obj << "f " << t[2] << " " << t[1] << " " << t[0] << "\n";
+      }
+    }
+  return obj.str();
+}
+
+TEST(ModelFiles, DuplicateFacesResolveTheirDepthTiesAsGl) {
+  const test::TempDir dir;
+  const std::string path = dir.write("triplicated.obj", triplicatedFaces());
+  gl_reference::GlRenderer gl(gl_reference::GlBackend::Llvmpipe);
+  for (const scene::View view : {scene::View::Iso, scene::View::Top, scene::View::Bottom}) {
+    scene::SceneDefaults d;
+    d.view = view;
+    d.size = std::pair{200, 150};
+    const scene::Scene s = scene::loadScene(path, d);
+    for (const scene::Shading shading : {scene::Shading::Phong, scene::Shading::Gouraud}) {
+      scene::RenderOptions options;
+      options.shading = shading;
+      for (const software::SimdKernel kernel :
+           {software::SimdKernel::Scalar, software::usableSimdKernel(software::SimdKernel::Avx2)}) {
+        software::SoftwareRenderer sw(software::Precision::Float, kernel);
+        sw.prepare(s, options);
+        gl.prepare(s, options);
+        const compare::Metrics m = compare::compare(sw.render(), gl.render()).metrics;
+        ASSERT_TRUE(m.classes.ids);
+        EXPECT_EQ(m.classes.visibility.pixels, 0) << scene::viewName(view);
+        EXPECT_EQ(m.classes.coverage.pixels, 0) << scene::viewName(view);
+        EXPECT_GT(m.classes.coveredBoth.pixels, 200 * 150 / 10) << scene::viewName(view);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace phongdiff

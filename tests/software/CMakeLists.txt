@@ -1,5 +1,6 @@
 phongdiff_test(software_tests
   RasterizerTest.cpp
+  PlaneTest.cpp
   ClippingTest.cpp
   VisibilityTest.cpp
   ShadingTest.cpp

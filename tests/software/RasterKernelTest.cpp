@@ -47,8 +47,7 @@ void drawByDefinition(std::span<const RasterTriangle> tris, std::span<const std:
     for (int py = std::max(t.minY, b.y0); py <= std::min(t.maxY, b.y1 - 1); ++py)
       for (int px = t.minX; px <= t.maxX; ++px) {
         if (!covers(t, px, py)) continue;
-        const float zRow = static_cast<float>(py) * t.dzdy;
-        const float z = std::clamp((t.z0 + t.dzdx * static_cast<float>(px)) + zRow, 0.0f, 1.0f);
+        const float z = std::clamp(planeDepth(t, px, py), 0.0f, 1.0f);
         const std::size_t k = static_cast<std::size_t>(py - b.y0) * b.width + px;
         if (depthTest && !(z < b.depth[k])) continue;
         b.depth[k] = z;
@@ -148,7 +147,8 @@ std::vector<RasterTriangle> sceneTriangles(const scene::Scene& s) {
       for (int k = 0; k < 3; ++k) {
         const glm::vec4 clip = mvp * glm::vec4(glm::vec3(o.mesh.positions[tri[k]]), 1.0f);
         inside = inside && clip.w > 0.0f && outcode(clip) == 0;
-        w[static_cast<std::size_t>(k)] = windowVertex(clip, s.image.width, s.image.height);
+        w[static_cast<std::size_t>(k)] =
+            windowVertex(clip, s.image.width, s.image.height, ViewportRounding::VertexStage);
       }
       RasterTriangle t;
       std::array<int, 3> order;

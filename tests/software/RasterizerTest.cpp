@@ -198,10 +198,22 @@ TEST(DepthPlane, ReproducesVertexDepthsAtTheirPixelCentres) {
   // Vertices on pixel centres: the plane must give their depths there.
   const RasterTriangle t =
       setup({{{2.5f, 3.5f, 0.25f}, {40.5f, 6.5f, 0.5f}, {10.5f, 30.5f, 0.75f}}});
-  auto z = [&](int px, int py) { return t.z0 + t.dzdx * px + t.dzdy * py; };
-  EXPECT_NEAR(z(2, 3), 0.25f, 1e-6f);
-  EXPECT_NEAR(z(40, 6), 0.5f, 1e-6f);
-  EXPECT_NEAR(z(10, 30), 0.75f, 1e-6f);
+  EXPECT_NEAR(planeDepth(t, 2, 3), 0.25f, 1e-6f);
+  EXPECT_NEAR(planeDepth(t, 40, 6), 0.5f, 1e-6f);
+  EXPECT_NEAR(planeDepth(t, 10, 30), 0.75f, 1e-6f);
+}
+
+TEST(DepthPlane, EvaluatedWithFusedMultiplyAddsAsLlvmpipe) {
+  // dzdx = 1 + 2^-23, px = 3: the exact product 3 + 3 * 2^-23 lies halfway between two
+  // floats and rounds to 3 + 2^-21, so mul-then-add with z0 = -3 gives 2^-21; one fused
+  // multiply-add keeps the exact 3 * 2^-23 = 0x1.8p-22 (and + dzdy * 0 changes nothing).
+  RasterTriangle t{};
+  t.z0 = -3.0f;
+  t.dzdx = 0x1.000002p0f;
+  t.dzdy = 0.5f;
+  EXPECT_EQ(planeDepth(t, 3, 0), 0x1.8p-22f);
+  // The y term second: fma(dzdy, py, fma(dzdx, px, z0)) with py = 2 adds exactly 1.
+  EXPECT_EQ(planeDepth(t, 3, 2), 1.0f + 0x1.8p-22f);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ namespace {
 
 // The visibility pass's depth at pixel (px, py), clamped as std::clamp(z, 0, 1).
 float depthAt(const RasterTriangle& t, int px, int py) {
-  const float z = (t.z0 + t.dzdx * static_cast<float>(px)) + static_cast<float>(py) * t.dzdy;
+  const float z = planeDepth(t, px, py);
   const float m = z < 0.0f ? 0.0f : z;
   return 1.0f < m ? 1.0f : m;
 }

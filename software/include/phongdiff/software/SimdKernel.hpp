@@ -10,7 +10,8 @@ namespace phongdiff::software {
 
 enum class SimdKernel { Scalar, Avx2 };
 
-// Whether this CPU can run the AVX2 kernels.
+// Whether this CPU can run the AVX2 kernels: AVX2 and FMA3 (the planes are evaluated with
+// fused multiply-adds, as llvmpipe evaluates them).
 bool avx2Supported();
 
 // `kernel` where this CPU can run it, else Scalar.
