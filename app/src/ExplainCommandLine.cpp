@@ -45,7 +45,7 @@ std::string explainCommand(const RenderArgs& r, int x, int y, const std::string&
   if (o.glslPow != d.glslPow) option("--glsl-pow", wordOf(scene::kGlslPowWords, o.glslPow));
   if (r.backend != "llvmpipe") option("--backend", r.backend);
   cmd += glOptionWords(r.gl);
-  if (r.view != scene::View::Iso) option("--view", scene::viewName(r.view));
+  if (r.view != scene::View::Auto) option("--view", scene::viewName(r.view));
   if (r.size) option("--size", core::sizeText(r.size->first, r.size->second));
   if (!image.empty()) option("--image", image);
   return cmd;

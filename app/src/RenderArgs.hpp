@@ -20,7 +20,7 @@ struct RenderArgs {
   gl_reference::GlOptions gl;        // --gl-platform, --gl-device (its backend: `backend`)
   scene::RenderOptions options;
   std::optional<std::pair<int, int>> size;  // --size, overriding the scene's
-  scene::View view = scene::View::Iso;      // --view: for a scene without a camera
+  scene::View view = scene::View::Auto;     // --view: for a scene without a camera
   std::string sceneOut;                     // --scene-out: the scene built around a model
   int repeat = 0;                           // --repeat: timed frames after a warm-up
   std::string output;

@@ -38,7 +38,8 @@ std::vector<const CLI::Option*> RenderOptionGroup::addTo(CLI::App& cmd, RenderAr
   sizeOption_ = cmd.add_option("--size", size_, "override the image size, WxH");
   cmd.add_option("--view", view_,
                  "where a scene without a camera (a model file) is seen from: front | back | "
-                 "left | right | top | bottom | iso")
+                 "left | right | top | bottom | iso | auto (iso, unless that sees a flat model "
+                 "edge-on)")
       ->capture_default_str();
   cmd.add_option("--scene-out", r.sceneOut,
                  "write the scene built around a model file to this scene file (.json)");
@@ -52,8 +53,9 @@ void RenderOptionGroup::apply(RenderArgs& r) const {
   r.gl = gl_.apply();
   const auto view = scene::viewNamed(view_);
   if (!view)
-    throw core::InputError("--view: expected front, back, left, right, top, bottom or iso, got '" +
-                           shortText(view_) + "'");
+    throw core::InputError(
+        "--view: expected front, back, left, right, top, bottom, iso or auto, got '" +
+        shortText(view_) + "'");
   r.view = *view;
   if (!renderers::isGlBackend(r.backend))
     throw core::InputError("--backend: expected llvmpipe or softpipe, got '" +

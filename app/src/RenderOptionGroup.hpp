@@ -25,7 +25,7 @@ class RenderOptionGroup {
  private:
   std::string terms_ = "ambient,diffuse,specular";
   std::string size_;
-  std::string view_ = "iso";
+  std::string view_ = "auto";
   CLI::Option* sizeOption_ = nullptr;
   GlOptionGroup gl_;
 };

@@ -17,7 +17,8 @@ struct ViewEntry {
   glm::dvec3 up;
 };
 
-const std::array<ViewEntry, 7> kViews = {{
+// Auto last: its direction is iso's until autoView has chosen.
+const std::array<ViewEntry, 8> kViews = {{
     {"front", View::Front, {0, 0, 1}, {0, 1, 0}},
     {"back", View::Back, {0, 0, -1}, {0, 1, 0}},
     {"left", View::Left, {-1, 0, 0}, {0, 1, 0}},
@@ -25,6 +26,7 @@ const std::array<ViewEntry, 7> kViews = {{
     {"top", View::Top, {0, 1, 0}, {0, 0, -1}},
     {"bottom", View::Bottom, {0, -1, 0}, {0, 0, 1}},
     {"iso", View::Iso, {1, 1, 1}, {0, 1, 0}},
+    {"auto", View::Auto, {1, 1, 1}, {0, 1, 0}},
 }};
 
 const ViewEntry& entry(View view) {
@@ -69,6 +71,36 @@ Framing frameSphere(const BoundingSphere& bounds, View view, double aspect,
   const double t = kFramingFill * std::min(halfTan, halfTan * aspect);
   const double d = bounds.radius * std::sqrt(1.0 + 1.0 / (t * t));
   return {c + d * glm::normalize(e.direction), c, e.up};
+}
+
+double viewedAreaShare(const Scene& scene, View view) {
+  const glm::dvec3 d = glm::normalize(entry(view).direction);
+  double seen = 0.0, total = 0.0;
+  for (const Object& o : scene.objects)
+    for (const glm::uvec3& t : o.mesh.triangles) {
+      const glm::dvec3 a = o.mesh.positions[t.x];
+      // Twice the area along the unit normal: |cross| and |cross . d| carry the same factor.
+      const glm::dvec3 n = glm::cross(o.mesh.positions[t.y] - a, o.mesh.positions[t.z] - a);
+      const double area = glm::length(n);
+      if (!std::isfinite(area)) continue;
+      total += area;
+      seen += std::abs(glm::dot(n, d));
+    }
+  return total > 0.0 ? seen / total : 0.0;
+}
+
+View autoView(const Scene& scene) {
+  if (viewedAreaShare(scene, View::Iso) >= kEdgeOnShare) return View::Iso;
+  View best = View::Iso;
+  double most = viewedAreaShare(scene, View::Iso);
+  for (const View v : {View::Front, View::Back, View::Left, View::Right, View::Top, View::Bottom}) {
+    const double share = viewedAreaShare(scene, v);
+    if (share > most) {
+      most = share;
+      best = v;
+    }
+  }
+  return best;
 }
 
 std::vector<Light> defaultLights(const BoundingSphere& bounds, const Framing& framing) {

@@ -61,10 +61,45 @@ class MemoryStream : public Assimp::IOStream {
   std::size_t pos_ = 0;
 };
 
+std::uint32_t littleEndian32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(b[at + k]);
+  return v;
+}
+
+void setLittleEndian32(std::string& b, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) b[at + k] = static_cast<char>((v >> (8 * k)) & 0xff);
+}
+
+constexpr std::uint32_t kGlbJsonChunk = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kGlbBinChunk = 0x004E4942;   // "BIN\0"
+constexpr std::size_t kGlbHeaderBytes = 12, kGlbChunkHeaderBytes = 8;
+
+// A GLB whose JSON chunk length is not a multiple of 4 with its BIN chunk right after it,
+// as some writers (trimesh before 2020) left them: the format asks for the JSON to be
+// padded with spaces, and assimp, which skips to the next multiple of 4, then misses the
+// BIN chunk. Padded here, the file reads as its writer meant. True when it was changed.
+bool padGlbJsonChunk(std::string& b) {
+  if (b.size() < kGlbHeaderBytes + kGlbChunkHeaderBytes || b.compare(0, 4, "glTF") != 0 ||
+      littleEndian32(b, 4) != 2 || littleEndian32(b, 16) != kGlbJsonChunk)
+    return false;
+  const std::uint64_t json = littleEndian32(b, 12);
+  const std::uint64_t next = kGlbHeaderBytes + kGlbChunkHeaderBytes + json;
+  if (json % 4 == 0 || next + kGlbChunkHeaderBytes > b.size() ||
+      littleEndian32(b, static_cast<std::size_t>(next) + 4) != kGlbBinChunk)
+    return false;
+  const std::size_t pad = static_cast<std::size_t>(4 - json % 4);
+  b.insert(static_cast<std::size_t>(next), pad, ' ');
+  setLittleEndian32(b, 12, static_cast<std::uint32_t>(json + pad));
+  setLittleEndian32(b, 8, static_cast<std::uint32_t>(b.size()));
+  return true;
+}
+
 // The files assimp opens, each read whole by readTextFile (regular files only, within the
 // budget); what went wrong is kept to be reported instead of assimp's words for it.
 class GltfFiles : public Assimp::IOSystem {
  public:
+  explicit GltfFiles(std::string mainFile) : mainFile_(std::move(mainFile)) {}
   bool Exists(const char* path) const override {
     struct stat st {};
     return ::stat(path, &st) == 0 && S_ISREG(st.st_mode);
@@ -79,6 +114,12 @@ class GltfFiles : public Assimp::IOSystem {
       core::MemoryBudget::require(core::MemoryBudget::product(read_, kGltfBytesPerFileByte),
                                   "importing " + std::to_string(read_) + " bytes of glTF files",
                                   path);
+      if (path == mainFile_) {
+        if (bytes.size() >= 8 && bytes.compare(0, 4, "glTF") == 0 && littleEndian32(bytes, 4) == 1)
+          throw core::InputError(path, "header",
+                                 "a glTF 1.0 binary file (KHR_binary_glTF); expected glTF 2.0");
+        padded_ = padGlbJsonChunk(bytes) || padded_;
+      }
       return new MemoryStream(std::move(bytes));
     } catch (const core::InputError& e) {
       if (!failure_) failure_ = e;
@@ -87,9 +128,12 @@ class GltfFiles : public Assimp::IOSystem {
   }
   void Close(Assimp::IOStream* stream) override { delete stream; }
   const std::optional<core::InputError>& failure() const { return failure_; }
+  bool padded() const { return padded_; }
 
  private:
+  std::string mainFile_;
   std::uint64_t read_ = 0;
+  bool padded_ = false;
   std::optional<core::InputError> failure_;
 };
 
@@ -240,7 +284,7 @@ class PartBuilder {
 
 MeshFile importGltf(const std::string& path) {
   Assimp::Importer importer;
-  auto* files = new GltfFiles;  // the importer owns and deletes it
+  auto* files = new GltfFiles(path);  // the importer owns and deletes it
   importer.SetIOHandler(files);
   const aiScene* s = importer.ReadFile(path, 0);
   if (s == nullptr) {
@@ -256,6 +300,8 @@ MeshFile importGltf(const std::string& path) {
   PartBuilder builder(*s, path, file);
   builder.walk();
   builder.note();
+  if (files->padded())
+    file.summary.note("GLB: the JSON chunk was not padded to 4 bytes; read as if it were");
   return file;
 }
 

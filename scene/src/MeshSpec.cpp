@@ -86,25 +86,29 @@ Mesh inlineMesh(const JsonNode& node) {
 
 }  // namespace
 
-Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir, ImportSummary& summary) {
+MeshFile readMeshParts(const JsonNode& node, const std::string& baseDir) {
   if (!node.value().is_object()) node.expectObject({});
   const int forms = int(node.has("file")) + int(node.has("primitive")) + int(node.has("vertices"));
   if (forms != 1) node.fail("expected exactly one of \"file\", \"primitive\" or \"vertices\"");
-  Mesh m;
+  MeshFile read;
   if (node.has("file")) {
     node.expectObject({"file", "color"});
     const std::string file = node.at("file").string();
     if (file.empty()) node.at("file").fail("expected a file name");
-    MeshFile read = readMeshFile((std::filesystem::path(baseDir) / file).string());
-    summary.add(read.summary);
-    m = joinParts(std::move(read));
-  } else if (node.has("primitive")) {
-    m = primitive(node);
+    read = readMeshFile((std::filesystem::path(baseDir) / file).string());
   } else {
-    m = inlineMesh(node);
+    read.parts.push_back({"", node.has("primitive") ? primitive(node) : inlineMesh(node)});
   }
-  if (const auto color = node.find("color")) m.colors.assign(m.positions.size(), color->rgb01());
-  return m;
+  if (const auto color = node.find("color"))
+    for (MeshPart& part : read.parts)
+      part.mesh.colors.assign(part.mesh.positions.size(), color->rgb01());
+  return read;
+}
+
+Mesh readMeshSpec(const JsonNode& node, const std::string& baseDir, ImportSummary& summary) {
+  MeshFile read = readMeshParts(node, baseDir);
+  summary.add(read.summary);
+  return joinParts(std::move(read));
 }
 
 Transform readTransform(const JsonNode& node) {

@@ -17,7 +17,7 @@ nlohmann::json triple(glm::dvec3 v) {
 }  // namespace
 
 std::string modelSceneFileText(const Scene& scene, const std::string& outPath) {
-  if (scene.modelFile.empty() || scene.objects.size() != 1)
+  if (scene.modelFile.empty() || scene.objects.empty())
     throw std::logic_error("modelSceneFileText: the scene was not built around a model file");
   namespace fs = std::filesystem;
   const fs::path folder = fs::absolute(outPath).parent_path();

@@ -94,8 +94,9 @@ void checkCoordinates(const Mesh& mesh, const JsonNode& place) {
   }
 }
 
-Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material* fallback,
-                  const std::string& baseDir, ImportSummary& summary) {
+// An object of `node` (its material, else `fallback`, and its transform) around `mesh`.
+Object objectAround(const JsonNode& node, const JsonNode& meshNode, Mesh mesh,
+                    const Material* fallback) {
   Object o;
   if (const auto m = node.find("material")) {
     o.material = readMaterial(*m);
@@ -104,12 +105,33 @@ Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material
   } else {
     node.fail("missing key \"material\" (and no top-level \"material\" to default to)");
   }
-  o.mesh = detail::readMeshSpec(meshNode, baseDir, summary);
+  o.mesh = std::move(mesh);
   const auto t = node.find("transform");
   if (t) applyTransform(o.mesh, detail::readTransform(*t));
   checkCoordinates(o.mesh, t ? *t : meshNode);
   computeVertexNormals(o.mesh);
   return o;
+}
+
+Object readObject(const JsonNode& node, const JsonNode& meshNode, const Material* fallback,
+                  const std::string& baseDir, ImportSummary& summary) {
+  return objectAround(node, meshNode, detail::readMeshSpec(meshNode, baseDir, summary), fallback);
+}
+
+// The top-level "mesh": one object named after the scene, or, for a file of several parts
+// (glTF), one object per part, named after it, each with the top-level material and
+// transform.
+void addTopLevelObjects(const JsonNode& root, const std::string& baseDir, Scene& scene) {
+  const JsonNode meshNode = root.at("mesh");
+  MeshFile read = detail::readMeshParts(meshNode, baseDir);
+  scene.imported.add(read.summary);
+  const bool named = read.parts.size() > 1;
+  for (MeshPart& part : read.parts) {
+    if (named && part.mesh.triangles.empty()) continue;  // points or lines only: not drawn
+    Object object = objectAround(root, meshNode, std::move(part.mesh), nullptr);
+    object.name = named ? part.name : scene.name;
+    scene.objects.push_back(std::move(object));
+  }
 }
 
 // A length the camera divides by or normalises: at least limits::kMinLength.
@@ -146,10 +168,18 @@ NearFar nearFar(const JsonNode& node, glm::dvec3 eye, glm::dvec3 lookat, const S
 
 // No "camera": the scene framed from the defaults' view, for the defaults' image size
 // when there is one.
-Camera framedCamera(const JsonNode& root, const Scene& scene, const SceneDefaults& defaults) {
+Camera framedCamera(const JsonNode& root, Scene& scene, const SceneDefaults& defaults) {
   const auto [w, h] = defaults.size.value_or(std::pair{scene.image.width, scene.image.height});
   const double aspect = static_cast<double>(w) / h;
-  const Framing f = frameSphere(boundingSphere(scene), defaults.view, aspect, root.file());
+  View view = defaults.view;
+  if (view == View::Auto) {
+    view = autoView(scene);
+    if (view != View::Iso)
+      scene.imported.note("seen nearly edge-on from iso (" +
+                          fmt(100.0 * viewedAreaShare(scene, View::Iso)) +
+                          "% of its area): framed from " + viewName(view));
+  }
+  const Framing f = frameSphere(boundingSphere(scene), view, aspect, root.file());
   const NearFar nf = nearFar(root, f.eye, f.lookat, scene);
   return fovyCamera(f.eye, f.lookat, f.up, kFramingFovyDeg,
                     static_cast<double>(scene.image.width) / scene.image.height, nf.near, nf.far);
@@ -299,9 +329,7 @@ Scene loadScene(const nlohmann::json& doc, const std::string& baseDir,
     }
   } else {
     if (!root.has("mesh")) root.fail("missing key \"mesh\" (or \"objects\")");
-    Object object = readObject(root, root.at("mesh"), nullptr, baseDir, scene.imported);
-    object.name = scene.name;
-    scene.objects.push_back(std::move(object));
+    addTopLevelObjects(root, baseDir, scene);
   }
   scene.camera = root.has("camera") ? readCamera(root.at("camera"), scene)
                                     : framedCamera(root, scene, defaults);

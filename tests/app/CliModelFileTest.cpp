@@ -55,7 +55,8 @@ TEST(CliModelFile, SceneOutNeedsAModelFileAndViewAName) {
   const CliResult view =
       runPhongdiff("render '" + obj + "' --view sideways -o '" + dir.file("m.png") + "'");
   EXPECT_EQ(view.exitCode, 2);
-  EXPECT_THAT(view.err, HasSubstr("--view: expected front, back, left, right, top, bottom or iso"));
+  EXPECT_THAT(view.err,
+              HasSubstr("--view: expected front, back, left, right, top, bottom, iso or auto"));
   const CliResult out = runPhongdiff("render --scene-out '" + dir.file("s.json") + "' -o '" +
                                      dir.file("m.png") + "'");
   EXPECT_EQ(out.exitCode, 2);

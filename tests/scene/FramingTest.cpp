@@ -60,6 +60,32 @@ TEST(Framing, ModelFileIsInViewWithItsMarginFromEveryView) {
   }
 }
 
+TEST(Framing, AutoViewIsIsoUnlessTheModelIsSeenEdgeOn) {
+  const test::TempDir dir;
+  // The box: each face shows 1/sqrt(3) of its area from (1, 1, 1).
+  const Scene box = loadScene(dir.write("box.obj", kBox));
+  EXPECT_NEAR(viewedAreaShare(box, View::Iso), 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(autoView(box), View::Iso);
+  EXPECT_NEAR(glm::normalize(box.camera.eye - box.camera.lookat).x, 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_TRUE(box.imported.notes.empty());
+  // One triangle whose normal (0, -1, 1) / sqrt(2) is perpendicular to (1, 1, 1): iso sees
+  // none of it; front, back, top and bottom each see 1/sqrt(2); front comes first.
+  const Scene flat = loadScene(dir.write("flat.obj", "v 1 4 5\nv 1 2 3\nv 4 5 6\nf 1 2 3\n"));
+  EXPECT_NEAR(viewedAreaShare(flat, View::Iso), 0.0, 1e-12);
+  EXPECT_NEAR(viewedAreaShare(flat, View::Top), 1.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(viewedAreaShare(flat, View::Left), 0.0, 1e-12);
+  EXPECT_EQ(autoView(flat), View::Front);
+  EXPECT_NEAR(glm::normalize(flat.camera.eye - flat.camera.lookat).z, 1.0, 1e-12);
+  ASSERT_EQ(flat.imported.notes.size(), 1u);
+  EXPECT_EQ(flat.imported.notes[0],
+            "seen nearly edge-on from iso (0% of its area): framed from front");
+  // A view given is kept, edge-on or not.
+  SceneDefaults d;
+  d.view = View::Iso;
+  EXPECT_NEAR(glm::normalize(loadScene(dir.file("flat.obj"), d).camera.eye - flat.camera.lookat).x,
+              1.0 / std::sqrt(3.0), 1e-12);
+}
+
 TEST(Framing, ViewsLookFromTheirDirections) {
   const test::TempDir dir;
   const std::string obj = dir.write("box.obj", kBox);

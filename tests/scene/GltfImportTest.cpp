@@ -1,10 +1,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "phongdiff/scene/ModelSceneFile.hpp"
+#include "phongdiff/scene/SceneLoader.hpp"
 #include "support/TempDir.hpp"
 
 namespace phongdiff::scene {
@@ -60,6 +63,88 @@ TEST(GltfImport, TruncatedFileIsRefused) {
   EXPECT_THROW(readMeshFile(dir.write("cut.gltf", text.substr(0, text.size() / 2))),
                core::InputError);
   EXPECT_THROW(readMeshFile(dir.write("cut.glb", "glTF\x02\0\0\0")), core::InputError);
+}
+
+// kTriangle's buffer as bytes: positions, COLOR_0 and the indices, padded to 92 bytes.
+std::string triangleBuffer() {
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const float colours[12] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1};
+  const std::uint16_t indices[4] = {0, 1, 2, 0};
+  std::string b;
+  b.append(reinterpret_cast<const char*>(positions), sizeof positions);
+  b.append(reinterpret_cast<const char*>(colours), sizeof colours);
+  b.append(reinterpret_cast<const char*>(indices), sizeof indices);
+  return b;
+}
+
+std::string le32(std::uint32_t v) {
+  std::string b(4, '\0');
+  for (int k = 0; k < 4; ++k) b[static_cast<std::size_t>(k)] = static_cast<char>(v >> (8 * k));
+  return b;
+}
+
+// kTriangle as a GLB, its JSON chunk `extra` spaces longer and padded to 4 bytes or not.
+std::string triangleGlb(bool padJson) {
+  std::string json = kTriangle;
+  const std::size_t at = json.find(", \"uri\"");
+  json.erase(at, json.find('}', at) - at);   // the buffer is the BIN chunk
+  while (json.size() % 4 != 2) json += ' ';  // 2 bytes short of a multiple of 4
+  if (padJson) json += "  ";
+  const std::string bin = triangleBuffer();
+  std::string chunks = le32(static_cast<std::uint32_t>(json.size())) + "JSON" + json +
+                       le32(static_cast<std::uint32_t>(bin.size())) + std::string("BIN\0", 4) + bin;
+  return "glTF" + le32(2) + le32(static_cast<std::uint32_t>(12 + chunks.size())) + chunks;
+}
+
+TEST(GltfImport, GlbWithAnUnpaddedJsonChunkIsReadAsIfPadded) {
+  const test::TempDir dir;
+  const MeshFile unpadded = readMeshFile(dir.write("unpadded.glb", triangleGlb(false)));
+  const MeshFile padded = readMeshFile(dir.write("padded.glb", triangleGlb(true)));
+  for (const MeshFile* f : {&unpadded, &padded}) {
+    ASSERT_EQ(f->parts.size(), 1u);
+    ASSERT_EQ(f->parts[0].mesh.positions.size(), 3u);
+    EXPECT_EQ(f->parts[0].mesh.positions[1], glm::dvec3(12, 0, 0));
+    EXPECT_EQ(f->parts[0].mesh.colors[2], glm::dvec3(0, 0, 1));
+  }
+  EXPECT_THAT(unpadded.summary.notes.back(), HasSubstr("JSON chunk was not padded to 4 bytes"));
+  for (const std::string& note : padded.summary.notes)
+    EXPECT_THAT(note, ::testing::Not(HasSubstr("padded")));
+}
+
+TEST(GltfImport, Gltf1BinaryIsRefusedNamingTheVersion) {
+  const test::TempDir dir;
+  const std::string path = dir.write("old.glb", "glTF" + le32(1) + le32(20) + le32(0) + le32(0));
+  try {
+    readMeshFile(path);
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": header: a glTF 1.0 binary file (KHR_binary_glTF); expected glTF 2.0");
+  }
+}
+
+TEST(GltfImport, ModelFileOfSeveralNodesIsOneNamedObjectPerNode) {
+  // kTriangle's mesh placed twice: by "leaf" (scale 2 under "parent") and by "twin".
+  std::string text = kTriangle;
+  const std::string nodes = R"("nodes": [0])";
+  text.replace(text.find(nodes), nodes.size(), R"("nodes": [0, 2])");
+  const std::string leaf = R"({"name": "leaf", "mesh": 0, "scale": [2, 2, 2]})";
+  text.replace(text.find(leaf), leaf.size(),
+               leaf + R"(, {"name": "twin", "mesh": 0, "translation": [0, 0, -3]})");
+  const test::TempDir dir;
+  const std::string path = dir.write("two.gltf", text);
+  const Scene s = loadScene(path);
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].name, "leaf");
+  EXPECT_EQ(s.objects[1].name, "twin");
+  EXPECT_EQ(s.objects[1].mesh.positions[0], glm::dvec3(0, 0, -3));
+  EXPECT_EQ(s.objects[0].material.kd, s.objects[1].material.kd);
+  // The scene it writes names the file again and loads back to the same objects.
+  const std::string out = dir.file("two.json");
+  const Scene back = loadScene(dir.write("two.json", modelSceneFileText(s, out)));
+  ASSERT_EQ(back.objects.size(), 2u);
+  EXPECT_EQ(back.objects[1].name, "twin");
+  EXPECT_EQ(back.camera.eye, s.camera.eye);
 }
 
 }  // namespace
