@@ -22,7 +22,6 @@ add_executable(phongdiff
   src/RenderArgs.cpp
   src/RenderCommand.cpp
   src/RenderOptionGroup.cpp
-  src/TermsGrid.cpp
   src/RunMemory.cpp
   src/SelfExecutable.cpp
   src/TimedRender.cpp

@@ -28,7 +28,7 @@ add_library(phongdiff_compare
   src/ExrHeader.cpp
   src/ExrScanlineDecoder.cpp
   src/Heatmap.cpp
-  src/ImageGrid.cpp
+  src/TriptychGrid.cpp
   src/ImageIO.cpp
   src/MappedFile.cpp
   src/Metrics.cpp

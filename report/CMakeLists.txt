@@ -32,6 +32,7 @@ add_library(phongdiff_report
   src/Shard.cpp
   src/ShellCommand.cpp
   src/Suite.cpp
+  src/TermsFigure.cpp
   src/AccuracyTable.cpp
   src/Tolerance.cpp
   src/Verdict.cpp

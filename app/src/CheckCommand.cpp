@@ -7,7 +7,6 @@
 
 #include "ExplainCommandLine.hpp"
 #include "RunMemory.hpp"
-#include "TermsGrid.hpp"
 #include "TimedRender.hpp"
 #include "VerdictPrint.hpp"
 #include "phongdiff/compare/Comparison.hpp"
@@ -19,9 +18,11 @@
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/core/TextFormat.hpp"
+#include "phongdiff/renderers/RendererFactory.hpp"
 #include "phongdiff/report/CheckJson.hpp"
 #include "phongdiff/report/HtmlReport.hpp"
 #include "phongdiff/report/Provenance.hpp"
+#include "phongdiff/report/TermsFigure.hpp"
 #include "phongdiff/scene/ImageSize.hpp"
 
 namespace phongdiff::app {
@@ -73,6 +74,7 @@ struct CheckRun {
 // The renderers run one after the other; their three images stay for the comparison.
 CheckRun renderAndCompare(const scene::Scene& s, const CheckArgs& args) {
   requireThreeRendererRun(s, "check", false);
+  if (args.termsGrid) requireTermsFigureRun(s, args.pictures);
   CheckRun run;
   run.software = renderWith(RendererKind::Software, s, args.render);
   run.gl = renderWith(RendererKind::Gl, s, args.render);
@@ -206,7 +208,12 @@ int runCheck(const CheckArgs& args) {
   (void)compare::heatmapLayout(s.image.width, s.image.height, args.pictures);  // --crop, --zoom
   const CheckRun run = renderAndCompare(s, args);
   writePictures(out, run, args);
-  if (args.termsGrid) writeTermsGrid(args, s, out);
+  if (args.termsGrid) {
+    const auto make = [&args](scene::RendererKind kind, const std::string& backend) {
+      return renderers::makeRenderer(kind, backend, args.render.gl);
+    };
+    report::writeTermsFigure(s, args.render.options, args.render.backend, make, args.pictures, out);
+  }
   printRun(s, run, args);
   const report::Verdict v =
       report::judge(run.comparison, run.software.image, run.gl.image, args.tolerance);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/compare/TriptychGrid.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
@@ -23,6 +24,20 @@ void requireThreeRendererRun(const scene::Scene& scene, const std::string& what,
                               "a " + core::sizeText(w, h) + " " + what + " of " +
                                   std::to_string(scene.triangleCount()) +
                                   " triangles (three renders, their comparison and outputs)");
+}
+
+void requireTermsFigureRun(const scene::Scene& scene, const compare::HeatmapOptions& pictures) {
+  using scene::RendererKind;
+  const std::uint64_t renderer =
+      std::max(renderers::rendererMemoryNeed(RendererKind::Software, scene),
+               renderers::rendererMemoryNeed(RendererKind::Gl, scene));
+  const int w = scene.image.width, h = scene.image.height;
+  core::MemoryBudget::require(renderer + 2 * compare::imageNeed(w, h) +
+                                  compare::comparisonNeed(w, h) +
+                                  compare::triptychGridNeed(w, h, pictures, 8),
+                              "the terms figure of a " + core::sizeText(w, h) + " scene of " +
+                                  std::to_string(scene.triangleCount()) +
+                                  " triangles (16 renders, one cell at a time, and 8 strips)");
 }
 
 }  // namespace phongdiff::app

@@ -3,6 +3,7 @@
 // refused (core::InputError, exit 2) before anything is rendered when above --max-memory.
 #include <string>
 
+#include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/scene/Scene.hpp"
 
 namespace phongdiff::app {
@@ -12,5 +13,9 @@ namespace phongdiff::app {
 // outputs. `what` names the run in the message.
 void requireThreeRendererRun(const scene::Scene& scene, const std::string& what,
                              bool renderersKept);
+
+// check --terms-grid's figure (report::writeTermsFigure): one renderer at a time, the two
+// images of a cell and their comparison, and the figure's eight triptychs.
+void requireTermsFigureRun(const scene::Scene& scene, const compare::HeatmapOptions& pictures);
 
 }  // namespace phongdiff::app

@@ -7,6 +7,7 @@
 #include "CvImage.hpp"
 #include "PictureDrawing.hpp"
 #include "PixelError.hpp"
+#include "TriptychPicture.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 
 namespace phongdiff::compare {
@@ -29,7 +30,11 @@ void caption(cv::Mat& out, const std::string& s, int x, int width) {
 
 }  // namespace
 
-namespace {
+cv::Size triptychSize(int width, int height, const HeatmapOptions& options) {
+  const HeatmapLayout l = heatmapLayout(width, height, options);
+  return {kMargin * 4 + l.mapWidth * 2 + l.width,
+          kCaption + std::max(l.mapHeight, l.height) + kMargin};
+}
 
 cv::Mat triptychPicture(const core::Image& a, const core::Image& b, const ErrorMap& map,
                         const std::array<std::string, 3>& labels, const HeatmapOptions& options) {
@@ -40,9 +45,7 @@ cv::Mat triptychPicture(const core::Image& a, const core::Image& b, const ErrorM
   const HeatmapLayout l = heatmapLayout(a.width, a.height, options);
   const cv::Mat heat = toBgr8(renderHeatmap(map, options));
   const int panelW = l.mapWidth, panelH = l.mapHeight;
-  const int width = kMargin * 4 + panelW * 2 + l.width;
-  const int height = kCaption + std::max(panelH, l.height) + kMargin;
-  cv::Mat out(height, width, CV_8UC3, kBackground);
+  cv::Mat out(triptychSize(a.width, a.height, options), CV_8UC3, kBackground);
   const int xs[3] = {kMargin, kMargin * 2 + panelW, kMargin * 3 + panelW * 2};
   const core::Image* images[2] = {&a, &b};
   // The heatmap's marks on A and B too: where to look in the renders themselves.
@@ -56,8 +59,6 @@ cv::Mat triptychPicture(const core::Image& a, const core::Image& b, const ErrorM
   for (int i = 0; i < 3; ++i) caption(out, labels[i], xs[i], panelW);
   return out;
 }
-
-}  // namespace
 
 core::Image renderTriptych(const core::Image& a, const core::Image& b, const ErrorMap& map,
                            const std::array<std::string, 3>& labels,

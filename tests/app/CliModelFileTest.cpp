@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "CliRun.hpp"
@@ -37,6 +38,22 @@ TEST(CliModelFile, CheckTakesAModelFileAndWritesTheTermsGrid) {
       runPhongdiff("check '" + dir.file("kept.json") + "' --out '" + dir.file("again") + "'");
   ASSERT_EQ(again.exitCode, 0) << again.err;
   EXPECT_EQ(slurp(dir / "again/software.png"), slurp(dir / "out/software.png"));
+}
+
+TEST(CliModelFile, TermsGridAboveTheMemoryLimitIsRefusedBeforeAnythingIsWritten) {
+  // At 1024 x 1024 the check itself fits in 400 MiB, its terms figure does not.
+  const TempDir dir;
+  const std::string obj = dir.write("dart.obj", kQuadObj);
+  const std::string out = dir.file("out");
+  const CliResult plain = runPhongdiff(
+      "check '" + obj + "' --size 1024x1024 --max-memory 400M --out '" + dir.file("plain") + "'");
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  const CliResult r = runPhongdiff(
+      "check '" + obj + "' --size 1024x1024 --max-memory 400M --terms-grid --out '" + out + "'");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_THAT(r.err, HasSubstr("for the terms figure of a 1024x1024 scene"));
+  EXPECT_THAT(r.err, HasSubstr("above the memory limit of 400 MiB (--max-memory)"));
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(CliModelFile, BadModelIsOneLineExitTwoAndNothingWritten) {

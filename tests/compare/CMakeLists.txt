@@ -10,6 +10,7 @@ phongdiff_test(compare_tests
   MetricsTest.cpp
   ScaleBarTest.cpp
   SignedHeatmapTest.cpp
+  TriptychGridTest.cpp
   StructuralSimilarityTest.cpp
   WorstPixelsTest.cpp
   ComparisonTest.cpp

@@ -8,15 +8,11 @@
 #include <string>
 
 #include "phongdiff/report/RegressOptions.hpp"
+#include "phongdiff/report/RendererMaker.hpp"
 #include "phongdiff/scene/Renderer.hpp"
 #include "phongdiff/scene/RendererKind.hpp"
 
 namespace phongdiff::report {
-
-// Makes a renderer by kind and GL backend (renderers::makeRenderer), so that this library
-// does not depend on the renderers.
-using RendererMaker = std::function<std::unique_ptr<scene::Renderer>(scene::RendererKind kind,
-                                                                     const std::string& backend)>;
 
 // Throws core::InputError when a case's run with `renderer` on `scene` needs more memory
 // than --max-memory allows (the app's estimate of its renderers); called for every
