@@ -57,38 +57,52 @@ std::string concaveModel() {
   return obj.str();
 }
 
-TEST(ModelFiles, ConcavePolygonsRenderWithoutVisibilityOrCoverageMismatch) {
-  const test::TempDir dir;
-  const std::string path = dir.write("concave.obj", concaveModel());
+// Software (with each of `kernels`) and GL draw the same triangle at every pixel of the
+// model at `path`, framed from each of `views` at `size`, in phong and gouraud, and the
+// model covers more than `minCovered` pixels.
+void expectSameTriangleEverywhere(const std::string& path, std::initializer_list<scene::View> views,
+                                  std::pair<int, int> size,
+                                  std::initializer_list<software::SimdKernel> kernels,
+                                  int minCovered) {
   gl_reference::GlRenderer gl(gl_reference::GlBackend::Llvmpipe);
-  for (const scene::View view : {scene::View::Iso, scene::View::Top, scene::View::Front}) {
+  for (const scene::View view : views) {
     scene::SceneDefaults d;
     d.view = view;
-    d.size = std::pair{160, 120};
+    d.size = size;
     const scene::Scene s = scene::loadScene(path, d);
-    EXPECT_EQ(s.imported.fallbacks, 0u);
-    EXPECT_EQ(s.imported.polygons, 14u);  // 2 caps, 10 sides, the comb, the holed square
     for (const scene::Shading shading : {scene::Shading::Phong, scene::Shading::Gouraud}) {
       scene::RenderOptions options;
       options.shading = shading;
-      software::SoftwareRenderer sw(software::Precision::Float);
-      sw.prepare(s, options);
-      gl.prepare(s, options);
-      const compare::Metrics m = compare::compare(sw.render(), gl.render()).metrics;
-      ASSERT_TRUE(m.classes.ids);
-      EXPECT_EQ(m.classes.visibility.pixels, 0) << scene::viewName(view);
-      EXPECT_EQ(m.classes.coverage.pixels, 0) << scene::viewName(view);
-      EXPECT_GT(m.classes.coveredBoth.pixels, 160 * 120 / 100) << scene::viewName(view);
+      for (const software::SimdKernel kernel : kernels) {
+        software::SoftwareRenderer sw(software::Precision::Float, kernel);
+        sw.prepare(s, options);
+        gl.prepare(s, options);
+        const compare::Metrics m = compare::compare(sw.render(), gl.render()).metrics;
+        ASSERT_TRUE(m.classes.ids);
+        EXPECT_EQ(m.classes.visibility.pixels, 0) << scene::viewName(view);
+        EXPECT_EQ(m.classes.coverage.pixels, 0) << scene::viewName(view);
+        EXPECT_GT(m.classes.coveredBoth.pixels, minCovered) << scene::viewName(view);
+      }
     }
   }
+}
+
+TEST(ModelFiles, ConcavePolygonsRenderWithoutVisibilityOrCoverageMismatch) {
+  const test::TempDir dir;
+  const std::string path = dir.write("concave.obj", concaveModel());
+  const scene::Scene s = scene::loadScene(path);
+  EXPECT_EQ(s.imported.fallbacks, 0u);
+  EXPECT_EQ(s.imported.polygons, 14u);  // 2 caps, 10 sides, the comb, the holed square
+  expectSameTriangleEverywhere(path, {scene::View::Iso, scene::View::Top, scene::View::Front},
+                               {160, 120}, {software::defaultSimdKernel()}, 160 * 120 / 100);
 }
 
 // A bumpy height field whose every triangle is in the file three times: as written, with
 // its corners rotated (the same winding, another first vertex) and reversed (the other
 // winding, drawn from behind too). The copies' depth planes differ only in their last
 // bits; the LESS test must pick the same copy at every pixel in both renderers, as it
-// does when the software renderer evaluates the planes as llvmpipe does (fused
-// multiply-adds; mul-then-add left 1 to 6,144 such pixels on third-party models).
+// does when the software renderer rounds the viewport and the planes as llvmpipe does
+// (fused multiply-adds; with a rounded viewport this model had 696 such pixels).
 std::string triplicatedFaces() {
   std::ostringstream obj;
   constexpr int kN = 24;
@@ -114,28 +128,10 @@ std::string triplicatedFaces() {
 TEST(ModelFiles, DuplicateFacesResolveTheirDepthTiesAsGl) {
   const test::TempDir dir;
   const std::string path = dir.write("triplicated.obj", triplicatedFaces());
-  gl_reference::GlRenderer gl(gl_reference::GlBackend::Llvmpipe);
-  for (const scene::View view : {scene::View::Iso, scene::View::Top, scene::View::Bottom}) {
-    scene::SceneDefaults d;
-    d.view = view;
-    d.size = std::pair{200, 150};
-    const scene::Scene s = scene::loadScene(path, d);
-    for (const scene::Shading shading : {scene::Shading::Phong, scene::Shading::Gouraud}) {
-      scene::RenderOptions options;
-      options.shading = shading;
-      for (const software::SimdKernel kernel :
-           {software::SimdKernel::Scalar, software::usableSimdKernel(software::SimdKernel::Avx2)}) {
-        software::SoftwareRenderer sw(software::Precision::Float, kernel);
-        sw.prepare(s, options);
-        gl.prepare(s, options);
-        const compare::Metrics m = compare::compare(sw.render(), gl.render()).metrics;
-        ASSERT_TRUE(m.classes.ids);
-        EXPECT_EQ(m.classes.visibility.pixels, 0) << scene::viewName(view);
-        EXPECT_EQ(m.classes.coverage.pixels, 0) << scene::viewName(view);
-        EXPECT_GT(m.classes.coveredBoth.pixels, 200 * 150 / 10) << scene::viewName(view);
-      }
-    }
-  }
+  expectSameTriangleEverywhere(
+      path, {scene::View::Iso, scene::View::Top, scene::View::Bottom}, {200, 150},
+      {software::SimdKernel::Scalar, software::usableSimdKernel(software::SimdKernel::Avx2)},
+      200 * 150 / 10);
 }
 
 }  // namespace
