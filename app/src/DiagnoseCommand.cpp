@@ -9,13 +9,11 @@
 #include "ExitCode.hpp"
 #include "OutputChecks.hpp"
 #include "RenderArgs.hpp"
-#include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/compare/Triptych.hpp"
 #include "phongdiff/core/AtomicFile.hpp"
 #include "phongdiff/core/InputError.hpp"
-#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/OutputDirectory.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/diagnose/Diagnosis.hpp"
@@ -129,10 +127,7 @@ scene::Scene sceneFor(const DiagnoseArgs& args, const core::Image& user) {
                            "; expected the scene rendered at the size of the image");
   scene::Scene s = loadFor(args.render, std::pair{user.width, user.height});
   scene::setImageSize(s, user.width, user.height);
-  // The renders are kept until the end: every distinct one, beside the comparisons.
-  core::MemoryBudget::require(20 * compare::imageNeed(user.width, user.height) +
-                                  2 * compare::comparisonNeed(user.width, user.height),
-                              "diagnosing a " + core::sizeText(user.width, user.height) + " image");
+  diagnose::requireDiagnosisMemory(user.width, user.height);
   return s;
 }
 

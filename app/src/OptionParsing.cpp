@@ -36,25 +36,10 @@ CLI::Validator finiteNumber(double lo, double hi, const std::string& range) {
 }
 
 scene::Terms parseTerms(const std::string& s) {
-  scene::Terms t{false, false, false};
-  std::stringstream in(s);
-  std::string word;
-  while (std::getline(in, word, ',')) {
-    if (word == "ambient")
-      t.ambient = true;
-    else if (word == "diffuse")
-      t.diffuse = true;
-    else if (word == "specular")
-      t.specular = true;
-    else if (word == "all")
-      t = scene::Terms{};
-    else
-      throw InputError("--terms: expected a list of ambient, diffuse, specular, got '" +
-                       shortText(word) + "'");
-  }
-  if (!t.ambient && !t.diffuse && !t.specular)
-    throw InputError("--terms: expected at least one term");
-  return t;
+  std::string bad;
+  if (const auto t = scene::termsNamed(s, &bad)) return *t;
+  throw InputError("--terms: expected a list of ambient, diffuse, specular, got '" +
+                   shortText(bad) + "'");
 }
 
 std::pair<int, int> parseSize(const std::string& s) {

@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/diagnose/VariantRenderer.hpp"
 
 namespace phongdiff::diagnose {
@@ -138,6 +140,12 @@ nlohmann::json Diagnosis::toJson() const {
           {"tied_with_best", tiedWithBest()},
           {"ranking", ranked},
           {"residual", residual.toJson()}};
+}
+
+void requireDiagnosisMemory(int width, int height) {
+  core::MemoryBudget::require(
+      20 * compare::imageNeed(width, height) + 2 * compare::comparisonNeed(width, height),
+      "diagnosing a " + core::sizeText(width, height) + " image");
 }
 
 Diagnosis diagnose(const scene::Scene& scene, const core::Image& user,

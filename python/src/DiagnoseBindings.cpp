@@ -5,10 +5,8 @@
 #include "ImageArrays.hpp"
 #include "JsonBridge.hpp"
 #include "RenderOptionsFromPython.hpp"
-#include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/core/InputError.hpp"
-#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/diagnose/Diagnosis.hpp"
 #include "phongdiff/renderers/PixelExplain.hpp"
@@ -26,9 +24,7 @@ namespace {
 nlohmann::json diagnoseImage(scene::Scene s, const core::Image& user,
                              const scene::RenderOptions& options) {
   scene::setImageSize(s, user.width, user.height);
-  core::MemoryBudget::require(20 * compare::imageNeed(user.width, user.height) +
-                                  2 * compare::comparisonNeed(user.width, user.height),
-                              "diagnosing a " + core::sizeText(user.width, user.height) + " image");
+  diagnose::requireDiagnosisMemory(user.width, user.height);
   diagnose::DiagnoseOptions o;
   o.render = options;
   const diagnose::Diagnosis d = diagnose::diagnose(s, user, o);

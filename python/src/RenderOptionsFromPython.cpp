@@ -27,36 +27,16 @@ Enum wordValue(const scene::EnumWords<Enum>& words, const std::string& key, cons
 
 // "ambient,diffuse" or ["ambient", "diffuse"]; "all" for every term.
 scene::Terms termsFrom(const py::handle& v) {
-  std::vector<std::string> words;
+  std::string list;
   if (py::isinstance<py::str>(v)) {
-    std::string s = v.cast<std::string>(), word;
-    for (char ch : s + ",")
-      if (ch == ',') {
-        words.push_back(word);
-        word.clear();
-      } else {
-        word += ch;
-      }
+    list = v.cast<std::string>();
   } else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
-    for (const py::handle& w : v) words.push_back(py::str(w).cast<std::string>());
+    for (const py::handle& w : v)
+      list += (list.empty() ? "" : ",") + py::str(w).cast<std::string>();
   }
-  scene::Terms t{false, false, false};
-  for (const std::string& w : words) {
-    if (w == "ambient")
-      t.ambient = true;
-    else if (w == "diffuse")
-      t.diffuse = true;
-    else if (w == "specular")
-      t.specular = true;
-    else if (w == "all")
-      t = scene::Terms{};
-    else
-      throw core::InputError("terms: expected a list of ambient, diffuse, specular, got " +
-                             py::repr(v).cast<std::string>().substr(0, 80));
-  }
-  if (!t.ambient && !t.diffuse && !t.specular)
-    throw core::InputError("terms: expected at least one of ambient, diffuse, specular");
-  return t;
+  if (const auto t = scene::termsNamed(list)) return *t;
+  throw core::InputError("terms: expected a list of ambient, diffuse, specular, got " +
+                         py::repr(v).cast<std::string>().substr(0, 80));
 }
 
 }  // namespace

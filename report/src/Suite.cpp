@@ -1,12 +1,14 @@
 #include "phongdiff/report/Suite.hpp"
 
 #include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include "phongdiff/scene/RenderOptionWords.hpp"
 
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/scene/Limits.hpp"
@@ -118,23 +120,9 @@ std::pair<int, int> parseSize(const Node& n) {
 }
 
 scene::Terms parseTerms(const Node& n) {
-  scene::Terms t{false, false, false};
-  std::istringstream in(n.string());
-  std::string term;
-  int count = 0;
-  while (std::getline(in, term, ',')) {
-    if (term == "ambient")
-      t.ambient = true;
-    else if (term == "diffuse")
-      t.diffuse = true;
-    else if (term == "specular")
-      t.specular = true;
-    else
-      n.fail("expected a comma-separated subset of ambient,diffuse,specular");
-    ++count;
-  }
-  if (count == 0) n.fail("expected a comma-separated subset of ambient,diffuse,specular");
-  return t;
+  const auto t = scene::termsNamed(n.string());
+  if (!t) n.fail("expected a comma-separated subset of ambient,diffuse,specular (or all)");
+  return *t;
 }
 
 const std::vector<std::string> kCaseKeys = {

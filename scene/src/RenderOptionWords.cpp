@@ -1,5 +1,7 @@
 #include "phongdiff/scene/RenderOptionWords.hpp"
 
+#include <algorithm>
+
 #include "phongdiff/scene/RendererKind.hpp"
 
 namespace phongdiff::scene {
@@ -27,6 +29,28 @@ const char* shadingName(Shading shading) {
 
 const std::string& rendererKindName(RendererKind kind) {
   return wordOf(kRendererKindWords, kind);
+}
+
+std::optional<Terms> termsNamed(std::string_view list, std::string* badWord) {
+  Terms t{false, false, false};
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string_view word = list.substr(start, comma - start);
+    if (word == "ambient")
+      t.ambient = true;
+    else if (word == "diffuse")
+      t.diffuse = true;
+    else if (word == "specular")
+      t.specular = true;
+    else if (word == "all")
+      t = Terms{};
+    else {
+      if (badWord != nullptr) *badWord = std::string(word);
+      return std::nullopt;
+    }
+    start = comma + 1;
+  }
+  return t;  // every word named at least one term
 }
 
 std::string termsWord(const Terms& terms) {

@@ -2,6 +2,7 @@ phongdiff_test(scene_tests
   AssimpImportTest.cpp
   CameraTest.cpp
   FramingTest.cpp
+  RenderOptionWordsTest.cpp
   GltfImportTest.cpp
   MeshFileTest.cpp
   MeshMutationTest.cpp

@@ -60,6 +60,11 @@ struct Diagnosis {
   nlohmann::json toJson() const;
 };
 
+// Throws core::InputError when diagnosing a width x height image needs more memory than
+// core::MemoryBudget allows: the distinct renders are kept until the end, beside the
+// comparisons. Front ends call it before they render anything.
+void requireDiagnosisMemory(int width, int height);
+
 // `scene` at the size of `user` (otherwise core::InputError naming both sizes).
 Diagnosis diagnose(const scene::Scene& scene, const core::Image& user,
                    const DiagnoseOptions& options = {});

@@ -54,4 +54,9 @@ const char* shadingName(Shading shading);
 // "ambient,diffuse,specular", the terms that are on, in that order.
 std::string termsWord(const Terms& terms);
 
+// The terms a comma-separated list names (ambient, diffuse, specular; "all" for every
+// one), or nothing when a word (the empty one too) is none of these; `*badWord` is then
+// that word. One rule for the command line, suites and Python.
+std::optional<Terms> termsNamed(std::string_view list, std::string* badWord = nullptr);
+
 }  // namespace phongdiff::scene
