@@ -3,6 +3,7 @@
 #include "RenderArgs.hpp"
 #include "TimedRender.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
@@ -33,7 +34,7 @@ ReferenceImage renderReference(const RenderArgs& args, int width, int height,
   ReferenceImage out{renderer->render(), renderer->description(), renderer->provenance()};
   // As for render: a reference that carries a non-finite pixel would pass our bug off as
   // the user's error.
-  refuseNonFinite(out.image, out.description);
+  compare::refuseNonFinite(out.image, out.description);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include "TimedRender.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
+#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
@@ -43,7 +44,7 @@ int runRender(const RenderArgs& args) {
                               "a " + core::sizeText(s.image.width, s.image.height) + " render of " +
                                   std::to_string(s.triangleCount()) + " triangles (" + name + ")");
   const TimedRender r = renderTimed(*renderer, s, args);
-  refuseNonFinite(r.image, r.description);
+  compare::refuseNonFinite(r.image, r.description);
   if (args.repeat > 0) std::fprintf(stderr, "%s\n", r.times.summary().c_str());
   compare::writeImage(args.output, r.image);
   return 0;

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/renderers/RendererFactory.hpp"
 
 namespace phongdiff::app {
@@ -19,12 +18,6 @@ TimedRender renderTimed(scene::Renderer& r, const scene::Scene& s, const RenderA
 TimedRender renderWith(scene::RendererKind kind, const scene::Scene& s, const RenderArgs& args) {
   auto renderer = renderers::makeRenderer(kind, args.backend, args.gl);
   return renderTimed(*renderer, s, args);
-}
-
-void refuseNonFinite(const core::Image& image, const std::string& renderer) {
-  if (const long bad = compare::countNonFinitePixels(image); bad > 0)
-    throw std::logic_error(renderer + " wrote " + std::to_string(bad) +
-                           " non-finite pixels for a scene the loader accepted");
 }
 
 }  // namespace phongdiff::app

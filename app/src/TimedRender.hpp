@@ -27,8 +27,4 @@ TimedRender renderTimed(scene::Renderer& renderer, const scene::Scene& scene,
 // buffers are freed before the next renderer starts.
 TimedRender renderWith(scene::RendererKind kind, const scene::Scene& scene, const RenderArgs& args);
 
-// The loader accepts only scenes every renderer carries finitely: a non-finite pixel is a
-// bug of ours (std::logic_error naming `renderer`), never written out as a result.
-void refuseNonFinite(const core::Image& image, const std::string& renderer);
-
 }  // namespace phongdiff::app

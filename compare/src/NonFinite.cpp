@@ -1,6 +1,7 @@
 #include "phongdiff/compare/NonFinite.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace phongdiff::compare {
 
@@ -11,6 +12,12 @@ long countNonFinitePixels(const core::Image& image) {
         !std::isfinite(image.rgba[i + 2]) || !std::isfinite(image.rgba[i + 3]))
       ++n;
   return n;
+}
+
+void refuseNonFinite(const core::Image& image, const std::string& renderer) {
+  if (const long bad = countNonFinitePixels(image); bad > 0)
+    throw std::logic_error(renderer + " wrote " + std::to_string(bad) +
+                           " non-finite pixels for a scene the loader accepted");
 }
 
 }  // namespace phongdiff::compare

@@ -4,6 +4,7 @@
 #include "ImageArrays.hpp"
 #include "RenderOptionsFromPython.hpp"
 #include "phongdiff/compare/ComparisonMemory.hpp"
+#include "phongdiff/compare/NonFinite.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/core/TextFormat.hpp"
@@ -29,7 +30,9 @@ core::Image renderScene(const scene::Scene& s, scene::RendererKind kind,
   if (kind == scene::RendererKind::Gl) lock.lock();
   auto renderer = renderers::makeRenderer(kind, o.backend);
   renderer->prepare(s, o.options);
-  return renderer->render();
+  core::Image image = renderer->render();
+  compare::refuseNonFinite(image, renderer->description());
+  return image;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ phongdiff_test(compare_tests
   ScaleBarTest.cpp
   SignedHeatmapTest.cpp
   TriptychGridTest.cpp
+  NonFiniteTest.cpp
   StructuralSimilarityTest.cpp
   WorstPixelsTest.cpp
   ComparisonTest.cpp
