@@ -18,28 +18,28 @@ using detail::quoted;
 
 namespace {
 
-// Vertex index of one face corner "i", "i/t", "i/t/n" or "i//n", 0-based.
+constexpr const char* kCornerForms =
+    "expected a face corner i, i/t, i/t/n or i//n (integers; t and n may be left empty, as "
+    "in 1// or 2/2/), got ";
+
+// Vertex index of one face corner "i", "i/t", "i/t/n" or "i//n", 0-based. The texture and
+// normal parts are ignored; each may be empty ("1/", "1//", "1/2/"), which the files of
+// several exporters write, and must otherwise be an integer.
 unsigned cornerIndex(std::string_view corner, std::size_t vertexCount, const std::string& file,
                      const detail::TextLines& lines) {
   const std::size_t slash = corner.find('/');
   const std::string_view head = corner.substr(0, slash);
+  bool ok = true;
   if (slash != std::string_view::npos) {
-    // The texture and normal parts are ignored but must be well formed.
-    std::string_view rest = corner.substr(slash + 1);
+    const std::string_view rest = corner.substr(slash + 1);
     const std::size_t slash2 = rest.find('/');
     const std::string_view t = rest.substr(0, slash2);
     const std::string_view n =
         slash2 == std::string_view::npos ? std::string_view() : rest.substr(slash2 + 1);
-    const bool ok = (t.empty() || parseInt(t)) &&
-                    (slash2 == std::string_view::npos ? !t.empty() : parseInt(n).has_value());
-    if (!ok)
-      throw core::InputError(file, lines.place(),
-                             "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
+    ok = (t.empty() || parseInt(t)) && (n.empty() || parseInt(n));  // "1/2/3/4": n is "3/4"
   }
   const auto i = parseInt(head);
-  if (!i)
-    throw core::InputError(file, lines.place(),
-                           "expected a face corner i, i/t, i/t/n or i//n, got " + quoted(corner));
+  if (!ok || !i) throw core::InputError(file, lines.place(), kCornerForms + quoted(corner));
   // Negative indices count back from the last vertex defined so far.
   const std::int64_t n = static_cast<std::int64_t>(vertexCount);
   const std::int64_t index = *i > 0 ? *i - 1 : n + *i;
@@ -49,6 +49,36 @@ unsigned cornerIndex(std::string_view corner, std::size_t vertexCount, const std
                                std::to_string(n) + " vertices defined so far; expected 1.." +
                                std::to_string(n) + " or -1..-" + std::to_string(n) + ")");
   return static_cast<unsigned>(index);
+}
+
+// One "v" statement: x y z, x y z w (w, the weight of rational curves and surfaces, means
+// nothing to a polygon and is ignored) or x y z r g b (colours in [0, 1]).
+void readVertex(std::string_view line, Mesh& mesh, const std::string& file,
+                const detail::TextLines& lines) {
+  std::array<double, 6> v{};
+  std::size_t count = 0;
+  for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line)) {
+    const auto x = parseDouble(tok);
+    if (!x)
+      throw core::InputError(file, lines.place(),
+                             "expected a finite number after 'v', got " + quoted(tok));
+    if (count == v.size()) {
+      ++count;
+      break;
+    }
+    v[count++] = *x;
+  }
+  if (count != 3 && count != 4 && count != 6)
+    throw core::InputError(file, lines.place(),
+                           "expected 3 (x y z), 4 (x y z w) or 6 (x y z r g b) numbers after 'v'");
+  mesh.positions.emplace_back(v[0], v[1], v[2]);
+  if (count != 6) return;
+  for (std::size_t k = 3; k < 6; ++k)
+    if (v[k] < 0.0 || v[k] > 1.0)
+      throw core::InputError(file, lines.place(), "expected vertex colour components in [0, 1]");
+  // Vertices before the first coloured one are white.
+  mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
+  mesh.colors.back() = glm::dvec3(v[3], v[4], v[5]);
 }
 
 // OBJ has no counts to check, but its mesh is bounded by the file: the densest
@@ -72,7 +102,6 @@ Mesh parseObj(std::string_view text, const std::string& file, ImportSummary& sum
                                   "-byte OBJ (at most 28 bytes per byte of file)",
                               file);
   Mesh mesh;
-  bool anyColor = false;
   detail::TextLines lines(text);
   std::string_view line;
   std::vector<unsigned> corners;
@@ -80,39 +109,15 @@ Mesh parseObj(std::string_view text, const std::string& file, ImportSummary& sum
   while (lines.next(line)) {
     const std::string_view keyword = nextToken(line);
     if (keyword == "v") {
-      std::array<double, 6> v{};
-      int count = 0;
-      for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line)) {
-        const auto x = parseDouble(tok);
-        if (!x)
-          throw core::InputError(file, lines.place(),
-                                 "expected a finite number after 'v', got " + quoted(tok));
-        if (count == 6) {
-          count = 7;
-          break;
-        }
-        v[static_cast<std::size_t>(count++)] = *x;
-      }
-      if (count != 3 && count != 6)
-        throw core::InputError(file, lines.place(), "expected 3 or 6 numbers after 'v'");
-      mesh.positions.emplace_back(v[0], v[1], v[2]);
-      if (count == 6) {
-        for (int k = 3; k < 6; ++k)
-          if (v[k] < 0.0 || v[k] > 1.0)
-            throw core::InputError(file, lines.place(),
-                                   "expected vertex colour components in [0, 1]");
-        mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
-        mesh.colors.back() = glm::dvec3(v[3], v[4], v[5]);
-        anyColor = true;
-      }
+      readVertex(line, mesh, file, lines);
     } else if (keyword == "f") {
       corners.clear();
       for (std::string_view tok = nextToken(line); !tok.empty(); tok = nextToken(line))
         corners.push_back(cornerIndex(tok, mesh.positions.size(), file, lines));
-      if (corners.size() < 3)
-        throw core::InputError(
-            file, lines.place(),
-            "expected at least 3 vertices after 'f', got " + std::to_string(corners.size()));
+      // A face of one or two corners encloses nothing: the triangulator drops and counts
+      // it as degenerate, as it does "f 1 2 2".
+      if (corners.empty())
+        throw core::InputError(file, lines.place(), "expected face corners after 'f'");
       triangulator.triangulate(mesh.positions, corners, mesh.triangles, summary);
     } else if (keyword == "p") {
       ++summary.points;
@@ -121,7 +126,7 @@ Mesh parseObj(std::string_view text, const std::string& file, ImportSummary& sum
     }
     // vt, vn, o, g, s, usemtl, mtllib, ...: not part of what we render.
   }
-  if (anyColor) mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
+  if (!mesh.colors.empty()) mesh.colors.resize(mesh.positions.size(), glm::dvec3(1.0));
   return mesh;
 }
 

@@ -82,9 +82,61 @@ TEST(ObjReader, WindowsLineEndingsAndTabsAreAccepted) {
 }
 
 TEST(ObjReader, WrongNumberOfVertexValuesNamesTheLine) {
-  EXPECT_EQ(objError("v 0 0 0\n\nv 1 2\n"), "t.obj: line 3: expected 3 or 6 numbers after 'v'");
-  EXPECT_EQ(objError("v 0 0 0 1 1\n"), "t.obj: line 1: expected 3 or 6 numbers after 'v'");
-  EXPECT_EQ(objError("v 0 0 0 1 1 1 1\n"), "t.obj: line 1: expected 3 or 6 numbers after 'v'");
+  const std::string expected =
+      ": expected 3 (x y z), 4 (x y z w) or 6 (x y z r g b) numbers after 'v'";
+  EXPECT_EQ(objError("v 0 0 0\n\nv 1 2\n"), "t.obj: line 3" + expected);
+  EXPECT_EQ(objError("v 0 0 0 1 1\n"), "t.obj: line 1" + expected);
+  EXPECT_EQ(objError("v 0 0 0 1 1 1 1\n"), "t.obj: line 1" + expected);
+}
+
+TEST(ObjReader, VertexWeightIsReadAndIgnored) {
+  // w weighs the control points of rational curves and surfaces; a polygon has no use for it.
+  const Mesh m = parseObj("v 0 2 2 0.1\nv 0 0 2 7\nv 2 0 2 1\nf 1 2 3\n", "t.obj");
+  ASSERT_EQ(m.positions.size(), 3u);
+  EXPECT_EQ(m.positions[0], glm::dvec3(0, 2, 2));
+  EXPECT_EQ(m.positions[1], glm::dvec3(0, 0, 2));
+  EXPECT_EQ(m.positions[2], glm::dvec3(2, 0, 2));
+  EXPECT_TRUE(m.colors.empty());  // four numbers are not a colour
+  ASSERT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_THAT(objError("v 0 0 0 x\n"), HasSubstr("t.obj: line 1: expected a finite number"));
+}
+
+TEST(ObjReader, CornersWithEmptyTextureOrNormalPartsUseTheVertexIndex) {
+  ImportSummary summary;
+  const Mesh m = parseObj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+      "f 1// 2// 3//\n"
+      "f 2/2/ 4/4/ 3/3/\n"
+      "f 3/ 2/ 4//1\n",
+      "t.obj", summary);
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(1, 3, 2));
+  EXPECT_EQ(m.triangles[2], glm::uvec3(2, 1, 3));
+  EXPECT_TRUE(summary.empty());
+}
+
+TEST(ObjReader, CornersWithoutAVertexIndexOrWithNonIntegerPartsAreRefused) {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (const std::string corner : {"/2", "//3", "1/x", "1//x", "1/2/x", "1/2/3/4", "1///", "x//"})
+    EXPECT_EQ(objError(v + "f 1 2 " + corner + "\n"),
+              "t.obj: line 4: expected a face corner i, i/t, i/t/n or i//n (integers; t and n may "
+              "be left empty, as in 1// or 2/2/), got '" +
+                  corner + "'")
+        << corner;
+}
+
+TEST(ObjReader, FacesOfOneOrTwoCornersAreDroppedAsDegenerate) {
+  // Some files hold such faces ("f 1// 2//") beside their triangles.
+  ImportSummary summary;
+  const Mesh m =
+      parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1// 2//\nf 3\nf 1// 2// 3//\n", "t.obj", summary);
+  ASSERT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(summary.degenerate, 2u);
+  EXPECT_EQ(objError("v 0 0 0\nf   # no corners\n"),
+            "t.obj: line 2: expected face corners after 'f'");
 }
 
 TEST(ObjReader, NonNumbersAndNonFiniteValuesNameTheLine) {
@@ -111,9 +163,7 @@ TEST(ObjReader, IndexOutOfRangeNamesTheLine) {
 }
 
 TEST(ObjReader, MalformedFacesNameTheLine) {
-  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nf 1 2\n"),
-              HasSubstr("t.obj: line 3: expected at least 3 vertices after 'f'"));
-  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n"),
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1 2 3\n"),
               HasSubstr("t.obj: line 4: expected a face corner"));
   EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 a\n"),
               HasSubstr("t.obj: line 4: expected a face corner"));
@@ -134,7 +184,9 @@ TEST(ObjReader, FileErrorsNameThePath) {
     importMesh(bad);
     FAIL() << "no error";
   } catch (const core::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), bad + ": line 2: expected 3 or 6 numbers after 'v'");
+    EXPECT_EQ(
+        std::string(e.what()),
+        bad + ": line 2: expected 3 (x y z), 4 (x y z w) or 6 (x y z r g b) numbers after 'v'");
   }
   const std::string empty = dir.write("empty.obj", "v 0 0 0\n");
   EXPECT_THROW(

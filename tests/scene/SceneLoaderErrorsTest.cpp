@@ -323,7 +323,8 @@ TEST(SceneLoaderErrorsMore, MeshFileFaultsNameTheMeshFileAndLine) {
   d["mesh"] = {{"file", "bad.obj"}};
   const std::string path = dir.write("scene.json", d.dump());
   EXPECT_EQ(errorOf([&] { loadScene(path); }),
-            dir.file("bad.obj") + ": line 2: expected 3 or 6 numbers after 'v'");
+            dir.file("bad.obj") +
+                ": line 2: expected 3 (x y z), 4 (x y z w) or 6 (x y z r g b) numbers after 'v'");
   d["mesh"] = {{"file", "missing.obj"}};
   dir.write("scene.json", d.dump());
   EXPECT_THAT(errorOf([&] { loadScene(path); }),
