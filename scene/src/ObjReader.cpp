@@ -86,8 +86,9 @@ void readVertex(std::string_view line, Mesh& mesh, const std::string& file,
 // twice, a colour and a normal: (48 + 24 + 24) / 8 = 12 bytes per byte) and a polygon's
 // further corners (2 bytes each: a 12-byte triangle, held up to twice: 12 per byte), and
 // while the largest polygon is triangulated its corners and their scratch (32 bytes per
-// corner: 16 per byte) besides.
-constexpr std::uint64_t kMeshBytesPerFileByte = 28;
+// corner: 16 per byte) besides, and the copy of a statement continued over lines ('\'):
+// its bytes and one more (1 per byte).
+constexpr std::uint64_t kMeshBytesPerFileByte = 29;
 
 }  // namespace
 
@@ -99,14 +100,14 @@ Mesh parseObj(std::string_view text, const std::string& file) {
 Mesh parseObj(std::string_view text, const std::string& file, ImportSummary& summary) {
   core::MemoryBudget::require(core::MemoryBudget::product(text.size(), kMeshBytesPerFileByte),
                               "the mesh of a " + std::to_string(text.size()) +
-                                  "-byte OBJ (at most 28 bytes per byte of file)",
+                                  "-byte OBJ (at most 29 bytes per byte of file)",
                               file);
   Mesh mesh;
   detail::TextLines lines(text);
   std::string_view line;
   std::vector<unsigned> corners;
   PolygonTriangulator triangulator;
-  while (lines.next(line)) {
+  while (lines.nextJoined(line)) {
     const std::string_view keyword = nextToken(line);
     if (keyword == "v") {
       readVertex(line, mesh, file, lines);

@@ -139,6 +139,41 @@ TEST(ObjReader, FacesOfOneOrTwoCornersAreDroppedAsDegenerate) {
             "t.obj: line 2: expected face corners after 'f'");
 }
 
+TEST(ObjReader, BackslashAtTheEndOfALineContinuesTheStatement) {
+  // As some exporters write long faces: CRLF, the '\' after a blank.
+  const Mesh m = parseObj(
+      "v 0 0 0\nv 1 \\\n 0 0\r\n"
+      "v 1 1 0\nv 0 1 0 \\   \t\r\n"
+      "\n"                             // a continued line may be blank
+      "f 1/1/1 2/2/2 \\\r\n3/3/3\\\n"  // a '\' glued to a corner is a blank too
+      "4 # the end of the face\n"
+      "f 1 3 \\",  // the last line goes on with nothing
+      "t.obj");
+  ASSERT_EQ(m.positions.size(), 4u);
+  EXPECT_EQ(m.positions[1], glm::dvec3(1, 0, 0));
+  EXPECT_EQ(m.positions[3], glm::dvec3(0, 1, 0));
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));  // the quad 1 2 3 4, fanned
+  EXPECT_EQ(m.triangles[1], glm::uvec3(0, 2, 3));
+}
+
+TEST(ObjReader, BackslashElsewhereOrInACommentDoesNotContinue) {
+  const Mesh m =
+      parseObj("mtllib a\\b.mtl\nv 0 0 0 # ends with \\\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj");
+  EXPECT_EQ(m.positions.size(), 3u);
+  EXPECT_EQ(m.triangles.size(), 1u);
+}
+
+TEST(ObjReader, FaultInAContinuedStatementNamesTheLineWhereItStarts) {
+  EXPECT_EQ(objError("v 0 0 0\nv 1 \\\n 2 \\\n x\nv 0 1 0\n"),
+            "t.obj: line 2: expected a finite number after 'v', got 'x'");
+  EXPECT_THAT(objError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 \\\n2 \\\n4\nf 1 2 5\n"),
+              HasSubstr("t.obj: line 4: vertex index 4 out of range"));
+  // After a continued statement the lines are counted on.
+  EXPECT_THAT(objError("v 0 0 0\nv 1 \\\n0 0\nv 0 1 0\nf 1 2 5\n"),
+              HasSubstr("t.obj: line 5: vertex index 5 out of range"));
+}
+
 TEST(ObjReader, NonNumbersAndNonFiniteValuesNameTheLine) {
   EXPECT_THAT(objError("v 0 0 0\nv 1 x 0\n"), HasSubstr("t.obj: line 2: expected a finite number"));
   EXPECT_THAT(objError("v 0 nan 0\n"), HasSubstr("t.obj: line 1: expected a finite number"));
@@ -240,19 +275,19 @@ TEST(ObjReader, H3LoadsWithColoursAndItsTopology) {
 
 TEST(ObjReader, MeshBeyondTheMemoryBudgetIsRefusedBeforeReading) {
   const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";  // 32 bytes
-  core::MemoryBudget::setLimit(895);
+  core::MemoryBudget::setLimit(927);
   std::string error;
   try {
     parseObj(text, "t.obj");
   } catch (const core::InputError& e) {
     error = e.what();
   }
-  core::MemoryBudget::setLimit(896);  // 32 x 28 bytes fit
+  core::MemoryBudget::setLimit(928);  // 32 x 29 bytes fit
   EXPECT_EQ(parseObj(text, "t.obj").triangles.size(), 1u);
   core::MemoryBudget::setLimit(0);
   EXPECT_EQ(error,
-            "t.obj: needs 896 B for the mesh of a 32-byte OBJ (at most 28 bytes per byte of "
-            "file), above the memory limit of 895 B");
+            "t.obj: needs 928 B for the mesh of a 32-byte OBJ (at most 29 bytes per byte of "
+            "file), above the memory limit of 927 B");
 }
 
 }  // namespace
