@@ -89,11 +89,17 @@ Mesh parseOff(std::string_view text, const std::string& file, ImportSummary& sum
   if (!nextContentLine(lines, line))
     throw core::InputError(file, "line 1", "expected the header 'OFF' or 'COFF'");
   std::vector<std::string_view> header = tokens(line);
-  const bool coff = header[0] == "COFF";
-  if (!coff && header[0] != "OFF")
+  const bool coff = header[0].starts_with("COFF");
+  const bool off = coff || header[0].starts_with("OFF");
+  const std::string_view glued = off ? header[0].substr(coff ? 4 : 3) : std::string_view();
+  if (!off || glued.find_first_not_of("0123456789") != std::string_view::npos)
     throw core::InputError(file, lines.place(),
                            "expected the header 'OFF' or 'COFF', got " + quoted(header[0]));
-  header.erase(header.begin());
+  // Some writers glue the vertex count to the keyword ("OFF8 6 12").
+  if (glued.empty())
+    header.erase(header.begin());
+  else
+    header[0] = glued;
   if (header.empty()) {  // the counts are usually on their own line
     if (!nextContentLine(lines, line))
       throw core::InputError(file, lines.place(), "expected 'vertices faces edges' counts");

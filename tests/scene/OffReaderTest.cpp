@@ -54,6 +54,49 @@ TEST(OffReader, CoffIntegerColoursAreOver255AndFloatsAsGiven) {
   EXPECT_EQ(m.colors[2], glm::dvec3(0.0));
 }
 
+TEST(OffReader, CountsGluedToTheKeywordAreRead) {
+  // "OFF8 6 12", after a tab, as some writers put it; the faces carry RGBA colours.
+  const Mesh m = parseOff(
+      "\t   OFF4 2 5 # counts glued on\n"
+      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+      "  3  0 1 2  1.000 0.000 0.000 0.75\n"
+      "  3  0 2 3  0.300 0.400 0.000 0.75\n",
+      "t.off");
+  ASSERT_EQ(m.positions.size(), 4u);
+  EXPECT_EQ(m.positions[2], glm::dvec3(1, 1, 0));
+  EXPECT_TRUE(m.colors.empty());  // face colours are not vertex colours
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(0, 2, 3));
+  const Mesh c =
+      parseOff("COFF3 1\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n", "t.off");
+  ASSERT_EQ(c.colors.size(), 3u);
+  EXPECT_NEAR(c.colors[1].g, 1.0, 1e-15);
+  EXPECT_EQ(c.colors[1].r, 0.0);
+  EXPECT_EQ(c.triangles.size(), 1u);
+}
+
+TEST(OffReader, FaceColoursOfEveryFormAreIgnored) {
+  // After the k indices: nothing, a colour-map index, RGB or RGBA, integers or decimals.
+  const std::string head = "OFF 3 5 0\n0 0 0\n1 0 0\n0 1 0\n";
+  const Mesh m = parseOff(head +
+                              "3 0 1 2\n3 0 1 2 7\n3 0 1 2 255 0 0\n3 0 1 2 1 0.5 0 1\n"
+                              "3 2 1 0 0.25 0.25 0.25\n",
+                          "t.off");
+  ASSERT_EQ(m.triangles.size(), 5u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(m.triangles[i], glm::uvec3(0, 1, 2)) << i;
+  EXPECT_EQ(m.triangles[4], glm::uvec3(2, 1, 0));
+  EXPECT_TRUE(m.colors.empty());
+}
+
+TEST(OffReader, OnlyDigitsMayFollowTheKeyword) {
+  for (const std::string header : {"OFFX 3 1 0", "OFF3x 1 0", "COFFX 3 1 0", "OFF-3 1 0", "OF"})
+    EXPECT_EQ(offError(header + "\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+              "t.off: line 1: expected the header 'OFF' or 'COFF', got '" +
+                  header.substr(0, header.find(' ')) + "'")
+        << header;
+}
+
 TEST(OffReader, ErrorsNameTheLine) {
   EXPECT_THAT(offError("PLY\n"), HasSubstr("t.off: line 1: expected the header 'OFF' or 'COFF'"));
   EXPECT_THAT(offError("OFF\nthree 1 0\n"), HasSubstr("t.off: line 2: expected 'vertices faces"));
