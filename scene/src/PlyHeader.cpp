@@ -62,8 +62,10 @@ std::string listFault(const Element& e, std::uint64_t instance, std::uint64_t co
 
 // Assimp reserved a list's items from its count, as a reader might: walk the body so
 // that every count is one the file holds. Elements without lists were checked by size.
+// Both add to `stripTriangles` the most triangles the lists of 'tristrips' can give (a
+// strip of n indices at most n - 2), which the memory budget counts as faces.
 void checkBinaryLists(const std::vector<Element>& elements, std::string_view bytes, std::size_t pos,
-                      bool bigEndian, const std::string& path) {
+                      bool bigEndian, const std::string& path, std::uint64_t& stripTriangles) {
   for (const Element& e : elements) {
     const bool anyList = std::any_of(e.properties.begin(), e.properties.end(),
                                      [](const Property& p) { return p.list; });
@@ -102,13 +104,14 @@ void checkBinaryLists(const std::vector<Element>& elements, std::string_view byt
                                            "expected at most the " + std::to_string(left) +
                                                " bytes left in the file"));
         pos += static_cast<std::size_t>(count * p.item.bytes);
+        if (e.name == "tristrips" && count > 2) stripTriangles += count - 2;
       }
   }
 }
 
 // ASCII: one instance per line; a list's count must not exceed the values on its line.
 void checkAsciiLists(const std::vector<Element>& elements, std::string_view bytes, std::size_t pos,
-                     int firstLine, const std::string& path) {
+                     int firstLine, const std::string& path, std::uint64_t& stripTriangles) {
   TextLines lines(bytes.substr(pos));
   std::string_view line;
   for (const Element& e : elements)
@@ -142,6 +145,7 @@ void checkAsciiLists(const std::vector<Element>& elements, std::string_view byte
             throw core::InputError(
                 path, place,
                 listFault(e, i, n, "expected its items on the line, found " + std::to_string(k)));
+        if (e.name == "tristrips" && n > 2) stripTriangles += n - 2;
       }
     }
 }
@@ -253,10 +257,12 @@ PlyLayout checkPlyHeader(std::string_view bytes, const std::string& path) {
     if (e.name == "vertex") counts.vertices += e.count;
     if (e.name == "face") counts.faces += e.count;
   }
+  std::uint64_t stripTriangles = 0;
   if (binary)
-    checkBinaryLists(elements, bytes, bodyStart, bigEndian, path);
+    checkBinaryLists(elements, bytes, bodyStart, bigEndian, path, stripTriangles);
   else
-    checkAsciiLists(elements, bytes, bodyStart, lines.number() + 2, path);
+    checkAsciiLists(elements, bytes, bodyStart, lines.number() + 2, path, stripTriangles);
+  counts.faces += stripTriangles;
   layout.format = !binary     ? PlyFormat::Ascii
                   : bigEndian ? PlyFormat::BinaryBigEndian
                               : PlyFormat::BinaryLittleEndian;

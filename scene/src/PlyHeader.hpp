@@ -13,7 +13,7 @@ namespace phongdiff::scene::detail {
 
 struct PlyCounts {
   std::uint64_t vertices = 0;
-  std::uint64_t faces = 0;
+  std::uint64_t faces = 0;  // and the most triangles the 'tristrips' can give
 };
 
 struct PlyScalar {

@@ -195,6 +195,52 @@ void addFace(Mesh& mesh, const std::vector<double>& items, std::uint64_t f, std:
   triangulator.triangulate(mesh.positions, idx, mesh.triangles, summary);
 }
 
+// An index as written: an integer as one (a cast of a double beyond int64 is undefined).
+std::string indexText(double item) {
+  if (std::abs(item) < 0x1p62 && item == std::floor(item))
+    return std::to_string(static_cast<std::int64_t>(item));
+  return std::to_string(item);
+}
+
+// Stanford's 'tristrips': each strip s0 s1 s2 ... gives the triangles (s0 s1 s2),
+// (s2 s1 s3), (s2 s3 s4), ...: triangle t is (s[t], s[t+1], s[t+2]) when t is even and
+// (s[t+1], s[t], s[t+2]) when odd, so that every one keeps the strip's orientation. An
+// index -1 ends a strip and starts the next. Each triangle goes to the triangulator,
+// which drops and counts those of zero area or a repeated corner (strips repeat corners
+// to turn or to join).
+void addStrips(Mesh& mesh, const std::vector<double>& items, std::uint64_t instance,
+               std::uint64_t vertices, const std::string& path, PolygonTriangulator& triangulator,
+               ImportSummary& summary) {
+  std::uint64_t run = 0;  // indices since the strip began
+  unsigned corner[3] = {};
+  for (const double item : items) {
+    if (item == -1.0) {
+      run = 0;
+      continue;
+    }
+    if (!(item >= 0.0 && item < static_cast<double>(vertices) && item == std::floor(item)))
+      throw core::InputError(path, "tristrips " + std::to_string(instance),
+                             "vertex index " + indexText(item) +
+                                 " out of range (expected below the vertex count " +
+                                 std::to_string(vertices) + ", or -1 to restart the strip)");
+    corner[0] = corner[1];
+    corner[1] = corner[2];
+    corner[2] = static_cast<unsigned>(item);
+    if (++run < 3) continue;
+    const bool odd = run % 2 == 0;  // triangle t = run - 3
+    const unsigned triangle[3] = {corner[odd ? 1 : 0], corner[odd ? 0 : 1], corner[2]};
+    triangulator.triangulate(mesh.positions, triangle, mesh.triangles, summary);
+  }
+}
+
+// The list of vertex indices of a 'face' or 'tristrips' element (-1: none).
+int indexList(const PlyElement& e) {
+  int indices = find(e, "vertex_indices");
+  if (indices < 0) indices = find(e, "vertex_index");
+  if (indices >= 0 && !e.properties[indices].list) indices = -1;
+  return indices;
+}
+
 }  // namespace
 
 Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::string& path,
@@ -222,12 +268,8 @@ Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::str
   PolygonTriangulator triangulator;
   for (std::size_t ei = 0; ei < layout.elements.size(); ++ei) {
     const PlyElement& e = layout.elements[ei];
-    int indices = -1;
-    if (e.name == "face") {
-      indices = find(e, "vertex_indices");
-      if (indices < 0) indices = find(e, "vertex_index");
-      if (indices >= 0 && !e.properties[indices].list) indices = -1;
-    }
+    const bool strips = e.name == "tristrips";
+    const int indices = e.name == "face" || strips ? indexList(e) : -1;
     Instance in;
     in.values.resize(e.properties.size());
     in.lists.resize(e.properties.size());
@@ -237,7 +279,9 @@ Mesh readPlyBody(const PlyLayout& layout, std::string_view bytes, const std::str
       else
         text.read(e, i, in);
       if (ei == 0) addVertex(mesh, r, e, in, i, path);
-      if (indices >= 0)
+      if (indices >= 0 && strips)
+        addStrips(mesh, in.lists[indices], i, vertex.count, path, triangulator, summary);
+      else if (indices >= 0)
         addFace(mesh, in.lists[indices], faces++, vertex.count, path, triangulator, summary);
     }
     if (e.name == "edge") summary.lines += e.count;

@@ -6,10 +6,14 @@
 #include <string>
 
 #include "phongdiff/core/InputError.hpp"
+#include "phongdiff/core/MemoryBudget.hpp"
 #include "phongdiff/scene/MeshImport.hpp"
+#include "support/TempDir.hpp"
 
 namespace phongdiff::scene {
 namespace {
+
+using ::testing::HasSubstr;
 
 const char* const kQuadHeader =
     "element vertex 4\n"
@@ -163,6 +167,97 @@ TEST(PlyReader, ListCountBeyondTheFileIsRefused) {
   EXPECT_EQ(error(bytes), "m.ply: byte " + std::to_string(at) +
                               ": element 'face' 0 has a list of 200 items; expected at most "
                               "the 16 bytes left in the file");
+}
+
+// Six vertices in z = 0 zigzagging along x: 0 (0,0) 1 (0,1) 2 (1,0) 3 (1,1) 4 (2,0) 5 (2,1),
+// and `strips` lines of element 'tristrips' after the header.
+std::string stripPly(int strips, const std::string& body) {
+  return "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+         "property float z\nelement tristrips " +
+         std::to_string(strips) +
+         "\nproperty list int int vertex_indices\nend_header\n"
+         "0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 0 0\n2 1 0\n" +
+         body;
+}
+
+// The strip 0 1 2 3 4 5: (0 1 2), then every other triangle turned back, (2 1 3), so that
+// all four face -z as the first does.
+void expectZigzag(const Mesh& m) {
+  ASSERT_EQ(m.positions.size(), 6u);
+  ASSERT_EQ(m.triangles.size(), 4u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], glm::uvec3(2, 1, 3));
+  EXPECT_EQ(m.triangles[2], glm::uvec3(2, 3, 4));
+  EXPECT_EQ(m.triangles[3], glm::uvec3(4, 3, 5));
+  for (const glm::uvec3& t : m.triangles) {
+    const glm::dvec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+    EXPECT_EQ(glm::cross(b - a, c - a), glm::dvec3(0, 0, -1));  // twice the area 1/2, down
+  }
+}
+
+TEST(PlyReader, TristripsGiveTrianglesKeepingTheStripsOrientation) {
+  expectZigzag(parsePly(stripPly(1, "6 0 1 2 3 4 5\n"), "m.ply"));
+}
+
+TEST(PlyReader, MinusOneAndEachTristripInstanceStartANewStrip) {
+  // Read on without the restart, 0 1 2 2 1 3 would give (1 2 3), facing +z.
+  expectZigzag(parsePly(stripPly(2, "7 0 1 2 -1 2 1 3\n4 2 3 4 5\n"), "m.ply"));
+}
+
+TEST(PlyReader, BinaryTristripsAsStanfordWritesThem) {
+  // Little endian, int count and int indices, one strip with a restart.
+  std::string bytes =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 6\nproperty float x\n"
+      "property float y\nproperty float z\nelement tristrips 1\n"
+      "property list int int vertex_indices\nend_header\n";
+  const float xy[6][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}, {2, 0}, {2, 1}};
+  for (const auto& v : xy) {
+    putFloat(bytes, v[0], false);
+    putFloat(bytes, v[1], false);
+    putFloat(bytes, 0.0f, false);
+  }
+  const std::int32_t strip[] = {0, 1, 2, 3, -1, 2, 3, 4, 5};
+  put(bytes, 9, 4, false);
+  for (const std::int32_t i : strip) put(bytes, static_cast<std::uint32_t>(i), 4, false);
+  expectZigzag(parsePly(bytes, "m.ply"));
+}
+
+TEST(PlyReader, DegenerateStripTrianglesAreDroppedAndCounted) {
+  // 0 1 2 2 3: (0 1 2), then (2 1 2) and (2 2 3) repeat a corner; 0 2 4 lies on a line.
+  ImportSummary summary;
+  const Mesh m = parsePly(stripPly(1, "9 0 1 2 2 3 -1 0 2 4\n"), "m.ply", summary);
+  ASSERT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(summary.degenerate, 3u);
+  EXPECT_EQ(summary.polygons, 0u);
+}
+
+TEST(PlyReader, TristripIndexOutOfRangeIsRefused) {
+  EXPECT_EQ(error(stripPly(2, "3 0 1 2\n3 0 1 6\n")),
+            "m.ply: tristrips 1: vertex index 6 out of range (expected below the vertex count 6, "
+            "or -1 to restart the strip)");
+  EXPECT_EQ(error(stripPly(1, "4 0 1 -2 3\n")),
+            "m.ply: tristrips 0: vertex index -2 out of range (expected below the vertex count 6, "
+            "or -1 to restart the strip)");
+}
+
+TEST(PlyReader, TristripTrianglesCountInTheMemoryBudget) {
+  // 6 x 288 bytes for the vertices and 4 x 64 for the triangles the strip can give.
+  const phongdiff::test::TempDir dir;
+  const std::string path = dir.write("s.ply", stripPly(1, "6 0 1 2 3 4 5\n"));
+  core::MemoryBudget::setLimit(1983);
+  std::string message;
+  try {
+    importMesh(path);
+  } catch (const core::InputError& e) {
+    message = e.what();
+  }
+  core::MemoryBudget::setLimit(1984);
+  const std::size_t triangles = importMesh(path).triangles.size();
+  core::MemoryBudget::setLimit(0);
+  // Refused one byte below 1984 B, read at 1984 B.
+  EXPECT_THAT(message, HasSubstr(path + ": needs 1.9 KiB for importing 6 vertices and 4 faces"));
+  EXPECT_EQ(triangles, 4u);
 }
 
 }  // namespace
