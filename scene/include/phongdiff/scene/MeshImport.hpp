@@ -43,20 +43,25 @@ Mesh importMesh(const std::string& path);
 // The readers on text already in memory (UTF-8; decodeText first for other encodings);
 // `sourceName` is used in messages, `summary` counts what was triangulated, dropped or
 // ignored (the forms without it drop the counts).
-// OBJ: v x y z [r g b]; f with i, i/t, i/t/n, i//n, negative (relative) indices; p and l
-// counted; '#' comments; other statements ignored.
+// OBJ: v x y z, x y z w (w ignored) or x y z r g b; f with i, i/t, i/t/n, i//n (t and n
+// may be empty: 1/, 1//, 2/2/), negative (relative) indices, faces of 1 or 2 corners
+// counted as degenerate; p and l counted; '#' comments; a line ending in '\' continues
+// on the next (faults name the first line); other statements ignored.
 Mesh parseObj(std::string_view text, const std::string& sourceName);
 Mesh parseObj(std::string_view text, const std::string& sourceName, ImportSummary& summary);
-// OFF / COFF: optional per-vertex colours (integers 0..255 or floats 0..1, optional alpha
-// ignored); faces "k i1 .. ik"; '#' comments.
+// OFF / COFF: the vertex count may be glued to the keyword ("OFF8 6 12"); optional
+// per-vertex colours (integers 0..255 or floats 0..1, optional alpha ignored); faces
+// "k i1 .. ik", any face colour after them ignored; '#' comments.
 Mesh parseOff(std::string_view text, const std::string& sourceName);
 Mesh parseOff(std::string_view text, const std::string& sourceName, ImportSummary& summary);
 // PLY, ascii or binary (either endianness), header checked by size first: x y z and
 // optional red green blue of element 'vertex' (integers divided by their type's maximum,
 // floats clamped to [0, 1]); list 'vertex_indices' or 'vertex_index' of element 'face'
-// (faces of 1 and 2 indices are points and lines); 'edge' elements are lines; other
-// elements and properties skipped. Without colours, vertices at identical positions are
-// merged (mergeIdenticalPositions).
+// (faces of 1 and 2 indices are points and lines); the same list of element 'tristrips'
+// as triangle strips (-1 restarts; odd triangles turned to keep the strip's orientation;
+// degenerate ones counted); 'edge' elements are lines; other elements and properties
+// skipped. Without colours, vertices at identical positions are merged
+// (mergeIdenticalPositions).
 Mesh parsePly(std::string_view bytes, const std::string& sourceName);
 Mesh parsePly(std::string_view bytes, const std::string& sourceName, ImportSummary& summary);
 // ASCII STL: any number of solids (empty ones add nothing) of facets with 3 or more
