@@ -36,6 +36,10 @@ OBJ_SEEDS = {
     "pentagon.obj": "v 1 0 0\nv 0.309 0.951 0\nv -0.809 0.588 0\nv -0.809 -0.588 0\n"
                     "v 0.309 -0.951 0\nf 1 2 3 4 5\n",
     "exponents.obj": "v 1e-300 -2.5E+3 .5\nv 1.0e2 +3 -0\nv 4 5 6 # comment\nf 1 2 3\r\n",
+    "weights_empty_parts.obj": "v 0 0 0 1\nv 1 0 0 0.5\nv 1 1 0\nv 0 1 0\nvt 0 0\n"
+                               "f 1// 2// 3//\nf 1/1/ 3/1/ 4/\nf 1// 2//\n",
+    "continued_lines.obj": "v 0 0 \\\r\n0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                           "f 1 2 \\\n3 \\\n\n4 # end\n",
 }
 OFF_TRI = "OFF\n3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 0 1 2\n"
 OFF_SEEDS = {
@@ -50,6 +54,8 @@ OFF_SEEDS = {
                               "3 0 1 2\n3 0 2 3 255 0 0\n",
     "tetrahedron.off": "OFF\n4 4 6\n1 1 1\n-1 -1 1\n-1 1 -1\n1 -1 -1\n"
                        "3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n",
+    "counts_glued.off": "\t OFF4 1 4 # counts glued on\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                        "4 0 1 2 3 1.000 0.000 0.000 0.75\n",
 }
 
 PLY_ASCII = ("ply\nformat ascii 1.0\ncomment a triangle\nelement vertex 3\n"
@@ -60,6 +66,19 @@ PLY_COLOURS = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nprope
                "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
                "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
                "0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 255 255 255\n4 0 1 2 3\n")
+
+
+PLY_STRIPS = ("ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+              "property float z\nelement tristrips 1\nproperty list int int vertex_indices\n"
+              "end_header\n0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 0 0\n2 1 0\n9 0 1 2 3 -1 2 3 4 5\n")
+
+
+def ply_binary_strips():
+    head = ("ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+            "property float y\nproperty float z\nelement tristrips 1\n"
+            "property list int int vertex_indices\nend_header\n").encode()
+    body = b"".join(struct.pack("<3f", *v) for v in [(0, 0, 0), (0, 1, 0), (1, 0, 0), (1, 1, 0)])
+    return head + body + struct.pack("<6i", 5, 0, 1, 2, -1, 3)
 
 
 def gltf_seeds():
@@ -362,7 +381,8 @@ def main():
         put("mesh_import", name, data)
     plys = {"ascii.ply": PLY_ASCII, "ascii_colours.ply": PLY_COLOURS,
             "binary_le.ply": ply_binary("little"), "binary_be.ply": ply_binary("big"),
-            "binary_double_rgba.ply": ply_binary_double_colours()}
+            "binary_double_rgba.ply": ply_binary_double_colours(), "ascii_strips.ply": PLY_STRIPS,
+            "binary_strips.ply": ply_binary_strips()}
     stls = {"ascii.stl": STL_ASCII, "binary.stl": stl_binary(),
             "binary_colour.stl": stl_binary(True)}
     for name, data in plys.items():
