@@ -74,6 +74,14 @@ std::vector<Seed> seeds() {
        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"},
       {"b.ply", binaryPly()},
+      // The forms read since: w, empty corner parts, '\' continuations; glued OFF counts;
+      // PLY triangle strips.
+      {"w.obj", "v 0 0 0 1\nv 1 0 0 0.5\nv 1 \\\r\n1 0\nv 0 1 0\nf 1// 2/1/ \\\n3/ 4\nf 1 2\n"},
+      {"g.off", "\tOFF4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 0.5 0.5 0.5 1\n"},
+      {"s.ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+       "property float z\nelement tristrips 1\nproperty list int int vertex_indices\n"
+       "end_header\n0 0 0\n0 1 0\n1 0 0\n1 1 0\n6 0 1 2 3 -1 0\n"},
       {"m.stl",
        "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
        "  vertex 0 1 0\n endloop\nendfacet\nendsolid t\n"},
