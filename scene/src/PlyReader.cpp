@@ -170,6 +170,13 @@ void addVertex(Mesh& mesh, const Roles& r, const PlyElement& e, const Instance& 
   mesh.colors.push_back(c);
 }
 
+// An index as written: an integer as one (a cast of a double beyond int64 is undefined).
+std::string indexText(double item) {
+  if (std::abs(item) < 0x1p62 && item == std::floor(item))
+    return std::to_string(static_cast<std::int64_t>(item));
+  return std::to_string(item);
+}
+
 // The vertex positions are all read by now: 'vertex' is the first element.
 void addFace(Mesh& mesh, const std::vector<double>& items, std::uint64_t f, std::uint64_t vertices,
              const std::string& path, PolygonTriangulator& triangulator, ImportSummary& summary) {
@@ -182,24 +189,20 @@ void addFace(Mesh& mesh, const std::vector<double>& items, std::uint64_t f, std:
   }
   std::vector<unsigned> idx(items.size());
   for (std::size_t k = 0; k < items.size(); ++k) {
-    // Negative indices read as 32-bit unsigned, as assimp reported them.
-    const auto v = static_cast<std::int64_t>(items[k]);
+    // Negative indices read as 32-bit unsigned, as assimp reported them. A float list
+    // item is held to an integer in int64's range before the cast (beyond, undefined).
+    const double item = items[k];
+    const bool integral = item == std::floor(item) && std::abs(item) < 0x1p62;
+    const auto v = integral ? static_cast<std::int64_t>(item) : std::int64_t(-1);
     const std::uint64_t u = v < 0 ? static_cast<std::uint32_t>(v) : static_cast<std::uint64_t>(v);
-    if (u >= vertices || items[k] != std::floor(items[k]))
+    if (!integral || u >= vertices)
       throw core::InputError(path, "face " + std::to_string(f),
-                             "vertex index " + std::to_string(u) +
+                             "vertex index " + (integral ? std::to_string(u) : indexText(item)) +
                                  " out of range (expected below the vertex count " +
                                  std::to_string(vertices) + ")");
     idx[k] = static_cast<unsigned>(u);
   }
   triangulator.triangulate(mesh.positions, idx, mesh.triangles, summary);
-}
-
-// An index as written: an integer as one (a cast of a double beyond int64 is undefined).
-std::string indexText(double item) {
-  if (std::abs(item) < 0x1p62 && item == std::floor(item))
-    return std::to_string(static_cast<std::int64_t>(item));
-  return std::to_string(item);
 }
 
 // Stanford's 'tristrips': each strip s0 s1 s2 ... gives the triangles (s0 s1 s2),

@@ -148,6 +148,20 @@ TEST(PlyReader, FaceIndexBeyondTheVerticesIsRefused) {
       "m.ply: face 1: vertex index 3 out of range (expected below the vertex count 3)");
 }
 
+TEST(PlyReader, FloatFaceIndexThatIsNoVertexIsRefused) {
+  // 1e30 was cast to int64 unchecked (undefined behaviour, found by UBSan).
+  const std::string header = std::string(kTriangle) +
+                             "element face 1\nproperty list uchar float vertex_indices\n"
+                             "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(error(header + "3 0 1 1e30\n"),
+            "m.ply: face 0: vertex index 1000000000000000019884624838656.000000 out of range "
+            "(expected below the vertex count 3)");
+  EXPECT_EQ(error(header + "3 0 1 1.5\n"),
+            "m.ply: face 0: vertex index 1.500000 out of range (expected below the vertex count "
+            "3)");
+  EXPECT_EQ(parsePly(header + "3 0 1 2.0\n", "m.ply").triangles.size(), 1u);
+}
+
 TEST(PlyReader, UcharColourOutOfRangeOrBadNumberIsRefused) {
   const std::string header = std::string(kTriangle) +
                              "property char red\nproperty char green\nproperty char blue\n"
