@@ -2,6 +2,8 @@
 // places, in the scene's frame, with COLOR_0 times baseColorFactor as its colours. Assimp
 // reads the files through GltfFiles below, so that a buffer is read only from a regular
 // file within the memory budget (a buffer URI naming a FIFO would hang the read).
+#include <assimp/BaseImporter.h>
+#include <assimp/importerdesc.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -95,6 +97,23 @@ bool padGlbJsonChunk(std::string& b) {
   return true;
 }
 
+// A GLB's declared lengths against the file's: assimp allocates a chunk's declared length
+// before it reads, so a 300-byte file declaring a 1.3 GB JSON chunk would take 1.3 GB.
+void checkGlbLengths(const std::string& b, const std::string& path) {
+  if (b.size() < kGlbHeaderBytes + kGlbChunkHeaderBytes)
+    throw core::InputError(path, "header", "expected a GLB header and a JSON chunk header");
+  std::uint64_t at = kGlbHeaderBytes;
+  for (int chunk = 0; at + kGlbChunkHeaderBytes <= b.size(); ++chunk) {
+    const std::uint64_t length = littleEndian32(b, static_cast<std::size_t>(at));
+    const std::uint64_t left = b.size() - at - kGlbChunkHeaderBytes;
+    if (length > left)
+      throw core::InputError(path, "chunk " + std::to_string(chunk),
+                             "declares " + std::to_string(length) + " bytes, the file holds " +
+                                 std::to_string(left) + " after its header");
+    at += kGlbChunkHeaderBytes + (length + 3) / 4 * 4;
+  }
+}
+
 // The files assimp opens, each read whole by readTextFile (regular files only, within the
 // budget); what went wrong is kept to be reported instead of assimp's words for it.
 class GltfFiles : public Assimp::IOSystem {
@@ -119,6 +138,7 @@ class GltfFiles : public Assimp::IOSystem {
           throw core::InputError(path, "header",
                                  "a glTF 1.0 binary file (KHR_binary_glTF); expected glTF 2.0");
         padded_ = padGlbJsonChunk(bytes) || padded_;
+        if (bytes.compare(0, 4, "glTF") == 0) checkGlbLengths(bytes, path);
       }
       return new MemoryStream(std::move(bytes));
     } catch (const core::InputError& e) {
@@ -282,20 +302,36 @@ class PartBuilder {
 
 }  // namespace
 
+// Assimp's glTF 2.0 importer itself. Through Importer::ReadFile a file it cannot read
+// would go on to every other importer by signature (a .gltf holding a broken PLY header
+// then ran assimp's PLY reader for minutes); a glTF file is read as glTF or refused.
+Assimp::BaseImporter& gltf2Importer(const Assimp::Importer& importer, const std::string& path) {
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* d = importer.GetImporterInfo(i);
+    if (d != nullptr && std::strcmp(d->mName, "glTF2 Importer") == 0)
+      return *importer.GetImporter(i);
+  }
+  throw core::InputError(path, "",
+                         "expected an assimp with its glTF 2.0 importer, this one has none");
+}
+
 MeshFile importGltf(const std::string& path) {
   Assimp::Importer importer;
   auto* files = new GltfFiles(path);  // the importer owns and deletes it
   importer.SetIOHandler(files);
-  const aiScene* s = importer.ReadFile(path, 0);
-  if (s == nullptr) {
+  Assimp::BaseImporter& reader = gltf2Importer(importer, path);
+  reader.SetupProperties(&importer);
+  // Read as it is: glTF's primitives are already points, lines and triangles, which the
+  // parts below take face by face (no post-processing, which only an Importer's own
+  // scene could have).
+  const std::unique_ptr<aiScene> scene(reader.ReadFile(&importer, path, files));
+  if (!scene) {
     if (files->failure()) throw *files->failure();
-    throw core::InputError(path, "", std::string("assimp: ") + importer.GetErrorString());
+    throw core::InputError(path, "", "assimp: " + reader.GetErrorText());
   }
+  const aiScene* s = scene.get();
   detail::validateAssimpScene(*s, path);
   validateNodes(*s, path);
-  s = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
-  if (s == nullptr)
-    throw core::InputError(path, "", std::string("assimp: ") + importer.GetErrorString());
   MeshFile file;
   PartBuilder builder(*s, path, file);
   builder.walk();

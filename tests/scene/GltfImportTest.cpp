@@ -147,5 +147,31 @@ TEST(GltfImport, ModelFileOfSeveralNodesIsOneNamedObjectPerNode) {
   EXPECT_EQ(back.camera.eye, s.camera.eye);
 }
 
+TEST(GltfImport, GlbChunkLongerThanTheFileIsRefusedBeforeAssimpAllocatesIt) {
+  // The JSON chunk declares 0x51010000 bytes (1.36 GB) in a 52-byte file.
+  std::string glb = triangleGlb(true);
+  glb.replace(12, 4, le32(0x51010000));
+  const test::TempDir dir;
+  const std::string path = dir.write("long.glb", glb);
+  try {
+    readMeshFile(path);
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr(path + ": chunk 0: declares 1359020032 bytes"));
+  }
+}
+
+TEST(GltfImport, GltfFileIsReadAsGltfOnlyNotByAnotherFormatsReader) {
+  // A PLY header in a .gltf: refused by the glTF 2.0 importer, not handed to assimp's PLY
+  // reader (which took minutes on a damaged header found by fuzzing).
+  const test::TempDir dir;
+  const std::string path =
+      dir.write("ply.gltf",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_THROW(readMeshFile(path), core::InputError);
+}
+
 }  // namespace
 }  // namespace phongdiff::scene
