@@ -22,9 +22,10 @@ constexpr TermsRow kTermsRows[] = {{"ambient", {true, false, false}},
                                    {"specular", {false, false, true}},
                                    {"all", {true, true, true}}};
 
+// The third panel's caption, short enough for a 200-pixel panel: what the cell is about.
 std::string psnrCaption(const std::optional<double>& db) {
-  if (!db) return "equal";
-  return core::formatText("%.1f dB", *db);
+  if (!db) return "identical";
+  return core::formatText("PSNR %.1f dB", *db);
 }
 
 }  // namespace
@@ -49,10 +50,8 @@ void writeTermsFigure(const scene::Scene& scene, const scene::RenderOptions& opt
       const core::Image gl = render(scene::RendererKind::Gl, o);
       const compare::Comparison c = compare::compare(sw, gl);
       const std::string what = std::string(scene::shadingName(shading)) + " " + row.name;
-      grid.add(
-          r, sw, gl, c.errors,
-          {what + ": software", what + ": GL", "|difference| " + psnrCaption(c.metrics.all.psnrDb)},
-          pictures);
+      grid.add(r, sw, gl, c.errors,
+               {what + ": software", what + ": GL", psnrCaption(c.metrics.all.psnrDb)}, pictures);
       const compare::Metrics& m = c.metrics;
       cells.push_back(
           {{"terms", row.name},
