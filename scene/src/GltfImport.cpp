@@ -133,12 +133,10 @@ class GltfFiles : public Assimp::IOSystem {
       core::MemoryBudget::require(core::MemoryBudget::product(read_, kGltfBytesPerFileByte),
                                   "importing " + std::to_string(read_) + " bytes of glTF files",
                                   path);
-      if (path == mainFile_) {
-        if (bytes.size() >= 8 && bytes.compare(0, 4, "glTF") == 0 && littleEndian32(bytes, 4) == 1)
-          throw core::InputError(path, "header",
-                                 "a glTF 1.0 binary file (KHR_binary_glTF); expected glTF 2.0");
+      if (path == mainFile_ && bytes.size() >= 8 && bytes.compare(0, 4, "glTF") == 0) {
+        glbVersion_ = littleEndian32(bytes, 4);
         padded_ = padGlbJsonChunk(bytes) || padded_;
-        if (bytes.compare(0, 4, "glTF") == 0) checkGlbLengths(bytes, path);
+        if (glbVersion_ == 2) checkGlbLengths(bytes, path);
       }
       return new MemoryStream(std::move(bytes));
     } catch (const core::InputError& e) {
@@ -149,11 +147,13 @@ class GltfFiles : public Assimp::IOSystem {
   void Close(Assimp::IOStream* stream) override { delete stream; }
   const std::optional<core::InputError>& failure() const { return failure_; }
   bool padded() const { return padded_; }
+  std::uint32_t glbVersion() const { return glbVersion_; }  // 0: not a GLB
 
  private:
   std::string mainFile_;
   std::uint64_t read_ = 0;
   bool padded_ = false;
+  std::uint32_t glbVersion_ = 0;
   std::optional<core::InputError> failure_;
 };
 
@@ -302,33 +302,42 @@ class PartBuilder {
 
 }  // namespace
 
-// Assimp's glTF 2.0 importer itself. Through Importer::ReadFile a file it cannot read
-// would go on to every other importer by signature (a .gltf holding a broken PLY header
-// then ran assimp's PLY reader for minutes); a glTF file is read as glTF or refused.
-Assimp::BaseImporter& gltf2Importer(const Assimp::Importer& importer, const std::string& path) {
+// One of assimp's glTF importers by its name ("glTF2 Importer", "glTF Importer").
+Assimp::BaseImporter& importerNamed(const Assimp::Importer& importer, const char* name,
+                                    const std::string& path) {
   for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
     const aiImporterDesc* d = importer.GetImporterInfo(i);
-    if (d != nullptr && std::strcmp(d->mName, "glTF2 Importer") == 0)
-      return *importer.GetImporter(i);
+    if (d != nullptr && std::strcmp(d->mName, name) == 0) return *importer.GetImporter(i);
   }
-  throw core::InputError(path, "",
-                         "expected an assimp with its glTF 2.0 importer, this one has none");
+  throw core::InputError(path, "", std::string("expected an assimp with its ") + name);
+}
+
+// The file read by assimp's glTF 2.0 importer, else by its glTF 1.0 one, and by no other.
+// Through Importer::ReadFile a file both refuse would go on to every importer by signature
+// (a .gltf holding a damaged PLY header then ran assimp's PLY reader for minutes). Read
+// as it is: glTF's primitives are already points, lines and triangles, which the parts
+// take face by face (no post-processing, which only an Importer's own scene could have).
+std::unique_ptr<aiScene> readGltfScene(Assimp::Importer& importer, GltfFiles& files,
+                                       const std::string& path) {
+  std::string error;
+  for (const char* name : {"glTF2 Importer", "glTF Importer"}) {
+    Assimp::BaseImporter& reader = importerNamed(importer, name, path);
+    reader.SetupProperties(&importer);
+    std::unique_ptr<aiScene> scene(reader.ReadFile(&importer, path, &files));
+    if (scene) return scene;
+    if (files.failure()) throw *files.failure();  // ours: a budget, a length, a missing file
+    if (error.empty() || files.glbVersion() == 1) error = reader.GetErrorText();
+  }
+  if (files.glbVersion() == 1)
+    throw core::InputError(path, "", "glTF 1.0 binary (KHR_binary_glTF): assimp: " + error);
+  throw core::InputError(path, "", "assimp: " + error);
 }
 
 MeshFile importGltf(const std::string& path) {
   Assimp::Importer importer;
   auto* files = new GltfFiles(path);  // the importer owns and deletes it
   importer.SetIOHandler(files);
-  Assimp::BaseImporter& reader = gltf2Importer(importer, path);
-  reader.SetupProperties(&importer);
-  // Read as it is: glTF's primitives are already points, lines and triangles, which the
-  // parts below take face by face (no post-processing, which only an Importer's own
-  // scene could have).
-  const std::unique_ptr<aiScene> scene(reader.ReadFile(&importer, path, files));
-  if (!scene) {
-    if (files->failure()) throw *files->failure();
-    throw core::InputError(path, "", "assimp: " + reader.GetErrorText());
-  }
+  const std::unique_ptr<aiScene> scene = readGltfScene(importer, *files, path);
   const aiScene* s = scene.get();
   detail::validateAssimpScene(*s, path);
   validateNodes(*s, path);

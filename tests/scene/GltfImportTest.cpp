@@ -111,15 +111,15 @@ TEST(GltfImport, GlbWithAnUnpaddedJsonChunkIsReadAsIfPadded) {
     EXPECT_THAT(note, ::testing::Not(HasSubstr("padded")));
 }
 
-TEST(GltfImport, Gltf1BinaryIsRefusedNamingTheVersion) {
+TEST(GltfImport, Gltf1BinaryThatAssimpCannotReadIsRefusedNamingTheVersion) {
   const test::TempDir dir;
   const std::string path = dir.write("old.glb", "glTF" + le32(1) + le32(20) + le32(0) + le32(0));
   try {
     readMeshFile(path);
     FAIL() << "accepted";
   } catch (const core::InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path + ": header: a glTF 1.0 binary file (KHR_binary_glTF); expected glTF 2.0");
+    EXPECT_THAT(std::string(e.what()),
+                HasSubstr(path + ": glTF 1.0 binary (KHR_binary_glTF): assimp: "));
   }
 }
 
