@@ -324,9 +324,11 @@ std::unique_ptr<aiScene> readGltfScene(Assimp::Importer& importer, GltfFiles& fi
     Assimp::BaseImporter& reader = importerNamed(importer, name, path);
     reader.SetupProperties(&importer);
     std::unique_ptr<aiScene> scene(reader.ReadFile(&importer, path, &files));
-    if (scene) return scene;
+    // The glTF 1.0 importer gives a 2.0 file it cannot read an empty scene, no error.
+    if (scene && scene->mRootNode != nullptr) return scene;
     if (files.failure()) throw *files.failure();  // ours: a budget, a length, a missing file
-    if (error.empty() || files.glbVersion() == 1) error = reader.GetErrorText();
+    if (error.empty() || (files.glbVersion() == 1 && !reader.GetErrorText().empty()))
+      error = reader.GetErrorText();
   }
   if (files.glbVersion() == 1)
     throw core::InputError(path, "", "glTF 1.0 binary (KHR_binary_glTF): assimp: " + error);
