@@ -5,27 +5,12 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "DynamicLibrary.hpp"
 #include "phongdiff/gl_reference/GlError.hpp"
 
 namespace phongdiff::gl_reference {
 
 namespace {
-
-// dlerror()'s message; the second call frees glibc's copy of it (a thread-local buffer
-// that LeakSanitizer without thread-local roots, scripts/test.sh, reports as a leak).
-std::string reason() {
-  const char* e = dlerror();
-  const std::string text = e ? e : "unknown reason";
-  (void)dlerror();
-  return text;
-}
-
-template <typename F>
-F symbol(void* handle, const std::string& library, const char* name) {
-  void* p = dlsym(handle, name);
-  if (!p) throw GlError(library + " has no " + name + ": " + reason());
-  return reinterpret_cast<F>(p);
-}
 
 template <typename F>
 F extension(const EglLibrary& l, const char* name) {
@@ -39,18 +24,18 @@ EglLibrary open() {
   void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle)
     throw GlError("cannot load " + name +
-                  " (Debian packages libegl1 and libegl-mesa0): " + reason());
+                  " (Debian packages libegl1 and libegl-mesa0): " + dynamicLoadError());
   EglLibrary l{};
   l.name = name;
-  l.getProcAddress = symbol<decltype(l.getProcAddress)>(handle, name, "eglGetProcAddress");
-  l.getError = symbol<decltype(l.getError)>(handle, name, "eglGetError");
-  l.queryString = symbol<decltype(l.queryString)>(handle, name, "eglQueryString");
-  l.initialize = symbol<decltype(l.initialize)>(handle, name, "eglInitialize");
-  l.bindApi = symbol<decltype(l.bindApi)>(handle, name, "eglBindAPI");
-  l.chooseConfig = symbol<decltype(l.chooseConfig)>(handle, name, "eglChooseConfig");
-  l.createContext = symbol<decltype(l.createContext)>(handle, name, "eglCreateContext");
-  l.destroyContext = symbol<decltype(l.destroyContext)>(handle, name, "eglDestroyContext");
-  l.makeCurrent = symbol<decltype(l.makeCurrent)>(handle, name, "eglMakeCurrent");
+  l.getProcAddress = requiredSymbol<decltype(l.getProcAddress)>(handle, name, "eglGetProcAddress");
+  l.getError = requiredSymbol<decltype(l.getError)>(handle, name, "eglGetError");
+  l.queryString = requiredSymbol<decltype(l.queryString)>(handle, name, "eglQueryString");
+  l.initialize = requiredSymbol<decltype(l.initialize)>(handle, name, "eglInitialize");
+  l.bindApi = requiredSymbol<decltype(l.bindApi)>(handle, name, "eglBindAPI");
+  l.chooseConfig = requiredSymbol<decltype(l.chooseConfig)>(handle, name, "eglChooseConfig");
+  l.createContext = requiredSymbol<decltype(l.createContext)>(handle, name, "eglCreateContext");
+  l.destroyContext = requiredSymbol<decltype(l.destroyContext)>(handle, name, "eglDestroyContext");
+  l.makeCurrent = requiredSymbol<decltype(l.makeCurrent)>(handle, name, "eglMakeCurrent");
   // Client extensions need EGL 1.5 or EGL_EXT_client_extensions; without them the query
   // fails with EGL_BAD_DISPLAY and there is no platform but the default.
   const char* client = l.queryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
