@@ -10,26 +10,18 @@
 #include <nlohmann/json.hpp>
 
 #include "CliRun.hpp"
+#include "compare/TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 
 namespace phongdiff::test {
 namespace {
 
+using compare::test::grey;
+
 using ::testing::HasSubstr;
 
 std::string q(const std::string& path) {
   return "'" + path + "' ";
-}
-
-core::Image grey(int w, int h, float level) {
-  core::Image im(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = im.pixel(x, y);
-      p[0] = p[1] = p[2] = level;
-      p[3] = 1.0f;
-    }
-  return im;
 }
 
 // a.png grey 64, b.png the same with a bright 4x4 square; the EXR twins hold the same values.

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CliRun.hpp"
+#include "compare/TestImages.hpp"
 #include "phongdiff/compare/Colormap.hpp"
 #include "phongdiff/compare/ComparisonPictures.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
@@ -15,21 +16,12 @@
 
 namespace phongdiff::test {
 namespace {
+
+using compare::test::grey;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 namespace fs = std::filesystem;
-
-core::Image filled(int w, int h, float v) {
-  core::Image image(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = image.pixel(x, y);
-      p[0] = p[1] = p[2] = v;
-      p[3] = 1.0f;
-    }
-  return image;
-}
 
 // 20x16 EXRs, grey 0.5; B lacks (3, 4) and is white there (error 0.5, a coverage
 // mismatch and the all-pixel maximum), and differs in shading by 0.25 at (15, 12)
@@ -38,7 +30,7 @@ struct Pair {
   TempDir dir;
   std::string a, b;
   Pair() {
-    const core::Image ia = filled(20, 16, 0.5f);
+    const core::Image ia = grey(20, 16, 0.5f);
     core::Image ib = ia;
     float* p = ib.pixel(3, 4);
     p[0] = p[1] = p[2] = 1.0f;

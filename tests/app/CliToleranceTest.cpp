@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CliRun.hpp"
+#include "compare/TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 #include "phongdiff/core/InputError.hpp"
 #include "phongdiff/report/Tolerance.hpp"
@@ -14,19 +15,10 @@
 namespace phongdiff::test {
 namespace {
 
+using compare::test::grey;
+
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-core::Image grey(int w, int h, float level) {
-  core::Image im(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = im.pixel(x, y);
-      p[0] = p[1] = p[2] = level;
-      p[3] = 1.0f;
-    }
-  return im;
-}
 
 bool suiteAccepts(const std::string& key, const std::string& value) {
   try {

@@ -10,25 +10,17 @@
 #include <nlohmann/json.hpp>
 
 #include "CliRun.hpp"
+#include "compare/TestImages.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
 
 namespace phongdiff::test {
 namespace {
+
+using compare::test::grey;
 using ::testing::HasSubstr;
 
 std::string q(const std::string& path) {
   return "'" + path + "' ";
-}
-
-core::Image grey(int w, int h, int level) {
-  core::Image im(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = im.pixel(x, y);
-      p[0] = p[1] = p[2] = level / 255.0f;
-      p[3] = 1.0f;
-    }
-  return im;
 }
 
 // a.png: 10x10 grey 64; off.png: the same with `count` pixels of row 0 at 64 + `steps`
@@ -37,7 +29,7 @@ struct TwoPngs {
   TempDir dir;
   std::string a = dir.file("a.png"), off = dir.file("off.png");
   explicit TwoPngs(int count = 3, int steps = 127) {
-    const core::Image base = grey(10, 10, 64);
+    const core::Image base = grey(10, 10, 64 / 255.0f);
     core::Image b = base;
     for (int x = 0; x < count; ++x) b.pixel(x, 0)[0] = (64 + steps) / 255.0f;
     compare::writeImage(a, base);
@@ -97,7 +89,7 @@ TEST(CliVerdict, MaxBadPixelsCountsPixelsAboveTheBadThreshold) {
 
 TEST(CliVerdict, PositionRadiusAcceptsAOnePixelShift) {
   TempDir d;
-  core::Image a = grey(10, 10, 0), b = grey(10, 10, 0);
+  core::Image a = grey(10, 10, 0.0f), b = grey(10, 10, 0.0f);
   for (int y = 0; y < 10; ++y)
     for (int x = 0; x < 10; ++x)
       for (int c = 0; c < 3; ++c) {
@@ -213,7 +205,7 @@ TEST(CliEnumOptions, EveryWordSelectsItsValue) {
 
 TEST(CliCompareOptions, MaskedPixelsPassAFailingComparison) {
   const TwoPngs p;  // the 3 differing pixels are (0..2, 0)
-  core::Image mask = grey(10, 10, 0);
+  core::Image mask = grey(10, 10, 0.0f);
   for (int x = 0; x < 3; ++x) mask.pixel(x, 0)[0] = 1.0f;
   const std::string m = p.dir.file("mask.png");
   compare::writeImage(m, mask);
@@ -226,7 +218,7 @@ TEST(CliCompareOptions, MaskedPixelsPassAFailingComparison) {
   EXPECT_EQ(j.at("max_abs_error").get<double>(), 0.0);
   // A mask of another size is bad input.
   const std::string small = p.dir.file("small.png");
-  compare::writeImage(small, grey(4, 4, 0));
+  compare::writeImage(small, grey(4, 4, 0.0f));
   EXPECT_EQ(p.compare("--mask " + q(small)).exitCode, 2);
 }
 

@@ -19,6 +19,11 @@ inline core::Image filled(int w, int h, float r, float g, float b, float a = 1.0
   return image;
 }
 
+// Every pixel grey `v` (R = G = B), alpha `a`.
+inline core::Image grey(int w, int h, float v, float a = 1.0f) {
+  return filled(w, h, v, v, v, a);
+}
+
 // Covered (alpha 1, grey 0.5) where x < split, white background elsewhere.
 inline core::Image leftCovered(int w, int h, int split) {
   core::Image image = filled(w, h, 1.0f, 1.0f, 1.0f, 0.0f);

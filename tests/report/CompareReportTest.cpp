@@ -6,6 +6,7 @@
 #include <iterator>
 #include <string>
 
+#include "compare/TestImages.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/compare/Heatmap.hpp"
 #include "phongdiff/compare/ImageIO.hpp"
@@ -16,13 +17,9 @@
 
 namespace phongdiff::report {
 namespace {
-using ::testing::HasSubstr;
 
-core::Image grey(int w, int h, float v) {
-  core::Image image(w, h);
-  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = i % 4 == 3 ? 1.0f : v;
-  return image;
-}
+using compare::test::grey;
+using ::testing::HasSubstr;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -6,27 +6,19 @@
 #include <limits>
 #include <stdexcept>
 
+#include "compare/TestImages.hpp"
 #include "phongdiff/compare/Comparison.hpp"
 #include "phongdiff/report/Verdict.hpp"
 
 namespace phongdiff::report {
 namespace {
 
-core::Image uniform(int w, int h, float v, float alpha = 1.0f) {
-  core::Image im(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* p = im.pixel(x, y);
-      p[0] = p[1] = p[2] = v;
-      p[3] = alpha;
-    }
-  return im;
-}
+using compare::test::grey;
 
 // 10x10 grey 0.25 and the same with pixels (0,0), (1,0), (2,0) brighter by 0.5 in R:
 // 3% of the pixels have error 0.5 (exact in float), the rest 0.
 struct ThreeOff {
-  core::Image a = uniform(10, 10, 0.25f);
+  core::Image a = grey(10, 10, 0.25f);
   core::Image b = a;
   explicit ThreeOff(int count = 3) {
     for (int x = 0; x < count; ++x) b.pixel(x, 0)[0] = 0.75f;
@@ -125,8 +117,8 @@ TEST(Verdict, MaxBadPixelsCountsPixelsAboveBadThreshold) {
 // A vertical step from 0 to 1 at x = 5 in a and at x = 6 in b: column 5 differs by 1, but
 // each of its pixels has a match one pixel to the side, both ways.
 struct ShiftedStep {
-  core::Image a = uniform(10, 10, 0.0f);
-  core::Image b = uniform(10, 10, 0.0f);
+  core::Image a = grey(10, 10, 0.0f);
+  core::Image b = grey(10, 10, 0.0f);
   ShiftedStep() {
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 10; ++x)
@@ -167,8 +159,8 @@ TEST(Verdict, PositionDeviationChecksBothWays) {
   // b has an isolated bright pixel: a's pixel there finds a dark neighbour in b, but b's
   // bright pixel finds no bright pixel in a.
   ShiftedStep s;
-  s.a = uniform(10, 10, 0.0f);
-  s.b = uniform(10, 10, 0.0f);
+  s.a = grey(10, 10, 0.0f);
+  s.b = grey(10, 10, 0.0f);
   s.b.pixel(2, 2)[1] = 1.0f;
   EXPECT_EQ(check(s.judged(1), "position_deviation").value, 1.0);
 }
@@ -276,7 +268,7 @@ TEST(Verdict, RefusesAComparisonMadeWithAnotherEdgeTolerance) {
   Tolerance t;
   t.edgeTolerancePx = 2;
   EXPECT_THROW(judge(compare::compare(s.a, s.b), s.a, s.b, t), std::invalid_argument);
-  EXPECT_THROW(judge(compare::compare(s.a, s.a), s.a, uniform(3, 3, 0.0f), Tolerance{}),
+  EXPECT_THROW(judge(compare::compare(s.a, s.a), s.a, grey(3, 3, 0.0f), Tolerance{}),
                std::invalid_argument);
 }
 
