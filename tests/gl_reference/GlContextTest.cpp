@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "SoftpipeAmbient.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "support/TestScenes.hpp"
 
@@ -58,19 +59,9 @@ TEST(GlContext, TwoRenderersInOneProcessKeepTheirOwnScenes) {
 [[noreturn]] void renderOnSoftpipeAndExit() {
   GlRenderer r(GlBackend::Softpipe);
   if (!startsWith(r.glRenderer(), "softpipe")) std::exit(2);
-  scene::Scene s = test::emptyScene(16, 16);
-  test::addTriangles(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
-  scene::RenderOptions options;
-  options.terms = {true, false, false};  // ambient only: 0.1 * 0.2 * colour
-  r.prepare(s, options);
-  const core::Image image = r.render();
-  const float* c = test::at(image, test::pixelOf(s, {0, 0, 0}));
-  // The id needs the pass-through geometry stage on softpipe (docs/gl_reference.md).
-  const int id = test::triangleAt(image, test::pixelOf(s, {0, 0, 0}));
-  const bool ok = id == 0 && std::abs(c[0] - 0.01f) < 1e-6f && std::abs(c[1] - 0.02f) < 1e-6f &&
-                  std::abs(c[2] - 0.005f) < 1e-6f && c[3] == 1.0f;
-  if (!ok) std::fprintf(stderr, "softpipe drew %g %g %g %g id %d\n", c[0], c[1], c[2], c[3], id);
-  std::exit(ok ? 0 : 3);
+  const std::string problem = test::softpipeAmbientProblem(r);
+  if (!problem.empty()) std::fprintf(stderr, "%s\n", problem.c_str());
+  std::exit(problem.empty() ? 0 : 3);
 }
 
 // Mesa picks the gallium driver once per process, so softpipe runs in a fresh

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "SoftpipeAmbient.hpp"
 #include "phongdiff/gl_reference/GlRenderer.hpp"
 #include "phongdiff/gl_reference/GlSurvey.hpp"
 #include "support/TestScenes.hpp"
@@ -161,17 +162,8 @@ TEST(GlEglDeathTest, BackendIsChosenOncePerDisplay) {
 // geometry stage there too).
 [[noreturn]] void childSoftpipeDrawsTheAmbientColourWithIds() {
   GlRenderer r(egl(kSoftware, GlBackend::Softpipe));
-  scene::Scene s = test::emptyScene(16, 16);
-  test::addTriangles(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, glm::dvec3(0.5, 1.0, 0.25));
-  scene::RenderOptions options;
-  options.terms = {true, false, false};  // ambient only: 0.1 * 0.2 * colour
-  r.prepare(s, options);
-  const core::Image image = r.render();
-  const glm::ivec2 px = test::pixelOf(s, {0, 0, 0});
-  const float* c = test::at(image, px);
-  exitWith(test::triangleAt(image, px) == 0 && std::abs(c[0] - 0.01f) < 1e-6f &&
-               std::abs(c[1] - 0.02f) < 1e-6f && c[3] == 1.0f,
-           "softpipe on EGL drew something else");
+  const std::string problem = test::softpipeAmbientProblem(r);
+  exitWith(problem.empty(), "on EGL: " + problem);
 }
 
 TEST(GlEglDeathTest, SoftpipeDrawsTheAmbientColourWithIds) {
