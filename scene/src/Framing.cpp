@@ -90,9 +90,9 @@ double viewedAreaShare(const Scene& scene, View view) {
 }
 
 View autoView(const Scene& scene) {
-  if (viewedAreaShare(scene, View::Iso) >= kEdgeOnShare) return View::Iso;
-  View best = View::Iso;
   double most = viewedAreaShare(scene, View::Iso);
+  if (most >= kEdgeOnShare) return View::Iso;
+  View best = View::Iso;
   for (const View v : {View::Front, View::Back, View::Left, View::Right, View::Top, View::Bottom}) {
     const double share = viewedAreaShare(scene, v);
     if (share > most) {
