@@ -18,35 +18,33 @@
 
 namespace phongdiff::test {
 
-// Eye at the origin looking down -z with a 90 degree field of view: the plane z = -1
-// maps x, y in [-1, 1] onto the whole image, so window = ((x + 1) W / 2, (y + 1) H / 2).
-// Background (0.25, 0.5, 0.75), ambient 1, no lights, no objects.
-inline scene::Scene makeScene(int width, int height) {
+// A width x height scene named "test" with background (0.25, 0.5, 0.75), the given
+// ambient and a camera from `eye` to `lookat` (+Y up, near 0.1, far 100); no lights, no
+// objects.
+inline scene::Scene testScene(int width, int height, glm::dvec3 ambient, glm::dvec3 eye,
+                              glm::dvec3 lookat, double fovyDeg) {
   scene::Scene s;
   s.name = "test";
   s.sourcePath = "test.json";
   s.image.width = width;
   s.image.height = height;
   s.image.background = glm::dvec3(0.25, 0.5, 0.75);
-  s.camera = scene::fovyCamera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0,
-                               static_cast<double>(width) / height, 0.1, 100.0);
-  s.ambient = glm::dvec3(1.0);
+  s.ambient = ambient;
+  s.camera = scene::fovyCamera(eye, lookat, {0, 1, 0}, fovyDeg, static_cast<double>(width) / height,
+                               0.1, 100.0);
   return s;
 }
 
-// Eye at (0, 0, 5) looking at the origin, fovy 60 degrees, near 0.1, far 100; background
-// (0.25, 0.5, 0.75), ambient (0.2, 0.2, 0.2), no lights, no objects.
+// Eye at the origin looking down -z with a 90 degree field of view: the plane z = -1
+// maps x, y in [-1, 1] onto the whole image, so window = ((x + 1) W / 2, (y + 1) H / 2).
+// Ambient 1.
+inline scene::Scene makeScene(int width, int height) {
+  return testScene(width, height, glm::dvec3(1.0), {0, 0, 0}, {0, 0, -1}, 90.0);
+}
+
+// Eye at (0, 0, 5) looking at the origin, fovy 60 degrees; ambient (0.2, 0.2, 0.2).
 inline scene::Scene emptyScene(int width, int height) {
-  scene::Scene s;
-  s.name = "test";
-  s.sourcePath = "test.json";
-  s.image.width = width;
-  s.image.height = height;
-  s.image.background = glm::dvec3(0.25, 0.5, 0.75);
-  s.ambient = glm::dvec3(0.2);
-  s.camera = scene::fovyCamera(glm::dvec3(0, 0, 5), glm::dvec3(0), glm::dvec3(0, 1, 0), 60.0,
-                               static_cast<double>(width) / height, 0.1, 100.0);
-  return s;
+  return testScene(width, height, glm::dvec3(0.2), {0, 0, 5}, {0, 0, 0}, 60.0);
 }
 
 // A material that shows the vertex colour unchanged: ka * Ia = 1, no diffuse, no specular.
